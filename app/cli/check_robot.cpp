@@ -1,0 +1,98 @@
+// glissade-cli check-robot: loads a robot profile and reports what a user must know about it.
+#include <iostream>
+#include <limits>
+
+#include "app/cli/cli_util.h"
+#include "app/cli/commands.h"
+#include "core/collision/queries.h"
+#include "core/model/kinematics.h"
+#include "core/model/robot_loader.h"
+
+namespace glissade::cli {
+
+namespace {
+
+// Lowest world z of a link's collision shapes.
+double lowestPoint(const model::RobotModel& robot, const model::RobotData& data, int link) {
+  double z = std::numeric_limits<double>::infinity();
+  for (const auto& g : robot.links[link].collisions) {
+    const Eigen::Isometry3d m = data.oMl[link] * g.origin;
+    if (g.shape == model::Geometry::Shape::Mesh) {
+      for (const auto& p : g.mesh->positions) z = std::min(z, (m * p.cast<double>().cwiseProduct(g.scale)).z());
+    } else {
+      const Eigen::AlignedBox3d box = g.localBox();
+      for (int c = 0; c < 8; ++c)
+        z = std::min(z, (m * box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c))).z());
+    }
+  }
+  return z;
+}
+
+int run(const std::string& profile, bool json) {
+  const double t0 = now();
+  const model::RobotModelPtr robot = model::loadRobot(profile);
+  const double load_seconds = now() - t0;
+  model::RobotData data(*robot);
+  model::forwardKinematics(*robot, data, robot->half_sitting);
+  const Eigen::Vector3d com = model::centerOfMass(*robot, data);
+  const collision::CollisionModel cmodel(robot, {});
+  collision::CollisionData cdata(cmodel);
+  collision::updatePlacements(cmodel, data, cdata);
+  std::vector<collision::Contact> contacts;
+  collision::inCollision(cmodel, cdata, &contacts);
+
+  nlohmann::json j;
+  j["name"] = robot->name;
+  j["nq"] = robot->nq;
+  j["nv"] = robot->nv;
+  j["actuated_joints"] = robot->actuatedJoints();
+  j["links"] = robot->links.size();
+  j["mass"] = robot->totalMass();
+  j["com"] = {com.x(), com.y(), com.z()};
+  j["com_height"] = com.z();
+  j["base_height"] = robot->half_sitting[2];
+  const char* sides[2] = {"left", "right"};
+  for (int s = 0; s < 2; ++s) {
+    const auto& foot = robot->feet[s];
+    const Eigen::Vector3d sole = data.oMf[foot.frame].translation();
+    j["feet"][sides[s]] = {{"link", robot->links[foot.link].name},
+                           {"lowest_z", lowestPoint(*robot, data, foot.link)},
+                           {"sole_center", {sole.x(), sole.y(), sole.z()}}};
+  }
+  j["self_collisions"] = nlohmann::json::array();
+  for (const auto& c : contacts) j["self_collisions"].push_back({c.first, c.second});
+  j["collision_pairs_checked"] = cmodel.selfPairs().size();
+  j["load_seconds"] = load_seconds;
+  if (json) {
+    printJson(j);
+    return 0;
+  }
+  std::cout << "robot " << robot->name << ": nq " << robot->nq << ", nv " << robot->nv << ", "
+            << robot->actuatedJoints() << " actuated joints, " << robot->totalMass() << " kg\n"
+            << "half-sitting: CoM height " << com.z() << " m, base height " << robot->half_sitting[2]
+            << " m, lowest foot points z = " << j["feet"]["left"]["lowest_z"] << " (left), "
+            << j["feet"]["right"]["lowest_z"] << " (right)\n"
+            << "self-collision pairs checked: " << cmodel.selfPairs().size() << "\n";
+  if (contacts.empty()) {
+    std::cout << "no self-collision in half-sitting\n";
+  } else {
+    std::cout << "links touching in half-sitting (disable them in the SRDF or the profile's "
+                 "disable_collisions):\n";
+    for (const auto& c : contacts) std::cout << "  [" << c.first << ", " << c.second << "]\n";
+  }
+  std::cout << "loaded in " << load_seconds << " s\n";
+  return 0;
+}
+
+}  // namespace
+
+Command addCheckRobot(CLI::App& app) {
+  auto* sub = app.add_subcommand("check-robot", "Load a robot profile and report on it");
+  auto profile = std::make_shared<std::string>();
+  auto json = std::make_shared<bool>(false);
+  sub->add_option("profile", *profile, "Robot profile (YAML)")->required()->check(CLI::ExistingFile);
+  sub->add_flag("--json", *json, "Print JSON");
+  return {sub, [=] { return run(*profile, *json); }};
+}
+
+}  // namespace glissade::cli

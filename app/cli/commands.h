@@ -1,0 +1,17 @@
+#pragma once
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace glissade::cli {
+
+/// A subcommand and what it runs once parsed. run returns the exit code; it may throw, and
+/// main turns the exception into one line on stderr and exit code 1.
+struct Command {
+  CLI::App* app;
+  std::function<int()> run;
+};
+
+Command addCheckRobot(CLI::App& app);
+Command addCheckScene(CLI::App& app);
+
+}  // namespace glissade::cli

@@ -1,0 +1,27 @@
+// glissade-cli: the headless front end. Wiring only: each command lives in its own file.
+#include <iostream>
+
+#include "app/cli/commands.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"Glissade: whole-body walking motions for humanoid robots (headless)"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "glissade-cli 0.1.0");
+  const std::vector<glissade::cli::Command> commands = {
+      glissade::cli::addCheckRobot(app),
+      glissade::cli::addCheckScene(app),
+  };
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 1;
+  }
+  try {
+    for (const auto& c : commands)
+      if (c.app->parsed()) return c.run();
+  } catch (const std::exception& e) {
+    std::cerr << "glissade-cli: " << e.what() << "\n";
+    return 1;
+  }
+  return 1;
+}

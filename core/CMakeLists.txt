@@ -1,0 +1,4 @@
+# One target per module; dependencies point one way (see DESIGN.md).
+add_subdirectory(model)
+add_subdirectory(collision)
+add_subdirectory(scene)

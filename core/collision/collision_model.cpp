@@ -1,0 +1,127 @@
+#include "core/collision/collision_model.h"
+
+#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/narrowphase/collision_object.h>
+
+#include <map>
+#include <mutex>
+
+#include "core/model/robot_loader.h"
+
+namespace glissade::collision {
+
+using model::Geometry;
+
+FclGeometryPtr makeFclGeometry(const Geometry& g) {
+  switch (g.shape) {
+    case Geometry::Shape::Box:
+      return std::make_shared<fcl::Boxd>(g.size[0], g.size[1], g.size[2]);
+    case Geometry::Shape::Cylinder:
+      return std::make_shared<fcl::Cylinderd>(g.size[0], g.size[1]);
+    case Geometry::Shape::Sphere:
+      return std::make_shared<fcl::Sphered>(g.size[0]);
+    case Geometry::Shape::Mesh:
+      break;
+  }
+  // Meshes are shared per (file, scale): the BVH is built once however many users it has.
+  static std::mutex mutex;
+  static std::map<std::pair<const model::Mesh*, std::array<double, 3>>, std::weak_ptr<fcl::CollisionGeometryd>>
+      cache;
+  const auto key = std::make_pair(g.mesh.get(), std::array<double, 3>{g.scale[0], g.scale[1], g.scale[2]});
+  std::lock_guard<std::mutex> lock(mutex);
+  if (auto hit = cache[key].lock()) return hit;
+  auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+  std::vector<fcl::Vector3d> vertices;
+  vertices.reserve(g.mesh->positions.size());
+  for (const auto& p : g.mesh->positions) vertices.push_back(p.cast<double>().cwiseProduct(g.scale));
+  std::vector<fcl::Triangle> triangles;
+  triangles.reserve(g.mesh->triangles.size());
+  for (const auto& t : g.mesh->triangles) triangles.emplace_back(t[0], t[1], t[2]);
+  bvh->beginModel(static_cast<int>(triangles.size()), static_cast<int>(vertices.size()));
+  bvh->addSubModel(vertices, triangles);
+  bvh->endModel();
+  bvh->computeLocalAABB();
+  cache[key] = bvh;
+  return bvh;
+}
+
+namespace {
+
+// Bounding sphere of a geometry in its link frame: centre of its local box, half diagonal.
+void boundingSphere(const Geometry& g, Eigen::Vector3d& center, double& radius) {
+  const Eigen::AlignedBox3d box = g.localBox();
+  if (g.shape == Geometry::Shape::Mesh) {
+    const Eigen::Vector3d c = box.center();
+    double r = 0;
+    for (const auto& p : g.mesh->positions) r = std::max(r, (p.cast<double>().cwiseProduct(g.scale) - c).norm());
+    center = g.origin * c;
+    radius = r;
+    return;
+  }
+  center = g.origin.translation();
+  radius = g.shape == Geometry::Shape::Sphere ? g.size[0] : 0.5 * box.diagonal().norm();
+}
+
+}  // namespace
+
+CollisionModel::CollisionModel(model::RobotModelPtr robot, std::vector<Obstacle> obstacles)
+    : robot_(std::move(robot)), obstacles_(std::move(obstacles)) {
+  const model::RobotModel& m = *robot_;
+  for (size_t l = 0; l < m.links.size(); ++l) {
+    for (const auto& g : m.links[l].collisions) {
+      RobotGeometry rg;
+      rg.link = static_cast<int>(l);
+      rg.placement = g.origin;
+      rg.fcl = makeFclGeometry(g);
+      boundingSphere(g, rg.center, rg.radius);
+      // Lever arm about joint j: link offsets along the chain from j to this link, then the
+      // sphere. Joint rotations do not change these lengths, so the bound holds everywhere.
+      const double reach = rg.center.norm() + rg.radius;
+      double chain = 0;
+      for (int k = rg.link; k >= 0; k = m.links[k].parent) {
+        const model::Link& lk = m.links[k];
+        if (lk.joint_type == model::JointType::FreeFlyer) {
+          rg.base_lever = chain + reach;
+        } else if (lk.idx_v >= 0) {
+          rg.levers.emplace_back(lk.idx_v, lk.joint_type == model::JointType::Prismatic ? 1.0 : chain + reach);
+        }
+        chain += lk.placement.translation().norm();
+        if (lk.joint_type == model::JointType::Prismatic)
+          chain += std::max(std::abs(m.lower[lk.idx_q]), std::abs(m.upper[lk.idx_q]));
+      }
+      geometries_.push_back(std::move(rg));
+    }
+  }
+  for (size_t a = 0; a < geometries_.size(); ++a)
+    for (size_t b = a + 1; b < geometries_.size(); ++b)
+      if (!model::collisionPairDisabled(m, geometries_[a].link, geometries_[b].link))
+        self_pairs_.emplace_back(static_cast<int>(a), static_cast<int>(b));
+
+  broadphase_ = std::make_unique<fcl::DynamicAABBTreeCollisionManagerd>();
+  for (size_t i = 0; i < obstacles_.size(); ++i) {
+    auto obj = std::make_shared<fcl::CollisionObjectd>(makeFclGeometry(obstacles_[i].geometry),
+                                                       obstacles_[i].pose);
+    obj->computeAABB();
+    obj->setUserData(reinterpret_cast<void*>(i));
+    const fcl::AABBd& bb = obj->getAABB();
+    obstacle_boxes_.emplace_back(bb.min_, bb.max_);
+    broadphase_->registerObject(obj.get());
+    obstacle_objects_.push_back(std::move(obj));
+  }
+  broadphase_->setup();
+}
+
+CollisionModel::~CollisionModel() = default;
+
+size_t CollisionModel::obstacleTriangles() const {
+  size_t n = 0;
+  for (const auto& o : obstacles_)
+    if (o.geometry.mesh) n += o.geometry.mesh->triangles.size();
+  return n;
+}
+
+}  // namespace glissade::collision

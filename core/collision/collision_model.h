@@ -1,0 +1,77 @@
+#pragma once
+#include <Eigen/Geometry>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/model/robot_model.h"
+
+namespace fcl {
+template <typename S>
+class CollisionGeometry;
+template <typename S>
+class CollisionObject;
+template <typename S>
+class BroadPhaseCollisionManager;
+}  // namespace fcl
+
+namespace glissade::collision {
+
+using FclGeometryPtr = std::shared_ptr<fcl::CollisionGeometry<double>>;
+
+/// A fixed obstacle of the environment.
+struct Obstacle {
+  std::string name;
+  model::Geometry geometry;  ///< origin is ignored: pose places it
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+};
+
+/// One collision shape of the robot.
+struct RobotGeometry {
+  int link = 0;
+  Eigen::Isometry3d placement;  ///< in the link frame
+  FclGeometryPtr fcl;
+  Eigen::Vector3d center;       ///< bounding-sphere centre, link frame
+  double radius = 0;            ///< bounding-sphere radius
+  /// Displacement bound: any point of the shape moves at most sum |dq_v| * r over these
+  /// (velocity index, lever arm) pairs, plus the free-flyer terms below (Schwarzer et al. 2005).
+  std::vector<std::pair<int, double>> levers;
+  double base_lever = 0;        ///< lever arm about the free-flyer origin
+};
+
+/// FCL shapes built once: robot BVHs (OBBRSS) and the environment's broadphase.
+/// Immutable and shared between threads; per-thread state is in CollisionData.
+class CollisionModel {
+ public:
+  CollisionModel(model::RobotModelPtr robot, std::vector<Obstacle> obstacles);
+  ~CollisionModel();
+
+  const model::RobotModel& robot() const { return *robot_; }
+  const model::RobotModelPtr& robotPtr() const { return robot_; }
+  const std::vector<RobotGeometry>& geometries() const { return geometries_; }
+  const std::vector<Obstacle>& obstacles() const { return obstacles_; }
+  const std::vector<std::shared_ptr<fcl::CollisionObject<double>>>& obstacleObjects() const {
+    return obstacle_objects_;
+  }
+  const std::vector<Eigen::AlignedBox3d>& obstacleBoxes() const { return obstacle_boxes_; }
+  /// Geometry index pairs checked for self-collision.
+  const std::vector<std::pair<int, int>>& selfPairs() const { return self_pairs_; }
+  const fcl::BroadPhaseCollisionManager<double>& broadphase() const { return *broadphase_; }
+  /// Total triangles of the environment (primitives count 0).
+  size_t obstacleTriangles() const;
+
+ private:
+  model::RobotModelPtr robot_;
+  std::vector<RobotGeometry> geometries_;
+  std::vector<Obstacle> obstacles_;
+  std::vector<std::shared_ptr<fcl::CollisionObject<double>>> obstacle_objects_;
+  std::vector<Eigen::AlignedBox3d> obstacle_boxes_;
+  std::vector<std::pair<int, int>> self_pairs_;
+  std::unique_ptr<fcl::BroadPhaseCollisionManager<double>> broadphase_;
+};
+
+/// FCL shape of a geometry (BVH with OBBRSS for meshes, scale applied). Shared per mesh+scale.
+FclGeometryPtr makeFclGeometry(const model::Geometry& g);
+
+}  // namespace glissade::collision

@@ -1,0 +1,33 @@
+#pragma once
+#include <Eigen/Core>
+
+#include "core/collision/queries.h"
+#include "core/model/robot_data.h"
+
+namespace glissade::collision {
+
+struct SegmentCheckOptions {
+  double margin = 1e-3;   ///< clearance the whole segment must keep (m); > 0 so advancement ends
+  bool check_self = true;
+  int max_steps = 100000;
+};
+
+struct SegmentCheckResult {
+  bool free = false;
+  double t = 0;     ///< where certification stopped: 1 when free, else the blocked parameter
+  Contact contact;  ///< the pair that blocked it (when not free)
+  int steps = 0;    ///< configurations evaluated
+};
+
+/// Certifies that the whole geodesic q0 -> q1 (interpolate(q0, q1, t), t in [0, 1]) keeps at
+/// least `margin` clearance, not only sampled points: conservative advancement with a distance
+/// lower bound against an upper bound on how far any robot point can move (Schwarzer, Saha and
+/// Latombe, "Exact collision checking of robot paths", 2002). Uses rdata and cdata as scratch.
+SegmentCheckResult checkSegment(const CollisionModel& model, model::RobotData& rdata,
+                                CollisionData& cdata, const Eigen::VectorXd& q0,
+                                const Eigen::VectorXd& q1, const SegmentCheckOptions& options = {});
+
+/// Upper bound on how far any point of each robot geometry moves along q0 -> q1 (m).
+std::vector<double> displacementBounds(const CollisionModel& model, const Eigen::VectorXd& dv);
+
+}  // namespace glissade::collision

@@ -1,0 +1,115 @@
+#include "core/model/mesh.h"
+
+#include <assimp/config.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <assimp/Importer.hpp>
+#include <filesystem>
+#include <map>
+#include <mutex>
+
+#include "core/model/errors.h"
+
+namespace glissade::model {
+
+Eigen::Vector3f Mesh::lower() const {
+  Eigen::Vector3f l = Eigen::Vector3f::Constant(std::numeric_limits<float>::max());
+  for (const auto& p : positions) l = l.cwiseMin(p);
+  return l;
+}
+
+Eigen::Vector3f Mesh::upper() const {
+  Eigen::Vector3f u = Eigen::Vector3f::Constant(std::numeric_limits<float>::lowest());
+  for (const auto& p : positions) u = u.cwiseMax(p);
+  return u;
+}
+
+namespace {
+
+void appendNode(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent, Mesh& out) {
+  const aiMatrix4x4 world = parent * node->mTransformation;
+  aiMatrix3x3 normal_matrix(world);
+  normal_matrix.Inverse().Transpose();
+  for (unsigned m = 0; m < node->mNumMeshes; ++m) {
+    const aiMesh* mesh = scene->mMeshes[node->mMeshes[m]];
+    if (!(mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
+    Eigen::Vector4f color(0.7f, 0.7f, 0.7f, 1.0f);
+    bool has_material_color = false;
+    if (mesh->mMaterialIndex < scene->mNumMaterials) {
+      const aiMaterial* material = scene->mMaterials[mesh->mMaterialIndex];
+      aiColor4D c;
+      // assimp invents a grey "DefaultMaterial" for files without one: that is no colour.
+      const bool is_default = material->GetName() == aiString(AI_DEFAULT_MATERIAL_NAME);
+      if (!is_default && material->Get(AI_MATKEY_COLOR_DIFFUSE, c) == AI_SUCCESS) {
+        color = Eigen::Vector4f(c.r, c.g, c.b, c.a);
+        has_material_color = true;
+      }
+    }
+    const int base = static_cast<int>(out.positions.size());
+    for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
+      const aiVector3D p = world * mesh->mVertices[v];
+      out.positions.emplace_back(p.x, p.y, p.z);
+      Eigen::Vector3f n(0, 0, 1);
+      if (mesh->HasNormals()) {
+        aiVector3D nn = normal_matrix * mesh->mNormals[v];
+        nn.Normalize();
+        n = Eigen::Vector3f(nn.x, nn.y, nn.z);
+      }
+      out.normals.push_back(n);
+      if (mesh->HasVertexColors(0)) {
+        const aiColor4D& c = mesh->mColors[0][v];
+        out.colors.emplace_back(c.r, c.g, c.b, c.a);
+      } else {
+        out.colors.push_back(has_material_color ? color : Eigen::Vector4f(-1, -1, -1, -1));
+      }
+    }
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const aiFace& face = mesh->mFaces[f];
+      if (face.mNumIndices != 3) continue;
+      out.triangles.emplace_back(base + face.mIndices[0], base + face.mIndices[1],
+                                 base + face.mIndices[2]);
+    }
+  }
+  for (unsigned c = 0; c < node->mNumChildren; ++c) appendNode(scene, node->mChildren[c], world, out);
+}
+
+}  // namespace
+
+std::shared_ptr<const Mesh> loadMesh(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) throw LoadError(path + ": mesh file not found");
+  Assimp::Importer importer;
+  // URDF meshes are authored in the link frame: keep COLLADA's Z_UP instead of turning it to Y_UP.
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  const aiScene* scene =
+      importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                  aiProcess_GenSmoothNormals | aiProcess_SortByPType);
+  if (!scene || !scene->mRootNode)
+    throw LoadError(path + ": cannot read mesh: " + importer.GetErrorString());
+  auto mesh = std::make_shared<Mesh>();
+  mesh->path = path;
+  appendNode(scene, scene->mRootNode, aiMatrix4x4(), *mesh);
+  if (mesh->triangles.empty()) throw LoadError(path + ": mesh has no triangles");
+  // Vertices without any colour in the file are marked (-1): the caller's colour applies.
+  bool any_color = false;
+  for (const auto& c : mesh->colors) any_color = any_color || c[0] >= 0;
+  if (!any_color) mesh->colors.clear();
+  return mesh;
+}
+
+std::shared_ptr<const Mesh> loadMeshCached(const std::string& path) {
+  static std::mutex mutex;
+  static std::map<std::string, std::weak_ptr<const Mesh>> cache;
+  const std::string key = std::filesystem::weakly_canonical(path).string();
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (auto hit = cache[key].lock()) return hit;
+  }
+  auto mesh = loadMesh(path);
+  std::lock_guard<std::mutex> lock(mutex);
+  cache[key] = mesh;
+  return mesh;
+}
+
+}  // namespace glissade::model

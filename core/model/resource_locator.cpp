@@ -1,0 +1,61 @@
+#include "core/model/resource_locator.h"
+
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+
+#include "core/model/errors.h"
+
+namespace fs = std::filesystem;
+
+namespace glissade::model {
+
+ResourceLocator::ResourceLocator(std::string base_dir, std::map<std::string, std::string> packages)
+    : base_dir_(std::move(base_dir)), packages_(std::move(packages)) {
+  if (const char* env = std::getenv("ROS_PACKAGE_PATH")) {
+    std::stringstream ss(env);
+    std::string item;
+    while (std::getline(ss, item, ':'))
+      if (!item.empty()) ros_paths_.push_back(item);
+  }
+}
+
+std::string ResourceLocator::resolve(const std::string& uri) const {
+  const std::string pkg_prefix = "package://";
+  const std::string file_prefix = "file://";
+  if (uri.rfind(file_prefix, 0) == 0) {
+    const std::string path = uri.substr(file_prefix.size());
+    if (!fs::exists(path)) throw LoadError("'" + uri + "': file " + path + " does not exist");
+    return path;
+  }
+  if (uri.rfind(pkg_prefix, 0) == 0) {
+    const std::string rest = uri.substr(pkg_prefix.size());
+    const auto slash = rest.find('/');
+    const std::string pkg = rest.substr(0, slash);
+    const std::string rel = slash == std::string::npos ? "" : rest.substr(slash + 1);
+    std::vector<std::string> roots;
+    if (auto it = packages_.find(pkg); it != packages_.end()) roots.push_back(it->second);
+    for (const auto& p : ros_paths_) {
+      roots.push_back((fs::path(p) / pkg).string());
+      if (fs::path(p).filename() == pkg) roots.push_back(p);
+    }
+    for (const auto& root : roots) {
+      const fs::path candidate = fs::path(root) / rel;
+      if (fs::exists(candidate)) return candidate.lexically_normal().string();
+    }
+    std::string searched;
+    for (const auto& r : roots) searched += (searched.empty() ? "" : ", ") + r;
+    throw LoadError("'" + uri + "': package '" + pkg + "' not found (searched: " +
+                    (searched.empty() ? "no roots; give it under 'packages' in the profile or "
+                                        "in ROS_PACKAGE_PATH"
+                                      : searched) +
+                    ")");
+  }
+  fs::path path(uri);
+  if (path.is_relative()) path = fs::path(base_dir_) / path;
+  if (!fs::exists(path))
+    throw LoadError("'" + uri + "': file " + path.lexically_normal().string() + " does not exist");
+  return path.lexically_normal().string();
+}
+
+}  // namespace glissade::model

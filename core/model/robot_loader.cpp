@@ -1,0 +1,176 @@
+#include "core/model/robot_loader.h"
+
+#include <filesystem>
+
+#include "core/model/configuration.h"
+#include "core/model/kinematics.h"
+#include "core/model/srdf.h"
+#include "core/model/urdf_loader.h"
+#include "core/model/yaml_util.h"
+
+namespace fs = std::filesystem;
+
+namespace glissade::model {
+
+namespace {
+
+int rigidRoot(const RobotModel& m, int i) {
+  while (m.links[i].parent >= 0 && m.links[i].joint_type == JointType::Fixed) i = m.links[i].parent;
+  return i;
+}
+
+int linkOrFail(const RobotModel& m, const YamlReader& r, const YAML::Node& n, const std::string& key) {
+  const std::string name = r.string(n, key);
+  const int i = m.linkIndex(name);
+  if (i < 0) r.fail(n[key], key, "a link of the URDF, got '" + name + "'");
+  return i;
+}
+
+int jointOrFail(const RobotModel& m, const YamlReader& r, const YAML::Node& n, const std::string& key,
+                const std::string& name) {
+  const int i = m.jointLink(name);
+  if (i < 0 || m.links[i].idx_q < 0 || m.links[i].joint_type == JointType::FreeFlyer)
+    r.fail(n, key, "a movable joint of the URDF, got '" + name + "'");
+  return i;
+}
+
+void addPair(RobotModel& m, int a, int b) {
+  if (a > b) std::swap(a, b);
+  if (a != b) m.disabled_collisions.insert({a, b});
+}
+
+// Rests both soles on z = 0: the base height is the mean sole depth below it.
+void placeOnFloor(RobotModel& m) {
+  RobotData d(m);
+  Eigen::VectorXd q = m.half_sitting;
+  q.head<3>().setZero();
+  forwardKinematics(m, d, q);
+  const double z = 0.5 * (d.oMf[m.feet[kLeft].frame].translation().z() +
+                          d.oMf[m.feet[kRight].frame].translation().z());
+  m.half_sitting[2] = -z;
+}
+
+}  // namespace
+
+bool collisionPairDisabled(const RobotModel& m, int a, int b) {
+  if (a == b) return true;
+  const int ra = rigidRoot(m, a), rb = rigidRoot(m, b);
+  if (ra == rb) return true;
+  auto parentRoot = [&](int r) { return m.links[r].parent < 0 ? -1 : rigidRoot(m, m.links[r].parent); };
+  if (parentRoot(ra) == rb || parentRoot(rb) == ra) return true;
+  return m.disabled_collisions.count({std::min(a, b), std::max(a, b)}) > 0;
+}
+
+RobotModelPtr loadRobot(const std::string& profile_path) {
+  const YamlReader r(profile_path);
+  const YAML::Node& y = r.root();
+  r.onlyKeys(y, "", {"name", "urdf", "srdf", "packages", "feet", "hands", "half_sitting",
+                     "locked_joints", "disable_collisions"});
+  const fs::path dir = fs::path(profile_path).parent_path();
+  auto rel = [&](const std::string& p) {
+    return fs::path(p).is_absolute() ? p : (dir / p).lexically_normal().string();
+  };
+
+  std::map<std::string, std::string> packages;
+  if (auto p = r.optional(y, "packages")) {
+    if (!p.IsMap()) r.fail(p, "packages", "a map from package name to folder");
+    for (const auto& kv : p) packages[kv.first.as<std::string>()] = rel(kv.second.as<std::string>());
+  }
+  const std::string urdf_path = rel(r.string(y, "urdf"));
+  if (!fs::is_regular_file(urdf_path)) r.fail(y["urdf"], "urdf", "an existing file, got " + urdf_path);
+  const ResourceLocator locator(fs::path(urdf_path).parent_path().string(), packages);
+  auto m = std::make_shared<RobotModel>(loadUrdf(urdf_path, locator, /*free_flyer=*/true));
+  m->name = r.string(y, "name");
+
+  // Feet and hands become frames after the link frames.
+  const YAML::Node feet = r.required(y, "feet");
+  r.onlyKeys(feet, "feet", {"left", "right"});
+  for (int side : {kLeft, kRight}) {
+    const std::string key = side == kLeft ? "left" : "right";
+    const YAML::Node f = r.required(feet, key);
+    r.onlyKeys(f, "feet." + key, {"link", "sole_center", "sole_size"});
+    Foot& foot = m->feet[side];
+    foot.link = linkOrFail(*m, r, f, "link");
+    foot.sole_center = r.vector(f, "sole_center", 3);
+    foot.sole_size = r.vector(f, "sole_size", 2);
+    if (foot.sole_size.minCoeff() <= 0) r.fail(f["sole_size"], "sole_size", "two positive numbers");
+    Eigen::Isometry3d placement = Eigen::Isometry3d::Identity();
+    placement.translation() = foot.sole_center;
+    foot.frame = static_cast<int>(m->frames.size());
+    m->frames.push_back({key + "_sole", foot.link, placement});
+  }
+  if (auto hands = r.optional(y, "hands")) {
+    if (!hands.IsMap()) r.fail(hands, "hands", "a map from hand name to {link, point}");
+    for (const auto& kv : hands) {
+      Hand h;
+      h.name = kv.first.as<std::string>();
+      r.onlyKeys(kv.second, "hands." + h.name, {"link", "point"});
+      h.link = linkOrFail(*m, r, kv.second, "link");
+      h.point = r.optional(kv.second, "point") ? Eigen::Vector3d(r.vector(kv.second, "point", 3))
+                                               : Eigen::Vector3d::Zero();
+      Eigen::Isometry3d placement = Eigen::Isometry3d::Identity();
+      placement.translation() = h.point;
+      h.frame = static_cast<int>(m->frames.size());
+      m->frames.push_back({h.name + "_hand", h.link, placement});
+      m->hands.push_back(h);
+    }
+  }
+
+  // Half-sitting: SRDF group state, then the profile's overrides; unnamed joints are 0.
+  m->half_sitting = neutral(*m);
+  auto setJoint = [&](const YAML::Node& n, const std::string& key, const std::string& joint,
+                      double value) {
+    const int li = jointOrFail(*m, r, n, key, joint);
+    m->half_sitting[m->links[li].idx_q] = value;
+  };
+  if (auto s = r.optional(y, "srdf")) {
+    const std::string srdf_path = rel(r.string(y, "srdf"));
+    const Srdf srdf = loadSrdf(srdf_path);
+    if (auto it = srdf.group_states.find("half_sitting"); it != srdf.group_states.end()) {
+      for (const auto& [joint, value] : it->second) {
+        const int li = m->jointLink(joint);
+        if (li < 0 || m->links[li].idx_q < 0)
+          throw LoadError(srdf_path + ": group_state 'half_sitting': joint '" + joint +
+                          "' is not a movable joint of " + urdf_path);
+        m->half_sitting[m->links[li].idx_q] = value;
+      }
+    }
+    for (const auto& [a, b] : srdf.disabled_collisions) {
+      const int ia = m->linkIndex(a), ib = m->linkIndex(b);
+      if (ia < 0 || ib < 0)
+        throw LoadError(srdf_path + ": disable_collisions: link '" + (ia < 0 ? a : b) +
+                        "' is not in " + urdf_path);
+      addPair(*m, ia, ib);
+    }
+  }
+  if (auto hs = r.optional(y, "half_sitting")) {
+    if (!hs.IsMap()) r.fail(hs, "half_sitting", "a map from joint name to value");
+    for (const auto& kv : hs) {
+      const std::string joint = kv.first.as<std::string>();
+      setJoint(hs, "half_sitting." + joint, joint, r.number(hs, joint));
+    }
+  }
+  if (auto lj = r.optional(y, "locked_joints")) {
+    if (!lj.IsSequence()) r.fail(lj, "locked_joints", "a list of joint names");
+    for (const auto& j : lj) m->locked_joints.push_back(jointOrFail(*m, r, j, "locked_joints", j.as<std::string>()));
+  }
+  if (auto dc = r.optional(y, "disable_collisions")) {
+    if (!dc.IsSequence()) r.fail(dc, "disable_collisions", "a list of [LINK_A, LINK_B] pairs");
+    for (const auto& pair : dc) {
+      if (!pair.IsSequence() || pair.size() != 2)
+        r.fail(pair, "disable_collisions", "a pair [LINK_A, LINK_B]");
+      const int ia = m->linkIndex(pair[0].as<std::string>());
+      const int ib = m->linkIndex(pair[1].as<std::string>());
+      if (ia < 0 || ib < 0) r.fail(pair, "disable_collisions", "two links of the URDF");
+      addPair(*m, ia, ib);
+    }
+  }
+  for (int i = 7; i < m->nq; ++i)
+    if (m->half_sitting[i] < m->lower[i] - 1e-9 || m->half_sitting[i] > m->upper[i] + 1e-9)
+      throw LoadError(profile_path + ": half-sitting value of joint '" + m->q_names[i] +
+                      "' is outside its limits");
+  placeOnFloor(*m);
+  return m;
+}
+
+}  // namespace glissade::model

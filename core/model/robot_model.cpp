@@ -1,0 +1,89 @@
+#include "core/model/robot_model.h"
+
+#include <stdexcept>
+
+namespace glissade::model {
+
+double Geometry::boundingRadius() const {
+  const Eigen::AlignedBox3d box = localBox();
+  double r = 0;
+  for (int c = 0; c < 8; ++c)
+    r = std::max(r, box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)).norm());
+  if (shape == Shape::Sphere) return size[0];
+  return r;
+}
+
+Eigen::AlignedBox3d Geometry::localBox() const {
+  switch (shape) {
+    case Shape::Box:
+      return {-size / 2, size / 2};
+    case Shape::Cylinder: {
+      const Eigen::Vector3d h(size[0], size[0], size[1] / 2);
+      return {-h, h};
+    }
+    case Shape::Sphere:
+      return {-Eigen::Vector3d::Constant(size[0]), Eigen::Vector3d::Constant(size[0])};
+    case Shape::Mesh: {
+      if (!mesh) return {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+      const Eigen::Vector3d a = mesh->lower().cast<double>().cwiseProduct(scale);
+      const Eigen::Vector3d b = mesh->upper().cast<double>().cwiseProduct(scale);
+      return {a.cwiseMin(b), a.cwiseMax(b)};
+    }
+  }
+  return {};
+}
+
+int RobotModel::linkIndex(const std::string& link_name) const {
+  for (size_t i = 0; i < links.size(); ++i)
+    if (links[i].name == link_name) return static_cast<int>(i);
+  return -1;
+}
+
+int RobotModel::jointLink(const std::string& joint_name) const {
+  for (size_t i = 0; i < links.size(); ++i)
+    if (links[i].joint_name == joint_name) return static_cast<int>(i);
+  return -1;
+}
+
+int RobotModel::frameIndex(const std::string& frame_name) const {
+  for (size_t i = 0; i < frames.size(); ++i)
+    if (frames[i].name == frame_name) return static_cast<int>(i);
+  return -1;
+}
+
+int RobotModel::handIndex(const std::string& hand_name) const {
+  for (size_t i = 0; i < hands.size(); ++i)
+    if (hands[i].name == hand_name) return static_cast<int>(i);
+  return -1;
+}
+
+double RobotModel::totalMass() const {
+  double m = 0;
+  for (const auto& l : links) m += l.mass;
+  return m;
+}
+
+int RobotModel::actuatedJoints() const {
+  int n = 0;
+  for (const auto& l : links)
+    if (l.idx_v >= 0 && l.joint_type != JointType::FreeFlyer) ++n;
+  return n;
+}
+
+void RobotModel::checkConfiguration(const Eigen::VectorXd& q) const {
+  if (q.size() != nq)
+    throw std::invalid_argument("expected nq=" + std::to_string(nq) + ", got " +
+                                std::to_string(q.size()));
+}
+
+Eigen::VectorXd RobotModel::halfSittingAt(double x, double y, double yaw) const {
+  Eigen::VectorXd q = half_sitting;
+  if (!free_flyer) return q;
+  q[0] = x;
+  q[1] = y;
+  const Eigen::Quaterniond r(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
+  q.segment<4>(3) = r.coeffs();
+  return q;
+}
+
+}  // namespace glissade::model

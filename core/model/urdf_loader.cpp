@@ -1,0 +1,242 @@
+#include "core/model/urdf_loader.h"
+
+#include <console_bridge/console.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <mutex>
+#include <sstream>
+
+#include "core/model/errors.h"
+
+namespace glissade::model {
+
+namespace {
+
+// urdfdom reports parse errors through console_bridge: collect them for our message.
+class CollectingHandler : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) text_ += (text_.empty() ? "" : "; ") + text;
+  }
+  std::string text_;
+};
+
+Eigen::Isometry3d toIsometry(const urdf::Pose& p) {
+  Eigen::Isometry3d m = Eigen::Isometry3d::Identity();
+  m.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
+  double x, y, z, w;
+  p.rotation.getQuaternion(x, y, z, w);
+  m.linear() = Eigen::Quaterniond(w, x, y, z).normalized().toRotationMatrix();
+  return m;
+}
+
+Geometry toGeometry(const urdf::GeometrySharedPtr& g, const urdf::Pose& origin,
+                    const ResourceLocator& locator, const std::string& where) {
+  if (!g) throw LoadError(where + ": expected a <geometry> element");
+  Geometry out;
+  out.origin = toIsometry(origin);
+  switch (g->type) {
+    case urdf::Geometry::BOX: {
+      const auto& b = static_cast<const urdf::Box&>(*g);
+      out.shape = Geometry::Shape::Box;
+      out.size = Eigen::Vector3d(b.dim.x, b.dim.y, b.dim.z);
+      break;
+    }
+    case urdf::Geometry::CYLINDER: {
+      const auto& c = static_cast<const urdf::Cylinder&>(*g);
+      out.shape = Geometry::Shape::Cylinder;
+      out.size = Eigen::Vector3d(c.radius, c.length, 0);
+      break;
+    }
+    case urdf::Geometry::SPHERE: {
+      out.shape = Geometry::Shape::Sphere;
+      out.size = Eigen::Vector3d(static_cast<const urdf::Sphere&>(*g).radius, 0, 0);
+      break;
+    }
+    case urdf::Geometry::MESH: {
+      const auto& m = static_cast<const urdf::Mesh&>(*g);
+      out.shape = Geometry::Shape::Mesh;
+      out.uri = m.filename;
+      out.scale = Eigen::Vector3d(m.scale.x, m.scale.y, m.scale.z);
+      try {
+        out.mesh = loadMeshCached(locator.resolve(m.filename));
+      } catch (const LoadError& e) {
+        throw LoadError(where + ": mesh " + e.what());
+      }
+      break;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+void finalizeModel(RobotModel& model) {
+  const int n = static_cast<int>(model.links.size());
+  model.nq = model.nv = 0;
+  model.q_names.clear();
+  std::vector<double> lo, hi, vel;
+  for (auto& l : model.links) {
+    if (l.joint_type == JointType::FreeFlyer) {
+      l.idx_q = model.nq;
+      l.idx_v = model.nv;
+      model.nq += 7;
+      model.nv += 6;
+      for (const char* c : {"root_x", "root_y", "root_z", "root_qx", "root_qy", "root_qz", "root_qw"})
+        model.q_names.emplace_back(c);
+      const double inf = std::numeric_limits<double>::infinity();
+      lo.insert(lo.end(), {-inf, -inf, -inf, -1, -1, -1, -1});
+      hi.insert(hi.end(), {inf, inf, inf, 1, 1, 1, 1});
+      vel.insert(vel.end(), 6, inf);
+    } else if (l.joint_type != JointType::Fixed) {
+      l.idx_q = model.nq++;
+      l.idx_v = model.nv++;
+      model.q_names.push_back(l.joint_name);
+    }
+  }
+  model.lower.resize(model.nq);
+  model.upper.resize(model.nq);
+  model.velocity_limit.resize(model.nv);
+  for (size_t i = 0; i < lo.size(); ++i) {
+    model.lower[i] = lo[i];
+    model.upper[i] = hi[i];
+  }
+  for (size_t i = 0; i < vel.size(); ++i) model.velocity_limit[i] = vel[i];
+  model.supports.assign(n, {});
+  model.subtree.assign(n, {});
+  for (int i = 0; i < n; ++i) {
+    const int p = model.links[i].parent;
+    if (p >= 0) model.supports[i] = model.supports[p];
+    if (model.links[i].idx_v >= 0) model.supports[i].push_back(i);
+    for (int a = i; a >= 0; a = model.links[a].parent) model.subtree[a].push_back(i);
+  }
+  if (model.frames.size() < model.links.size()) {
+    std::vector<Frame> extra(model.frames.begin(), model.frames.end());
+    model.frames.clear();
+    for (int i = 0; i < n; ++i) model.frames.push_back({model.links[i].name, i, Eigen::Isometry3d::Identity()});
+    for (auto& f : extra) model.frames.push_back(f);
+  }
+}
+
+RobotModel parseUrdf(const std::string& xml, const std::string& source,
+                     const ResourceLocator& locator, bool free_flyer) {
+  urdf::ModelInterfaceSharedPtr urdf;
+  std::string parse_errors;
+  {
+    static std::mutex mutex;  // console_bridge's handler is global
+    std::lock_guard<std::mutex> lock(mutex);
+    CollectingHandler handler;
+    console_bridge::useOutputHandler(&handler);
+    urdf = urdf::parseURDF(xml);
+    console_bridge::restorePreviousOutputHandler();
+    parse_errors = handler.text_;
+  }
+  if (!urdf)
+    throw LoadError(source + ": not a valid URDF" +
+                    (parse_errors.empty() ? std::string(" (expected a <robot> element)")
+                                          : ": " + parse_errors));
+  RobotModel model;
+  model.name = urdf->getName();
+  model.urdf_path = source;
+  const urdf::LinkConstSharedPtr root = urdf->getRoot();
+  if (!root) throw LoadError(source + ": URDF has no root link");
+
+  // Depth-first from the root, so parents precede children.
+  std::function<void(const urdf::LinkConstSharedPtr&, int, const urdf::JointConstSharedPtr&)> add =
+      [&](const urdf::LinkConstSharedPtr& ul, int parent, const urdf::JointConstSharedPtr& uj) {
+        Link l;
+        l.name = ul->name;
+        l.parent = parent;
+        const std::string where = source + ": link '" + l.name + "'";
+        if (!uj) {
+          l.joint_name = "root";
+          l.joint_type = free_flyer ? JointType::FreeFlyer : JointType::Fixed;
+        } else {
+          l.joint_name = uj->name;
+          l.placement = toIsometry(uj->parent_to_joint_origin_transform);
+          l.axis = Eigen::Vector3d(uj->axis.x, uj->axis.y, uj->axis.z);
+          const std::string jwhere = source + ": joint '" + uj->name + "'";
+          if (uj->mimic) throw LoadError(jwhere + ": mimic joints are not supported");
+          switch (uj->type) {
+            case urdf::Joint::REVOLUTE: l.joint_type = JointType::Revolute; break;
+            case urdf::Joint::CONTINUOUS: l.joint_type = JointType::Continuous; break;
+            case urdf::Joint::PRISMATIC: l.joint_type = JointType::Prismatic; break;
+            case urdf::Joint::FIXED: l.joint_type = JointType::Fixed; break;
+            default:
+              throw LoadError(jwhere + ": type must be revolute, continuous, prismatic or fixed");
+          }
+          if (l.joint_type != JointType::Fixed) {
+            if (l.axis.norm() < 1e-9) throw LoadError(jwhere + ": <axis> must not be zero");
+            l.axis.normalize();
+          }
+        }
+        if (const auto& in = ul->inertial) {
+          l.mass = in->mass;
+          if (!(l.mass >= 0)) throw LoadError(where + ": <mass> must be >= 0");
+          const Eigen::Isometry3d o = toIsometry(in->origin);
+          l.com = o.translation();
+          Eigen::Matrix3d I;
+          I << in->ixx, in->ixy, in->ixz, in->ixy, in->iyy, in->iyz, in->ixz, in->iyz, in->izz;
+          l.inertia = o.linear() * I * o.linear().transpose();
+        }
+        for (size_t k = 0; k < ul->collision_array.size(); ++k) {
+          const auto& c = ul->collision_array[k];
+          l.collisions.push_back(toGeometry(c->geometry, c->origin, locator,
+                                            where + " <collision> " + std::to_string(k)));
+        }
+        for (size_t k = 0; k < ul->visual_array.size(); ++k) {
+          const auto& v = ul->visual_array[k];
+          Geometry g = toGeometry(v->geometry, v->origin, locator,
+                                  where + " <visual> " + std::to_string(k));
+          if (v->material) {
+            const auto& c = v->material->color;
+            g.color = Eigen::Vector4f(c.r, c.g, c.b, c.a);
+          }
+          l.visuals.push_back(std::move(g));
+        }
+        const int index = static_cast<int>(model.links.size());
+        model.links.push_back(std::move(l));
+        for (const auto& cj : ul->child_joints) {
+          auto child = urdf->getLink(cj->child_link_name);
+          add(child, index, cj);
+        }
+      };
+  add(root, -1, nullptr);
+
+  finalizeModel(model);
+  // Joint limits come from the URDF joints, in the order finalizeModel assigned.
+  for (const auto& l : model.links) {
+    if (l.idx_q < 0 || l.joint_type == JointType::FreeFlyer) continue;
+    const auto uj = urdf->getJoint(l.joint_name);
+    const std::string jwhere = source + ": joint '" + l.joint_name + "'";
+    double lo = -std::numeric_limits<double>::infinity(), hi = -lo, vel = hi;
+    if (uj->limits) {
+      vel = uj->limits->velocity > 0 ? uj->limits->velocity : hi;
+      if (l.joint_type != JointType::Continuous) {
+        lo = uj->limits->lower;
+        hi = uj->limits->upper;
+        if (lo > hi) throw LoadError(jwhere + ": <limit> lower must not exceed upper");
+      }
+    } else if (l.joint_type != JointType::Continuous) {
+      throw LoadError(jwhere + ": expected a <limit> element");
+    }
+    model.lower[l.idx_q] = lo;
+    model.upper[l.idx_q] = hi;
+    model.velocity_limit[l.idx_v] = vel;
+  }
+  return model;
+}
+
+RobotModel loadUrdf(const std::string& path, const ResourceLocator& locator, bool free_flyer) {
+  std::ifstream in(path);
+  if (!in) throw LoadError(path + ": cannot open URDF file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parseUrdf(ss.str(), path, locator, free_flyer);
+}
+
+}  // namespace glissade::model

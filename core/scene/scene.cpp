@@ -1,0 +1,214 @@
+#include "core/scene/scene.h"
+
+#include <filesystem>
+
+#include "core/model/configuration.h"
+#include "core/model/kinematics.h"
+#include "core/model/robot_loader.h"
+#include "core/model/urdf_loader.h"
+#include "core/model/yaml_util.h"
+
+namespace fs = std::filesystem;
+
+namespace glissade::scene {
+
+using model::Geometry;
+using model::YamlReader;
+
+namespace {
+
+Eigen::Isometry3d readPose(const YamlReader& r, const YAML::Node& n, const std::string& key) {
+  Eigen::Isometry3d m = Eigen::Isometry3d::Identity();
+  const YAML::Node p = r.optional(n, key);
+  if (!p.IsDefined()) return m;
+  r.onlyKeys(p, key, {"xyz", "rpy"});
+  if (r.optional(p, "xyz")) m.translation() = r.vector(p, "xyz", 3);
+  if (r.optional(p, "rpy")) {
+    const Eigen::Vector3d rpy = r.vector(p, "rpy", 3);
+    m.linear() = (Eigen::AngleAxisd(rpy[2], Eigen::Vector3d::UnitZ()) *
+                  Eigen::AngleAxisd(rpy[1], Eigen::Vector3d::UnitY()) *
+                  Eigen::AngleAxisd(rpy[0], Eigen::Vector3d::UnitX()))
+                     .toRotationMatrix();
+  }
+  return m;
+}
+
+BasePose readBase(const YamlReader& r, const YAML::Node& n) {
+  const Eigen::VectorXd b = r.vector(n, "base", 3);
+  return {b[0], b[1], b[2]};
+}
+
+std::map<std::string, double> readColumns(const YamlReader& r, const YAML::Node& n,
+                                          const std::string& key) {
+  const YAML::Node c = r.required(n, key);
+  if (!c.IsMap()) r.fail(c, key, "a map from column name (root_x.., joint names) to value");
+  std::map<std::string, double> out;
+  for (const auto& kv : c) out[kv.first.as<std::string>()] = r.number(c, kv.first.as<std::string>());
+  return out;
+}
+
+// Objects from an environment URDF: every link's shapes at the link pose for the given joints.
+void addUrdfObjects(const std::string& file, const ObjectSpec& spec, Scene& s) {
+  const model::ResourceLocator locator(fs::path(file).parent_path().string());
+  const model::RobotModel env = model::loadUrdf(file, locator, /*free_flyer=*/false);
+  Eigen::VectorXd q = model::neutral(env);
+  for (const auto& [joint, value] : spec.joints) {
+    const int li = env.jointLink(joint);
+    if (li < 0 || env.links[li].idx_q < 0)
+      throw glissade::LoadError(s.path + ": object '" + spec.name + "': joint '" + joint +
+                      "' is not a movable joint of " + file);
+    q[env.links[li].idx_q] = value;
+  }
+  model::RobotData d(env);
+  model::forwardKinematics(env, d, q);
+  for (size_t l = 0; l < env.links.size(); ++l) {
+    const Eigen::Isometry3d pose = spec.pose * d.oMl[l];
+    const std::string name = spec.name + "/" + env.links[l].name;
+    for (const auto& g : env.links[l].collisions)
+      s.obstacles.push_back({name, g, pose * g.origin});
+    for (const auto& g : env.links[l].visuals) s.visuals.push_back({name, g, pose * g.origin});
+  }
+}
+
+}  // namespace
+
+Eigen::VectorXd configurationFromColumns(const model::RobotModel& robot,
+                                         const std::map<std::string, double>& columns,
+                                         const std::string& where) {
+  Eigen::VectorXd q = robot.half_sitting;
+  for (const auto& [name, value] : columns) {
+    auto it = std::find(robot.q_names.begin(), robot.q_names.end(), name);
+    if (it == robot.q_names.end())
+      throw glissade::LoadError(where + ": '" + name + "' is not a configuration column of robot '" +
+                      robot.name + "'");
+    q[it - robot.q_names.begin()] = value;
+  }
+  if (robot.free_flyer) q.segment<4>(3).normalize();
+  return q;
+}
+
+Scene loadScene(const std::string& path) {
+  const YamlReader r(path);
+  const YAML::Node& y = r.root();
+  r.onlyKeys(y, "", {"name", "robot", "environment", "start", "goal", "planner", "walk"});
+  Scene s;
+  s.path = path;
+  const fs::path dir = fs::path(path).parent_path();
+  auto rel = [&](const std::string& p) {
+    return fs::path(p).is_absolute() ? p : (dir / p).lexically_normal().string();
+  };
+  s.name = r.optional(y, "name") ? r.string(y, "name") : fs::path(path).stem().string();
+  s.robot_profile = r.string(y, "robot");
+  try {
+    s.robot = model::loadRobot(rel(s.robot_profile));
+  } catch (const LoadError& e) {
+    throw glissade::LoadError(path + ": robot '" + s.robot_profile + "': " + e.what());
+  }
+
+  if (auto env = r.optional(y, "environment")) {
+    if (!env.IsSequence()) r.fail(env, "environment", "a list of objects");
+    const model::ResourceLocator locator(dir.string());
+    for (size_t i = 0; i < env.size(); ++i) {
+      const YAML::Node o = env[i];
+      const std::string key = "environment[" + std::to_string(i) + "]";
+      r.onlyKeys(o, key, {"name", "urdf", "joints", "box", "cylinder", "sphere", "mesh", "scale",
+                          "pose", "color"});
+      ObjectSpec spec;
+      spec.name = r.optional(o, "name") ? r.string(o, "name") : "object" + std::to_string(i);
+      spec.pose = readPose(r, o, "pose");
+      if (r.optional(o, "urdf")) {
+        spec.urdf = r.string(o, "urdf");
+        if (r.optional(o, "joints")) spec.joints = readColumns(r, o, "joints");
+        try {
+          addUrdfObjects(rel(spec.urdf), spec, s);
+        } catch (const LoadError& e) {
+          throw glissade::LoadError(path + ": " + key + " '" + spec.name + "': " + e.what());
+        }
+        s.objects.push_back(spec);
+        continue;
+      }
+      Geometry& g = spec.geometry;
+      if (r.optional(o, "box")) {
+        g.shape = Geometry::Shape::Box;
+        g.size = r.vector(o, "box", 3);
+      } else if (auto c = r.optional(o, "cylinder")) {
+        g.shape = Geometry::Shape::Cylinder;
+        g.size = Eigen::Vector3d(r.number(c, "radius"), r.number(c, "length"), 0);
+      } else if (r.optional(o, "sphere")) {
+        g.shape = Geometry::Shape::Sphere;
+        g.size = Eigen::Vector3d(r.number(o, "sphere"), 0, 0);
+      } else if (r.optional(o, "mesh")) {
+        g.shape = Geometry::Shape::Mesh;
+        g.uri = r.string(o, "mesh");
+        if (r.optional(o, "scale")) g.scale = r.vector(o, "scale", 3);
+        try {
+          g.mesh = model::loadMeshCached(locator.resolve(g.uri));
+        } catch (const LoadError& e) {
+          throw glissade::LoadError(path + ": " + key + " '" + spec.name + "': mesh " + e.what());
+        }
+      } else {
+        r.fail(o, key, "one of urdf, box, cylinder, sphere or mesh");
+      }
+      if (g.shape != Geometry::Shape::Mesh && g.size.head(g.shape == Geometry::Shape::Box ? 3 : 1).minCoeff() <= 0)
+        r.fail(o, key, "positive dimensions");
+      if (r.optional(o, "color")) g.color = r.vector(o, "color", 4).cast<float>();
+      s.obstacles.push_back({spec.name, g, spec.pose});
+      s.visuals.push_back({spec.name, g, spec.pose});
+      s.objects.push_back(spec);
+    }
+  }
+
+  const YAML::Node start = r.required(y, "start");
+  r.onlyKeys(start, "start", {"base", "configuration"});
+  if (r.optional(start, "configuration")) {
+    s.start.kind = Goal::Kind::kConfiguration;
+    s.start_configuration = configurationFromColumns(*s.robot, readColumns(r, start, "configuration"),
+                                                     path + ": start.configuration");
+    s.start.configuration = s.start_configuration;
+  } else {
+    s.start.kind = Goal::Kind::kBase;
+    s.start.base = readBase(r, start);
+    s.start_configuration = s.robot->halfSittingAt(s.start.base.x, s.start.base.y, s.start.base.yaw);
+  }
+
+  const YAML::Node goal = r.required(y, "goal");
+  r.onlyKeys(goal, "goal", {"base", "configuration", "hand", "position", "orientation"});
+  if (r.optional(goal, "hand")) {
+    s.goal.kind = Goal::Kind::kHand;
+    s.goal.hand = r.string(goal, "hand");
+    if (s.robot->handIndex(s.goal.hand) < 0)
+      r.fail(goal["hand"], "goal.hand", "a hand of the robot profile, got '" + s.goal.hand + "'");
+    s.goal.position = r.vector(goal, "position", 3);
+    if (r.optional(goal, "orientation")) s.goal.rpy = Eigen::Vector3d(r.vector(goal, "orientation", 3));
+  } else if (r.optional(goal, "configuration")) {
+    s.goal.kind = Goal::Kind::kConfiguration;
+    s.goal.configuration = configurationFromColumns(*s.robot, readColumns(r, goal, "configuration"),
+                                                    path + ": goal.configuration");
+  } else {
+    s.goal.kind = Goal::Kind::kBase;
+    s.goal.base = readBase(r, goal);
+  }
+
+  if (auto p = r.optional(y, "planner")) {
+    r.onlyKeys(p, "planner", {"seed", "timeout", "margin", "bounds"});
+    if (r.optional(p, "seed")) s.planner.seed = static_cast<unsigned>(r.number(p, "seed"));
+    if (r.optional(p, "timeout")) s.planner.timeout = r.number(p, "timeout");
+    if (r.optional(p, "margin")) s.planner.margin = r.number(p, "margin");
+    if (auto b = r.optional(p, "bounds")) {
+      const Eigen::VectorXd v = r.vector(p, "bounds", 4);
+      s.planner.bounds_lo = v.head<2>();
+      s.planner.bounds_hi = v.tail<2>();
+    }
+  }
+  if (auto w = r.optional(y, "walk")) {
+    r.onlyKeys(w, "walk", {"single_support", "double_support", "step_height", "dt", "preview"});
+    if (r.optional(w, "single_support")) s.walk.single_support = r.number(w, "single_support");
+    if (r.optional(w, "double_support")) s.walk.double_support = r.number(w, "double_support");
+    if (r.optional(w, "step_height")) s.walk.step_height = r.number(w, "step_height");
+    if (r.optional(w, "dt")) s.walk.dt = r.number(w, "dt");
+    if (r.optional(w, "preview")) s.walk.preview = r.number(w, "preview");
+  }
+  return s;
+}
+
+}  // namespace glissade::scene

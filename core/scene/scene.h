@@ -1,0 +1,85 @@
+#pragma once
+#include <Eigen/Geometry>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/collision/collision_model.h"
+#include "core/model/robot_model.h"
+
+namespace glissade::scene {
+
+/// Something drawn in the environment (visual geometry at a world pose).
+struct VisualItem {
+  std::string name;
+  model::Geometry geometry;  ///< origin already folded into pose
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+};
+
+/// One entry of the scene's environment list, as written (kept so scenes can be saved).
+struct ObjectSpec {
+  std::string name;
+  std::string urdf;        ///< a URDF of objects, or empty
+  std::map<std::string, double> joints;  ///< URDF joint values (drawers, doors); others 0
+  model::Geometry geometry;              ///< for a primitive or a mesh (uri relative to scene)
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+};
+
+struct BasePose {
+  double x = 0, y = 0, yaw = 0;
+};
+
+/// Where the robot starts or must go.
+struct Goal {
+  enum class Kind { kBase, kConfiguration, kHand };
+  Kind kind = Kind::kBase;
+  BasePose base;                          ///< kBase
+  Eigen::VectorXd configuration;          ///< kConfiguration (nq)
+  std::string hand;                       ///< kHand: profile hand name
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< kHand target point, world
+  std::optional<Eigen::Vector3d> rpy;     ///< kHand optional orientation (roll, pitch, yaw)
+};
+
+struct PlannerParameters {
+  unsigned seed = 1;
+  double timeout = 30;         ///< s
+  double margin = 1e-3;        ///< clearance every certified segment keeps (m)
+  Eigen::Vector2d bounds_lo = Eigen::Vector2d(-5, -5);  ///< base x-y sampling region
+  Eigen::Vector2d bounds_hi = Eigen::Vector2d(5, 5);
+};
+
+struct WalkParameters {
+  double single_support = 0.75;  ///< s
+  double double_support = 0.1;   ///< s
+  double step_height = 0.05;     ///< m
+  double dt = 0.005;             ///< preview control period (s)
+  double preview = 1.6;          ///< preview window (s)
+};
+
+/// A planning problem: robot, environment, start, goal and parameters.
+struct Scene {
+  std::string path;
+  std::string name;
+  std::string robot_profile;  ///< as written in the file (relative to it)
+  model::RobotModelPtr robot;
+  std::vector<ObjectSpec> objects;
+  std::vector<VisualItem> visuals;
+  std::vector<collision::Obstacle> obstacles;
+  Goal start;  ///< kBase or kConfiguration
+  Eigen::VectorXd start_configuration;  ///< (nq)
+  Goal goal;
+  PlannerParameters planner;
+  WalkParameters walk;
+};
+
+/// Loads a scene file (see README, "Scenes"). Throws LoadError naming the file, the key and
+/// what was expected.
+Scene loadScene(const std::string& path);
+
+/// A full configuration from a map of column names (root_x.. and joint names) over half-sitting.
+Eigen::VectorXd configurationFromColumns(const model::RobotModel& robot,
+                                         const std::map<std::string, double>& columns,
+                                         const std::string& where);
+
+}  // namespace glissade::scene
