@@ -1,1 +1,31 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+add_library(glissade_test_util INTERFACE)
+target_compile_definitions(glissade_test_util INTERFACE
+  GLISSADE_SOURCE_DIR="${GLISSADE_SOURCE_DIR}"
+  GLISSADE_CLI="$<TARGET_FILE:glissade-cli>")
+target_include_directories(glissade_test_util INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+
+function(glissade_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE glissade_scene glissade_collision glissade_model
+    glissade_test_util glissade_warnings GTest::gmock GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+if(GLISSADE_BUILD_TESTS)
+  glissade_test(model_tests
+    core/kinematics_test.cpp core/configuration_test.cpp core/robot_loader_test.cpp
+    core/mesh_test.cpp)
+  glissade_test(collision_tests core/collision_test.cpp core/segment_check_test.cpp)
+  glissade_test(scene_tests core/scene_test.cpp app/cli_test.cpp)
+  add_dependencies(scene_tests glissade-cli)
+endif()
+
+if(GLISSADE_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(glissade_bench bench/kinematics_bench.cpp bench/collision_bench.cpp)
+  target_link_libraries(glissade_bench PRIVATE glissade_scene glissade_collision glissade_model
+    glissade_test_util glissade_warnings benchmark::benchmark_main)
+endif()

@@ -79,6 +79,8 @@ void finalizeModel(RobotModel& model) {
   const int n = static_cast<int>(model.links.size());
   model.nq = model.nv = 0;
   model.q_names.clear();
+  // Configuration helpers assume the free-flyer, if any, comes first (it is the root's joint).
+  model.free_flyer = !model.links.empty() && model.links[0].joint_type == JointType::FreeFlyer;
   std::vector<double> lo, hi, vel;
   for (auto& l : model.links) {
     if (l.joint_type == JointType::FreeFlyer) {

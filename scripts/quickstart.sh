@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# Installs what is missing, builds, and runs the main job headlessly on the default scene.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+cmake --preset release >/dev/null
+cmake --build build --parallel "$(nproc)"
+mkdir -p out
+./build/app/cli/glissade-cli check-scene scenes/chairs.yaml --json | tee out/check-scene.json

@@ -1,0 +1,89 @@
+// Runs the real glissade-cli binary and checks what it prints.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <unistd.h>
+#include <nlohmann/json.hpp>
+
+#include "test_util.h"
+
+namespace {
+
+struct CliRun {
+  int code;
+  std::string out;
+  std::string err;
+};
+
+CliRun run(const std::string& args) {
+  // ctest runs tests in parallel processes: one stderr file per process and call.
+  static int calls = 0;
+  const std::string err_file = (std::filesystem::temp_directory_path() /
+                                ("glissade_cli_" + std::to_string(getpid()) + "_" +
+                                 std::to_string(calls++) + ".err")).string();
+  const std::string cmd = std::string(GLISSADE_CLI) + " " + args + " 2>" + err_file;
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
+  const int status = pclose(p);
+  std::ifstream e(err_file);
+  std::string err((std::istreambuf_iterator<char>(e)), std::istreambuf_iterator<char>());
+  std::filesystem::remove(err_file);
+  return {WEXITSTATUS(status), out, err};
+}
+
+TEST(Cli, CheckRobotReportsTheShippedHumanoid) {
+  const CliRun r = run("check-robot --json " + glissade::test::robotProfile());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["actuated_joints"], 30);
+  EXPECT_EQ(j["nv"], 36);
+  EXPECT_NEAR(j["mass"].get<double>(), 58, 2);
+  EXPECT_NEAR(j["com_height"].get<double>(), 0.81, 0.01);
+  EXPECT_NEAR(j["feet"]["left"]["lowest_z"].get<double>(), 0, 1e-3);
+  EXPECT_NEAR(j["feet"]["right"]["lowest_z"].get<double>(), 0, 1e-3);
+  EXPECT_TRUE(j["self_collisions"].empty());
+  EXPECT_GT(j["load_seconds"].get<double>(), 0);
+}
+
+TEST(Cli, CheckSceneReportsValidStartsOnEveryScene) {
+  for (const char* s : {"chairs", "cluttered", "apartment"}) {
+    const CliRun r = run("check-scene --json " + glissade::test::sourcePath(std::string("scenes/") + s + ".yaml"));
+    ASSERT_EQ(r.code, 0) << s << ": " << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_TRUE(j["start_valid"].get<bool>()) << s;
+    EXPECT_TRUE(j["goal_valid"].get<bool>()) << s;
+    EXPECT_TRUE(j["start_collisions"].empty());
+    EXPECT_GT(j["start_clearance"].get<double>(), 0);
+    EXPECT_GT(j["objects"].get<int>(), 0);
+    EXPECT_GT(j["triangles"].get<int>(), 0);
+  }
+}
+
+TEST(Cli, BadInputExitsOneWithOneLine) {
+  const std::string dir = glissade::test::tempDir("cli_bad");
+  const std::string bad = glissade::test::writeFile(dir + "/bad.yaml", "robot: [\n");
+  const CliRun r = run("check-scene " + bad);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("bad.yaml"), std::string::npos);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  const std::string goal_hit = glissade::test::writeFile(
+      dir + "/hit.yaml", "robot: " + glissade::test::robotProfile() +
+                             "\nenvironment:\n  - {name: pillar, box: [0.3, 0.3, 2], pose: {xyz: [2, 0, 1]}}\n"
+                             "start: {base: [0, 0, 0]}\ngoal: {base: [2, 0, 0]}\n");
+  const CliRun g = run("check-scene " + goal_hit);
+  EXPECT_EQ(g.code, 1);
+  EXPECT_NE(g.err.find("pillar"), std::string::npos) << g.err;
+}
+
+TEST(Cli, HelpOnEveryCommand) {
+  for (const char* c : {"", "check-robot ", "check-scene "}) {
+    const CliRun r = run(std::string(c) + "--help");
+    EXPECT_EQ(r.code, 0) << c;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << c;
+  }
+}
+
+}  // namespace

@@ -1,0 +1,149 @@
+#include "core/model/robot_loader.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "core/collision/queries.h"
+#include "core/model/errors.h"
+#include "core/model/kinematics.h"
+#include "test_util.h"
+
+namespace glissade::model {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::string loadError(const std::string& profile) {
+  try {
+    loadRobot(profile);
+  } catch (const LoadError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(ShippedRobot, MatchesTheHrp2Figures) {
+  const RobotModelPtr m = loadRobot(test::robotProfile());
+  EXPECT_EQ(m->actuatedJoints(), 30);
+  EXPECT_EQ(m->nv, 36);
+  EXPECT_EQ(m->nq, 37);
+  EXPECT_NEAR(m->totalMass(), 58, 2);
+  RobotData d(*m);
+  forwardKinematics(*m, d, m->half_sitting);
+  EXPECT_NEAR(centerOfMass(*m, d).z(), 0.81, 0.01);
+  EXPECT_NEAR(m->half_sitting[2], 0.6487, 1e-3);
+  for (int s : {kLeft, kRight}) {
+    const Eigen::Isometry3d& sole = d.oMf[m->feet[s].frame];
+    EXPECT_NEAR(sole.translation().z(), 0, 1e-9);
+    EXPECT_NEAR(sole.linear()(2, 2), 1, 1e-9);  // flat
+    EXPECT_NEAR(m->feet[s].sole_size.x(), 0.24, 1e-9);
+  }
+  EXPECT_EQ(m->q_names[0], "root_x");
+  EXPECT_EQ(m->q_names[6], "root_qw");
+  EXPECT_EQ(m->locked_joints.size(), 2u);
+}
+
+TEST(ShippedRobot, HasNoSelfCollisionInHalfSitting) {
+  const RobotModelPtr m = loadRobot(test::robotProfile());
+  const collision::CollisionModel cm(m, {});
+  RobotData d(*m);
+  collision::CollisionData cd(cm);
+  forwardKinematics(*m, d, m->half_sitting);
+  collision::updatePlacements(cm, d, cd);
+  std::vector<collision::Contact> contacts;
+  EXPECT_FALSE(collision::inCollision(cm, cd, &contacts));
+  EXPECT_TRUE(contacts.empty());
+  // Every collision shape is a mesh, so the BVH path is the one exercised.
+  for (const auto& l : m->links)
+    for (const auto& g : l.collisions) EXPECT_EQ(g.shape, Geometry::Shape::Mesh);
+}
+
+TEST(ShippedRobot, AdjacentLinksAreNeverPaired) {
+  const RobotModelPtr m = loadRobot(test::robotProfile());
+  const int thigh = m->linkIndex("LLEG_LINK2"), shank = m->linkIndex("LLEG_LINK3");
+  EXPECT_TRUE(collisionPairDisabled(*m, thigh, shank));
+  EXPECT_TRUE(collisionPairDisabled(*m, m->linkIndex("BODY"), thigh));  // from the SRDF
+  EXPECT_FALSE(collisionPairDisabled(*m, thigh, m->linkIndex("RLEG_LINK2")));
+}
+
+class BadProfile : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = test::tempDir("bad_profile");
+    test::writeFile(dir_ + "/ok.urdf", R"(<robot name="r">
+      <link name="base"/><link name="foot_l"/><link name="foot_r"/>
+      <joint name="jl" type="revolute"><parent link="base"/><child link="foot_l"/>
+        <axis xyz="0 1 0"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+      <joint name="jr" type="revolute"><parent link="base"/><child link="foot_r"/>
+        <axis xyz="0 1 0"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+    </robot>)");
+  }
+  std::string profile(const std::string& urdf, const std::string& extra = "") {
+    return test::writeFile(dir_ + "/p.yaml", "name: r\nurdf: " + urdf +
+                                                 "\nfeet:\n  left: {link: foot_l, sole_center: [0,0,0], "
+                                                 "sole_size: [0.2, 0.1]}\n  right: {link: foot_r, "
+                                                 "sole_center: [0,0,0], sole_size: [0.2, 0.1]}\n" +
+                                                 extra);
+  }
+  std::string dir_;
+};
+
+TEST_F(BadProfile, GoodMinimalProfileLoads) {
+  const RobotModelPtr m = loadRobot(profile("ok.urdf"));
+  EXPECT_EQ(m->nq, 9);
+}
+
+TEST_F(BadProfile, MalformedXmlNamesTheFile) {
+  test::writeFile(dir_ + "/bad.urdf", "<robot name=\"r\"><link name=\"a\"></robot>");
+  const std::string e = loadError(profile("bad.urdf"));
+  EXPECT_THAT(e, HasSubstr("bad.urdf"));
+  EXPECT_THAT(e, HasSubstr("not a valid URDF"));
+}
+
+TEST_F(BadProfile, JointWithoutLimitIsNamed) {
+  test::writeFile(dir_ + "/nolimit.urdf", R"(<robot name="r"><link name="base"/><link name="foot_l"/>
+    <link name="foot_r"/><joint name="jl" type="fixed"><parent link="base"/><child link="foot_l"/></joint>
+    <joint name="broken" type="revolute"><parent link="base"/><child link="foot_r"/></joint></robot>)");
+  const std::string e = loadError(profile("nolimit.urdf"));
+  EXPECT_THAT(e, HasSubstr("nolimit.urdf"));
+  EXPECT_THAT(e, HasSubstr("broken"));
+}
+
+TEST_F(BadProfile, MissingMeshNamesTheUriAndTheRootsSearched) {
+  test::writeFile(dir_ + "/mesh.urdf", R"(<robot name="r"><link name="base">
+    <collision><geometry><mesh filename="package://nowhere/meshes/foot.stl"/></geometry></collision>
+    </link><link name="foot_l"/><link name="foot_r"/>
+    <joint name="jl" type="fixed"><parent link="base"/><child link="foot_l"/></joint>
+    <joint name="jr" type="fixed"><parent link="base"/><child link="foot_r"/></joint></robot>)");
+  const std::string e = loadError(profile("mesh.urdf", "packages: {nowhere: ./pkgroot}\n"));
+  EXPECT_THAT(e, HasSubstr("package://nowhere/meshes/foot.stl"));
+  EXPECT_THAT(e, HasSubstr("pkgroot"));
+  EXPECT_THAT(e, HasSubstr("link 'base'"));
+}
+
+TEST_F(BadProfile, YamlSyntaxErrorNamesTheLine) {
+  const std::string p = test::writeFile(dir_ + "/syntax.yaml", "name: r\nurdf: ok.urdf\nfeet: [unclosed\n");
+  const std::string e = loadError(p);
+  EXPECT_THAT(e, HasSubstr("syntax.yaml:"));
+  EXPECT_THAT(e, HasSubstr("YAML syntax error"));
+}
+
+TEST_F(BadProfile, UnknownFootLinkIsNamed) {
+  const std::string p = test::writeFile(dir_ + "/foot.yaml", "name: r\nurdf: ok.urdf\nfeet:\n  left: {link: "
+                                        "NOPE, sole_center: [0,0,0], sole_size: [0.2, 0.1]}\n  right: "
+                                        "{link: foot_r, sole_center: [0,0,0], sole_size: [0.2, 0.1]}\n");
+  const std::string e = loadError(p);
+  EXPECT_THAT(e, HasSubstr("foot.yaml:4"));
+  EXPECT_THAT(e, HasSubstr("NOPE"));
+}
+
+TEST_F(BadProfile, WrongShapesAndKeysAreExplained) {
+  EXPECT_THAT(loadError(profile("ok.urdf", "half_sitting: {jl: abc}\n")), HasSubstr("expected a number"));
+  EXPECT_THAT(loadError(profile("ok.urdf", "half_sitting: {nojoint: 0.1}\n")), HasSubstr("nojoint"));
+  EXPECT_THAT(loadError(profile("ok.urdf", "hand: {}\n")), HasSubstr("one of the keys"));
+  EXPECT_THAT(loadError(profile("ok.urdf", "half_sitting: {jl: 5}\n")), HasSubstr("outside its limits"));
+  EXPECT_THAT(loadError(profile("missing.urdf")), HasSubstr("missing.urdf"));
+}
+
+}  // namespace
+}  // namespace glissade::model

@@ -1,0 +1,103 @@
+#include "core/scene/scene.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "core/collision/queries.h"
+#include "core/model/errors.h"
+#include "core/model/kinematics.h"
+#include "test_util.h"
+
+namespace glissade::scene {
+namespace {
+
+using ::testing::HasSubstr;
+
+class ShippedScene : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ShippedScene, LoadsWithAValidStart) {
+  const Scene s = loadScene(test::sourcePath(std::string("scenes/") + GetParam() + ".yaml"));
+  EXPECT_GT(s.obstacles.size(), 0u);
+  EXPECT_GT(s.visuals.size(), 0u);
+  const collision::CollisionModel cm(s.robot, s.obstacles);
+  EXPECT_GT(cm.obstacleTriangles(), 0u);  // environments are meshes
+  model::RobotData rd(*s.robot);
+  collision::CollisionData cd(cm);
+  model::forwardKinematics(*s.robot, rd, s.start_configuration);
+  collision::updatePlacements(cm, rd, cd);
+  std::vector<collision::Contact> contacts;
+  EXPECT_FALSE(collision::inCollision(cm, cd, &contacts))
+      << (contacts.empty() ? "" : contacts[0].first + " vs " + contacts[0].second);
+  EXPECT_GT(collision::minimumDistance(cm, cd).distance, 0.01);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, ShippedScene, ::testing::Values("chairs", "cluttered", "apartment"));
+
+TEST(Scene, ChairsGapIsNarrowerThanTheRobotWithArmsDown) {
+  const Scene s = loadScene(test::sourcePath("scenes/chairs.yaml"));
+  const collision::CollisionModel cm(s.robot, s.obstacles);
+  model::RobotData rd(*s.robot);
+  collision::CollisionData cd(cm);
+  // Half-sitting, arms down, standing between the chairs: the arms hit the armrests.
+  model::forwardKinematics(*s.robot, rd, s.robot->halfSittingAt(0, 0, 0));
+  collision::updatePlacements(cm, rd, cd);
+  std::vector<collision::Contact> contacts;
+  EXPECT_TRUE(collision::inCollision(cm, cd, &contacts));
+  bool arm = false;
+  for (const auto& c : contacts) arm = arm || c.first.find("ARM") != std::string::npos;
+  EXPECT_TRUE(arm);
+}
+
+TEST(Scene, HandGoalAndUrdfJointsAreRead) {
+  const Scene s = loadScene(test::sourcePath("scenes/apartment.yaml"));
+  EXPECT_EQ(s.goal.kind, Goal::Kind::kHand);
+  EXPECT_EQ(s.goal.hand, "right");
+  EXPECT_NEAR(s.goal.position.z(), 0.87, 1e-12);
+}
+
+class BadScene : public ::testing::Test {
+ protected:
+  std::string error(const std::string& body) {
+    const std::string dir = test::tempDir("bad_scene");
+    const std::string path = test::writeFile(dir + "/s.yaml", "robot: " + test::robotProfile() + "\n" + body);
+    try {
+      loadScene(path);
+    } catch (const LoadError& e) {
+      return e.what();
+    }
+    return "no error";
+  }
+  const std::string ok_ = "start: {base: [0, 0, 0]}\ngoal: {base: [1, 0, 0]}\n";
+};
+
+TEST_F(BadScene, ErrorsNameTheKeyAndWhatWasExpected) {
+  EXPECT_EQ(error(ok_), "no error");
+  EXPECT_THAT(error(ok_ + "planer: {}\n"), HasSubstr("one of the keys"));
+  EXPECT_THAT(error("start: {base: [0, 0]}\ngoal: {base: [1, 0, 0]}\n"), HasSubstr("list of 3 numbers"));
+  EXPECT_THAT(error(ok_ + "environment:\n  - {name: x, mesh: nowhere.obj}\n"), HasSubstr("nowhere.obj"));
+  EXPECT_THAT(error(ok_ + "environment:\n  - {name: x, box: [1, -1, 1]}\n"), HasSubstr("positive"));
+  EXPECT_THAT(error(ok_ + "environment:\n  - {name: x}\n"), HasSubstr("one of urdf, box"));
+  EXPECT_THAT(error("start: {base: [0, 0, 0]}\ngoal: {hand: third, position: [1, 0, 1]}\n"),
+              HasSubstr("third"));
+  EXPECT_THAT(error("start: {configuration: {NOT_A_JOINT: 1}}\ngoal: {base: [1, 0, 0]}\n"),
+              HasSubstr("NOT_A_JOINT"));
+  EXPECT_THAT(error(ok_ + "environment:\n  - {name: c, urdf: " +
+                    test::sourcePath("scenes/chairs/chairs.urdf") + ", joints: {door: 1}}\n"),
+              HasSubstr("door"));
+  EXPECT_THAT(error("goal: {base: [1, 0, 0]}\n"), HasSubstr("'start'"));
+}
+
+TEST(Scene, MissingRobotProfileIsNamed) {
+  const std::string dir = test::tempDir("bad_robot");
+  const std::string path = test::writeFile(
+      dir + "/s.yaml", "robot: nothere.yaml\nstart: {base: [0, 0, 0]}\ngoal: {base: [1, 0, 0]}\n");
+  try {
+    loadScene(path);
+    FAIL();
+  } catch (const LoadError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("nothere.yaml"));
+  }
+}
+
+}  // namespace
+}  // namespace glissade::scene
