@@ -13,6 +13,7 @@ struct CollisionData {
   ~CollisionData();
   std::vector<std::unique_ptr<fcl::CollisionObject<double>>> objects;  ///< per robot geometry
   std::vector<Eigen::Vector3d> centers;  ///< bounding-sphere centres, world (ngeometries)
+  std::vector<Eigen::Isometry3d> poses;  ///< geometry poses, world (ngeometries)
   long queries = 0;                      ///< narrow-phase calls made (statistics)
 };
 

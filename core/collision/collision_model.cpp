@@ -78,6 +78,8 @@ CollisionModel::CollisionModel(model::RobotModelPtr robot, std::vector<Obstacle>
       rg.placement = g.origin;
       rg.fcl = makeFclGeometry(g);
       boundingSphere(g, rg.center, rg.radius);
+      rg.pieces = convexPieces(g);
+      for (const auto& p : rg.pieces) rg.convex = rg.convex && p.exact;
       // Lever arm about joint j: link offsets along the chain from j to this link, then the
       // sphere. Joint rotations do not change these lengths, so the bound holds everywhere.
       const double reach = rg.center.norm() + rg.radius;
@@ -109,6 +111,15 @@ CollisionModel::CollisionModel(model::RobotModelPtr robot, std::vector<Obstacle>
     obj->setUserData(reinterpret_cast<void*>(i));
     const fcl::AABBd& bb = obj->getAABB();
     obstacle_boxes_.emplace_back(bb.min_, bb.max_);
+    std::vector<ConvexPiece> pieces = convexPieces(obstacles_[i].geometry);
+    bool convex = true;
+    for (auto& p : pieces) {
+      for (auto& v : p.vertices) v = obstacles_[i].pose * v;
+      p.center = obstacles_[i].pose * p.center;
+      convex = convex && p.exact;
+    }
+    obstacle_pieces_.push_back(std::move(pieces));
+    obstacle_convex_.push_back(convex);
     broadphase_->registerObject(obj.get());
     obstacle_objects_.push_back(std::move(obj));
   }

@@ -5,6 +5,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/collision/convex.h"
 #include "core/model/robot_model.h"
 
 namespace fcl {
@@ -38,6 +39,8 @@ struct RobotGeometry {
   /// (velocity index, lever arm) pairs, plus the free-flyer terms below (Schwarzer et al. 2005).
   std::vector<std::pair<int, double>> levers;
   double base_lever = 0;        ///< lever arm about the free-flyer origin
+  std::vector<ConvexPiece> pieces;  ///< convex pieces, geometry frame
+  bool convex = true;           ///< every piece exact: distances by GJK, else by FCL's BVH
 };
 
 /// FCL shapes built once: robot BVHs (OBBRSS) and the environment's broadphase.
@@ -55,6 +58,9 @@ class CollisionModel {
     return obstacle_objects_;
   }
   const std::vector<Eigen::AlignedBox3d>& obstacleBoxes() const { return obstacle_boxes_; }
+  /// Convex pieces of each obstacle, world frame; obstacleConvex(k) when all are exact.
+  const std::vector<std::vector<ConvexPiece>>& obstaclePieces() const { return obstacle_pieces_; }
+  bool obstacleConvex(int k) const { return obstacle_convex_[k]; }
   /// Geometry index pairs checked for self-collision.
   const std::vector<std::pair<int, int>>& selfPairs() const { return self_pairs_; }
   const fcl::BroadPhaseCollisionManager<double>& broadphase() const { return *broadphase_; }
@@ -67,6 +73,8 @@ class CollisionModel {
   std::vector<Obstacle> obstacles_;
   std::vector<std::shared_ptr<fcl::CollisionObject<double>>> obstacle_objects_;
   std::vector<Eigen::AlignedBox3d> obstacle_boxes_;
+  std::vector<std::vector<ConvexPiece>> obstacle_pieces_;
+  std::vector<bool> obstacle_convex_;
   std::vector<std::pair<int, int>> self_pairs_;
   std::unique_ptr<fcl::BroadPhaseCollisionManager<double>> broadphase_;
 };

@@ -14,6 +14,7 @@ CollisionData::CollisionData(const CollisionModel& model) {
   for (const auto& g : model.geometries())
     objects.push_back(std::make_unique<fcl::CollisionObjectd>(g.fcl));
   centers.resize(model.geometries().size(), Eigen::Vector3d::Zero());
+  poses.resize(model.geometries().size(), Eigen::Isometry3d::Identity());
 }
 
 CollisionData::~CollisionData() = default;
@@ -23,7 +24,8 @@ void updatePlacements(const CollisionModel& model, const model::RobotData& rdata
   const auto& gs = model.geometries();
   for (size_t i = 0; i < gs.size(); ++i) {
     const Eigen::Isometry3d& link = rdata.oMl[gs[i].link];
-    cdata.objects[i]->setTransform(link * gs[i].placement);
+    cdata.poses[i] = link * gs[i].placement;
+    cdata.objects[i]->setTransform(cdata.poses[i]);
     cdata.objects[i]->computeAABB();
     cdata.centers[i] = link * gs[i].center;
   }
@@ -87,14 +89,56 @@ double obstacleDistanceLowerBound(const CollisionModel& model, const CollisionDa
   return model.obstacleBoxes()[k].exteriorDistance(cdata.centers[g]) - model.geometries()[g].radius;
 }
 
+namespace {
+
+// Smallest GJK lower bound over piece pairs, skipping pairs whose bounding spheres are farther.
+template <typename PoseA, typename PoseB>
+double piecesDistance(const std::vector<ConvexPiece>& pa, PoseA pose_a,
+                      const std::vector<ConvexPiece>& pb, PoseB pose_b, long& queries) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& a : pa) {
+    const Eigen::Vector3d ca = pose_a(a.center);
+    for (const auto& b : pb) {
+      if ((ca - pose_b(b.center)).norm() - a.radius - b.radius >= best) continue;
+      ++queries;
+      best = std::min(best, convexDistance(a, pose_a.pose, b, pose_b.pose));
+      if (best <= 0) return 0;
+    }
+  }
+  return best;
+}
+
+struct Posed {
+  Eigen::Isometry3d pose;
+  Eigen::Vector3d operator()(const Eigen::Vector3d& p) const { return pose * p; }
+};
+
+}  // namespace
+
 double obstacleDistance(const CollisionModel& model, CollisionData& cdata, int g, int k) {
+  if (model.geometries()[g].convex && model.obstacleConvex(k))
+    return piecesDistance(model.geometries()[g].pieces, Posed{cdata.poses[g]},
+                          model.obstaclePieces()[k], Posed{Eigen::Isometry3d::Identity()},
+                          cdata.queries);
+  return fclObstacleDistance(model, cdata, g, k);
+}
+
+double fclObstacleDistance(const CollisionModel& model, CollisionData& cdata, int g, int k) {
   ++cdata.queries;
   fcl::DistanceRequestd request;
   fcl::DistanceResultd result;
   return fcl::distance(cdata.objects[g].get(), model.obstacleObjects()[k].get(), request, result);
 }
 
-double selfDistance(const CollisionModel& /*model*/, CollisionData& cdata, int a, int b) {
+double selfDistance(const CollisionModel& model, CollisionData& cdata, int a, int b) {
+  const auto& gs = model.geometries();
+  if (gs[a].convex && gs[b].convex)
+    return piecesDistance(gs[a].pieces, Posed{cdata.poses[a]}, gs[b].pieces, Posed{cdata.poses[b]},
+                          cdata.queries);
+  return fclSelfDistance(cdata, a, b);
+}
+
+double fclSelfDistance(CollisionData& cdata, int a, int b) {
   ++cdata.queries;
   fcl::DistanceRequestd request;
   fcl::DistanceResultd result;

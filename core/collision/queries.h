@@ -28,10 +28,14 @@ bool inCollision(const CollisionModel& model, CollisionData& cdata,
 /// with the pair reached. Negative or zero in collision.
 Contact minimumDistance(const CollisionModel& model, CollisionData& cdata, bool check_self = true);
 
-/// Exact distance between robot geometry g and obstacle k (FCL).
+/// Distance between robot geometry g and obstacle k: a certified lower bound within 1e-5 m by
+/// GJK where both are made of convex pieces, else exact by FCL's BVH. 0 or less on contact.
 double obstacleDistance(const CollisionModel& model, CollisionData& cdata, int g, int k);
-/// Exact distance between robot geometries a and b (FCL).
+/// Distance between robot geometries a and b, as obstacleDistance.
 double selfDistance(const CollisionModel& model, CollisionData& cdata, int a, int b);
+/// Exact distances by FCL's BVH whatever the shapes (reference for tests and reports).
+double fclObstacleDistance(const CollisionModel& model, CollisionData& cdata, int g, int k);
+double fclSelfDistance(CollisionData& cdata, int a, int b);
 /// Cheap lower bound of obstacleDistance from the bounding sphere and the obstacle's box.
 double obstacleDistanceLowerBound(const CollisionModel& model, const CollisionData& cdata, int g,
                                   int k);

@@ -1,0 +1,104 @@
+#include "core/collision/convex.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "collision_fixtures.h"
+#include "core/collision/queries.h"
+#include "core/model/configuration.h"
+#include "core/model/kinematics.h"
+#include "core/model/robot_loader.h"
+
+namespace glissade::collision {
+namespace {
+
+Eigen::Isometry3d randomPose(std::mt19937_64& rng, double spread) {
+  std::uniform_real_distribution<double> u(-1, 1);
+  Eigen::Isometry3d m = Eigen::Isometry3d::Identity();
+  m.linear() = Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized().toRotationMatrix();
+  m.translation() = spread * Eigen::Vector3d(u(rng), u(rng), u(rng));
+  return m;
+}
+
+model::Geometry box(const Eigen::Vector3d& size) {
+  model::Geometry g;
+  g.size = size;
+  return g;
+}
+
+// Sphere against box: distance from the centre to the box, minus the radius.
+TEST(Convex, SphereBoxMatchesTheClosedForm) {
+  std::mt19937_64 rng(3);
+  model::Geometry s;
+  s.shape = model::Geometry::Shape::Sphere;
+  s.size = {0.1, 0, 0};
+  const auto sp = convexPieces(s);
+  const auto bp = convexPieces(box({0.4, 0.2, 0.6}));
+  const Eigen::AlignedBox3d local(Eigen::Vector3d(-0.2, -0.1, -0.3), Eigen::Vector3d(0.2, 0.1, 0.3));
+  for (int i = 0; i < 200; ++i) {
+    const Eigen::Isometry3d pb = randomPose(rng, 0.2);
+    const Eigen::Isometry3d ps = randomPose(rng, 1.0);
+    const double exact =
+        std::max(0.0, local.exteriorDistance(pb.inverse() * ps.translation()) - 0.1);
+    const double d = convexDistance(sp[0], ps, bp[0], pb);
+    EXPECT_LE(d, exact + 1e-12);
+    EXPECT_GE(d, exact - 2e-5);
+  }
+}
+
+// The robot's own (tessellated, round) links: GJK lower bounds against FCL's exact BVH distance.
+TEST(Convex, LowerBoundsFclOnTheRobotsMeshes) {
+  const auto robot = model::loadRobot(test::robotProfile());
+  const CollisionModel cm(robot, {});
+  model::RobotData rd(*robot);
+  CollisionData cd(cm);
+  std::mt19937_64 rng(5);
+  int compared = 0;
+  for (int trial = 0; trial < 5; ++trial) {
+    model::forwardKinematics(*robot, rd, model::randomConfiguration(*robot, rng, {}, {}));
+    updatePlacements(cm, rd, cd);
+    for (const auto& [a, b] : cm.selfPairs()) {
+      ASSERT_TRUE(cm.geometries()[a].convex);
+      const double gjk = selfDistance(cm, cd, a, b);
+      // FCL on the same meshes: the hull can only be closer.
+      const double fcl = fclSelfDistance(cd, a, b);
+      if (fcl <= 0) {
+        EXPECT_LE(gjk, 1e-9);
+        continue;
+      }
+      ++compared;
+      EXPECT_LE(gjk, fcl + 1e-9);
+      EXPECT_GE(gjk, fcl - 0.01) << robot->links[cm.geometries()[a].link].name << " "
+                                 << robot->links[cm.geometries()[b].link].name;
+    }
+  }
+  EXPECT_GT(compared, 100);
+}
+
+TEST(Convex, NonConvexMeshComponentsAreFlagged) {
+  const std::string dir = test::tempDir("convex");
+  // Two boxes in one mesh are two convex pieces; an L made of one connected surface is not convex.
+  const std::string two = test::writeFile(
+      dir + "/two.obj", test::boxObj({0.1, 0.1, 0.1}) + "\n");
+  model::Geometry g;
+  g.shape = model::Geometry::Shape::Mesh;
+  g.mesh = model::loadMesh(two);
+  const auto pieces = convexPieces(g);
+  ASSERT_EQ(pieces.size(), 1u);
+  EXPECT_TRUE(pieces[0].exact);
+  const std::string l = test::writeFile(dir + "/l.obj",
+                                        "v 0 0 0\nv 2 0 0\nv 2 1 0\nv 1 1 0\nv 1 2 0\nv 0 2 0\n"
+                                        "v 0 0 1\nv 2 0 1\nv 2 1 1\nv 1 1 1\nv 1 2 1\nv 0 2 1\n"
+                                        "f 1 3 2\nf 1 4 3\nf 1 6 4\nf 4 6 5\n"
+                                        "f 7 8 9\nf 7 9 10\nf 7 10 12\nf 10 11 12\n"
+                                        "f 1 2 8\nf 1 8 7\nf 2 3 9\nf 2 9 8\nf 3 4 10\nf 3 10 9\n"
+                                        "f 4 5 11\nf 4 11 10\nf 5 6 12\nf 5 12 11\nf 6 1 7\nf 6 7 12\n");
+  g.mesh = model::loadMesh(l);
+  const auto lp = convexPieces(g);
+  ASSERT_EQ(lp.size(), 1u);
+  EXPECT_FALSE(lp[0].exact);
+}
+
+}  // namespace
+}  // namespace glissade::collision
