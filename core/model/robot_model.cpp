@@ -33,28 +33,31 @@ Eigen::AlignedBox3d Geometry::localBox() const {
   return {};
 }
 
-int RobotModel::linkIndex(const std::string& link_name) const {
-  for (size_t i = 0; i < links.size(); ++i)
-    if (links[i].name == link_name) return static_cast<int>(i);
+namespace {
+
+template <typename T, typename Pred>
+int indexWhere(const std::vector<T>& items, Pred pred) {
+  for (size_t i = 0; i < items.size(); ++i)
+    if (pred(items[i])) return static_cast<int>(i);
   return -1;
 }
 
-int RobotModel::jointLink(const std::string& joint_name) const {
-  for (size_t i = 0; i < links.size(); ++i)
-    if (links[i].joint_name == joint_name) return static_cast<int>(i);
-  return -1;
+}  // namespace
+
+int RobotModel::linkIndex(const std::string& n) const {
+  return indexWhere(links, [&](const Link& l) { return l.name == n; });
 }
 
-int RobotModel::frameIndex(const std::string& frame_name) const {
-  for (size_t i = 0; i < frames.size(); ++i)
-    if (frames[i].name == frame_name) return static_cast<int>(i);
-  return -1;
+int RobotModel::jointLink(const std::string& n) const {
+  return indexWhere(links, [&](const Link& l) { return l.joint_name == n; });
 }
 
-int RobotModel::handIndex(const std::string& hand_name) const {
-  for (size_t i = 0; i < hands.size(); ++i)
-    if (hands[i].name == hand_name) return static_cast<int>(i);
-  return -1;
+int RobotModel::frameIndex(const std::string& n) const {
+  return indexWhere(frames, [&](const Frame& f) { return f.name == n; });
+}
+
+int RobotModel::handIndex(const std::string& n) const {
+  return indexWhere(hands, [&](const Hand& h) { return h.name == n; });
 }
 
 double RobotModel::totalMass() const {
