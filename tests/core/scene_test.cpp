@@ -87,6 +87,28 @@ TEST_F(BadScene, ErrorsNameTheKeyAndWhatWasExpected) {
   EXPECT_THAT(error("goal: {base: [1, 0, 0]}\n"), HasSubstr("'start'"));
 }
 
+TEST(Scene, EnvironmentUrdfJointsMoveTheirLinks) {
+  const std::string dir = test::tempDir("drawer");
+  test::writeFile(dir + "/cabinet.urdf", R"(<robot name="cabinet"><link name="body"/>
+    <link name="drawer"><collision><geometry><box size="0.4 0.4 0.1"/></geometry></collision></link>
+    <joint name="slide" type="prismatic"><parent link="body"/><child link="drawer"/>
+      <origin xyz="0 0 0.5"/><axis xyz="1 0 0"/><limit lower="0" upper="0.4" effort="1" velocity="1"/>
+    </joint></robot>)");
+  auto load = [&](const std::string& joints) {
+    return loadScene(test::writeFile(
+        dir + "/s.yaml", "robot: " + test::robotProfile() +
+                             "\nenvironment:\n  - {name: cab, urdf: cabinet.urdf, pose: {xyz: [3, 0, 0]}" +
+                             joints + "}\nstart: {base: [0, 0, 0]}\ngoal: {base: [1, 0, 0]}\n"));
+  };
+  const Scene closed = load("");
+  const Scene open = load(", joints: {slide: 0.3}");
+  ASSERT_EQ(closed.obstacles.size(), 1u);
+  EXPECT_EQ(closed.obstacles[0].name, "cab/drawer");
+  EXPECT_NEAR(closed.obstacles[0].pose.translation().x(), 3.0, 1e-12);
+  EXPECT_NEAR(open.obstacles[0].pose.translation().x(), 3.3, 1e-12);
+  EXPECT_NEAR(open.obstacles[0].pose.translation().z(), 0.5, 1e-12);
+}
+
 TEST(Scene, MissingRobotProfileIsNamed) {
   const std::string dir = test::tempDir("bad_robot");
   const std::string path = test::writeFile(
