@@ -1,4 +1,5 @@
 # One target per module; dependencies point one way (see DESIGN.md).
 add_subdirectory(model)
 add_subdirectory(collision)
+add_subdirectory(constraints)
 add_subdirectory(scene)

@@ -1,0 +1,2 @@
+add_library(glissade_constraints constraint.cpp)
+target_link_libraries(glissade_constraints PUBLIC glissade_model PRIVATE glissade_warnings)
