@@ -6,4 +6,4 @@ bash scripts/setup.sh
 cmake --preset release >/dev/null
 cmake --build build --parallel "$(nproc)"
 mkdir -p out
-./build/app/cli/glissade-cli check-scene scenes/chairs.yaml --json | tee out/check-scene.json
+./build/app/cli/glissade-cli check-scene scenes/chairs.yaml --out out/check-scene.json

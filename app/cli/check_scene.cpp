@@ -44,7 +44,7 @@ nlohmann::json contactsJson(const std::vector<collision::Contact>& contacts) {
   return j;
 }
 
-int run(const std::string& path, bool json) {
+int run(const std::string& path, bool json, const std::string& out) {
   const double t0 = now();
   const scene::Scene s = scene::loadScene(path);
   const collision::CollisionModel cm(s.robot, s.obstacles);
@@ -83,6 +83,7 @@ int run(const std::string& path, bool json) {
   j["goal_valid"] = goal.valid;
   j["goal_collisions"] = contactsJson(goal.contacts);
   j["load_seconds"] = load_seconds;
+  if (!out.empty()) writeFileAtomic(out, j.dump(2) + "\n");
   if (json) {
     printJson(j);
   } else {
@@ -112,8 +113,10 @@ Command addCheckScene(CLI::App& app) {
   auto path = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
   sub->add_option("scene", *path, "Scene file (YAML)")->required()->check(CLI::ExistingFile);
+  auto out = std::make_shared<std::string>();
   sub->add_flag("--json", *json, "Print JSON");
-  return {sub, [=] { return run(*path, *json); }};
+  sub->add_option("--out", *out, "Also write the JSON report to this file (atomically)");
+  return {sub, [=] { return run(*path, *json, *out); }};
 }
 
 }  // namespace glissade::cli

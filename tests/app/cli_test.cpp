@@ -62,6 +62,16 @@ TEST(Cli, CheckSceneReportsValidStartsOnEveryScene) {
   }
 }
 
+TEST(Cli, CheckSceneWritesItsReport) {
+  const std::string out = glissade::test::tempDir("cli_out") + "/report.json";
+  const CliRun r = run("check-scene " + glissade::test::sourcePath("scenes/chairs.yaml") + " --out " + out);
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::ifstream in(out);
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_TRUE(j["start_valid"].get<bool>());
+  EXPECT_FALSE(std::filesystem::exists(out + ".tmp"));
+}
+
 TEST(Cli, BadInputExitsOneWithOneLine) {
   const std::string dir = glissade::test::tempDir("cli_bad");
   const std::string bad = glissade::test::writeFile(dir + "/bad.yaml", "robot: [\n");
