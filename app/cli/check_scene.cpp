@@ -112,8 +112,8 @@ Command addCheckScene(CLI::App& app) {
   auto* sub = app.add_subcommand("check-scene", "Load a scene and check its start and goal");
   auto path = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
-  sub->add_option("scene", *path, "Scene file (YAML)")->required()->check(CLI::ExistingFile);
   auto out = std::make_shared<std::string>();
+  sub->add_option("scene", *path, "Scene file (YAML)")->required()->check(CLI::ExistingFile);
   sub->add_flag("--json", *json, "Print JSON");
   sub->add_option("--out", *out, "Also write the JSON report to this file (atomically)");
   return {sub, [=] { return run(*path, *json, *out); }};

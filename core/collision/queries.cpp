@@ -92,34 +92,28 @@ double obstacleDistanceLowerBound(const CollisionModel& model, const CollisionDa
 namespace {
 
 // Smallest GJK lower bound over piece pairs, skipping pairs whose bounding spheres are farther.
-template <typename PoseA, typename PoseB>
-double piecesDistance(const std::vector<ConvexPiece>& pa, PoseA pose_a,
-                      const std::vector<ConvexPiece>& pb, PoseB pose_b, long& queries) {
+double piecesDistance(const std::vector<ConvexPiece>& pa, const Eigen::Isometry3d& pose_a,
+                      const std::vector<ConvexPiece>& pb, const Eigen::Isometry3d& pose_b,
+                      long& queries) {
   double best = std::numeric_limits<double>::infinity();
   for (const auto& a : pa) {
-    const Eigen::Vector3d ca = pose_a(a.center);
+    const Eigen::Vector3d ca = pose_a * a.center;
     for (const auto& b : pb) {
-      if ((ca - pose_b(b.center)).norm() - a.radius - b.radius >= best) continue;
+      if ((ca - pose_b * b.center).norm() - a.radius - b.radius >= best) continue;
       ++queries;
-      best = std::min(best, convexDistance(a, pose_a.pose, b, pose_b.pose));
+      best = std::min(best, convexDistance(a, pose_a, b, pose_b));
       if (best <= 0) return 0;
     }
   }
   return best;
 }
 
-struct Posed {
-  Eigen::Isometry3d pose;
-  Eigen::Vector3d operator()(const Eigen::Vector3d& p) const { return pose * p; }
-};
-
 }  // namespace
 
 double obstacleDistance(const CollisionModel& model, CollisionData& cdata, int g, int k) {
   if (model.geometries()[g].convex && model.obstacleConvex(k))
-    return piecesDistance(model.geometries()[g].pieces, Posed{cdata.poses[g]},
-                          model.obstaclePieces()[k], Posed{Eigen::Isometry3d::Identity()},
-                          cdata.queries);
+    return piecesDistance(model.geometries()[g].pieces, cdata.poses[g], model.obstaclePieces()[k],
+                          Eigen::Isometry3d::Identity(), cdata.queries);
   return fclObstacleDistance(model, cdata, g, k);
 }
 
@@ -133,8 +127,7 @@ double fclObstacleDistance(const CollisionModel& model, CollisionData& cdata, in
 double selfDistance(const CollisionModel& model, CollisionData& cdata, int a, int b) {
   const auto& gs = model.geometries();
   if (gs[a].convex && gs[b].convex)
-    return piecesDistance(gs[a].pieces, Posed{cdata.poses[a]}, gs[b].pieces, Posed{cdata.poses[b]},
-                          cdata.queries);
+    return piecesDistance(gs[a].pieces, cdata.poses[a], gs[b].pieces, cdata.poses[b], cdata.queries);
   return fclSelfDistance(cdata, a, b);
 }
 

@@ -78,8 +78,7 @@ SegmentCheckResult checkSegment(const CollisionModel& model, model::RobotData& r
     }
     t += step;
   }
-  res.t = t;
-  res.contact = {"", "", false, 0};
+  res.t = t;  // out of steps: not certified, no pair to blame
   return res;
 }
 
