@@ -27,13 +27,20 @@ FclGeometryPtr makeFclGeometry(const Geometry& g) {
     case Geometry::Shape::Mesh:
       break;
   }
-  // Meshes are shared per (file, scale): the BVH is built once however many users it has.
+  // Meshes are shared per (mesh, scale): the BVH is built once however many users it has.
+  // An entry also remembers its mesh, so a new mesh at a freed one's address never hits it.
+  struct Entry {
+    std::weak_ptr<const model::Mesh> mesh;
+    std::weak_ptr<fcl::CollisionGeometryd> bvh;
+  };
   static std::mutex mutex;
-  static std::map<std::pair<const model::Mesh*, std::array<double, 3>>, std::weak_ptr<fcl::CollisionGeometryd>>
-      cache;
-  const auto key = std::make_pair(g.mesh.get(), std::array<double, 3>{g.scale[0], g.scale[1], g.scale[2]});
+  static std::map<std::pair<const model::Mesh*, std::array<double, 3>>, Entry> cache;
+  const auto key =
+      std::make_pair(g.mesh.get(), std::array<double, 3>{g.scale[0], g.scale[1], g.scale[2]});
   std::lock_guard<std::mutex> lock(mutex);
-  if (auto hit = cache[key].lock()) return hit;
+  Entry& entry = cache[key];
+  if (entry.mesh.lock() == g.mesh)
+    if (auto hit = entry.bvh.lock()) return hit;
   auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
   std::vector<fcl::Vector3d> vertices;
   vertices.reserve(g.mesh->positions.size());
@@ -45,7 +52,7 @@ FclGeometryPtr makeFclGeometry(const Geometry& g) {
   bvh->addSubModel(vertices, triangles);
   bvh->endModel();
   bvh->computeLocalAABB();
-  cache[key] = bvh;
+  entry = {g.mesh, bvh};
   return bvh;
 }
 
