@@ -18,22 +18,28 @@ bool collidesAt(const CollisionModel& cm, model::RobotData& rd, CollisionData& c
   return inCollision(cm, cd);
 }
 
+// The one-link arm swinging j1 from 0 to pi past a 5 mm plate centred at (0, plate_y, 0).
+struct PlateSweep {
+  explicit PlateSweep(double plate_y)
+      : arm(test::planarArm(false)),
+        cm(arm, {test::boxObstacle("plate", {0.3, 0.005, 0.3}, {0, plate_y, 0})}),
+        rd(*arm),
+        cd(cm) {}
+  Eigen::VectorXd at(double j1) const { return Eigen::VectorXd::Constant(1, j1); }
+  SegmentCheckResult check() { return checkSegment(cm, rd, cd, at(0), at(M_PI)); }
+  model::RobotModelPtr arm;
+  CollisionModel cm;
+  model::RobotData rd;
+  CollisionData cd;
+};
+
 TEST(SegmentCheck, ArmSweepingThroughAThinPlateIsCaught) {
-  const auto arm = test::planarArm(false);
-  // A 5 mm plate at y = 0.6 that the link crosses only near j1 = pi/2.
-  const CollisionModel cm(arm, {test::boxObstacle("plate", {0.3, 0.005, 0.3}, {0, 0.6, 0})});
-  model::RobotData rd(*arm);
-  CollisionData cd(cm);
-  Eigen::VectorXd q0(1), q1(1);
-  q0 << 0;
-  q1 << M_PI;
+  // At y = 0.6 the link crosses the plate only near j1 = pi/2.
+  PlateSweep sweep(0.6);
   // Endpoints and coarse samples are free: a sampled check would pass.
-  for (double t : {0.0, 1.0 / 3, 2.0 / 3, 1.0}) {
-    Eigen::VectorXd q(1);
-    q << t * M_PI;
-    EXPECT_FALSE(collidesAt(cm, rd, cd, q)) << t;
-  }
-  const SegmentCheckResult r = checkSegment(cm, rd, cd, q0, q1);
+  for (double t : {0.0, 1.0 / 3, 2.0 / 3, 1.0})
+    EXPECT_FALSE(collidesAt(sweep.cm, sweep.rd, sweep.cd, sweep.at(t * M_PI))) << t;
+  const SegmentCheckResult r = sweep.check();
   EXPECT_FALSE(r.free);
   EXPECT_EQ(r.contact.second, "plate");
   EXPECT_LT(r.t, 0.5);
@@ -41,14 +47,8 @@ TEST(SegmentCheck, ArmSweepingThroughAThinPlateIsCaught) {
 }
 
 TEST(SegmentCheck, FreeSweepIsCertified) {
-  const auto arm = test::planarArm(false);
-  const CollisionModel cm(arm, {test::boxObstacle("plate", {0.3, 0.005, 0.3}, {0, 1.2, 0})});
-  model::RobotData rd(*arm);
-  CollisionData cd(cm);
-  Eigen::VectorXd q0(1), q1(1);
-  q0 << 0;
-  q1 << M_PI;
-  const SegmentCheckResult r = checkSegment(cm, rd, cd, q0, q1);
+  PlateSweep sweep(1.2);  // beyond the 1 m link
+  const SegmentCheckResult r = sweep.check();
   EXPECT_TRUE(r.free);
   EXPECT_EQ(r.t, 1.0);
   EXPECT_GT(r.steps, 1);
