@@ -1,10 +1,10 @@
 #pragma once
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <random>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 
 #include "core/model/resource_locator.h"
 #include "core/model/urdf_loader.h"
@@ -14,7 +14,9 @@ namespace glissade::test {
 inline std::string sourcePath(const std::string& rel) {
   return (std::filesystem::path(GLISSADE_SOURCE_DIR) / rel).string();
 }
-inline std::string robotProfile() { return sourcePath("resources/robots/hrp2c/hrp2c.yaml"); }
+inline std::string robotProfile() {
+  return sourcePath("resources/robots/hrp2c/hrp2c.yaml");
+}
 
 /// A fresh folder under the system temp directory.
 inline std::string tempDir(const std::string& name) {
@@ -40,9 +42,10 @@ inline std::string randomTreeUrdf(std::mt19937_64& rng, int nlinks) {
   x << "<robot name=\"tree\">\n";
   const char* types[] = {"revolute", "revolute", "prismatic", "continuous", "fixed"};
   for (int i = 0; i < nlinks; ++i) {
-    x << "<link name=\"l" << i << "\"><inertial><origin xyz=\"" << u(rng) * 0.2 << " " << u(rng) * 0.2
-      << " " << u(rng) * 0.2 << "\" rpy=\"" << u(rng) << " " << u(rng) << " " << u(rng)
-      << "\"/><mass value=\"" << 1.5 + u(rng) << "\"/><inertia ixx=\"0.1\" iyy=\"0.2\" izz=\"0.15\" "
+    x << "<link name=\"l" << i << "\"><inertial><origin xyz=\"" << u(rng) * 0.2 << " "
+      << u(rng) * 0.2 << " " << u(rng) * 0.2 << "\" rpy=\"" << u(rng) << " " << u(rng) << " "
+      << u(rng) << "\"/><mass value=\"" << 1.5 + u(rng)
+      << "\"/><inertia ixx=\"0.1\" iyy=\"0.2\" izz=\"0.15\" "
       << "ixy=\"0.01\" ixz=\"0\" iyz=\"0\"/></inertial></link>\n";
     if (i == 0) continue;
     const int parent = std::uniform_int_distribution<int>(0, i - 1)(rng);

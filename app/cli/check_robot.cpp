@@ -18,7 +18,8 @@ double lowestPoint(const model::RobotModel& robot, const model::RobotData& data,
   for (const auto& g : robot.links[link].collisions) {
     const Eigen::Isometry3d m = data.oMl[link] * g.origin;
     if (g.shape == model::Geometry::Shape::Mesh) {
-      for (const auto& p : g.mesh->positions) z = std::min(z, (m * p.cast<double>().cwiseProduct(g.scale)).z());
+      for (const auto& p : g.mesh->positions)
+        z = std::min(z, (m * p.cast<double>().cwiseProduct(g.scale)).z());
     } else {
       const Eigen::AlignedBox3d box = g.localBox();
       for (int c = 0; c < 8; ++c)
@@ -69,7 +70,8 @@ int run(const std::string& profile, bool json) {
   }
   std::cout << "robot " << robot->name << ": nq " << robot->nq << ", nv " << robot->nv << ", "
             << robot->actuatedJoints() << " actuated joints, " << robot->totalMass() << " kg\n"
-            << "half-sitting: CoM height " << com.z() << " m, base height " << robot->half_sitting[2]
+            << "half-sitting: CoM height " << com.z() << " m, base height "
+            << robot->half_sitting[2]
             << " m, lowest foot points z = " << j["feet"]["left"]["lowest_z"] << " (left), "
             << j["feet"]["right"]["lowest_z"] << " (right)\n"
             << "self-collision pairs checked: " << cmodel.selfPairs().size() << "\n";
@@ -90,7 +92,9 @@ Command addCheckRobot(CLI::App& app) {
   auto* sub = app.add_subcommand("check-robot", "Load a robot profile and report on it");
   auto profile = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
-  sub->add_option("profile", *profile, "Robot profile (YAML)")->required()->check(CLI::ExistingFile);
+  sub->add_option("profile", *profile, "Robot profile (YAML)")
+      ->required()
+      ->check(CLI::ExistingFile);
   sub->add_flag("--json", *json, "Print JSON");
   return {sub, [=] { return run(*profile, *json); }};
 }

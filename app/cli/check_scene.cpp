@@ -55,7 +55,8 @@ int run(const std::string& path, bool json, const std::string& out) {
   switch (s.goal.kind) {
     case scene::Goal::Kind::kBase:
       goal_kind = "base";
-      goal = checkConfiguration(cm, s.robot->halfSittingAt(s.goal.base.x, s.goal.base.y, s.goal.base.yaw));
+      goal = checkConfiguration(
+          cm, s.robot->halfSittingAt(s.goal.base.x, s.goal.base.y, s.goal.base.yaw));
       break;
     case scene::Goal::Kind::kConfiguration:
       goal_kind = "configuration";
@@ -88,8 +89,8 @@ int run(const std::string& path, bool json, const std::string& out) {
     printJson(j);
   } else {
     std::cout << "scene " << s.name << " (robot " << s.robot->name << "): " << s.obstacles.size()
-              << " objects, " << cm.obstacleTriangles() << " triangles, loaded in "
-              << load_seconds << " s\n"
+              << " objects, " << cm.obstacleTriangles() << " triangles, loaded in " << load_seconds
+              << " s\n"
               << "start: " << (start.valid ? "valid" : start.message) << ", clearance "
               << start.closest.distance << " m (" << start.closest.first << " to "
               << start.closest.second << ")\n"

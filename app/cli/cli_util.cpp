@@ -19,7 +19,9 @@ void writeFileAtomic(const std::string& path, const std::string& text) {
   std::filesystem::rename(tmp, path);
 }
 
-void printJson(const nlohmann::json& j) { std::cout << j.dump(2) << "\n"; }
+void printJson(const nlohmann::json& j) {
+  std::cout << j.dump(2) << "\n";
+}
 
 double now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();

@@ -44,7 +44,8 @@ FclGeometryPtr makeFclGeometry(const Geometry& g) {
   auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
   std::vector<fcl::Vector3d> vertices;
   vertices.reserve(g.mesh->positions.size());
-  for (const auto& p : g.mesh->positions) vertices.push_back(p.cast<double>().cwiseProduct(g.scale));
+  for (const auto& p : g.mesh->positions)
+    vertices.push_back(p.cast<double>().cwiseProduct(g.scale));
   std::vector<fcl::Triangle> triangles;
   triangles.reserve(g.mesh->triangles.size());
   for (const auto& t : g.mesh->triangles) triangles.emplace_back(t[0], t[1], t[2]);
@@ -64,7 +65,8 @@ void boundingSphere(const Geometry& g, Eigen::Vector3d& center, double& radius) 
   if (g.shape == Geometry::Shape::Mesh) {
     const Eigen::Vector3d c = box.center();
     double r = 0;
-    for (const auto& p : g.mesh->positions) r = std::max(r, (p.cast<double>().cwiseProduct(g.scale) - c).norm());
+    for (const auto& p : g.mesh->positions)
+      r = std::max(r, (p.cast<double>().cwiseProduct(g.scale) - c).norm());
     center = g.origin * c;
     radius = r;
     return;
@@ -96,7 +98,8 @@ CollisionModel::CollisionModel(model::RobotModelPtr robot, std::vector<Obstacle>
         if (lk.joint_type == model::JointType::FreeFlyer) {
           rg.base_lever = chain + reach;
         } else if (lk.idx_v >= 0) {
-          rg.levers.emplace_back(lk.idx_v, lk.joint_type == model::JointType::Prismatic ? 1.0 : chain + reach);
+          rg.levers.emplace_back(
+              lk.idx_v, lk.joint_type == model::JointType::Prismatic ? 1.0 : chain + reach);
         }
         chain += lk.placement.translation().norm();
         if (lk.joint_type == model::JointType::Prismatic)

@@ -33,14 +33,14 @@ struct RobotGeometry {
   int link = 0;
   Eigen::Isometry3d placement;  ///< in the link frame
   FclGeometryPtr fcl;
-  Eigen::Vector3d center;       ///< bounding-sphere centre, link frame
-  double radius = 0;            ///< bounding-sphere radius
+  Eigen::Vector3d center;  ///< bounding-sphere centre, link frame
+  double radius = 0;       ///< bounding-sphere radius
   /// Displacement bound: any point of the shape moves at most sum |dq_v| * r over these
   /// (velocity index, lever arm) pairs, plus the free-flyer terms below (Schwarzer et al. 2005).
   std::vector<std::pair<int, double>> levers;
-  double base_lever = 0;        ///< lever arm about the free-flyer origin
+  double base_lever = 0;            ///< lever arm about the free-flyer origin
   std::vector<ConvexPiece> pieces;  ///< convex pieces, geometry frame
-  bool convex = true;           ///< every piece exact: distances by GJK, else by FCL's BVH
+  bool convex = true;               ///< every piece exact: distances by GJK, else by FCL's BVH
 };
 
 /// FCL shapes built once: robot BVHs (OBBRSS) and the environment's broadphase.

@@ -60,7 +60,8 @@ std::vector<ConvexPiece> convexPieces(const model::Geometry& g) {
       const double r = g.size[0] / std::cos(M_PI / n), h = g.size[1] / 2;
       for (int k = 0; k < n; ++k)
         for (double z : {-h, h})
-          p.vertices.emplace_back(r * std::cos(2 * M_PI * k / n), r * std::sin(2 * M_PI * k / n), z);
+          p.vertices.emplace_back(r * std::cos(2 * M_PI * k / n), r * std::sin(2 * M_PI * k / n),
+                                  z);
       out.push_back(p);
       break;
     }
@@ -148,8 +149,7 @@ Vector3d closestOnTriangle(const Vector3d& a, const Vector3d& b, const Vector3d&
     return Vector3d(a + d2 / (d2 - d6) * ac);
   }
   const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0)
-    {
+  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) {
     s.set({b, c});
     return Vector3d(b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b));
   }
@@ -233,9 +233,15 @@ double convexDistance(const ConvexPiece& a, const Eigen::Isometry3d& pose_a, con
     s.p[s.n++] = w;
     Simplex next = s;
     switch (s.n) {
-      case 1: v = w; break;
-      case 2: v = closestOnSegment(s.p[0], s.p[1], next); break;
-      case 3: v = closestOnTriangle(s.p[0], s.p[1], s.p[2], next); break;
+      case 1:
+        v = w;
+        break;
+      case 2:
+        v = closestOnSegment(s.p[0], s.p[1], next);
+        break;
+      case 3:
+        v = closestOnTriangle(s.p[0], s.p[1], s.p[2], next);
+        break;
       default:
         if (!closestOnTetrahedron(s, v, next)) return 0;
     }

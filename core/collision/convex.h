@@ -9,10 +9,10 @@ namespace glissade::collision {
 
 /// A sphere-swept convex hull of points: {x + r u : x in hull(vertices), |u| <= 1}.
 struct ConvexPiece {
-  std::vector<Eigen::Vector3d> vertices;  ///< in the owner's frame
-  double sweep = 0;                       ///< sphere-swept radius (spheres: the radius)
+  std::vector<Eigen::Vector3d> vertices;             ///< in the owner's frame
+  double sweep = 0;                                  ///< sphere-swept radius (spheres: the radius)
   Eigen::Vector3d center = Eigen::Vector3d::Zero();  ///< bounding sphere, owner's frame
-  double radius = 0;                      ///< bounding sphere radius (sweep included)
+  double radius = 0;                                 ///< bounding sphere radius (sweep included)
   bool exact = true;  ///< false when the hull is larger than the shape (a non-convex part)
 };
 

@@ -75,7 +75,8 @@ bool inCollision(const CollisionModel& model, CollisionData& cdata, std::vector<
     ++cdata.queries;
     fcl::CollisionRequestd request;
     fcl::CollisionResultd result;
-    if (fcl::collide(cdata.objects[a].get(), cdata.objects[b].get(), request, result) == 0) continue;
+    if (fcl::collide(cdata.objects[a].get(), cdata.objects[b].get(), request, result) == 0)
+      continue;
     any = true;
     if (!contacts) return true;
     const auto& links = model.robot().links;
@@ -127,7 +128,8 @@ double fclObstacleDistance(const CollisionModel& model, CollisionData& cdata, in
 double selfDistance(const CollisionModel& model, CollisionData& cdata, int a, int b) {
   const auto& gs = model.geometries();
   if (gs[a].convex && gs[b].convex)
-    return piecesDistance(gs[a].pieces, cdata.poses[a], gs[b].pieces, cdata.poses[b], cdata.queries);
+    return piecesDistance(gs[a].pieces, cdata.poses[a], gs[b].pieces, cdata.poses[b],
+                          cdata.queries);
   return fclSelfDistance(cdata, a, b);
 }
 

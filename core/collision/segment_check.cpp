@@ -62,7 +62,8 @@ SegmentCheckResult checkSegment(const CollisionModel& model, model::RobotData& r
     if (options.check_self) {
       for (const auto& [a, b] : model.selfPairs()) {
         const double r = rate[a] + rate[b];
-        const double lb = (cdata.centers[a] - cdata.centers[b]).norm() - gs[a].radius - gs[b].radius;
+        const double lb =
+            (cdata.centers[a] - cdata.centers[b]).norm() - gs[a].radius - gs[b].radius;
         if (lb > r * remaining + options.margin) continue;
         if (!consider(selfDistance(model, cdata, a, b), r,
                       {links[gs[a].link].name, links[gs[b].link].name, true, 0})) {

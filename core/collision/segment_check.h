@@ -7,7 +7,7 @@
 namespace glissade::collision {
 
 struct SegmentCheckOptions {
-  double margin = 1e-3;   ///< clearance the whole segment must keep (m); > 0 so advancement ends
+  double margin = 1e-3;  ///< clearance the whole segment must keep (m); > 0 so advancement ends
   bool check_self = true;
   int max_steps = 100000;
 };

@@ -168,7 +168,8 @@ class FrameOrientation : public Constraint {
 
 class LockedJoints : public Constraint {
  public:
-  LockedJoints(const model::RobotModel& m, const std::vector<int>& links, const Eigen::VectorXd& ref) {
+  LockedJoints(const model::RobotModel& m, const std::vector<int>& links,
+               const Eigen::VectorXd& ref) {
     for (int l : links) {
       iq_.push_back(m.links[l].idx_q);
       iv_.push_back(m.links[l].idx_v);
@@ -202,8 +203,12 @@ ConstraintPtr frameVertical(int frame, const std::string& label) {
 ConstraintPtr relativePose(int a, int b, const Eigen::Isometry3d& rel) {
   return std::make_shared<RelativePose>(a, b, rel);
 }
-ConstraintPtr comOverMidpoint(int a, int b) { return std::make_shared<ComOverMidpoint>(a, b); }
-ConstraintPtr comHeight(double h) { return std::make_shared<ComHeight>(h); }
+ConstraintPtr comOverMidpoint(int a, int b) {
+  return std::make_shared<ComOverMidpoint>(a, b);
+}
+ConstraintPtr comHeight(double h) {
+  return std::make_shared<ComHeight>(h);
+}
 ConstraintPtr framePosition(int f, const Eigen::Vector3d& t, const std::string& label) {
   return std::make_shared<FramePosition>(f, t, label);
 }

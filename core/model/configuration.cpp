@@ -23,7 +23,8 @@ Eigen::Isometry3d basePose(const Eigen::VectorXd& q) {
 
 }  // namespace
 
-Eigen::VectorXd integrate(const RobotModel& model, const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
+Eigen::VectorXd integrate(const RobotModel& model, const Eigen::VectorXd& q,
+                          const Eigen::VectorXd& v) {
   model.checkConfiguration(q);
   checkV(model, v);
   Eigen::VectorXd out(model.nq);
@@ -67,7 +68,8 @@ double distance(const RobotModel& model, const Eigen::VectorXd& q0, const Eigen:
 }
 
 Eigen::VectorXd randomConfiguration(const RobotModel& model, std::mt19937_64& rng,
-                                    const Eigen::Vector3d& base_lo, const Eigen::Vector3d& base_hi) {
+                                    const Eigen::Vector3d& base_lo,
+                                    const Eigen::Vector3d& base_hi) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   Eigen::VectorXd q(model.nq);
   int oq = 0;

@@ -11,9 +11,11 @@ namespace glissade::model {
 // integrate(q, v) = M(q) * exp(v_ff), matching the Jacobians' free-flyer columns.
 
 /// q (+) v.
-Eigen::VectorXd integrate(const RobotModel& model, const Eigen::VectorXd& q, const Eigen::VectorXd& v);
+Eigen::VectorXd integrate(const RobotModel& model, const Eigen::VectorXd& q,
+                          const Eigen::VectorXd& v);
 /// q1 (-) q0: the v with integrate(q0, v) = q1.
-Eigen::VectorXd difference(const RobotModel& model, const Eigen::VectorXd& q0, const Eigen::VectorXd& q1);
+Eigen::VectorXd difference(const RobotModel& model, const Eigen::VectorXd& q0,
+                           const Eigen::VectorXd& q1);
 /// Point at parameter t on the geodesic from q0 to q1.
 Eigen::VectorXd interpolate(const RobotModel& model, const Eigen::VectorXd& q0,
                             const Eigen::VectorXd& q1, double t);

@@ -21,9 +21,10 @@ void forwardKinematics(const RobotModel& model, RobotData& data, const Eigen::Ve
       case JointType::FreeFlyer: {
         Eigen::Isometry3d b = Eigen::Isometry3d::Identity();
         b.translation() = q.segment<3>(l.idx_q);
-        b.linear() = Eigen::Quaterniond(q[l.idx_q + 6], q[l.idx_q + 3], q[l.idx_q + 4], q[l.idx_q + 5])
-                         .normalized()
-                         .toRotationMatrix();
+        b.linear() =
+            Eigen::Quaterniond(q[l.idx_q + 6], q[l.idx_q + 3], q[l.idx_q + 4], q[l.idx_q + 5])
+                .normalized()
+                .toRotationMatrix();
         m = m * b;
         break;
       }

@@ -71,7 +71,8 @@ void appendNode(const aiScene* scene, const aiNode* node, const aiMatrix4x4& par
                                  base + face.mIndices[2]);
     }
   }
-  for (unsigned c = 0; c < node->mNumChildren; ++c) appendNode(scene, node->mChildren[c], world, out);
+  for (unsigned c = 0; c < node->mNumChildren; ++c)
+    appendNode(scene, node->mChildren[c], world, out);
 }
 
 }  // namespace
@@ -81,7 +82,8 @@ std::shared_ptr<const Mesh> loadMesh(const std::string& path) {
   Assimp::Importer importer;
   // URDF meshes are authored in the link frame: keep COLLADA's Z_UP instead of turning it to Y_UP.
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
-  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
+                              aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   const aiScene* scene =
       importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
                                   aiProcess_GenSmoothNormals | aiProcess_SortByPType);

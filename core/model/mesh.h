@@ -10,7 +10,8 @@ namespace glissade::model {
 struct Mesh {
   std::vector<Eigen::Vector3f> positions;  ///< vertex positions (nvertices)
   std::vector<Eigen::Vector3f> normals;    ///< per-vertex normals (nvertices)
-  std::vector<Eigen::Vector4f> colors;     ///< per-vertex RGBA from the file's materials (nvertices or empty)
+  std::vector<Eigen::Vector4f>
+      colors;  ///< per-vertex RGBA from the file's materials (nvertices or empty)
   std::vector<Eigen::Vector3i> triangles;  ///< vertex indices (ntriangles)
   std::string path;                        ///< resolved file it came from
   Eigen::Vector3f lower() const;           ///< bounding box corner

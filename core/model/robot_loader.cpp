@@ -19,15 +19,16 @@ int rigidRoot(const RobotModel& m, int i) {
   return i;
 }
 
-int linkOrFail(const RobotModel& m, const YamlReader& r, const YAML::Node& n, const std::string& key) {
+int linkOrFail(const RobotModel& m, const YamlReader& r, const YAML::Node& n,
+               const std::string& key) {
   const std::string name = r.string(n, key);
   const int i = m.linkIndex(name);
   if (i < 0) r.fail(n[key], key, "a link of the URDF, got '" + name + "'");
   return i;
 }
 
-int jointOrFail(const RobotModel& m, const YamlReader& r, const YAML::Node& n, const std::string& key,
-                const std::string& name) {
+int jointOrFail(const RobotModel& m, const YamlReader& r, const YAML::Node& n,
+                const std::string& key, const std::string& name) {
   const int i = m.jointLink(name);
   if (i < 0 || m.links[i].idx_q < 0 || m.links[i].joint_type == JointType::FreeFlyer)
     r.fail(n, key, "a movable joint of the URDF, got '" + name + "'");
@@ -56,7 +57,9 @@ bool collisionPairDisabled(const RobotModel& m, int a, int b) {
   if (a == b) return true;
   const int ra = rigidRoot(m, a), rb = rigidRoot(m, b);
   if (ra == rb) return true;
-  auto parentRoot = [&](int r) { return m.links[r].parent < 0 ? -1 : rigidRoot(m, m.links[r].parent); };
+  auto parentRoot = [&](int r) {
+    return m.links[r].parent < 0 ? -1 : rigidRoot(m, m.links[r].parent);
+  };
   if (parentRoot(ra) == rb || parentRoot(rb) == ra) return true;
   return m.disabled_collisions.count({std::min(a, b), std::max(a, b)}) > 0;
 }
@@ -64,8 +67,9 @@ bool collisionPairDisabled(const RobotModel& m, int a, int b) {
 RobotModelPtr loadRobot(const std::string& profile_path) {
   const YamlReader r(profile_path);
   const YAML::Node& y = r.root();
-  r.onlyKeys(y, "", {"name", "urdf", "srdf", "packages", "feet", "hands", "half_sitting",
-                     "locked_joints", "disable_collisions"});
+  r.onlyKeys(y, "",
+             {"name", "urdf", "srdf", "packages", "feet", "hands", "half_sitting", "locked_joints",
+              "disable_collisions"});
   const fs::path dir = fs::path(profile_path).parent_path();
   auto rel = [&](const std::string& p) {
     return fs::path(p).is_absolute() ? p : (dir / p).lexically_normal().string();
@@ -74,10 +78,12 @@ RobotModelPtr loadRobot(const std::string& profile_path) {
   std::map<std::string, std::string> packages;
   if (auto p = r.optional(y, "packages")) {
     if (!p.IsMap()) r.fail(p, "packages", "a map from package name to folder");
-    for (const auto& kv : p) packages[kv.first.as<std::string>()] = rel(kv.second.as<std::string>());
+    for (const auto& kv : p)
+      packages[kv.first.as<std::string>()] = rel(kv.second.as<std::string>());
   }
   const std::string urdf_path = rel(r.string(y, "urdf"));
-  if (!fs::is_regular_file(urdf_path)) r.fail(y["urdf"], "urdf", "an existing file, got " + urdf_path);
+  if (!fs::is_regular_file(urdf_path))
+    r.fail(y["urdf"], "urdf", "an existing file, got " + urdf_path);
   const ResourceLocator locator(fs::path(urdf_path).parent_path().string(), packages);
   auto m = std::make_shared<RobotModel>(loadUrdf(urdf_path, locator, /*free_flyer=*/true));
   m->name = r.string(y, "name");
@@ -152,7 +158,8 @@ RobotModelPtr loadRobot(const std::string& profile_path) {
   }
   if (auto lj = r.optional(y, "locked_joints")) {
     if (!lj.IsSequence()) r.fail(lj, "locked_joints", "a list of joint names");
-    for (const auto& j : lj) m->locked_joints.push_back(jointOrFail(*m, r, j, "locked_joints", j.as<std::string>()));
+    for (const auto& j : lj)
+      m->locked_joints.push_back(jointOrFail(*m, r, j, "locked_joints", j.as<std::string>()));
   }
   if (auto dc = r.optional(y, "disable_collisions")) {
     if (!dc.IsSequence()) r.fail(dc, "disable_collisions", "a list of [LINK_A, LINK_B] pairs");

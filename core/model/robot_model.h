@@ -17,10 +17,11 @@ enum class JointType { Fixed, Revolute, Continuous, Prismatic, FreeFlyer };
 struct Geometry {
   enum class Shape { Box, Cylinder, Sphere, Mesh };
   Shape shape = Shape::Box;
-  Eigen::Vector3d size = Eigen::Vector3d::Zero();  ///< box: sides; cylinder: (r, length, 0); sphere: (r, 0, 0)
-  std::shared_ptr<const Mesh> mesh;                ///< Shape::Mesh only
-  Eigen::Vector3d scale = Eigen::Vector3d::Ones();  ///< mesh scale
-  std::string uri;                                 ///< mesh URI as written in the file
+  Eigen::Vector3d size =
+      Eigen::Vector3d::Zero();       ///< box: sides; cylinder: (r, length, 0); sphere: (r, 0, 0)
+  std::shared_ptr<const Mesh> mesh;  ///< Shape::Mesh only
+  Eigen::Vector3d scale = Eigen::Vector3d::Ones();           ///< mesh scale
+  std::string uri;                                           ///< mesh URI as written in the file
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  ///< placement in the link frame
   Eigen::Vector4f color = Eigen::Vector4f(0.7f, 0.7f, 0.7f, 1.f);  ///< RGBA
   /// Largest distance from the geometry origin to any of its points.
@@ -32,15 +33,15 @@ struct Geometry {
 /// A rigid body with the joint that joins it to its parent.
 struct Link {
   std::string name;
-  int parent = -1;               ///< parent link index, -1 for the root
-  std::string joint_name;        ///< URDF name of the joint to the parent ("root" for the root)
+  int parent = -1;         ///< parent link index, -1 for the root
+  std::string joint_name;  ///< URDF name of the joint to the parent ("root" for the root)
   JointType joint_type = JointType::Fixed;
   Eigen::Isometry3d placement = Eigen::Isometry3d::Identity();  ///< joint frame in parent frame
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();              ///< unit axis, joint frame
-  int idx_q = -1;                ///< first position index, -1 if the joint has no dof
-  int idx_v = -1;                ///< first velocity index, -1 if the joint has no dof
+  int idx_q = -1;  ///< first position index, -1 if the joint has no dof
+  int idx_v = -1;  ///< first velocity index, -1 if the joint has no dof
   double mass = 0;
-  Eigen::Vector3d com = Eigen::Vector3d::Zero();     ///< centre of mass, link frame
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();      ///< centre of mass, link frame
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  ///< about the com, link axes
   std::vector<Geometry> visuals;
   std::vector<Geometry> collisions;
@@ -58,7 +59,7 @@ struct Frame {
 /// A foot of the humanoid profile: the sole rectangle lies in the link's x-y plane.
 struct Foot {
   int link = -1;
-  int frame = -1;                       ///< frame at the sole centre, link-aligned
+  int frame = -1;  ///< frame at the sole centre, link-aligned
   Eigen::Vector3d sole_center = Eigen::Vector3d::Zero();
   Eigen::Vector2d sole_size = Eigen::Vector2d::Zero();  ///< (length along x, width along y)
 };
@@ -82,18 +83,18 @@ struct RobotModel {
   int nq = 0;
   int nv = 0;
   bool free_flyer = false;
-  Eigen::VectorXd lower;           ///< position limits (nq); free-flyer position -inf..inf
-  Eigen::VectorXd upper;           ///< (nq)
-  Eigen::VectorXd velocity_limit;  ///< (nv)
-  std::vector<std::string> q_names;         ///< configuration column names (nq)
-  std::vector<std::vector<int>> supports;   ///< per link: links root..itself whose joint has a dof
-  std::vector<std::vector<int>> subtree;    ///< per link: itself and all its descendants
+  Eigen::VectorXd lower;                   ///< position limits (nq); free-flyer position -inf..inf
+  Eigen::VectorXd upper;                   ///< (nq)
+  Eigen::VectorXd velocity_limit;          ///< (nv)
+  std::vector<std::string> q_names;        ///< configuration column names (nq)
+  std::vector<std::vector<int>> supports;  ///< per link: links root..itself whose joint has a dof
+  std::vector<std::vector<int>> subtree;   ///< per link: itself and all its descendants
 
   // Humanoid profile (empty for environment models).
   std::array<Foot, 2> feet;  ///< kLeft, kRight
   std::vector<Hand> hands;
-  Eigen::VectorXd half_sitting;      ///< (nq), base placed so that both soles rest on z = 0
-  std::vector<int> locked_joints;    ///< links whose joint is held at its half-sitting value
+  Eigen::VectorXd half_sitting;    ///< (nq), base placed so that both soles rest on z = 0
+  std::vector<int> locked_joints;  ///< links whose joint is held at its half-sitting value
   std::set<std::pair<int, int>> disabled_collisions;  ///< link pairs (a < b) never checked
 
   int linkIndex(const std::string& link_name) const;    ///< -1 if absent

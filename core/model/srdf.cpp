@@ -9,8 +9,8 @@ namespace glissade::model {
 Srdf loadSrdf(const std::string& path) {
   tinyxml2::XMLDocument doc;
   if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS)
-    throw LoadError(path + ":" + std::to_string(doc.ErrorLineNum()) + ": not valid XML: " +
-                    (doc.ErrorStr() ? doc.ErrorStr() : "unknown error"));
+    throw LoadError(path + ":" + std::to_string(doc.ErrorLineNum()) +
+                    ": not valid XML: " + (doc.ErrorStr() ? doc.ErrorStr() : "unknown error"));
   const tinyxml2::XMLElement* robot = doc.FirstChildElement("robot");
   if (!robot) throw LoadError(path + ": expected a <robot> root element");
   auto attr = [&](const tinyxml2::XMLElement* e, const char* name) {

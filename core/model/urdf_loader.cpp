@@ -20,7 +20,8 @@ namespace {
 class CollectingHandler : public console_bridge::OutputHandler {
  public:
   void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
-    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) text_ += (text_.empty() ? "" : "; ") + text;
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR)
+      text_ += (text_.empty() ? "" : "; ") + text;
   }
   std::string text_;
 };
@@ -88,7 +89,8 @@ void finalizeModel(RobotModel& model) {
       l.idx_v = model.nv;
       model.nq += 7;
       model.nv += 6;
-      for (const char* c : {"root_x", "root_y", "root_z", "root_qx", "root_qy", "root_qz", "root_qw"})
+      for (const char* c :
+           {"root_x", "root_y", "root_z", "root_qx", "root_qy", "root_qz", "root_qw"})
         model.q_names.emplace_back(c);
       const double inf = std::numeric_limits<double>::infinity();
       lo.insert(lo.end(), {-inf, -inf, -inf, -1, -1, -1, -1});
@@ -119,7 +121,8 @@ void finalizeModel(RobotModel& model) {
   if (model.frames.size() < model.links.size()) {
     std::vector<Frame> extra(model.frames.begin(), model.frames.end());
     model.frames.clear();
-    for (int i = 0; i < n; ++i) model.frames.push_back({model.links[i].name, i, Eigen::Isometry3d::Identity()});
+    for (int i = 0; i < n; ++i)
+      model.frames.push_back({model.links[i].name, i, Eigen::Isometry3d::Identity()});
     for (auto& f : extra) model.frames.push_back(f);
   }
 }
@@ -164,10 +167,18 @@ RobotModel parseUrdf(const std::string& xml, const std::string& source,
           const std::string jwhere = source + ": joint '" + uj->name + "'";
           if (uj->mimic) throw LoadError(jwhere + ": mimic joints are not supported");
           switch (uj->type) {
-            case urdf::Joint::REVOLUTE: l.joint_type = JointType::Revolute; break;
-            case urdf::Joint::CONTINUOUS: l.joint_type = JointType::Continuous; break;
-            case urdf::Joint::PRISMATIC: l.joint_type = JointType::Prismatic; break;
-            case urdf::Joint::FIXED: l.joint_type = JointType::Fixed; break;
+            case urdf::Joint::REVOLUTE:
+              l.joint_type = JointType::Revolute;
+              break;
+            case urdf::Joint::CONTINUOUS:
+              l.joint_type = JointType::Continuous;
+              break;
+            case urdf::Joint::PRISMATIC:
+              l.joint_type = JointType::Prismatic;
+              break;
+            case urdf::Joint::FIXED:
+              l.joint_type = JointType::Fixed;
+              break;
             default:
               throw LoadError(jwhere + ": type must be revolute, continuous, prismatic or fixed");
           }
@@ -192,8 +203,8 @@ RobotModel parseUrdf(const std::string& xml, const std::string& source,
         }
         for (size_t k = 0; k < ul->visual_array.size(); ++k) {
           const auto& v = ul->visual_array[k];
-          Geometry g = toGeometry(v->geometry, v->origin, locator,
-                                  where + " <visual> " + std::to_string(k));
+          Geometry g =
+              toGeometry(v->geometry, v->origin, locator, where + " <visual> " + std::to_string(k));
           if (v->material) {
             const auto& c = v->material->color;
             g.color = Eigen::Vector4f(c.r, c.g, c.b, c.a);

@@ -18,7 +18,8 @@ YamlReader::YamlReader(std::string path) : path_(std::move(path)) {
 void YamlReader::fail(const YAML::Node& node, const std::string& key,
                       const std::string& expected) const {
   std::string where = path_;
-  if (node.IsDefined() && node.Mark().line >= 0) where += ":" + std::to_string(node.Mark().line + 1);
+  if (node.IsDefined() && node.Mark().line >= 0)
+    where += ":" + std::to_string(node.Mark().line + 1);
   throw LoadError(where + ": '" + key + "': expected " + expected);
 }
 
@@ -47,7 +48,8 @@ double YamlReader::number(const YAML::Node& node, const std::string& key) const 
     if (n.IsScalar()) return n.as<double>();
   } catch (const YAML::Exception&) {
   }
-  fail(n, key, "a number, got '" + (n.IsScalar() ? n.Scalar() : std::string("a list or map")) + "'");
+  fail(n, key,
+       "a number, got '" + (n.IsScalar() ? n.Scalar() : std::string("a list or map")) + "'");
 }
 
 Eigen::VectorXd YamlReader::vector(const YAML::Node& node, const std::string& key, int n) const {

@@ -43,7 +43,8 @@ std::map<std::string, double> readColumns(const YamlReader& r, const YAML::Node&
   const YAML::Node c = r.required(n, key);
   if (!c.IsMap()) r.fail(c, key, "a map from column name (root_x.., joint names) to value");
   std::map<std::string, double> out;
-  for (const auto& kv : c) out[kv.first.as<std::string>()] = r.number(c, kv.first.as<std::string>());
+  for (const auto& kv : c)
+    out[kv.first.as<std::string>()] = r.number(c, kv.first.as<std::string>());
   return out;
 }
 
@@ -56,7 +57,7 @@ void addUrdfObjects(const std::string& file, const ObjectSpec& spec, Scene& s) {
     const int li = env.jointLink(joint);
     if (li < 0 || env.links[li].idx_q < 0)
       throw glissade::LoadError(s.path + ": object '" + spec.name + "': joint '" + joint +
-                      "' is not a movable joint of " + file);
+                                "' is not a movable joint of " + file);
     q[env.links[li].idx_q] = value;
   }
   model::RobotData d(env);
@@ -64,8 +65,7 @@ void addUrdfObjects(const std::string& file, const ObjectSpec& spec, Scene& s) {
   for (size_t l = 0; l < env.links.size(); ++l) {
     const Eigen::Isometry3d pose = spec.pose * d.oMl[l];
     const std::string name = spec.name + "/" + env.links[l].name;
-    for (const auto& g : env.links[l].collisions)
-      s.obstacles.push_back({name, g, pose * g.origin});
+    for (const auto& g : env.links[l].collisions) s.obstacles.push_back({name, g, pose * g.origin});
     for (const auto& g : env.links[l].visuals) s.visuals.push_back({name, g, pose * g.origin});
   }
 }
@@ -79,8 +79,8 @@ Eigen::VectorXd configurationFromColumns(const model::RobotModel& robot,
   for (const auto& [name, value] : columns) {
     auto it = std::find(robot.q_names.begin(), robot.q_names.end(), name);
     if (it == robot.q_names.end())
-      throw glissade::LoadError(where + ": '" + name + "' is not a configuration column of robot '" +
-                      robot.name + "'");
+      throw glissade::LoadError(where + ": '" + name +
+                                "' is not a configuration column of robot '" + robot.name + "'");
     q[it - robot.q_names.begin()] = value;
   }
   if (robot.free_flyer) q.segment<4>(3).normalize();
@@ -111,8 +111,9 @@ Scene loadScene(const std::string& path) {
     for (size_t i = 0; i < env.size(); ++i) {
       const YAML::Node o = env[i];
       const std::string key = "environment[" + std::to_string(i) + "]";
-      r.onlyKeys(o, key, {"name", "urdf", "joints", "box", "cylinder", "sphere", "mesh", "scale",
-                          "pose", "color"});
+      r.onlyKeys(o, key,
+                 {"name", "urdf", "joints", "box", "cylinder", "sphere", "mesh", "scale", "pose",
+                  "color"});
       ObjectSpec spec;
       spec.name = r.optional(o, "name") ? r.string(o, "name") : "object" + std::to_string(i);
       spec.pose = readPose(r, o, "pose");
@@ -149,7 +150,8 @@ Scene loadScene(const std::string& path) {
       } else {
         r.fail(o, key, "one of urdf, box, cylinder, sphere or mesh");
       }
-      if (g.shape != Geometry::Shape::Mesh && g.size.head(g.shape == Geometry::Shape::Box ? 3 : 1).minCoeff() <= 0)
+      if (g.shape != Geometry::Shape::Mesh &&
+          g.size.head(g.shape == Geometry::Shape::Box ? 3 : 1).minCoeff() <= 0)
         r.fail(o, key, "positive dimensions");
       if (r.optional(o, "color")) g.color = r.vector(o, "color", 4).cast<float>();
       s.obstacles.push_back({spec.name, g, spec.pose});
@@ -162,13 +164,14 @@ Scene loadScene(const std::string& path) {
   r.onlyKeys(start, "start", {"base", "configuration"});
   if (r.optional(start, "configuration")) {
     s.start.kind = Goal::Kind::kConfiguration;
-    s.start_configuration = configurationFromColumns(*s.robot, readColumns(r, start, "configuration"),
-                                                     path + ": start.configuration");
+    s.start_configuration = configurationFromColumns(
+        *s.robot, readColumns(r, start, "configuration"), path + ": start.configuration");
     s.start.configuration = s.start_configuration;
   } else {
     s.start.kind = Goal::Kind::kBase;
     s.start.base = readBase(r, start);
-    s.start_configuration = s.robot->halfSittingAt(s.start.base.x, s.start.base.y, s.start.base.yaw);
+    s.start_configuration =
+        s.robot->halfSittingAt(s.start.base.x, s.start.base.y, s.start.base.yaw);
   }
 
   const YAML::Node goal = r.required(y, "goal");
@@ -179,7 +182,8 @@ Scene loadScene(const std::string& path) {
     if (s.robot->handIndex(s.goal.hand) < 0)
       r.fail(goal["hand"], "goal.hand", "a hand of the robot profile, got '" + s.goal.hand + "'");
     s.goal.position = r.vector(goal, "position", 3);
-    if (r.optional(goal, "orientation")) s.goal.rpy = Eigen::Vector3d(r.vector(goal, "orientation", 3));
+    if (r.optional(goal, "orientation"))
+      s.goal.rpy = Eigen::Vector3d(r.vector(goal, "orientation", 3));
   } else if (r.optional(goal, "configuration")) {
     s.goal.kind = Goal::Kind::kConfiguration;
     s.goal.configuration = configurationFromColumns(*s.robot, readColumns(r, goal, "configuration"),

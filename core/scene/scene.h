@@ -20,7 +20,7 @@ struct VisualItem {
 /// One entry of the scene's environment list, as written (kept so scenes can be saved).
 struct ObjectSpec {
   std::string name;
-  std::string urdf;        ///< a URDF of objects, or empty
+  std::string urdf;                      ///< a URDF of objects, or empty
   std::map<std::string, double> joints;  ///< URDF joint values (drawers, doors); others 0
   model::Geometry geometry;              ///< for a primitive or a mesh (uri relative to scene)
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
@@ -34,17 +34,17 @@ struct BasePose {
 struct Goal {
   enum class Kind { kBase, kConfiguration, kHand };
   Kind kind = Kind::kBase;
-  BasePose base;                          ///< kBase
-  Eigen::VectorXd configuration;          ///< kConfiguration (nq)
-  std::string hand;                       ///< kHand: profile hand name
+  BasePose base;                                       ///< kBase
+  Eigen::VectorXd configuration;                       ///< kConfiguration (nq)
+  std::string hand;                                    ///< kHand: profile hand name
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< kHand target point, world
-  std::optional<Eigen::Vector3d> rpy;     ///< kHand optional orientation (roll, pitch, yaw)
+  std::optional<Eigen::Vector3d> rpy;  ///< kHand optional orientation (roll, pitch, yaw)
 };
 
 struct PlannerParameters {
   unsigned seed = 1;
-  double timeout = 30;         ///< s
-  double margin = 1e-3;        ///< clearance every certified segment keeps (m)
+  double timeout = 30;   ///< s
+  double margin = 1e-3;  ///< clearance every certified segment keeps (m)
   Eigen::Vector2d bounds_lo = Eigen::Vector2d(-5, -5);  ///< base x-y sampling region
   Eigen::Vector2d bounds_hi = Eigen::Vector2d(5, 5);
 };
@@ -66,7 +66,7 @@ struct Scene {
   std::vector<ObjectSpec> objects;
   std::vector<VisualItem> visuals;
   std::vector<collision::Obstacle> obstacles;
-  Goal start;  ///< kBase or kConfiguration
+  Goal start;                           ///< kBase or kConfiguration
   Eigen::VectorXd start_configuration;  ///< (nq)
   Goal goal;
   PlannerParameters planner;

@@ -1,9 +1,9 @@
 // Runs the real glissade-cli binary and checks what it prints.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <array>
 #include <cstdio>
-#include <unistd.h>
 #include <nlohmann/json.hpp>
 
 #include "test_util.h"
@@ -19,9 +19,10 @@ struct CliRun {
 CliRun run(const std::string& args) {
   // ctest runs tests in parallel processes: one stderr file per process and call.
   static int calls = 0;
-  const std::string err_file = (std::filesystem::temp_directory_path() /
-                                ("glissade_cli_" + std::to_string(getpid()) + "_" +
-                                 std::to_string(calls++) + ".err")).string();
+  const std::string err_file =
+      (std::filesystem::temp_directory_path() /
+       ("glissade_cli_" + std::to_string(getpid()) + "_" + std::to_string(calls++) + ".err"))
+          .string();
   const std::string cmd = std::string(GLISSADE_CLI) + " " + args + " 2>" + err_file;
   FILE* p = popen(cmd.c_str(), "r");
   std::string out;
@@ -50,7 +51,8 @@ TEST(Cli, CheckRobotReportsTheShippedHumanoid) {
 
 TEST(Cli, CheckSceneReportsValidStartsOnEveryScene) {
   for (const char* s : {"chairs", "cluttered", "apartment"}) {
-    const CliRun r = run("check-scene --json " + glissade::test::sourcePath(std::string("scenes/") + s + ".yaml"));
+    const CliRun r = run("check-scene --json " +
+                         glissade::test::sourcePath(std::string("scenes/") + s + ".yaml"));
     ASSERT_EQ(r.code, 0) << s << ": " << r.err;
     const auto j = nlohmann::json::parse(r.out);
     EXPECT_TRUE(j["start_valid"].get<bool>()) << s;
@@ -64,7 +66,8 @@ TEST(Cli, CheckSceneReportsValidStartsOnEveryScene) {
 
 TEST(Cli, CheckSceneWritesItsReport) {
   const std::string out = glissade::test::tempDir("cli_out") + "/report.json";
-  const CliRun r = run("check-scene " + glissade::test::sourcePath("scenes/chairs.yaml") + " --out " + out);
+  const CliRun r =
+      run("check-scene " + glissade::test::sourcePath("scenes/chairs.yaml") + " --out " + out);
   ASSERT_EQ(r.code, 0) << r.err;
   std::ifstream in(out);
   const auto j = nlohmann::json::parse(in);
@@ -80,9 +83,10 @@ TEST(Cli, BadInputExitsOneWithOneLine) {
   EXPECT_NE(r.err.find("bad.yaml"), std::string::npos);
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   const std::string goal_hit = glissade::test::writeFile(
-      dir + "/hit.yaml", "robot: " + glissade::test::robotProfile() +
-                             "\nenvironment:\n  - {name: pillar, box: [0.3, 0.3, 2], pose: {xyz: [2, 0, 1]}}\n"
-                             "start: {base: [0, 0, 0]}\ngoal: {base: [2, 0, 0]}\n");
+      dir + "/hit.yaml",
+      "robot: " + glissade::test::robotProfile() +
+          "\nenvironment:\n  - {name: pillar, box: [0.3, 0.3, 2], pose: {xyz: [2, 0, 1]}}\n"
+          "start: {base: [0, 0, 0]}\ngoal: {base: [2, 0, 0]}\n");
   const CliRun g = run("check-scene " + goal_hit);
   EXPECT_EQ(g.code, 1);
   EXPECT_NE(g.err.find("pillar"), std::string::npos) << g.err;

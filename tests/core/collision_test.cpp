@@ -33,8 +33,7 @@ TEST(Collision, BoxAtKnownDistance) {
   EXPECT_EQ(c.second, "box");
   // Rotated by 90 degrees the tip is at (0, 1): distance to the box is the corner gap.
   p.at(M_PI / 2);
-  EXPECT_NEAR(minimumDistance(p.cm, p.cd).distance,
-              1.3 - 0.025, 1e-6);
+  EXPECT_NEAR(minimumDistance(p.cm, p.cd).distance, 1.3 - 0.025, 1e-6);
 }
 
 TEST(Collision, TouchingAndPenetratingAreCollisions) {

@@ -13,8 +13,8 @@ TEST(Configuration, DifferenceInvertsIntegrate) {
   std::mt19937_64 rng(7);
   std::normal_distribution<double> n(0, 0.8);
   for (int t = 0; t < 50; ++t) {
-    const Eigen::VectorXd q = randomConfiguration(*m, rng, Eigen::Vector3d::Constant(-2),
-                                                  Eigen::Vector3d::Constant(2));
+    const Eigen::VectorXd q =
+        randomConfiguration(*m, rng, Eigen::Vector3d::Constant(-2), Eigen::Vector3d::Constant(2));
     Eigen::VectorXd v(m->nv);
     for (int i = 0; i < m->nv; ++i) v[i] = n(rng);
     if (v.segment<3>(3).norm() > 3.0) continue;  // log is unique below pi
@@ -56,8 +56,8 @@ TEST(Configuration, RandomConfigurationsRespectLimits) {
   const RobotModelPtr m = loadRobot(test::robotProfile());
   std::mt19937_64 rng(10);
   for (int t = 0; t < 200; ++t) {
-    const Eigen::VectorXd q = randomConfiguration(*m, rng, Eigen::Vector3d(-1, -2, 0),
-                                                  Eigen::Vector3d(1, 2, 1));
+    const Eigen::VectorXd q =
+        randomConfiguration(*m, rng, Eigen::Vector3d(-1, -2, 0), Eigen::Vector3d(1, 2, 1));
     EXPECT_TRUE(withinLimits(*m, q));
     EXPECT_NEAR(q.segment<4>(3).norm(), 1.0, 1e-12);
     EXPECT_GE(q[1], -2);

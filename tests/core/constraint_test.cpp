@@ -25,7 +25,8 @@ void evaluate(const model::RobotModel& m, const Constraint& c, const Eigen::Vect
   c.compute(m, d, q, e, J);
 }
 
-void expectJacobianMatches(const model::RobotModel& m, const Constraint& c, const Eigen::VectorXd& q) {
+void expectJacobianMatches(const model::RobotModel& m, const Constraint& c,
+                           const Eigen::VectorXd& q) {
   Eigen::VectorXd e0, e1;
   Eigen::MatrixXd J, unused;
   evaluate(m, c, q, e0, J);
@@ -52,11 +53,15 @@ TEST(Constraints, JacobiansMatchFiniteDifferences) {
     rel.translation() << 0.02, -0.19, 0.01;
     rel.linear() = Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
     const std::vector<ConstraintPtr> all = {
-        soleOnFloor(lsole), frameVertical(0, "waist"), relativePose(lsole, rsole, rel),
-        comOverMidpoint(lsole, rsole), comHeight(0.81),
+        soleOnFloor(lsole),
+        frameVertical(0, "waist"),
+        relativePose(lsole, rsole, rel),
+        comOverMidpoint(lsole, rsole),
+        comHeight(0.81),
         framePosition(m->hands[0].frame, {0.4, -0.3, 0.9}, "right hand"),
         frameOrientation(m->hands[0].frame,
-                         Eigen::AngleAxisd(1.0, Eigen::Vector3d::UnitY()).toRotationMatrix(), "hand"),
+                         Eigen::AngleAxisd(1.0, Eigen::Vector3d::UnitY()).toRotationMatrix(),
+                         "hand"),
         lockedJoints(*m, m->locked_joints, m->half_sitting)};
     for (const auto& c : all) expectJacobianMatches(*m, *c, q);
   }

@@ -35,7 +35,8 @@ TEST(Convex, SphereBoxMatchesTheClosedForm) {
   s.size = {0.1, 0, 0};
   const auto sp = convexPieces(s);
   const auto bp = convexPieces(box({0.4, 0.2, 0.6}));
-  const Eigen::AlignedBox3d local(Eigen::Vector3d(-0.2, -0.1, -0.3), Eigen::Vector3d(0.2, 0.1, 0.3));
+  const Eigen::AlignedBox3d local(Eigen::Vector3d(-0.2, -0.1, -0.3),
+                                  Eigen::Vector3d(0.2, 0.1, 0.3));
   for (int i = 0; i < 200; ++i) {
     const Eigen::Isometry3d pb = randomPose(rng, 0.2);
     const Eigen::Isometry3d ps = randomPose(rng, 1.0);
@@ -79,21 +80,21 @@ TEST(Convex, LowerBoundsFclOnTheRobotsMeshes) {
 TEST(Convex, NonConvexMeshComponentsAreFlagged) {
   const std::string dir = test::tempDir("convex");
   // Two boxes in one mesh are two convex pieces; an L made of one connected surface is not convex.
-  const std::string two = test::writeFile(
-      dir + "/two.obj", test::boxObj({0.1, 0.1, 0.1}) + "\n");
+  const std::string two = test::writeFile(dir + "/two.obj", test::boxObj({0.1, 0.1, 0.1}) + "\n");
   model::Geometry g;
   g.shape = model::Geometry::Shape::Mesh;
   g.mesh = model::loadMesh(two);
   const auto pieces = convexPieces(g);
   ASSERT_EQ(pieces.size(), 1u);
   EXPECT_TRUE(pieces[0].exact);
-  const std::string l = test::writeFile(dir + "/l.obj",
-                                        "v 0 0 0\nv 2 0 0\nv 2 1 0\nv 1 1 0\nv 1 2 0\nv 0 2 0\n"
-                                        "v 0 0 1\nv 2 0 1\nv 2 1 1\nv 1 1 1\nv 1 2 1\nv 0 2 1\n"
-                                        "f 1 3 2\nf 1 4 3\nf 1 6 4\nf 4 6 5\n"
-                                        "f 7 8 9\nf 7 9 10\nf 7 10 12\nf 10 11 12\n"
-                                        "f 1 2 8\nf 1 8 7\nf 2 3 9\nf 2 9 8\nf 3 4 10\nf 3 10 9\n"
-                                        "f 4 5 11\nf 4 11 10\nf 5 6 12\nf 5 12 11\nf 6 1 7\nf 6 7 12\n");
+  const std::string l =
+      test::writeFile(dir + "/l.obj",
+                      "v 0 0 0\nv 2 0 0\nv 2 1 0\nv 1 1 0\nv 1 2 0\nv 0 2 0\n"
+                      "v 0 0 1\nv 2 0 1\nv 2 1 1\nv 1 1 1\nv 1 2 1\nv 0 2 1\n"
+                      "f 1 3 2\nf 1 4 3\nf 1 6 4\nf 4 6 5\n"
+                      "f 7 8 9\nf 7 9 10\nf 7 10 12\nf 10 11 12\n"
+                      "f 1 2 8\nf 1 8 7\nf 2 3 9\nf 2 9 8\nf 3 4 10\nf 3 10 9\n"
+                      "f 4 5 11\nf 4 11 10\nf 5 6 12\nf 5 12 11\nf 6 1 7\nf 6 7 12\n");
   g.mesh = model::loadMesh(l);
   const auto lp = convexPieces(g);
   ASSERT_EQ(lp.size(), 1u);

@@ -12,7 +12,8 @@ namespace {
 std::string colladaBox(double meter, const std::string& up) {
   return R"(<?xml version="1.0" encoding="utf-8"?>
 <COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
-  <asset><unit name="u" meter=")" + std::to_string(meter) + R"("/><up_axis>)" + up + R"(</up_axis></asset>
+  <asset><unit name="u" meter=")" +
+         std::to_string(meter) + R"("/><up_axis>)" + up + R"(</up_axis></asset>
   <library_geometries><geometry id="box"><mesh>
     <source id="p"><float_array id="pa" count="24">-1 -0.5 0 1 -0.5 0 1 0.5 0 -1 0.5 0 -1 -0.5 4 1 -0.5 4 1 0.5 4 -1 0.5 4</float_array>
       <technique_common><accessor source="#pa" count="8" stride="3"><param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/></accessor></technique_common></source>
@@ -36,7 +37,8 @@ TEST(Mesh, ColladaZUpKeepsZUpAndHonoursUnits) {
 
 TEST(Mesh, ObjAndStlLoadWithNormals) {
   const std::string dir = test::tempDir("mesh_obj");
-  const auto obj = loadMesh(test::writeFile(dir + "/t.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"));
+  const auto obj =
+      loadMesh(test::writeFile(dir + "/t.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"));
   ASSERT_EQ(obj->triangles.size(), 1u);
   EXPECT_NEAR(std::abs(obj->normals[0].z()), 1.0, 1e-6);
   const auto stl = loadMesh(test::writeFile(

@@ -79,11 +79,12 @@ class BadProfile : public ::testing::Test {
     </robot>)");
   }
   std::string profile(const std::string& urdf, const std::string& extra = "") {
-    return test::writeFile(dir_ + "/p.yaml", "name: r\nurdf: " + urdf +
-                                                 "\nfeet:\n  left: {link: foot_l, sole_center: [0,0,0], "
-                                                 "sole_size: [0.2, 0.1]}\n  right: {link: foot_r, "
-                                                 "sole_center: [0,0,0], sole_size: [0.2, 0.1]}\n" +
-                                                 extra);
+    return test::writeFile(dir_ + "/p.yaml",
+                           "name: r\nurdf: " + urdf +
+                               "\nfeet:\n  left: {link: foot_l, sole_center: [0,0,0], "
+                               "sole_size: [0.2, 0.1]}\n  right: {link: foot_r, "
+                               "sole_center: [0,0,0], sole_size: [0.2, 0.1]}\n" +
+                               extra);
   }
   std::string dir_;
 };
@@ -101,7 +102,8 @@ TEST_F(BadProfile, MalformedXmlNamesTheFile) {
 }
 
 TEST_F(BadProfile, JointWithoutLimitIsNamed) {
-  test::writeFile(dir_ + "/nolimit.urdf", R"(<robot name="r"><link name="base"/><link name="foot_l"/>
+  test::writeFile(dir_ + "/nolimit.urdf",
+                  R"(<robot name="r"><link name="base"/><link name="foot_l"/>
     <link name="foot_r"/><joint name="jl" type="fixed"><parent link="base"/><child link="foot_l"/></joint>
     <joint name="broken" type="revolute"><parent link="base"/><child link="foot_r"/></joint></robot>)");
   const std::string e = loadError(profile("nolimit.urdf"));
@@ -122,26 +124,32 @@ TEST_F(BadProfile, MissingMeshNamesTheUriAndTheRootsSearched) {
 }
 
 TEST_F(BadProfile, YamlSyntaxErrorNamesTheLine) {
-  const std::string p = test::writeFile(dir_ + "/syntax.yaml", "name: r\nurdf: ok.urdf\nfeet: [unclosed\n");
+  const std::string p =
+      test::writeFile(dir_ + "/syntax.yaml", "name: r\nurdf: ok.urdf\nfeet: [unclosed\n");
   const std::string e = loadError(p);
   EXPECT_THAT(e, HasSubstr("syntax.yaml:"));
   EXPECT_THAT(e, HasSubstr("YAML syntax error"));
 }
 
 TEST_F(BadProfile, UnknownFootLinkIsNamed) {
-  const std::string p = test::writeFile(dir_ + "/foot.yaml", "name: r\nurdf: ok.urdf\nfeet:\n  left: {link: "
-                                        "NOPE, sole_center: [0,0,0], sole_size: [0.2, 0.1]}\n  right: "
-                                        "{link: foot_r, sole_center: [0,0,0], sole_size: [0.2, 0.1]}\n");
+  const std::string p =
+      test::writeFile(dir_ + "/foot.yaml",
+                      "name: r\nurdf: ok.urdf\nfeet:\n  left: {link: "
+                      "NOPE, sole_center: [0,0,0], sole_size: [0.2, 0.1]}\n  right: "
+                      "{link: foot_r, sole_center: [0,0,0], sole_size: [0.2, 0.1]}\n");
   const std::string e = loadError(p);
   EXPECT_THAT(e, HasSubstr("foot.yaml:4"));
   EXPECT_THAT(e, HasSubstr("NOPE"));
 }
 
 TEST_F(BadProfile, WrongShapesAndKeysAreExplained) {
-  EXPECT_THAT(loadError(profile("ok.urdf", "half_sitting: {jl: abc}\n")), HasSubstr("expected a number"));
-  EXPECT_THAT(loadError(profile("ok.urdf", "half_sitting: {nojoint: 0.1}\n")), HasSubstr("nojoint"));
+  EXPECT_THAT(loadError(profile("ok.urdf", "half_sitting: {jl: abc}\n")),
+              HasSubstr("expected a number"));
+  EXPECT_THAT(loadError(profile("ok.urdf", "half_sitting: {nojoint: 0.1}\n")),
+              HasSubstr("nojoint"));
   EXPECT_THAT(loadError(profile("ok.urdf", "hand: {}\n")), HasSubstr("one of the keys"));
-  EXPECT_THAT(loadError(profile("ok.urdf", "half_sitting: {jl: 5}\n")), HasSubstr("outside its limits"));
+  EXPECT_THAT(loadError(profile("ok.urdf", "half_sitting: {jl: 5}\n")),
+              HasSubstr("outside its limits"));
   EXPECT_THAT(loadError(profile("missing.urdf")), HasSubstr("missing.urdf"));
 }
 

@@ -31,7 +31,8 @@ TEST_P(ShippedScene, LoadsWithAValidStart) {
   EXPECT_GT(collision::minimumDistance(cm, cd).distance, 0.01);
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, ShippedScene, ::testing::Values("chairs", "cluttered", "apartment"));
+INSTANTIATE_TEST_SUITE_P(Scenes, ShippedScene,
+                         ::testing::Values("chairs", "cluttered", "apartment"));
 
 TEST(Scene, ChairsGapIsNarrowerThanTheRobotWithArmsDown) {
   const Scene s = loadScene(test::sourcePath("scenes/chairs.yaml"));
@@ -59,7 +60,8 @@ class BadScene : public ::testing::Test {
  protected:
   std::string error(const std::string& body) {
     const std::string dir = test::tempDir("bad_scene");
-    const std::string path = test::writeFile(dir + "/s.yaml", "robot: " + test::robotProfile() + "\n" + body);
+    const std::string path =
+        test::writeFile(dir + "/s.yaml", "robot: " + test::robotProfile() + "\n" + body);
     try {
       loadScene(path);
     } catch (const LoadError& e) {
@@ -73,8 +75,10 @@ class BadScene : public ::testing::Test {
 TEST_F(BadScene, ErrorsNameTheKeyAndWhatWasExpected) {
   EXPECT_EQ(error(ok_), "no error");
   EXPECT_THAT(error(ok_ + "planer: {}\n"), HasSubstr("one of the keys"));
-  EXPECT_THAT(error("start: {base: [0, 0]}\ngoal: {base: [1, 0, 0]}\n"), HasSubstr("list of 3 numbers"));
-  EXPECT_THAT(error(ok_ + "environment:\n  - {name: x, mesh: nowhere.obj}\n"), HasSubstr("nowhere.obj"));
+  EXPECT_THAT(error("start: {base: [0, 0]}\ngoal: {base: [1, 0, 0]}\n"),
+              HasSubstr("list of 3 numbers"));
+  EXPECT_THAT(error(ok_ + "environment:\n  - {name: x, mesh: nowhere.obj}\n"),
+              HasSubstr("nowhere.obj"));
   EXPECT_THAT(error(ok_ + "environment:\n  - {name: x, box: [1, -1, 1]}\n"), HasSubstr("positive"));
   EXPECT_THAT(error(ok_ + "environment:\n  - {name: x}\n"), HasSubstr("one of urdf, box"));
   EXPECT_THAT(error("start: {base: [0, 0, 0]}\ngoal: {hand: third, position: [1, 0, 1]}\n"),
@@ -96,9 +100,10 @@ TEST(Scene, EnvironmentUrdfJointsMoveTheirLinks) {
     </joint></robot>)");
   auto load = [&](const std::string& joints) {
     return loadScene(test::writeFile(
-        dir + "/s.yaml", "robot: " + test::robotProfile() +
-                             "\nenvironment:\n  - {name: cab, urdf: cabinet.urdf, pose: {xyz: [3, 0, 0]}" +
-                             joints + "}\nstart: {base: [0, 0, 0]}\ngoal: {base: [1, 0, 0]}\n"));
+        dir + "/s.yaml",
+        "robot: " + test::robotProfile() +
+            "\nenvironment:\n  - {name: cab, urdf: cabinet.urdf, pose: {xyz: [3, 0, 0]}" + joints +
+            "}\nstart: {base: [0, 0, 0]}\ngoal: {base: [1, 0, 0]}\n"));
   };
   const Scene closed = load("");
   const Scene open = load(", joints: {slide: 0.3}");
