@@ -7,7 +7,9 @@
 namespace glissade::collision {
 
 struct SegmentCheckOptions {
-  double margin = 1e-3;  ///< clearance the whole segment must keep (m); > 0 so advancement ends
+  /// Clearance every evaluated configuration must keep (m); the whole segment keeps margin / 2.
+  /// Must be > 0 so that advancement ends.
+  double margin = 1e-3;
   bool check_self = true;
   int max_steps = 100000;
 };
@@ -20,9 +22,10 @@ struct SegmentCheckResult {
 };
 
 /// Certifies that the whole geodesic q0 -> q1 (interpolate(q0, q1, t), t in [0, 1]) keeps at
-/// least `margin` clearance, not only sampled points: conservative advancement with a distance
-/// lower bound against an upper bound on how far any robot point can move (Schwarzer, Saha and
-/// Latombe, "Exact collision checking of robot paths", 2002). Uses rdata and cdata as scratch.
+/// least margin / 2 clearance, not only sampled points: conservative advancement per pair, a
+/// distance lower bound against an upper bound on how fast the pair can approach (Schwarzer, Saha
+/// and Latombe, "Exact collision checking of robot paths", 2002; self pairs ignore the base's
+/// translation, which moves both alike). Uses rdata and cdata as scratch.
 SegmentCheckResult checkSegment(const CollisionModel& model, model::RobotData& rdata,
                                 CollisionData& cdata, const Eigen::VectorXd& q0,
                                 const Eigen::VectorXd& q1, const SegmentCheckOptions& options = {});
