@@ -1,6 +1,7 @@
 #include "core/collision/convex.h"
 
 #include <algorithm>
+#include <map>
 #include <numeric>
 
 namespace glissade::collision {
@@ -24,21 +25,40 @@ void finishPiece(ConvexPiece& p) {
 }
 
 // A component counts as convex when no vertex lies more than 0.5% of its size in front of the
-// plane of any face: tessellated round shapes (non-planar quads) pass, an L-shape does not.
-// Its hull then exceeds it by at most that much, on the safe side.
+// plane of any face, nor outside any boundary edge within that face's plane (what makes a flat
+// polygon with a notch, such as a wall's face around a doorway, non-convex): tessellated round
+// shapes (non-planar quads) pass, an L-shape does not. Its hull then exceeds it by at most that
+// much, on the safe side.
 bool isConvex(const std::vector<Vector3d>& v, const std::vector<Eigen::Vector3i>& tris) {
   Eigen::AlignedBox3d box;
   for (const auto& p : v) box.extend(p);
   const double eps = 5e-3 * std::max(box.diagonal().norm(), 1e-9);
+  std::map<std::pair<int, int>, int> uses;  // undirected edge -> triangles using it
+  for (const auto& t : tris)
+    for (int k = 0; k < 3; ++k) ++uses[std::minmax(t[k], t[(k + 1) % 3])];
+  auto allBehind = [&](const Vector3d& u, const Vector3d& origin) {
+    for (const auto& p : v)
+      if (u.dot(p - origin) > eps) return false;
+    return true;
+  };
   for (const auto& t : tris) {
     const Vector3d n = (v[t[1]] - v[t[0]]).cross(v[t[2]] - v[t[0]]);
     if (n.norm() < 1e-14) continue;
-    const Vector3d u = n.normalized();
-    for (const auto& p : v)
-      if (u.dot(p - v[t[0]]) > eps) return false;
+    if (!allBehind(n.normalized(), v[t[0]])) return false;
+    for (int k = 0; k < 3; ++k) {
+      const int a = t[k], b = t[(k + 1) % 3];
+      if (uses[std::minmax(a, b)] != 1) continue;
+      // Outward in the face's plane, away from the triangle's third vertex.
+      const Vector3d out = (v[b] - v[a]).cross(n);
+      if (out.norm() > 1e-14 && !allBehind(out.normalized(), v[a])) return false;
+    }
   }
   return true;
 }
+
+// A non-convex component up to this many triangles becomes one piece per triangle, exact for
+// a surface (as FCL's meshes are); larger ones keep their hull and fall back to FCL.
+constexpr size_t kMaxTrianglePieces = 256;
 
 }  // namespace
 
@@ -96,7 +116,17 @@ std::vector<ConvexPiece> convexPieces(const model::Geometry& g) {
       }
       for (const auto& t : m.triangles)
         tris[piece_of[findRoot(parent, t[0])]].emplace_back(local[t[0]], local[t[1]], local[t[2]]);
-      for (size_t k = 0; k < out.size(); ++k) out[k].exact = isConvex(out[k].vertices, tris[k]);
+      const size_t components = out.size();
+      for (size_t k = 0; k < components; ++k) {
+        out[k].exact = isConvex(out[k].vertices, tris[k]);
+        if (out[k].exact || tris[k].size() > kMaxTrianglePieces) continue;
+        for (const auto& t : tris[k]) {
+          ConvexPiece tri;
+          for (int i = 0; i < 3; ++i) tri.vertices.push_back(out[k].vertices[t[i]]);
+          out.push_back(std::move(tri));
+        }
+        out[k].vertices.clear();  // replaced by its triangles, removed below
+      }
       // Lone vertices without triangles are not part of the surface.
       out.erase(std::remove_if(out.begin(), out.end(),
                                [](const ConvexPiece& p) { return p.vertices.size() < 3; }),
@@ -181,12 +211,16 @@ bool closestOnTetrahedron(const Simplex& in, Vector3d& v, Simplex& s) {
   const Vector3d& c = in.p[2];
   const Vector3d& d = in.p[3];
   const Vector3d faces[4][4] = {{a, b, c, d}, {a, c, d, b}, {a, d, b, c}, {b, d, c, a}};
+  // A flat tetrahedron (flat pieces such as a wall's faces make them) has no inside: its closest
+  // point is on one of its faces, and the side tests below would be noise.
+  const double scale = std::max({(b - a).norm(), (c - a).norm(), (d - a).norm()});
+  const bool flat = std::abs((b - a).cross(c - a).dot(d - a)) <= 1e-9 * scale * scale * scale;
   double best = std::numeric_limits<double>::infinity();
   bool outside_any = false;
   for (const auto& f : faces) {
     const Vector3d n = (f[1] - f[0]).cross(f[2] - f[0]);
     const double so = -n.dot(f[0]), sd = n.dot(f[3] - f[0]);
-    if (so * sd >= 0 && std::abs(sd) > 1e-18) continue;  // origin on the inner side
+    if (!flat && so * sd >= 0) continue;  // origin on the inner side
     outside_any = true;
     Simplex fs;
     const Vector3d q = closestOnTriangle(f[0], f[1], f[2], fs);
@@ -243,7 +277,8 @@ double convexDistance(const ConvexPiece& a, const Eigen::Isometry3d& pose_a, con
         v = closestOnTriangle(s.p[0], s.p[1], s.p[2], next);
         break;
       default:
-        if (!closestOnTetrahedron(s, v, next)) return 0;
+        // Inside: the origin is in C, and the certified bound says so too (lower <= 0).
+        if (!closestOnTetrahedron(s, v, next)) return std::max(0.0, lower - sweep);
     }
     s = next;
   }

@@ -17,7 +17,8 @@ struct ConvexPiece {
 };
 
 /// Splits a geometry into convex pieces in its own frame: one per connected component of a
-/// mesh (scale applied; a non-convex component is kept as its hull with exact = false), a box
+/// mesh (scale applied); a non-convex component becomes one piece per triangle, or, past 256
+/// triangles, is kept as its hull with exact = false (distances then go through FCL); a box
 /// as its corners, a cylinder as a circumscribed prism, a sphere as a swept point.
 /// Every piece contains its part of the shape, so distances to pieces never overestimate.
 std::vector<ConvexPiece> convexPieces(const model::Geometry& g);

@@ -77,9 +77,20 @@ TEST(Convex, LowerBoundsFclOnTheRobotsMeshes) {
   EXPECT_GT(compared, 100);
 }
 
-TEST(Convex, NonConvexMeshComponentsAreFlagged) {
+double piecesDistance(const std::vector<ConvexPiece>& pieces, const ConvexPiece& probe,
+                      const Eigen::Vector3d& at) {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = at;
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& p : pieces)
+    best = std::min(best, convexDistance(probe, pose, p, Eigen::Isometry3d::Identity()));
+  return best;
+}
+
+TEST(Convex, NonConvexComponentsSplitIntoTriangles) {
   const std::string dir = test::tempDir("convex");
-  // Two boxes in one mesh are two convex pieces; an L made of one connected surface is not convex.
+  // Two boxes in one mesh are two convex pieces; an L made of one connected surface is not
+  // convex and becomes its triangles, so a box in the L's notch keeps its true distance.
   const std::string two = test::writeFile(dir + "/two.obj", test::boxObj({0.1, 0.1, 0.1}) + "\n");
   model::Geometry g;
   g.shape = model::Geometry::Shape::Mesh;
@@ -97,8 +108,22 @@ TEST(Convex, NonConvexMeshComponentsAreFlagged) {
                       "f 4 5 11\nf 4 11 10\nf 5 6 12\nf 5 12 11\nf 6 1 7\nf 6 7 12\n");
   g.mesh = model::loadMesh(l);
   const auto lp = convexPieces(g);
-  ASSERT_EQ(lp.size(), 1u);
-  EXPECT_FALSE(lp[0].exact);
+  ASSERT_EQ(lp.size(), 20u);
+  for (const auto& p : lp) EXPECT_TRUE(p.exact);
+  const auto probe = convexPieces(box({0.2, 0.2, 0.2}));
+  EXPECT_NEAR(piecesDistance(lp, probe[0], {1.5, 1.5, 0.5}), 0.4, 1e-5);
+}
+
+// A wall's face around a doorway is flat but not convex: its hull would close the doorway.
+TEST(Convex, FlatFaceAroundADoorwayIsNotConvex) {
+  model::Geometry g;
+  g.shape = model::Geometry::Shape::Mesh;
+  g.mesh = model::loadMesh(test::sourcePath("scenes/apartment/inner_wall.obj"));
+  const auto pieces = convexPieces(g);
+  const auto probe = convexPieces(box({0.2, 0.2, 0.2}));
+  // The doorway is 0.9 m wide (|y| < 0.45) and 2 m high; the wall is 0.1 m thick along x.
+  EXPECT_NEAR(piecesDistance(pieces, probe[0], {0, 0, 1}), 0.35, 1e-5);
+  EXPECT_NEAR(piecesDistance(pieces, probe[0], {0.3, 0, 1}), std::hypot(0.15, 0.35), 1e-5);
 }
 
 }  // namespace
