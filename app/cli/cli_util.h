@@ -2,10 +2,11 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "core/io/atomic_file.h"
+
 namespace glissade::cli {
 
-/// Writes text to path through a temporary file and a rename, so a reader never sees half.
-void writeFileAtomic(const std::string& path, const std::string& text);
+using io::writeFileAtomic;
 
 /// Prints JSON (indented) to stdout.
 void printJson(const nlohmann::json& j);

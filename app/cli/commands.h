@@ -13,5 +13,8 @@ struct Command {
 
 Command addCheckRobot(CLI::App& app);
 Command addCheckScene(CLI::App& app);
+Command addPlan(CLI::App& app);
+Command addVerify(CLI::App& app);
+Command addBench(CLI::App& app);
 
 }  // namespace glissade::cli

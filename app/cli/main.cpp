@@ -10,6 +10,9 @@ int main(int argc, char** argv) {
   const std::vector<glissade::cli::Command> commands = {
       glissade::cli::addCheckRobot(app),
       glissade::cli::addCheckScene(app),
+      glissade::cli::addPlan(app),
+      glissade::cli::addVerify(app),
+      glissade::cli::addBench(app),
   };
   try {
     app.parse(argc, argv);

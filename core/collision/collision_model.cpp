@@ -124,8 +124,7 @@ CollisionModel::CollisionModel(model::RobotModelPtr robot, std::vector<Obstacle>
     std::vector<ConvexPiece> pieces = convexPieces(obstacles_[i].geometry);
     bool convex = true;
     for (auto& p : pieces) {
-      for (auto& v : p.vertices) v = obstacles_[i].pose * v;
-      p.center = obstacles_[i].pose * p.center;
+      p.transform(obstacles_[i].pose);
       convex = convex && p.exact;
     }
     obstacle_pieces_.push_back(std::move(pieces));

@@ -1,10 +1,17 @@
 #include "core/collision/convex.h"
 
 #include <algorithm>
+#include <array>
 #include <map>
 #include <numeric>
 
 namespace glissade::collision {
+
+void ConvexPiece::transform(const Eigen::Isometry3d& m) {
+  for (auto& v : vertices) v = m * v;
+  points = m * points;
+  center = m * center;
+}
 
 namespace {
 
@@ -22,6 +29,8 @@ void finishPiece(ConvexPiece& p) {
   double r = 0;
   for (const auto& v : p.vertices) r = std::max(r, (v - p.center).norm());
   p.radius = r + p.sweep;
+  p.points.resize(3, static_cast<Eigen::Index>(p.vertices.size()));
+  for (size_t i = 0; i < p.vertices.size(); ++i) p.points.col(static_cast<Eigen::Index>(i)) = p.vertices[i];
 }
 
 // A component counts as convex when no vertex lies more than 0.5% of its size in front of the
@@ -44,12 +53,14 @@ bool isConvex(const std::vector<Vector3d>& v, const std::vector<Eigen::Vector3i>
   for (const auto& t : tris) {
     const Vector3d n = (v[t[1]] - v[t[0]]).cross(v[t[2]] - v[t[0]]);
     if (n.norm() < 1e-14) continue;
-    if (!allBehind(n.normalized(), v[t[0]])) return false;
+    // Either side of the face: files do not always wind their faces consistently.
+    if (!allBehind(n.normalized(), v[t[0]]) && !allBehind(-n.normalized(), v[t[0]])) return false;
     for (int k = 0; k < 3; ++k) {
-      const int a = t[k], b = t[(k + 1) % 3];
+      const int a = t[k], b = t[(k + 1) % 3], c = t[(k + 2) % 3];
       if (uses[std::minmax(a, b)] != 1) continue;
-      // Outward in the face's plane, away from the triangle's third vertex.
-      const Vector3d out = (v[b] - v[a]).cross(n);
+      // Outward in the face's plane: away from the triangle's third vertex.
+      Vector3d out = (v[b] - v[a]).cross(n);
+      if (out.dot(v[c] - v[a]) > 0) out = -out;
       if (out.norm() > 1e-14 && !allBehind(out.normalized(), v[a])) return false;
     }
   }
@@ -95,15 +106,26 @@ std::vector<ConvexPiece> convexPieces(const model::Geometry& g) {
     case model::Geometry::Shape::Mesh: {
       const auto& m = *g.mesh;
       const int nv = static_cast<int>(m.positions.size());
+      // Files repeat a position for each face that uses it (per-face normals): weld them so
+      // that faces connect and GJK's support scans each point once.
+      std::vector<int> weld(nv);
+      std::map<std::array<float, 3>, int> first;
+      for (int i = 0; i < nv; ++i) {
+        const auto& x = m.positions[i];
+        weld[i] = first.try_emplace({x.x(), x.y(), x.z()}, i).first->second;
+      }
+      std::vector<Eigen::Vector3i> welded;
+      for (const auto& t : m.triangles) welded.emplace_back(weld[t[0]], weld[t[1]], weld[t[2]]);
       std::vector<int> parent(nv);
       std::iota(parent.begin(), parent.end(), 0);
-      for (const auto& t : m.triangles) {
+      for (const auto& t : welded) {
         parent[findRoot(parent, t[1])] = findRoot(parent, t[0]);
         parent[findRoot(parent, t[2])] = findRoot(parent, t[0]);
       }
       std::vector<int> piece_of(nv, -1), local(nv, -1);
       std::vector<std::vector<Eigen::Vector3i>> tris;
       for (int i = 0; i < nv; ++i) {
+        if (weld[i] != i) continue;
         const int r = findRoot(parent, i);
         if (piece_of[r] < 0) {
           piece_of[r] = static_cast<int>(out.size());
@@ -114,7 +136,7 @@ std::vector<ConvexPiece> convexPieces(const model::Geometry& g) {
         local[i] = static_cast<int>(p.vertices.size());
         p.vertices.push_back(m.positions[i].cast<double>().cwiseProduct(g.scale));
       }
-      for (const auto& t : m.triangles)
+      for (const auto& t : welded)
         tris[piece_of[findRoot(parent, t[0])]].emplace_back(local[t[0]], local[t[1]], local[t[2]]);
       const size_t components = out.size();
       for (size_t k = 0; k < components; ++k) {
@@ -235,16 +257,9 @@ bool closestOnTetrahedron(const Simplex& in, Vector3d& v, Simplex& s) {
 
 Vector3d support(const ConvexPiece& p, const Eigen::Isometry3d& pose, const Vector3d& dir) {
   const Vector3d local = pose.linear().transpose() * dir;
-  const Vector3d* best = &p.vertices[0];
-  double bd = best->dot(local);
-  for (const auto& v : p.vertices) {
-    const double d = v.dot(local);
-    if (d > bd) {
-      bd = d;
-      best = &v;
-    }
-  }
-  return pose * *best;
+  Eigen::Index best = 0;
+  (local.transpose() * p.points).maxCoeff(&best);
+  return pose * p.vertices[best];
 }
 
 }  // namespace

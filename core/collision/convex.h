@@ -14,6 +14,10 @@ struct ConvexPiece {
   Eigen::Vector3d center = Eigen::Vector3d::Zero();  ///< bounding sphere, owner's frame
   double radius = 0;                                 ///< bounding sphere radius (sweep included)
   bool exact = true;  ///< false when the hull is larger than the shape (a non-convex part)
+  Eigen::Matrix3Xd points;  ///< the vertices as columns, for GJK's vectorised support search
+
+  /// Moves the piece by a rigid transform (vertices, points and bounding sphere).
+  void transform(const Eigen::Isometry3d& m);
 };
 
 /// Splits a geometry into convex pieces in its own frame: one per connected component of a

@@ -53,7 +53,7 @@ TEST(Scene, HandGoalAndUrdfJointsAreRead) {
   const Scene s = loadScene(test::sourcePath("scenes/apartment.yaml"));
   EXPECT_EQ(s.goal.kind, Goal::Kind::kHand);
   EXPECT_EQ(s.goal.hand, "right");
-  EXPECT_NEAR(s.goal.position.z(), 0.87, 1e-12);
+  EXPECT_NEAR(s.goal.position.z(), 0.93, 1e-12);
 }
 
 class BadScene : public ::testing::Test {

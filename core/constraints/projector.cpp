@@ -1,0 +1,154 @@
+#include "core/constraints/projector.h"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+
+#include "core/model/configuration.h"
+#include "core/model/kinematics.h"
+
+namespace glissade::constraints {
+
+Projector::Projector(model::RobotModelPtr model, std::vector<Level> levels,
+                     ProjectorOptions options)
+    : model_(std::move(model)),
+      levels_(std::move(levels)),
+      options_(options),
+      data_(*model_) {
+  int row = 0;
+  for (const Level& level : levels_) {
+    level_row_.push_back(row);
+    for (const auto& c : level.constraints) {
+      rows_.push_back(row);
+      row += c->dim();
+    }
+  }
+  level_row_.push_back(row);
+  e_.setZero(row);
+  J_.setZero(row, model_->nv);
+}
+
+double Projector::evaluate(const Eigen::VectorXd& q) {
+  model::forwardKinematics(*model_, data_, q);
+  model::centerOfMass(*model_, data_);
+  double merit = 0;
+  size_t c = 0;
+  for (size_t l = 0; l < levels_.size(); ++l) {
+    for (const auto& con : levels_[l].constraints) {
+      const int r = rows_[c++], m = con->dim();
+      con->compute(*model_, data_, q, e_.segment(r, m), J_.middleRows(r, m));
+    }
+    if (levels_[l].required)
+      merit += e_.segment(level_row_[l], level_row_[l + 1] - level_row_[l]).squaredNorm();
+  }
+  return merit;
+}
+
+double Projector::maxRequired(std::string* worst) const {
+  double best = -1;
+  size_t c = 0;
+  for (const Level& level : levels_) {
+    for (const auto& con : level.constraints) {
+      const int r = rows_[c++];
+      if (!level.required || con->dim() == 0) continue;
+      const double v = e_.segment(r, con->dim()).cwiseAbs().maxCoeff();
+      if (v > best) {
+        best = v;
+        if (worst) *worst = con->name();
+      }
+    }
+  }
+  return std::max(best, 0.0);
+}
+
+void Projector::step(const std::vector<bool>& frozen, Eigen::VectorXd& dv) {
+  const int nv = model_->nv;
+  Eigen::MatrixXd N = Eigen::MatrixXd::Identity(nv, nv);
+  for (int i = 0; i < nv; ++i)
+    if (frozen[i]) N(i, i) = 0;
+  dv.setZero(nv);
+  const double lambda2 = options_.damping * options_.damping;
+  for (size_t l = 0; l < levels_.size(); ++l) {
+    const int r0 = level_row_[l], m = level_row_[l + 1] - r0;
+    if (m == 0) continue;
+    const auto J = J_.middleRows(r0, m);
+    const Eigen::MatrixXd A = J * N;
+    const Eigen::VectorXd rhs = -e_.segment(r0, m) - J * dv;
+    // The SVD of A from the eigen-decomposition of its m x m Gram matrix A A^T = U S^2 U^T
+    // (m <= 16 rows here, far cheaper than an SVD of the m x nv matrix): V_i = A^T U_i / s_i.
+    gram_.compute(A * A.transpose());
+    const Eigen::VectorXd s2 = gram_.eigenvalues().cwiseMax(0.0);
+    const double cut = 1e-12 * std::max(1.0, s2.maxCoeff());
+    const Eigen::VectorXd ur = gram_.eigenvectors().transpose() * rhs;
+    for (int i = 0; i < m; ++i) {
+      // Damped pseudo-inverse: x = sum_i V_i s_i / (s_i^2 + lambda^2) U_i^T rhs.
+      const Eigen::VectorXd vi = A.transpose() * gram_.eigenvectors().col(i);  // s_i V_i
+      dv += vi * (ur[i] / (s2[i] + lambda2));
+      // A's rows lie in N's range, so removing V_i keeps N a projector (Siciliano and Slotine).
+      if (s2[i] > cut) N.noalias() -= vi * (vi.transpose() / s2[i]);
+    }
+  }
+}
+
+ProjectionResult Projector::project(Eigen::VectorXd& q) {
+  const model::RobotModel& m = *model_;
+  model::clampToLimits(m, q);
+  ProjectionResult res;
+  double merit = evaluate(q);
+  res.residual = maxRequired(nullptr);
+  std::vector<bool> frozen(m.nv, false);
+  Eigen::VectorXd dv;
+  while (res.residual > options_.tolerance && res.iterations < options_.max_iterations) {
+    ++res.iterations;
+    // Freeze joints at a limit that the step would push outward, then solve again.
+    std::fill(frozen.begin(), frozen.end(), false);
+    for (int pass = 0; pass < 3; ++pass) {
+      step(frozen, dv);
+      bool changed = false;
+      for (const auto& link : m.links) {
+        if (link.idx_v < 0 || link.joint_type == model::JointType::FreeFlyer) continue;
+        const double x = q[link.idx_q], d = dv[link.idx_v];
+        if (frozen[link.idx_v]) continue;
+        if ((x <= m.lower[link.idx_q] + 1e-12 && d < 0) ||
+            (x >= m.upper[link.idx_q] - 1e-12 && d > 0)) {
+          frozen[link.idx_v] = true;
+          changed = true;
+        }
+      }
+      if (!changed) break;
+    }
+    double alpha = 1;
+    bool accepted = false;
+    Eigen::VectorXd trial;
+    for (int b = 0; b <= options_.max_backtracks; ++b, alpha *= 0.5) {
+      trial = model::integrate(m, q, alpha * dv);
+      model::clampToLimits(m, trial);
+      const double tm = evaluate(trial);
+      if (tm < merit * (1 - 1e-4 * alpha)) {
+        q = trial;
+        merit = tm;
+        accepted = true;
+        break;
+      }
+    }
+    if (!accepted) {
+      evaluate(q);  // restore e_ at q
+      break;
+    }
+    res.residual = maxRequired(nullptr);
+  }
+  res.residual = maxRequired(&res.worst);
+  res.success = res.residual <= options_.tolerance;
+  return res;
+}
+
+double Projector::residual(const Eigen::VectorXd& q, std::string* worst) {
+  evaluate(q);
+  return maxRequired(worst);
+}
+
+Eigen::VectorXd Projector::errors(const Eigen::VectorXd& q) {
+  evaluate(q);
+  return e_;
+}
+
+}  // namespace glissade::constraints

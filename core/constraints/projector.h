@@ -1,0 +1,70 @@
+#pragma once
+#include <Eigen/Core>
+#include <Eigen/Eigenvalues>
+#include <string>
+#include <vector>
+
+#include "core/constraints/constraint.h"
+
+namespace glissade::constraints {
+
+/// One priority level of the projector.
+struct Level {
+  std::vector<ConstraintPtr> constraints;
+  /// Required levels must reach the tolerance; a soft level (a posture task) is only followed
+  /// in the null space of the levels above and never decides success.
+  bool required = true;
+};
+
+struct ProjectorOptions {
+  double tolerance = 1e-6;  ///< success: max |e| over required levels below this
+  int max_iterations = 40;
+  double damping = 1e-6;   ///< Tikhonov damping of each level's pseudo-inverse
+  int max_backtracks = 8;  ///< line search halvings
+};
+
+struct ProjectionResult {
+  bool success = false;
+  int iterations = 0;
+  double residual = 0;  ///< max |e| over required levels at the returned configuration
+  std::string worst;    ///< name of the constraint holding that residual
+};
+
+/// Hierarchical Newton-Raphson: each iteration solves every level in the null space of the levels
+/// above (Siciliano and Slotine 1991) with damped pseudo-inverses (singular values of each
+/// level's Gram matrix), then backtracks on
+/// the squared residual of the required levels. Joints stay within limits: a joint at a limit that
+/// the step pushes outward is frozen for that step. Holds scratch data: one per thread.
+class Projector {
+ public:
+  Projector(model::RobotModelPtr model, std::vector<Level> levels, ProjectorOptions options = {});
+
+  /// Projects q in place (q stays within limits whatever the outcome).
+  ProjectionResult project(Eigen::VectorXd& q);
+  /// Max |e| over required levels at q, and the constraint holding it.
+  double residual(const Eigen::VectorXd& q, std::string* worst = nullptr);
+  /// Residual vector of every constraint of every level at q, in order (for reports).
+  Eigen::VectorXd errors(const Eigen::VectorXd& q);
+
+  const std::vector<Level>& levels() const { return levels_; }
+  const ProjectorOptions& options() const { return options_; }
+  const model::RobotModel& model() const { return *model_; }
+
+ private:
+  // Fills e_ and J_ at q; returns the required levels' squared residual.
+  double evaluate(const Eigen::VectorXd& q);
+  double maxRequired(std::string* worst) const;
+  void step(const std::vector<bool>& frozen, Eigen::VectorXd& dv);
+
+  model::RobotModelPtr model_;
+  std::vector<Level> levels_;
+  ProjectorOptions options_;
+  model::RobotData data_;
+  std::vector<int> level_row_;  // first row of each level in e_ (size levels + 1)
+  std::vector<int> rows_;       // first row of each constraint, flattened over levels
+  Eigen::VectorXd e_;
+  Eigen::MatrixXd J_;
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> gram_;
+};
+
+}  // namespace glissade::constraints

@@ -1,0 +1,125 @@
+#include "core/planning/goals.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "core/constraints/stability.h"
+#include "core/model/configuration.h"
+#include "core/planning/sliding_planner.h"
+
+namespace glissade::planning {
+
+namespace {
+
+using scene::Goal;
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s.precision(3);
+  s << v;
+  return s.str();
+}
+
+// The reference posture at a base pose: position x-y and yaw replaced, tilt and height kept.
+Eigen::VectorXd atBase(const Eigen::VectorXd& reference, double x, double y, double yaw) {
+  Eigen::VectorXd q = reference;
+  const Eigen::Quaterniond r(reference[6], reference[3], reference[4], reference[5]);
+  const double ryaw = std::atan2(r.toRotationMatrix()(1, 0), r.toRotationMatrix()(0, 0));
+  const Eigen::Quaterniond qy(Eigen::AngleAxisd(yaw - ryaw, Eigen::Vector3d::UnitZ()) * r);
+  q[0] = x;
+  q[1] = y;
+  q.segment<4>(3) << qy.x(), qy.y(), qy.z(), qy.w();
+  return q;
+}
+
+GoalSet single(Manifold& mf, Eigen::VectorXd q, const std::string& what) {
+  GoalSet out;
+  const auto res = mf.projector().project(q);
+  if (!res.success) {
+    out.message = what + " is not statically stable: " + res.worst + " residual " +
+                  fmt(res.residual) + " after projection";
+    return out;
+  }
+  if (const auto c = mf.contacts(q); !c.empty()) {
+    out.message = what + " is in collision: " + describeContacts(c);
+    return out;
+  }
+  out.ok = true;
+  out.configurations.push_back(q);
+  return out;
+}
+
+GoalSet handGoals(const scene::Scene& sc, const Eigen::VectorXd& start, Manifold& mf, int count,
+                  int attempts, double spread, std::mt19937_64& rng, const Termination& stop) {
+  const model::RobotModel& m = mf.robot();
+  const Goal& g = sc.goal;
+  GoalSet out;
+  const int hand = m.handIndex(g.hand);
+  std::optional<Eigen::Matrix3d> rot;
+  if (g.rpy)
+    rot = (Eigen::AngleAxisd((*g.rpy)[2], Eigen::Vector3d::UnitZ()) *
+           Eigen::AngleAxisd((*g.rpy)[1], Eigen::Vector3d::UnitY()) *
+           Eigen::AngleAxisd((*g.rpy)[0], Eigen::Vector3d::UnitX()))
+              .toRotationMatrix();
+  std::vector<constraints::Level> levels = mf.projector().levels();
+  levels.push_back({constraints::handTask(m, hand, g.position, rot), true});
+  Manifold reach(mf.collisionModel(), levels, mf.options());
+  std::uniform_real_distribution<double> u(-1, 1);
+  double best = std::numeric_limits<double>::infinity();
+  std::string best_name, last_contact;
+  int reached = 0;
+  for (int i = 0; i < attempts && static_cast<int>(out.configurations.size()) < count; ++i) {
+    if (stop()) break;
+    // Stand 0.25-0.6 m from the target, roughly facing it; the projection settles the rest.
+    const double dir = M_PI * u(rng), r = 0.425 + 0.175 * u(rng);
+    const double x = g.position.x() - r * std::cos(dir), y = g.position.y() - r * std::sin(dir);
+    Eigen::VectorXd q = atBase(start, x, y, dir + 0.6 * u(rng));
+    for (const auto& link : m.links) {
+      if (link.idx_q < 0 || link.joint_type == model::JointType::FreeFlyer) continue;
+      q[link.idx_q] += spread * 0.5 * (m.upper[link.idx_q] - m.lower[link.idx_q]) * u(rng);
+    }
+    model::clampToLimits(m, q);
+    const auto res = reach.projector().project(q);
+    if (res.residual < best) {
+      best = res.residual;
+      best_name = res.worst;
+    }
+    if (!res.success) continue;
+    ++reached;
+    if (const auto c = reach.contacts(q); !c.empty()) {
+      last_contact = describeContacts(c);
+      continue;
+    }
+    bool diverse = true;
+    for (const auto& o : out.configurations) diverse = diverse && model::distance(m, o, q) > 0.3;
+    if (diverse) out.configurations.push_back(q);
+  }
+  out.ok = !out.configurations.empty();
+  const std::string target = "hand target (" + fmt(g.position.x()) + ", " + fmt(g.position.y()) +
+                             ", " + fmt(g.position.z()) + ") for hand '" + g.hand + "'";
+  if (out.ok) return out;
+  if (reached == 0)
+    out.message = target + " out of reach: best residual " + fmt(best) + " (" + best_name + ")";
+  else
+    out.message = target + ": all " + std::to_string(reached) +
+                  " stable configurations reaching it collide (last: " + last_contact + ")";
+  return out;
+}
+
+}  // namespace
+
+GoalSet makeGoals(const scene::Scene& sc, const Eigen::VectorXd& start, Manifold& mf, int count,
+                  int attempts, double spread, std::mt19937_64& rng, const Termination& stop) {
+  switch (sc.goal.kind) {
+    case Goal::Kind::kBase:
+      return single(mf, atBase(start, sc.goal.base.x, sc.goal.base.y, sc.goal.base.yaw),
+                    "goal pose");
+    case Goal::Kind::kConfiguration:
+      return single(mf, sc.goal.configuration, "goal configuration");
+    case Goal::Kind::kHand:
+      return handGoals(sc, start, mf, count, attempts, spread, rng, stop);
+  }
+  return {};
+}
+
+}  // namespace glissade::planning

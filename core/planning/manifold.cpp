@@ -1,0 +1,91 @@
+#include "core/planning/manifold.h"
+
+#include "core/model/configuration.h"
+#include "core/model/kinematics.h"
+
+namespace glissade::planning {
+
+Manifold::Manifold(const collision::CollisionModel& cm, std::vector<constraints::Level> levels,
+                   ManifoldOptions options)
+    : cm_(cm),
+      options_(options),
+      projector_(cm.robotPtr(), std::move(levels), {options.tolerance}),
+      rdata_(cm.robot()),
+      cdata_(cm) {}
+
+bool Manifold::project(Eigen::VectorXd& q) {
+  ++stats_.projections;
+  const bool ok = projector_.project(q).success;
+  if (!ok) ++stats_.projection_failures;
+  return ok;
+}
+
+bool Manifold::valid(const Eigen::VectorXd& q) {
+  ++stats_.state_checks;
+  if (!model::withinLimits(robot(), q, 1e-9)) return false;
+  model::forwardKinematics(robot(), rdata_, q);
+  collision::updatePlacements(cm_, rdata_, cdata_);
+  return !collision::inCollision(cm_, cdata_);
+}
+
+std::vector<collision::Contact> Manifold::contacts(const Eigen::VectorXd& q) {
+  model::forwardKinematics(robot(), rdata_, q);
+  collision::updatePlacements(cm_, rdata_, cdata_);
+  std::vector<collision::Contact> out;
+  collision::inCollision(cm_, cdata_, &out);
+  return out;
+}
+
+collision::Contact Manifold::clearance(const Eigen::VectorXd& q) {
+  model::forwardKinematics(robot(), rdata_, q);
+  collision::updatePlacements(cm_, rdata_, cdata_);
+  return collision::minimumDistance(cm_, cdata_);
+}
+
+bool Manifold::walk(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double max_length,
+                    std::vector<Eigen::VectorXd>& chain) {
+  const model::RobotModel& m = robot();
+  const double h = options_.step;
+  chain.assign(1, a);
+  double length = 0;
+  double d = model::distance(m, a, b);
+  // The projection must make progress: a bounded number of steps per unit of distance.
+  const int max_steps = static_cast<int>(4 * d / h) + 4;
+  for (int i = 0; i < max_steps; ++i) {
+    if (d <= h) {
+      if (length + d > max_length) return false;
+      chain.push_back(b);
+      return true;
+    }
+    if (length + h > max_length) return false;
+    Eigen::VectorXd x = model::interpolate(m, chain.back(), b, h / d);
+    if (!project(x)) return false;
+    const double moved = model::distance(m, chain.back(), x);
+    const double dn = model::distance(m, x, b);
+    if (moved > options_.jump * h || dn >= d - 0.1 * h) return false;  // jump or no progress
+    length += moved;
+    d = dn;
+    chain.push_back(std::move(x));
+  }
+  return false;
+}
+
+collision::SegmentCheckResult Manifold::checkSegment(const Eigen::VectorXd& a,
+                                                     const Eigen::VectorXd& b) {
+  ++stats_.segment_checks;
+  collision::SegmentCheckOptions opt;
+  opt.margin = options_.margin;
+  auto res = collision::checkSegment(cm_, rdata_, cdata_, a, b, opt);
+  stats_.segment_steps += res.steps;
+  return res;
+}
+
+bool Manifold::certify(const std::vector<Eigen::VectorXd>& chain) {
+  for (size_t i = 0; i + 1 < chain.size(); ++i) {
+    if (!model::withinLimits(robot(), chain[i + 1], 1e-9)) return false;
+    if (!checkSegment(chain[i], chain[i + 1]).free) return false;
+  }
+  return true;
+}
+
+}  // namespace glissade::planning

@@ -1,0 +1,68 @@
+#pragma once
+#include <Eigen/Core>
+#include <vector>
+
+#include "core/collision/collision_data.h"
+#include "core/collision/segment_check.h"
+#include "core/constraints/projector.h"
+
+namespace glissade::planning {
+
+struct ManifoldOptions {
+  double step = 0.1;     ///< local-path resolution: configuration distance between projections
+  double jump = 2.0;     ///< a projection moving more than jump * step is a jump: rejected
+  double margin = 1e-3;  ///< clearance certified along every segment (m)
+  double tolerance = 1e-6;
+};
+
+/// Counters of the work done (summed over a run).
+struct ManifoldStats {
+  long samples = 0;  ///< configurations drawn by the sampler
+  long projections = 0;
+  long projection_failures = 0;
+  long segment_checks = 0;
+  long segment_steps = 0;  ///< configurations evaluated by the certified checks
+  long state_checks = 0;
+};
+
+/// The statically stable, collision-free configuration space of stage 1, for one thread: the
+/// projector onto the constraints, local paths on the manifold and their certification.
+class Manifold {
+ public:
+  Manifold(const collision::CollisionModel& cm, std::vector<constraints::Level> levels,
+           ManifoldOptions options = {});
+
+  const model::RobotModel& robot() const { return cm_.robot(); }
+  const collision::CollisionModel& collisionModel() const { return cm_; }
+  const ManifoldOptions& options() const { return options_; }
+  constraints::Projector& projector() { return projector_; }
+  ManifoldStats& stats() { return stats_; }
+
+  /// Projects q in place; true on success.
+  bool project(Eigen::VectorXd& q);
+  /// Joint limits and no collision (exact FCL test at this configuration).
+  bool valid(const Eigen::VectorXd& q);
+  /// Every colliding pair at q.
+  std::vector<collision::Contact> contacts(const Eigen::VectorXd& q);
+  /// Smallest distance at q with its pair.
+  collision::Contact clearance(const Eigen::VectorXd& q);
+  /// Local path on the manifold from a toward b: repeated interpolate-then-project steps of
+  /// `step`, rejecting jumps and steps that do not get closer. Stops after max_length; chain gets
+  /// a, the projected configurations and, when reached, b. Returns true when b was reached.
+  bool walk(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double max_length,
+            std::vector<Eigen::VectorXd>& chain);
+  /// Certifies every segment of the chain collision-free (conservative advancement).
+  bool certify(const std::vector<Eigen::VectorXd>& chain);
+  /// Certified segment check with the blocking pair.
+  collision::SegmentCheckResult checkSegment(const Eigen::VectorXd& a, const Eigen::VectorXd& b);
+
+ private:
+  const collision::CollisionModel& cm_;
+  ManifoldOptions options_;
+  constraints::Projector projector_;
+  model::RobotData rdata_;
+  collision::CollisionData cdata_;
+  ManifoldStats stats_;
+};
+
+}  // namespace glissade::planning

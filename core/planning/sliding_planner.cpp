@@ -1,0 +1,201 @@
+#include "core/planning/sliding_planner.h"
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/goals/GoalStates.h>
+#include <ompl/datastructures/NearestNeighborsLinear.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/Console.h>
+
+#include <chrono>
+#include <sstream>
+
+#include "core/constraints/stability.h"
+#include "core/model/configuration.h"
+#include "core/planning/goals.h"
+#include "core/planning/ompl_space.h"
+#include "core/planning/shortcut.h"
+
+namespace glissade::planning {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+const char* statusName(Status s) {
+  switch (s) {
+    case Status::kSolved: return "solved";
+    case Status::kTimeout: return "timeout";
+    case Status::kCancelled: return "cancelled";
+    case Status::kInvalidStart: return "invalid_start";
+    case Status::kInvalidGoal: return "invalid_goal";
+    case Status::kFailed: return "failed";
+  }
+  return "failed";
+}
+
+std::string describeContacts(const std::vector<collision::Contact>& contacts) {
+  std::string out;
+  for (size_t i = 0; i < contacts.size() && i < 4; ++i)
+    out += (i ? ", " : "") + contacts[i].first + " - " + contacts[i].second;
+  if (contacts.size() > 4) out += " and " + std::to_string(contacts.size() - 4) + " more";
+  return out;
+}
+
+namespace {
+
+double since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s.precision(3);
+  s << v;
+  return s.str();
+}
+
+// The start must lie on the manifold it defines: soles flat, CoM over the support centre,
+// waist vertical. A start within 5 cm of it is projected; farther is an error.
+bool checkStart(Manifold& mf, Eigen::VectorXd& q, std::string& why) {
+  const model::RobotModel& m = mf.robot();
+  if (!model::withinLimits(m, q, 1e-6)) {
+    for (const auto& l : m.links)
+      if (l.idx_q >= 0 && l.joint_type != model::JointType::FreeFlyer &&
+          (q[l.idx_q] < m.lower[l.idx_q] - 1e-6 || q[l.idx_q] > m.upper[l.idx_q] + 1e-6))
+        why = "start: joint " + m.q_names[l.idx_q] + " = " + fmt(q[l.idx_q]) +
+              " outside its limits [" + fmt(m.lower[l.idx_q]) + ", " + fmt(m.upper[l.idx_q]) + "]";
+    return false;
+  }
+  std::string worst;
+  const double r = mf.projector().residual(q, &worst);
+  if (r > mf.options().tolerance) {
+    Eigen::VectorXd p = q;
+    if (!mf.project(p) || model::distance(m, p, q) > 0.05) {
+      why = "start is not statically stable: " + worst + " residual " + fmt(r);
+      return false;
+    }
+    q = p;
+  }
+  if (const auto c = mf.contacts(q); !c.empty()) {
+    why = "start is in collision: " + describeContacts(c);
+    return false;
+  }
+  return true;
+}
+
+// Dense path through the RRT's waypoints: the certified chains recorded while planning.
+bool densify(const ConfigurationSpace& cs, const std::vector<Eigen::VectorXd>& waypoints,
+             std::vector<Eigen::VectorXd>& dense) {
+  dense.assign(1, waypoints.front());
+  std::vector<Eigen::VectorXd> chain;
+  for (size_t i = 0; i + 1 < waypoints.size(); ++i) {
+    if (!cs.storedChain(waypoints[i], waypoints[i + 1], chain) &&
+        !(cs.manifold().walk(waypoints[i], waypoints[i + 1],
+                             std::numeric_limits<double>::infinity(), chain) &&
+          cs.manifold().certify(chain)))
+      return false;
+    dense.insert(dense.end(), chain.begin() + 1, chain.end());
+  }
+  return true;
+}
+
+}  // namespace
+
+SlidingResult planSliding(const scene::Scene& sc, const collision::CollisionModel& cm,
+                          const SlidingOptions& options, const Termination& stop) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const model::RobotModel& m = cm.robot();
+  SlidingResult res;
+  res.start = sc.start_configuration;
+  ManifoldOptions mo = options.manifold;
+  mo.margin = sc.planner.margin;
+  Manifold mf(cm, {{constraints::staticStability(m, res.start), true}}, mo);
+  auto finish = [&](Status s, std::string message) {
+    res.status = s;
+    res.message = std::move(message);
+    res.stats.work = mf.stats();
+    res.seconds = since(t0);
+    return res;
+  };
+  std::string why;
+  if (!checkStart(mf, res.start, why)) return finish(Status::kInvalidStart, why);
+
+  std::mt19937_64 rng(sc.planner.seed);
+  GoalSet goals = makeGoals(sc, res.start, mf, options.hand_goals, options.hand_goal_attempts,
+                            options.joint_spread, rng, stop);
+  if (!goals.ok) {
+    if (stop()) return finish(stop.cancelled() ? Status::kCancelled : Status::kTimeout,
+                              "stopped while generating goal configurations");
+    return finish(Status::kInvalidGoal, goals.message);
+  }
+  res.goals = goals.configurations;
+  res.stats.goals = static_cast<int>(res.goals.size());
+
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  SamplingRegion region;
+  region.lo = sc.planner.bounds_lo;
+  region.hi = sc.planner.bounds_hi;
+  region.reference = res.start;
+  region.joint_spread = options.joint_spread;
+  auto space = std::make_shared<ConfigurationSpace>(mf, region, sc.planner.seed);
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  si->setStateValidityChecker(std::make_shared<ValidityChecker>(si, mf));
+  si->setMotionValidator(std::make_shared<CertifiedMotionValidator>(si));
+  si->setup();
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  ob::ScopedState<> s(space);
+  space->vec(s.get()) = res.start;
+  pdef->addStartState(s);
+  auto goal = std::make_shared<ob::GoalStates>(si);
+  for (const auto& g : res.goals) {
+    ob::ScopedState<> gs(space);
+    space->vec(gs.get()) = g;
+    goal->addState(gs);
+  }
+  pdef->setGoal(goal);
+  auto rrt = std::make_shared<og::RRTConnect>(si);
+  rrt->setRange(options.range);
+  // Exact and deterministic: OMPL's GNAT draws pivots from a process-wide seed.
+  rrt->setNearestNeighbors<ompl::NearestNeighborsLinear>();
+  rrt->setProblemDefinition(pdef);
+  rrt->setup();
+  const ob::PlannerStatus ps = rrt->solve(ob::PlannerTerminationCondition([&] { return stop(); }));
+  res.stats.rrt_seconds = since(t0);
+  ob::PlannerData data(si);
+  rrt->getPlannerData(data);
+  for (unsigned i = 0; i < data.numVertices(); ++i)
+    (data.getVertex(i).getTag() == 1 ? res.stats.start_tree : res.stats.goal_tree)++;
+  if (ps != ob::PlannerStatus::EXACT_SOLUTION) {
+    if (stop.cancelled()) return finish(Status::kCancelled, "cancelled during the RRT search");
+    return finish(stop.timedOut() ? Status::kTimeout : Status::kFailed,
+                  "no sliding path found (" + std::to_string(data.numVertices()) +
+                      " tree nodes, " + std::to_string(mf.stats().samples) + " samples)");
+  }
+  auto& sol = *pdef->getSolutionPath()->as<og::PathGeometric>();
+  std::vector<Eigen::VectorXd> waypoints;
+  for (const ob::State* st : sol.getStates()) waypoints.emplace_back(space->vec(st));
+  res.stats.waypoints = static_cast<int>(waypoints.size());
+  std::vector<Eigen::VectorXd> dense;
+  if (!densify(*space, waypoints, dense))
+    return finish(Status::kFailed, "internal: a solution edge could not be re-certified");
+
+  const auto t1 = std::chrono::steady_clock::now();
+  res.stats.shortcuts = shortcutPath(mf, dense, options.shortcut_attempts, rng, stop);
+  res.stats.shortcut_seconds = since(t1);
+
+  res.path.configurations = std::move(dense);
+  computeParameter(m, res.path);
+  res.min_clearance.distance = std::numeric_limits<double>::infinity();
+  for (const auto& q : res.path.configurations) {
+    res.path.residuals.push_back(mf.projector().residual(q));
+    res.max_residual = std::max(res.max_residual, res.path.residuals.back());
+    const auto c = mf.clearance(q);
+    if (c.distance < res.min_clearance.distance) res.min_clearance = c;
+  }
+  return finish(Status::kSolved, "sliding path found: " + std::to_string(res.path.size()) +
+                                     " configurations, length " + fmt(res.path.length()));
+}
+
+}  // namespace glissade::planning

@@ -1,0 +1,57 @@
+#pragma once
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "core/planning/manifold.h"
+#include "core/planning/sliding_path.h"
+#include "core/planning/termination.h"
+#include "core/scene/scene.h"
+
+namespace glissade::planning {
+
+enum class Status { kSolved, kTimeout, kCancelled, kInvalidStart, kInvalidGoal, kFailed };
+/// "solved", "timeout", "cancelled", "invalid_start", "invalid_goal", "failed".
+const char* statusName(Status s);
+
+struct SlidingOptions {
+  ManifoldOptions manifold;    ///< margin is taken from the scene's planner parameters
+  double range = 0.6;          ///< RRTConnect's longest extension (configuration distance)
+  int shortcut_attempts = 60;  ///< random shortcuts tried on the solution (a count, not a time,
+                               ///< so that a seed gives one path on any machine)
+  int hand_goals = 4;          ///< goal configurations generated for a hand target
+  int hand_goal_attempts = 400;
+  double joint_spread = 0.5;   ///< sampler: upper-body joints around the start (half-range share)
+};
+
+struct SlidingStats {
+  ManifoldStats work;
+  int start_tree = 0, goal_tree = 0;  ///< RRTConnect tree sizes
+  int waypoints = 0;                  ///< states of the raw RRT solution
+  int shortcuts = 0;                  ///< shortcuts accepted
+  int goals = 0;                      ///< goal configurations planned to
+  double rrt_seconds = 0, shortcut_seconds = 0;
+};
+
+struct SlidingResult {
+  Status status = Status::kFailed;
+  std::string message;
+  SlidingPath path;
+  SlidingStats stats;
+  double seconds = 0;
+  double max_residual = 0;
+  collision::Contact min_clearance;  ///< smallest distance over the path's configurations
+  Eigen::VectorXd start;             ///< the start as planned (projected when it was close)
+  std::vector<Eigen::VectorXd> goals;
+};
+
+/// Stage 1 (Dalibard et al. 2011, section III): a statically stable, collision-free sliding path
+/// from the scene's start to its goal with OMPL's RRTConnect on the constraint manifold, every
+/// local path certified, then shortcut. Seed, margin and sampling bounds from scene.planner.
+SlidingResult planSliding(const scene::Scene& scene, const collision::CollisionModel& cm,
+                          const SlidingOptions& options, const Termination& stop);
+
+/// Names the colliding pairs: "LARM_LINK3 - chair_left, ...".
+std::string describeContacts(const std::vector<collision::Contact>& contacts);
+
+}  // namespace glissade::planning
