@@ -27,20 +27,24 @@ Projector::Projector(model::RobotModelPtr model, std::vector<Level> levels,
   J_.setZero(row, model_->nv);
 }
 
-double Projector::evaluate(const Eigen::VectorXd& q) {
+void Projector::evaluate(const Eigen::VectorXd& q) {
   model::forwardKinematics(*model_, data_, q);
   model::centerOfMass(*model_, data_);
-  double merit = 0;
   size_t c = 0;
-  for (size_t l = 0; l < levels_.size(); ++l) {
-    for (const auto& con : levels_[l].constraints) {
+  for (const Level& level : levels_)
+    for (const auto& con : level.constraints) {
       const int r = rows_[c++], m = con->dim();
       con->compute(*model_, data_, q, e_.segment(r, m), J_.middleRows(r, m));
     }
-    if (levels_[l].required)
-      merit += e_.segment(level_row_[l], level_row_[l + 1] - level_row_[l]).squaredNorm();
-  }
-  return merit;
+}
+
+double Projector::levelMax(size_t l) const {
+  const int r0 = level_row_[l], m = level_row_[l + 1] - r0;
+  return m ? e_.segment(r0, m).cwiseAbs().maxCoeff() : 0.0;
+}
+
+double Projector::levelNorm(size_t l) const {
+  return e_.segment(level_row_[l], level_row_[l + 1] - level_row_[l]).squaredNorm();
 }
 
 double Projector::maxRequired(std::string* worst) const {
@@ -60,14 +64,14 @@ double Projector::maxRequired(std::string* worst) const {
   return std::max(best, 0.0);
 }
 
-void Projector::step(const std::vector<bool>& frozen, Eigen::VectorXd& dv) {
+void Projector::step(const std::vector<bool>& frozen, size_t last, Eigen::VectorXd& dv) {
   const int nv = model_->nv;
   Eigen::MatrixXd N = Eigen::MatrixXd::Identity(nv, nv);
   for (int i = 0; i < nv; ++i)
     if (frozen[i]) N(i, i) = 0;
   dv.setZero(nv);
   const double lambda2 = options_.damping * options_.damping;
-  for (size_t l = 0; l < levels_.size(); ++l) {
+  for (size_t l = 0; l <= last && l < levels_.size(); ++l) {
     const int r0 = level_row_[l], m = level_row_[l + 1] - r0;
     if (m == 0) continue;
     const auto J = J_.middleRows(r0, m);
@@ -93,16 +97,21 @@ ProjectionResult Projector::project(Eigen::VectorXd& q) {
   const model::RobotModel& m = *model_;
   model::clampToLimits(m, q);
   ProjectionResult res;
-  double merit = evaluate(q);
+  evaluate(q);
   res.residual = maxRequired(nullptr);
+  const double tol = options_.tolerance;
   std::vector<bool> frozen(m.nv, false);
   Eigen::VectorXd dv;
   while (res.residual > options_.tolerance && res.iterations < options_.max_iterations) {
     ++res.iterations;
+    // Levels up to the first unmet required one: lower levels wait until it is met, so a far
+    // low-priority target cannot swamp the step (a cascade of Newton solves).
+    size_t k = 0;
+    while (k < levels_.size() && (!levels_[k].required || levelMax(k) <= tol)) ++k;
     // Freeze joints at a limit that the step would push outward, then solve again.
     std::fill(frozen.begin(), frozen.end(), false);
     for (int pass = 0; pass < 3; ++pass) {
-      step(frozen, dv);
+      step(frozen, k, dv);
       bool changed = false;
       for (const auto& link : m.links) {
         if (link.idx_v < 0 || link.joint_type == model::JointType::FreeFlyer) continue;
@@ -116,16 +125,23 @@ ProjectionResult Projector::project(Eigen::VectorXd& q) {
       }
       if (!changed) break;
     }
+    // Lexicographic line search: the first unmet required level must decrease while the met
+    // levels above it stay within a linearisation slack (restored by the next iteration, which
+    // then starts from them), so an infeasible low-priority task never trades away stability.
+    // The last iterations allow no slack, so the upper levels end met.
+    const double current = levelNorm(k);
+    const double slack = res.iterations + 3 > options_.max_iterations ? tol : 1e-3;
     double alpha = 1;
     bool accepted = false;
     Eigen::VectorXd trial;
     for (int b = 0; b <= options_.max_backtracks; ++b, alpha *= 0.5) {
       trial = model::integrate(m, q, alpha * dv);
       model::clampToLimits(m, trial);
-      const double tm = evaluate(trial);
-      if (tm < merit * (1 - 1e-4 * alpha)) {
+      evaluate(trial);
+      bool ok = levelNorm(k) < current * (1 - 1e-4 * alpha);
+      for (size_t l = 0; l < k && ok; ++l) ok = !levels_[l].required || levelMax(l) <= slack;
+      if (ok) {
         q = trial;
-        merit = tm;
         accepted = true;
         break;
       }

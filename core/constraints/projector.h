@@ -12,7 +12,8 @@ namespace glissade::constraints {
 struct Level {
   std::vector<ConstraintPtr> constraints;
   /// Required levels must reach the tolerance; a soft level (a posture task) is only followed
-  /// in the null space of the levels above and never decides success.
+  /// in the null space of the levels above, while a required level below it is unmet, and never
+  /// decides success.
   bool required = true;
 };
 
@@ -30,10 +31,10 @@ struct ProjectionResult {
   std::string worst;    ///< name of the constraint holding that residual
 };
 
-/// Hierarchical Newton-Raphson: each iteration solves every level in the null space of the levels
-/// above (Siciliano and Slotine 1991) with damped pseudo-inverses (singular values of each
-/// level's Gram matrix), then backtracks on
-/// the squared residual of the required levels. Joints stay within limits: a joint at a limit that
+/// Hierarchical Newton-Raphson: each iteration solves the levels down to the first unmet
+/// required one, each in the null space of the levels above (Siciliano and Slotine 1991) with damped pseudo-inverses (singular values of each
+/// level's Gram matrix), then backtracks lexicographically: the first unmet required level
+/// must decrease and the met ones above it stay met. Joints stay within limits: a joint at a limit that
 /// the step pushes outward is frozen for that step. Holds scratch data: one per thread.
 class Projector {
  public:
@@ -51,10 +52,12 @@ class Projector {
   const model::RobotModel& model() const { return *model_; }
 
  private:
-  // Fills e_ and J_ at q; returns the required levels' squared residual.
-  double evaluate(const Eigen::VectorXd& q);
+  // Fills e_ and J_ at q.
+  void evaluate(const Eigen::VectorXd& q);
+  double levelMax(size_t level) const;   // max |e| of a level
+  double levelNorm(size_t level) const;  // |e|^2 of a level
   double maxRequired(std::string* worst) const;
-  void step(const std::vector<bool>& frozen, Eigen::VectorXd& dv);
+  void step(const std::vector<bool>& frozen, size_t last, Eigen::VectorXd& dv);
 
   model::RobotModelPtr model_;
   std::vector<Level> levels_;

@@ -44,6 +44,11 @@ GoalSet single(Manifold& mf, Eigen::VectorXd q, const std::string& what) {
     out.message = what + " is in collision: " + describeContacts(c);
     return out;
   }
+  if (const auto c = mf.clearance(q); c.distance <= 2 * mf.options().margin) {
+    out.message = what + " is closer than twice the margin (" + fmt(mf.options().margin) +
+                  " m): " + c.first + " - " + c.second + " at " + fmt(c.distance) + " m";
+    return out;
+  }
   out.ok = true;
   out.configurations.push_back(q);
   return out;
@@ -88,6 +93,11 @@ GoalSet handGoals(const scene::Scene& sc, const Eigen::VectorXd& start, Manifold
     ++reached;
     if (const auto c = reach.contacts(q); !c.empty()) {
       last_contact = describeContacts(c);
+      continue;
+    }
+    // Closer than twice the margin, every certified motion out of it would fail at once.
+    if (const auto c = reach.clearance(q); c.distance <= 2 * mf.options().margin) {
+      last_contact = c.first + " - " + c.second + " within the margin";
       continue;
     }
     bool diverse = true;

@@ -82,6 +82,11 @@ bool checkStart(Manifold& mf, Eigen::VectorXd& q, std::string& why) {
     why = "start is in collision: " + describeContacts(c);
     return false;
   }
+  if (const auto c = mf.clearance(q); c.distance <= 2 * mf.options().margin) {
+    why = "start is closer than twice the margin: " + c.first + " - " + c.second + " at " +
+          fmt(c.distance) + " m";
+    return false;
+  }
   return true;
 }
 

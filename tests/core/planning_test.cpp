@@ -1,0 +1,168 @@
+#include <gtest/gtest.h>
+
+#include <atomic>
+
+#include "core/constraints/projector.h"
+#include "core/constraints/stability.h"
+#include "core/model/configuration.h"
+#include "core/model/errors.h"
+#include "core/planning/path_check.h"
+#include "core/planning/sliding_planner.h"
+#include "test_util.h"
+
+namespace glissade::planning {
+namespace {
+
+struct Problem {
+  explicit Problem(const std::string& name)
+      : scene(scene::loadScene(test::sourcePath("scenes/" + name + ".yaml"))),
+        cm(std::make_unique<collision::CollisionModel>(scene.robot, scene.obstacles)) {}
+  SlidingResult plan(double timeout = 60, const std::atomic<bool>* cancel = nullptr) const {
+    return planSliding(scene, *cm, {}, Termination(timeout, cancel));
+  }
+  scene::Scene scene;
+  std::unique_ptr<collision::CollisionModel> cm;
+};
+
+TEST(SlidingPlanner, ChairsPathIsStableCollisionFreeAndReachesTheGoal) {
+  Problem p("chairs");
+  const SlidingResult r = p.plan();
+  ASSERT_EQ(r.status, Status::kSolved) << r.message;
+  EXPECT_LE(r.max_residual, 1e-6);
+  EXPECT_GT(r.min_clearance.distance, 0);
+  EXPECT_GT(r.stats.start_tree + r.stats.goal_tree, 1);
+  const PathCheck c = checkSlidingPath(p.scene, *p.cm, r.path);
+  EXPECT_TRUE(c.ok) << c.violation;
+  const auto& end = r.path.configurations.back();
+  EXPECT_NEAR(end[0], p.scene.goal.base.x, 1e-6);
+  EXPECT_NEAR(end[1], p.scene.goal.base.y, 1e-6);
+  // Consecutive configurations are close: no jumps between projections.
+  for (size_t i = 1; i < r.path.size(); ++i)
+    EXPECT_LE(r.path.s[i] - r.path.s[i - 1], 2 * ManifoldOptions{}.step + 1e-9);
+}
+
+TEST(SlidingPlanner, HandTargetPathEndsWithTheHandOnTarget) {
+  Problem p("apartment");
+  const SlidingResult r = p.plan();
+  ASSERT_EQ(r.status, Status::kSolved) << r.message;
+  EXPECT_GE(r.stats.goals, 1);
+  const PathCheck c = checkSlidingPath(p.scene, *p.cm, r.path);
+  EXPECT_TRUE(c.ok) << c.violation;
+}
+
+TEST(SlidingPlanner, SameSeedSamePathOtherSeedOtherPath) {
+  Problem p("chairs");
+  p.scene.planner.seed = 4;
+  const SlidingResult a = p.plan(), b = p.plan();
+  ASSERT_EQ(a.status, Status::kSolved);
+  ASSERT_EQ(a.path.size(), b.path.size());
+  for (size_t i = 0; i < a.path.size(); ++i)
+    EXPECT_EQ(a.path.configurations[i], b.path.configurations[i]);
+  p.scene.planner.seed = 5;
+  const SlidingResult c = p.plan();
+  ASSERT_EQ(c.status, Status::kSolved);
+  EXPECT_TRUE(c.path.size() != a.path.size() ||
+              c.path.configurations[1] != a.path.configurations[1]);
+}
+
+TEST(SlidingPlanner, GoalInCollisionNamesThePair) {
+  Problem p("chairs");
+  p.scene.goal.base = {0.0, 0.55, 0.0};  // inside the left chair
+  const SlidingResult r = p.plan();
+  EXPECT_EQ(r.status, Status::kInvalidGoal);
+  EXPECT_NE(r.message.find("collision"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("chair"), std::string::npos) << r.message;
+}
+
+TEST(SlidingPlanner, StartInCollisionNamesThePair) {
+  Problem p("cluttered");
+  p.scene.start_configuration = p.scene.robot->halfSittingAt(-0.6, 0, 0);  // head in the bar
+  const SlidingResult r = p.plan();
+  EXPECT_EQ(r.status, Status::kInvalidStart);
+  EXPECT_NE(r.message.find("head_bar"), std::string::npos) << r.message;
+}
+
+TEST(SlidingPlanner, UnstableStartNamesTheConstraint) {
+  Problem p("chairs");
+  p.scene.start_configuration[2] += 0.2;  // floating 20 cm above the floor
+  const SlidingResult r = p.plan();
+  EXPECT_EQ(r.status, Status::kInvalidStart);
+  EXPECT_NE(r.message.find("sole on floor"), std::string::npos) << r.message;
+}
+
+TEST(SlidingPlanner, UnreachableHandTargetReportsTheBestResidual) {
+  Problem p("apartment");
+  p.scene.goal.position = {1.45, 0.6, 2.5};  // 2.5 m up
+  const SlidingResult r = p.plan();
+  EXPECT_EQ(r.status, Status::kInvalidGoal);
+  EXPECT_NE(r.message.find("out of reach"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("best residual"), std::string::npos) << r.message;
+}
+
+TEST(SlidingPlanner, TimeoutAndCancelStopTheSearch) {
+  Problem p("cluttered");
+  const SlidingResult t = p.plan(0.05);
+  EXPECT_EQ(t.status, Status::kTimeout) << t.message;
+  EXPECT_GT(t.stats.work.samples + t.stats.work.projections, 0);
+  std::atomic<bool> cancel{true};
+  const SlidingResult c = p.plan(60, &cancel);
+  EXPECT_EQ(c.status, Status::kCancelled) << c.message;
+}
+
+TEST(PathCheck, FindsCollisionsAndConstraintViolations) {
+  Problem p("cluttered");
+  const model::RobotModel& m = *p.scene.robot;
+  // Straight from start to goal, both projected onto the manifold: the head hits the bar.
+  constraints::Projector proj(p.scene.robot,
+                              {{constraints::staticStability(m, p.scene.start_configuration)}});
+  Eigen::VectorXd a = p.scene.start_configuration, b = m.halfSittingAt(2.0, 0, 0);
+  ASSERT_TRUE(proj.project(a).success && proj.project(b).success);
+  SlidingPath straight;
+  straight.configurations = {a, b};
+  computeParameter(m, straight);
+  const PathCheck c = checkSlidingPath(p.scene, *p.cm, straight);
+  EXPECT_FALSE(c.ok);
+  EXPECT_NE(c.violation.find("collision"), std::string::npos) << c.violation;
+  EXPECT_NE(c.violation.find("head_bar"), std::string::npos) << c.violation;
+  EXPECT_GT(c.at, 0.5);
+  EXPECT_LT(c.at, 1.5);  // the bar is 0.9 m from the start
+  // A configuration lifted by 1 cm breaks the sole constraint.
+  const SlidingResult r = Problem("chairs").plan();
+  ASSERT_EQ(r.status, Status::kSolved);
+  Problem chairs("chairs");
+  SlidingPath lifted = r.path;
+  lifted.configurations[lifted.size() / 2][2] += 0.01;
+  const PathCheck l = checkSlidingPath(chairs.scene, *chairs.cm, lifted);
+  EXPECT_FALSE(l.ok);
+  EXPECT_NE(l.violation.find("sole on floor"), std::string::npos) << l.violation;
+}
+
+TEST(SlidingPath, CsvRoundTrip) {
+  Problem p("chairs");
+  const model::RobotModel& m = *p.scene.robot;
+  SlidingPath path;
+  path.configurations = {p.scene.start_configuration, m.halfSittingAt(0.1, 0.02, 0.3)};
+  computeParameter(m, path);
+  const std::string file =
+      test::writeFile(test::tempDir("csv") + "/p.csv", slidingPathCsv(m, path));
+  const SlidingPath back = readSlidingPathCsv(m, file);
+  ASSERT_EQ(back.size(), 2u);
+  for (size_t i = 0; i < 2; ++i)
+    EXPECT_LT((back.configurations[i] - path.configurations[i]).cwiseAbs().maxCoeff(), 1e-10);
+  EXPECT_NEAR(back.length(), path.length(), 1e-10);
+  const std::string bad = test::writeFile(test::tempDir("csv") + "/bad.csv", "s,root_x\n0,1\n");
+  EXPECT_THROW(
+      {
+        try {
+          readSlidingPathCsv(m, bad);
+        } catch (const LoadError& e) {
+          EXPECT_NE(std::string(e.what()).find("missing configuration column"),
+                    std::string::npos);
+          throw;
+        }
+      },
+      LoadError);
+}
+
+}  // namespace
+}  // namespace glissade::planning
