@@ -5,5 +5,4 @@ cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 cmake --preset release >/dev/null
 cmake --build build --parallel "$(nproc)"
-mkdir -p out
-./build/app/cli/glissade-cli check-scene scenes/chairs.yaml --out out/check-scene.json
+./build/app/cli/glissade-cli plan scenes/chairs.yaml --stage sliding --out out/plan

@@ -49,10 +49,14 @@ int run(const BenchArgs& a) {
     }
     const double mean = std::accumulate(times.begin(), times.end(), 0.0) / times.size();
     const auto [mn, mx] = std::minmax_element(times.begin(), times.end());
-    nlohmann::json j{{"scene", s.name},       {"trials", a.trials},
-                     {"successes", solved},   {"mean_seconds", mean},
-                     {"median_seconds", median(times)}, {"min_seconds", *mn},
-                     {"max_seconds", *mx},    {"median_path_length", median(lengths)}};
+    nlohmann::json j{{"scene", s.name},
+                     {"trials", a.trials},
+                     {"successes", solved},
+                     {"mean_seconds", mean},
+                     {"median_seconds", median(times)},
+                     {"min_seconds", *mn},
+                     {"max_seconds", *mx},
+                     {"median_path_length", median(lengths)}};
     out.push_back(j);
     if (!a.json)
       std::printf("%-12s %4d/%-4d %8.3f %8.3f %8.3f %8.3f %10.3f\n", s.name.c_str(), solved,

@@ -20,7 +20,8 @@ struct PlanArgs {
 
 int run(const PlanArgs& a) {
   if (a.stage != "sliding")
-    throw std::runtime_error("--stage " + a.stage + ": expected 'sliding' (stage 2 is not built yet)");
+    throw std::runtime_error("--stage " + a.stage +
+                             ": expected 'sliding' (stage 2 is not built yet)");
   scene::Scene s = scene::loadScene(a.scene);
   if (a.seed) s.planner.seed = *a.seed;
   if (a.timeout) s.planner.timeout = *a.timeout;
@@ -30,8 +31,11 @@ int run(const PlanArgs& a) {
   std::filesystem::create_directories(a.out);
   const nlohmann::json report = planning::slidingReport(r, s.planner.seed);
   writeFileAtomic(a.out + "/report.json", report.dump(2) + "\n");
+  const std::string csv = a.out + "/sliding_path.csv";
   if (r.status == planning::Status::kSolved)
-    writeFileAtomic(a.out + "/sliding_path.csv", planning::slidingPathCsv(*s.robot, r.path));
+    writeFileAtomic(csv, planning::slidingPathCsv(*s.robot, r.path));
+  else
+    std::filesystem::remove(csv);  // a path from an earlier run would not match this report
   if (a.json) {
     printJson(report);
   } else {

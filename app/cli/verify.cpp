@@ -20,12 +20,9 @@ int run(const std::string& scene_path, const std::string& file, bool json) {
   const planning::PathCheck c = planning::checkSlidingPath(s, cm, path);
   const double seconds = now() - t0;
   if (json) {
-    nlohmann::json j{{"ok", c.ok},
-                     {"kind", "sliding_path"},
-                     {"rows", path.size()},
-                     {"samples", c.samples},
-                     {"max_residual", c.max_residual},
-                     {"seconds", seconds}};
+    nlohmann::json j{
+        {"ok", c.ok},           {"kind", "sliding_path"},         {"rows", path.size()},
+        {"samples", c.samples}, {"max_residual", c.max_residual}, {"seconds", seconds}};
     j["violation"] = c.ok ? nlohmann::json() : nlohmann::json(c.violation);
     j["at"] = c.ok ? nlohmann::json() : nlohmann::json(c.at);
     j["min_clearance"] = c.ok ? nlohmann::json(c.min_clearance) : nlohmann::json();
@@ -45,12 +42,15 @@ int run(const std::string& scene_path, const std::string& file, bool json) {
 }  // namespace
 
 Command addVerify(CLI::App& app) {
-  auto* sub = app.add_subcommand("verify", "Re-check a sliding path (collisions, limits, stability)");
+  auto* sub =
+      app.add_subcommand("verify", "Re-check a sliding path (collisions, limits, stability)");
   auto scene = std::make_shared<std::string>();
   auto file = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
   sub->add_option("scene", *scene, "Scene file (YAML)")->required()->check(CLI::ExistingFile);
-  sub->add_option("path", *file, "sliding_path.csv from plan")->required()->check(CLI::ExistingFile);
+  sub->add_option("path", *file, "sliding_path.csv from plan")
+      ->required()
+      ->check(CLI::ExistingFile);
   sub->add_flag("--json", *json, "Print JSON");
   return {sub, [=] { return run(*scene, *file, *json); }};
 }

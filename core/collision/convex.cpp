@@ -30,7 +30,8 @@ void finishPiece(ConvexPiece& p) {
   for (const auto& v : p.vertices) r = std::max(r, (v - p.center).norm());
   p.radius = r + p.sweep;
   p.points.resize(3, static_cast<Eigen::Index>(p.vertices.size()));
-  for (size_t i = 0; i < p.vertices.size(); ++i) p.points.col(static_cast<Eigen::Index>(i)) = p.vertices[i];
+  for (size_t i = 0; i < p.vertices.size(); ++i)
+    p.points.col(static_cast<Eigen::Index>(i)) = p.vertices[i];
 }
 
 // A component counts as convex when no vertex lies more than 0.5% of its size in front of the

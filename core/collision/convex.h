@@ -13,7 +13,7 @@ struct ConvexPiece {
   double sweep = 0;                                  ///< sphere-swept radius (spheres: the radius)
   Eigen::Vector3d center = Eigen::Vector3d::Zero();  ///< bounding sphere, owner's frame
   double radius = 0;                                 ///< bounding sphere radius (sweep included)
-  bool exact = true;  ///< false when the hull is larger than the shape (a non-convex part)
+  bool exact = true;        ///< false when the hull is larger than the shape (a non-convex part)
   Eigen::Matrix3Xd points;  ///< the vertices as columns, for GJK's vectorised support search
 
   /// Moves the piece by a rigid transform (vertices, points and bounding sphere).

@@ -76,12 +76,12 @@ SegmentCheckResult checkSegment(const CollisionModel& model, model::RobotData& r
         continue;
       }
       const double reach = p.rate * remaining + options.margin;
-      double d =
-          p.self ? (cdata.centers[p.a] - cdata.centers[p.b]).norm() - gs[p.a].radius -
-                       gs[p.b].radius
-                 : obstacleDistanceLowerBound(model, cdata, p.a, p.b);
+      double d = p.self ? (cdata.centers[p.a] - cdata.centers[p.b]).norm() - gs[p.a].radius -
+                              gs[p.b].radius
+                        : obstacleDistanceLowerBound(model, cdata, p.a, p.b);
       if (d <= reach) {
-        d = p.self ? selfDistance(model, cdata, p.a, p.b) : obstacleDistance(model, cdata, p.a, p.b);
+        d = p.self ? selfDistance(model, cdata, p.a, p.b)
+                   : obstacleDistance(model, cdata, p.a, p.b);
         if (d <= options.margin) {
           const auto& links = robot.links;
           res.contact = {links[gs[p.a].link].name,

@@ -10,10 +10,7 @@ namespace glissade::constraints {
 
 Projector::Projector(model::RobotModelPtr model, std::vector<Level> levels,
                      ProjectorOptions options)
-    : model_(std::move(model)),
-      levels_(std::move(levels)),
-      options_(options),
-      data_(*model_) {
+    : model_(std::move(model)), levels_(std::move(levels)), options_(options), data_(*model_) {
   int row = 0;
   for (const Level& level : levels_) {
     level_row_.push_back(row);

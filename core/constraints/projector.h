@@ -32,10 +32,11 @@ struct ProjectionResult {
 };
 
 /// Hierarchical Newton-Raphson: each iteration solves the levels down to the first unmet
-/// required one, each in the null space of the levels above (Siciliano and Slotine 1991) with damped pseudo-inverses (singular values of each
-/// level's Gram matrix), then backtracks lexicographically: the first unmet required level
-/// must decrease and the met ones above it stay met. Joints stay within limits: a joint at a limit that
-/// the step pushes outward is frozen for that step. Holds scratch data: one per thread.
+/// required one, each in the null space of the levels above (Siciliano and Slotine 1991) with
+/// damped pseudo-inverses (singular values of each level's Gram matrix), then backtracks
+/// lexicographically: the first unmet required level must decrease and the met ones above it stay
+/// met. Joints stay within limits: a joint at a limit that the step pushes outward is frozen for
+/// that step. Holds scratch data: one per thread.
 class Projector {
  public:
   Projector(model::RobotModelPtr model, std::vector<Level> levels, ProjectorOptions options = {});

@@ -122,8 +122,7 @@ void ManifoldSampler::sampleUniform(ob::State* state) {
     const double yaw = M_PI * u(rng);
     Eigen::VectorXd q = r.reference;
     q.head<3>() << x, y, r.reference[2];
-    const Eigen::Quaterniond base(r.reference[6], r.reference[3], r.reference[4],
-                                  r.reference[5]);
+    const Eigen::Quaterniond base(r.reference[6], r.reference[3], r.reference[4], r.reference[5]);
     // Yaw about the world vertical, keeping the reference's tilt (projection fixes it anyway).
     const Eigen::Quaterniond qy(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * base);
     q.segment<4>(3) << qy.x(), qy.y(), qy.z(), qy.w();

@@ -34,8 +34,8 @@ double goalError(const scene::Scene& sc, const model::RobotModel& m, model::Robo
     case scene::Goal::Kind::kBase: {
       what = "base pose";
       const double dyaw = std::remainder(yawOf(q) - sc.goal.base.yaw, 2 * M_PI);
-      return std::max({std::abs(q[0] - sc.goal.base.x), std::abs(q[1] - sc.goal.base.y),
-                       std::abs(dyaw)});
+      return std::max(
+          {std::abs(q[0] - sc.goal.base.x), std::abs(q[1] - sc.goal.base.y), std::abs(dyaw)});
     }
     case scene::Goal::Kind::kConfiguration:
       what = "configuration";
@@ -65,13 +65,14 @@ PathCheck checkSlidingPath(const scene::Scene& sc, const collision::CollisionMod
   if (path.size() == 0) return fail(0, "empty path");
   const double d0 = model::distance(m, path.configurations.front(), sc.start_configuration);
   if (d0 > o.start_tolerance)
-    return fail(0, "path does not start at the scene's start (configuration distance " +
-                       fmt(d0) + ")");
+    return fail(
+        0, "path does not start at the scene's start (configuration distance " + fmt(d0) + ")");
   model::RobotData rd(m);
   std::string goal_what;
   const double ge = goalError(sc, m, rd, path.configurations.back(), goal_what);
   if (ge > o.goal_tolerance)
-    return fail(path.length(), "path does not end at the goal: " + goal_what + " off by " + fmt(ge));
+    return fail(path.length(),
+                "path does not end at the goal: " + goal_what + " off by " + fmt(ge));
 
   constraints::Projector stability(
       cm.robotPtr(), {{constraints::staticStability(m, path.configurations.front()), true}});
@@ -81,8 +82,8 @@ PathCheck checkSlidingPath(const scene::Scene& sc, const collision::CollisionMod
   for (size_t i = 0; i < path.size(); ++i) {
     const Eigen::VectorXd& q0 = path.configurations[i];
     const bool last = i + 1 == path.size();
-    const Eigen::VectorXd dv = last ? Eigen::VectorXd::Zero(m.nv)
-                                    : model::difference(m, q0, path.configurations[i + 1]);
+    const Eigen::VectorXd dv =
+        last ? Eigen::VectorXd::Zero(m.nv) : model::difference(m, q0, path.configurations[i + 1]);
     double motion = 0;
     for (double b : collision::displacementBounds(cm, dv)) motion = std::max(motion, b);
     const int n = last ? 1 : std::max(1, static_cast<int>(std::ceil(motion / o.max_motion)));
@@ -95,9 +96,8 @@ PathCheck checkSlidingPath(const scene::Scene& sc, const collision::CollisionMod
         for (const auto& l : m.links)
           if (l.idx_q >= 0 && l.joint_type != model::JointType::FreeFlyer &&
               (q[l.idx_q] < m.lower[l.idx_q] - 1e-9 || q[l.idx_q] > m.upper[l.idx_q] + 1e-9))
-            return fail(s, "joint " + m.q_names[l.idx_q] + " = " + fmt(q[l.idx_q]) +
-                               " outside [" + fmt(m.lower[l.idx_q]) + ", " +
-                               fmt(m.upper[l.idx_q]) + "]");
+            return fail(s, "joint " + m.q_names[l.idx_q] + " = " + fmt(q[l.idx_q]) + " outside [" +
+                               fmt(m.lower[l.idx_q]) + ", " + fmt(m.upper[l.idx_q]) + "]");
       }
       std::string worst;
       const double r = stability.residual(q, &worst);
@@ -111,7 +111,8 @@ PathCheck checkSlidingPath(const scene::Scene& sc, const collision::CollisionMod
       if (collision::inCollision(cm, cd, &contacts))
         return fail(s, "collision " + describeContacts(contacts));
       if (k == 0)
-        res.min_clearance = std::min(res.min_clearance, collision::minimumDistance(cm, cd).distance);
+        res.min_clearance =
+            std::min(res.min_clearance, collision::minimumDistance(cm, cd).distance);
     }
   }
   return res;

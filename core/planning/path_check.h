@@ -9,7 +9,7 @@ namespace glissade::planning {
 struct PathCheckOptions {
   double max_motion = 0.005;  ///< no robot point moves more than this between two checks (m)
   double tolerance = 1e-4;    ///< constraint residual at the path's configurations
-  double between = 1e-3;      ///< residual allowed between them (interpolation bows off the manifold)
+  double between = 1e-3;  ///< residual allowed between them (interpolation bows off the manifold)
   double start_tolerance = 0.05;  ///< configuration distance from the scene's start
   double goal_tolerance = 1e-3;   ///< base pose (m, rad) or hand point (m) at the end
 };

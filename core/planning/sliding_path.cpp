@@ -21,8 +21,8 @@ Eigen::VectorXd SlidingPath::at(const model::RobotModel& m, double t) const {
 void computeParameter(const model::RobotModel& m, SlidingPath& path) {
   path.s.assign(path.configurations.size(), 0.0);
   for (size_t i = 1; i < path.configurations.size(); ++i)
-    path.s[i] = path.s[i - 1] + model::distance(m, path.configurations[i - 1],
-                                                path.configurations[i]);
+    path.s[i] =
+        path.s[i - 1] + model::distance(m, path.configurations[i - 1], path.configurations[i]);
 }
 
 std::string slidingPathCsv(const model::RobotModel& m, const SlidingPath& path) {
@@ -53,8 +53,8 @@ SlidingPath readSlidingPathCsv(const model::RobotModel& m, const std::string& fi
     if (m.free_flyer) {
       const double n = q.segment<4>(3).norm();
       if (!(n > 0.5 && n < 1.5))
-        throw LoadError(file + ":" + std::to_string(r + 2) +
-                        ": base quaternion has norm " + std::to_string(n) + ", expected 1");
+        throw LoadError(file + ":" + std::to_string(r + 2) + ": base quaternion has norm " +
+                        std::to_string(n) + ", expected 1");
       q.segment<4>(3) /= n;
     }
     path.configurations.push_back(q);

@@ -25,12 +25,18 @@ namespace og = ompl::geometric;
 
 const char* statusName(Status s) {
   switch (s) {
-    case Status::kSolved: return "solved";
-    case Status::kTimeout: return "timeout";
-    case Status::kCancelled: return "cancelled";
-    case Status::kInvalidStart: return "invalid_start";
-    case Status::kInvalidGoal: return "invalid_goal";
-    case Status::kFailed: return "failed";
+    case Status::kSolved:
+      return "solved";
+    case Status::kTimeout:
+      return "timeout";
+    case Status::kCancelled:
+      return "cancelled";
+    case Status::kInvalidStart:
+      return "invalid_start";
+    case Status::kInvalidGoal:
+      return "invalid_goal";
+    case Status::kFailed:
+      return "failed";
   }
   return "failed";
 }
@@ -131,8 +137,9 @@ SlidingResult planSliding(const scene::Scene& sc, const collision::CollisionMode
   GoalSet goals = makeGoals(sc, res.start, mf, options.hand_goals, options.hand_goal_attempts,
                             options.joint_spread, rng, stop);
   if (!goals.ok) {
-    if (stop()) return finish(stop.cancelled() ? Status::kCancelled : Status::kTimeout,
-                              "stopped while generating goal configurations");
+    if (stop())
+      return finish(stop.cancelled() ? Status::kCancelled : Status::kTimeout,
+                    "stopped while generating goal configurations");
     return finish(Status::kInvalidGoal, goals.message);
   }
   res.goals = goals.configurations;
@@ -175,8 +182,8 @@ SlidingResult planSliding(const scene::Scene& sc, const collision::CollisionMode
   if (ps != ob::PlannerStatus::EXACT_SOLUTION) {
     if (stop.cancelled()) return finish(Status::kCancelled, "cancelled during the RRT search");
     return finish(stop.timedOut() ? Status::kTimeout : Status::kFailed,
-                  "no sliding path found (" + std::to_string(data.numVertices()) +
-                      " tree nodes, " + std::to_string(mf.stats().samples) + " samples)");
+                  "no sliding path found (" + std::to_string(data.numVertices()) + " tree nodes, " +
+                      std::to_string(mf.stats().samples) + " samples)");
   }
   auto& sol = *pdef->getSolutionPath()->as<og::PathGeometric>();
   std::vector<Eigen::VectorXd> waypoints;

@@ -21,7 +21,7 @@ struct SlidingOptions {
                                ///< so that a seed gives one path on any machine)
   int hand_goals = 4;          ///< goal configurations generated for a hand target
   int hand_goal_attempts = 400;
-  double joint_spread = 0.5;   ///< sampler: upper-body joints around the start (half-range share)
+  double joint_spread = 0.5;  ///< sampler: upper-body joints around the start (half-range share)
 };
 
 struct SlidingStats {

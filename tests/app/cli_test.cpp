@@ -4,7 +4,9 @@
 #include <unistd.h>
 #include <array>
 #include <cstdio>
+#include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "test_util.h"
 
@@ -92,8 +94,81 @@ TEST(Cli, BadInputExitsOneWithOneLine) {
   EXPECT_NE(g.err.find("pillar"), std::string::npos) << g.err;
 }
 
+TEST(Cli, PlanThenVerifyASlidingPath) {
+  const std::string dir = glissade::test::tempDir("cli_plan");
+  const std::string scene = glissade::test::sourcePath("scenes/chairs.yaml");
+  const CliRun r = run("plan " + scene + " --stage sliding --seed 3 --json --out " + dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "solved");
+  EXPECT_EQ(j["seed"], 3);
+  for (const char* k :
+       {"message", "stage1_seconds", "path_length", "max_residual", "min_clearance", "stats"})
+    EXPECT_TRUE(j.contains(k)) << k;
+  EXPECT_LE(j["max_residual"].get<double>(), 1e-4);
+  EXPECT_GT(j["min_clearance"].get<double>(), 0);
+  std::ifstream report(dir + "/report.json");
+  EXPECT_EQ(nlohmann::json::parse(report)["status"], "solved");
+  std::ifstream csv(dir + "/sliding_path.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("s,root_x,root_y,root_z,root_qx,root_qy,root_qz,root_qw,", 0), 0u)
+      << header;
+  const CliRun v = run("verify " + scene + " " + dir + "/sliding_path.csv --json");
+  ASSERT_EQ(v.code, 0) << v.err;
+  EXPECT_TRUE(nlohmann::json::parse(v.out)["ok"].get<bool>());
+
+  // Lift one configuration 5 mm off the floor: verify names the constraint (reached between
+  // rows 5 and 6 already, where interpolation starts to lift) and exits 1.
+  std::ifstream in(dir + "/sliding_path.csv");
+  std::string line, text;
+  for (int n = 0; std::getline(in, line); ++n) {
+    if (n == 5) {
+      std::vector<std::string> cells;
+      std::stringstream ss(line);
+      for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+      cells[3] = std::to_string(std::stod(cells[3]) + 0.005);  // root_z
+      line.clear();
+      for (size_t i = 0; i < cells.size(); ++i) line += (i ? "," : "") + cells[i];
+    }
+    text += line + "\n";
+  }
+  const std::string bad = glissade::test::writeFile(dir + "/lifted.csv", text);
+  const CliRun b = run("verify " + scene + " " + bad);
+  EXPECT_EQ(b.code, 1);
+  EXPECT_NE(b.err.find("sole on floor"), std::string::npos) << b.err;
+}
+
+TEST(Cli, PlanReportsAnInvalidGoalAndWritesTheReport) {
+  const std::string dir = glissade::test::tempDir("cli_goal");
+  const std::string scene = glissade::test::writeFile(
+      dir + "/hit.yaml",
+      "robot: " + glissade::test::robotProfile() +
+          "\nenvironment:\n  - {name: pillar, box: [0.3, 0.3, 2], pose: {xyz: [2, 0, 1]}}\n"
+          "start: {base: [0, 0, 0]}\ngoal: {base: [2, 0, 0]}\n");
+  const CliRun r = run("plan " + scene + " --out " + dir + "/out");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("invalid_goal"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("pillar"), std::string::npos) << r.err;
+  std::ifstream report(dir + "/out/report.json");
+  EXPECT_EQ(nlohmann::json::parse(report)["status"], "invalid_goal");
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out/sliding_path.csv"));
+}
+
+TEST(Cli, BenchPrintsOneRowPerScene) {
+  const CliRun r = run("bench " + glissade::test::sourcePath("scenes/chairs.yaml") +
+                       " --stage sliding --trials 2 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j.size(), 1u);
+  EXPECT_EQ(j[0]["scene"], "chairs");
+  EXPECT_EQ(j[0]["successes"], 2);
+  EXPECT_GT(j[0]["median_path_length"].get<double>(), 2.4);  // at least the 2.4 m walked
+  EXPECT_LE(j[0]["min_seconds"].get<double>(), j[0]["median_seconds"].get<double>());
+}
+
 TEST(Cli, HelpOnEveryCommand) {
-  for (const char* c : {"", "check-robot ", "check-scene "}) {
+  for (const char* c : {"", "check-robot ", "check-scene ", "plan ", "verify ", "bench "}) {
     const CliRun r = run(std::string(c) + "--help");
     EXPECT_EQ(r.code, 0) << c;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << c;

@@ -156,8 +156,7 @@ TEST(SlidingPath, CsvRoundTrip) {
         try {
           readSlidingPathCsv(m, bad);
         } catch (const LoadError& e) {
-          EXPECT_NE(std::string(e.what()).find("missing configuration column"),
-                    std::string::npos);
+          EXPECT_NE(std::string(e.what()).find("missing configuration column"), std::string::npos);
           throw;
         }
       },

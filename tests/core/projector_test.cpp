@@ -39,8 +39,7 @@ TEST(Projector, RandomConfigurationsReachTheStaticStabilityManifold) {
   model::RobotData d(m);
   model::forwardKinematics(m, d, f.ref);
   const double com_z = model::centerOfMass(m, d).z();
-  const Eigen::Isometry3d rel =
-      d.oMf[m.feet[kLeft].frame].inverse() * d.oMf[m.feet[kRight].frame];
+  const Eigen::Isometry3d rel = d.oMf[m.feet[kLeft].frame].inverse() * d.oMf[m.feet[kRight].frame];
   std::mt19937_64 rng(3);
   int ok = 0;
   const int n = 60;
