@@ -28,12 +28,12 @@ std::vector<double> bounds(const CollisionModel& model, const Eigen::VectorXd& d
   return out;
 }
 
-// A robot-obstacle or robot-robot pair, certified free on [0, t_safe].
+// A robot-obstacle or robot-robot pair.
 struct Pair {
   int a, b;
   bool self;
-  double rate;  // upper bound on how fast the pair's distance can shrink, per unit t
-  double t_safe = 0;
+  double rate = 0;    // upper bound on how fast its distance can shrink, per unit parameter
+  double slack = -1;  // distance it may still close from the segment start (m); < 0: measure
 };
 
 }  // namespace
@@ -42,68 +42,88 @@ std::vector<double> displacementBounds(const CollisionModel& model, const Eigen:
   return bounds(model, dv, true);
 }
 
-SegmentCheckResult checkSegment(const CollisionModel& model, model::RobotData& rdata,
-                                CollisionData& cdata, const Eigen::VectorXd& q0,
-                                const Eigen::VectorXd& q1, const SegmentCheckOptions& options) {
+SegmentCheckResult checkTrajectory(const CollisionModel& model, model::RobotData& rdata,
+                                   CollisionData& cdata, const std::vector<Eigen::VectorXd>& qs,
+                                   const SegmentCheckOptions& options) {
   const model::RobotModel& robot = model.robot();
-  const Eigen::VectorXd dv = model::difference(robot, q0, q1);
-  const std::vector<double> rate = bounds(model, dv, true);
-  const std::vector<double> rate_self = bounds(model, dv, false);
   const auto& gs = model.geometries();
   std::vector<Pair> pairs;
   for (size_t g = 0; g < gs.size(); ++g)
     for (size_t k = 0; k < model.obstacles().size(); ++k)
-      pairs.push_back({static_cast<int>(g), static_cast<int>(k), false, rate[g]});
+      pairs.push_back({static_cast<int>(g), static_cast<int>(k), false});
   if (options.check_self)
-    for (const auto& [a, b] : model.selfPairs())
-      pairs.push_back({a, b, true, rate_self[a] + rate_self[b]});
-
-  // Conservative advancement per pair (Schwarzer, Saha and Latombe 2005): a pair at distance d
-  // whose points approach at most at `rate` stays above margin / 2 until t + (d - margin/2) / rate.
-  // Only the pairs whose certificate has run out are evaluated again.
+    for (const auto& [a, b] : model.selfPairs()) pairs.push_back({a, b, true});
+  // Conservative advancement per pair (Schwarzer, Saha and Latombe 2005): a pair measured at
+  // distance d keeps a slack d - margin/2 that its approach rate (per unit parameter of the
+  // current segment) uses up; it is measured again only when the slack runs out, so pairs far
+  // from contact are measured once for the whole trajectory. Slack is kept relative to the
+  // start of the current segment: certified on [0, slack / rate].
   const double half = 0.5 * options.margin;
   SegmentCheckResult res;
-  double t = 0;
-  while (res.steps < options.max_steps) {
-    ++res.steps;
-    model::forwardKinematics(robot, rdata, t == 0 ? q0 : model::integrate(robot, q0, t * dv));
-    updatePlacements(model, rdata, cdata);
-    const double remaining = 1 - t;
-    double next = 1;
-    for (Pair& p : pairs) {
-      if (p.t_safe > t) {
-        next = std::min(next, p.t_safe);
-        continue;
+  if (qs.empty()) return res;
+  const size_t segments = std::max<size_t>(1, qs.size() - 1);
+  for (size_t seg = 0; seg < segments; ++seg) {
+    const Eigen::VectorXd& q0 = qs[seg];
+    const Eigen::VectorXd& q1 = qs[std::min(seg + 1, qs.size() - 1)];
+    const Eigen::VectorXd dv = model::difference(robot, q0, q1);
+    const std::vector<double> rate = bounds(model, dv, true);
+    const std::vector<double> rate_self = bounds(model, dv, false);
+    for (Pair& p : pairs) p.rate = p.self ? rate_self[p.a] + rate_self[p.b] : rate[p.a];
+    auto safeUntil = [](const Pair& p) {
+      if (p.slack < 0) return -1.0;  // never measured: measure now
+      return p.rate > 0 ? p.slack / p.rate : std::numeric_limits<double>::infinity();
+    };
+    double t = 0;
+    for (;;) {
+      bool need = false;
+      for (const Pair& p : pairs) need = need || safeUntil(p) <= t;
+      if (!need) break;
+      if (res.steps >= options.max_steps) {
+        res.t = static_cast<double>(seg) + t;  // out of steps: not certified, no pair to blame
+        return res;
       }
-      const double reach = p.rate * remaining + options.margin;
-      double d = p.self ? (cdata.centers[p.a] - cdata.centers[p.b]).norm() - gs[p.a].radius -
-                              gs[p.b].radius
-                        : obstacleDistanceLowerBound(model, cdata, p.a, p.b);
-      if (d <= reach) {
-        d = p.self ? selfDistance(model, cdata, p.a, p.b)
-                   : obstacleDistance(model, cdata, p.a, p.b);
-        if (d <= options.margin) {
-          const auto& links = robot.links;
-          res.contact = {links[gs[p.a].link].name,
-                         p.self ? links[gs[p.b].link].name : model.obstacles()[p.b].name, p.self,
-                         d};
-          res.t = t;
-          return res;
+      ++res.steps;
+      model::forwardKinematics(robot, rdata, t == 0 ? q0 : model::integrate(robot, q0, t * dv));
+      updatePlacements(model, rdata, cdata);
+      double next = 1;
+      for (Pair& p : pairs) {
+        if (safeUntil(p) > t) {
+          next = std::min(next, safeUntil(p));
+          continue;
         }
+        const double reach = p.rate * (1 - t) + options.margin;
+        double d = p.self ? (cdata.centers[p.a] - cdata.centers[p.b]).norm() - gs[p.a].radius -
+                                gs[p.b].radius
+                          : obstacleDistanceLowerBound(model, cdata, p.a, p.b);
+        if (d <= reach) {
+          d = p.self ? selfDistance(model, cdata, p.a, p.b)
+                     : obstacleDistance(model, cdata, p.a, p.b);
+          if (d <= options.margin) {
+            const auto& links = robot.links;
+            res.contact = {links[gs[p.a].link].name,
+                           p.self ? links[gs[p.b].link].name : model.obstacles()[p.b].name, p.self,
+                           d};
+            res.t = static_cast<double>(seg) + t;
+            return res;
+          }
+        }
+        p.slack = d - half + p.rate * t;
+        next = std::min(next, safeUntil(p));
       }
-      p.t_safe = p.rate > 0 ? t + (d - half) / p.rate : 1.0;
-      if (p.t_safe >= 1) p.t_safe = 1;
-      next = std::min(next, p.t_safe);
+      if (next >= 1) break;
+      t = next;
     }
-    if (next >= 1) {
-      res.free = true;
-      res.t = 1;
-      return res;
-    }
-    t = next;
+    for (Pair& p : pairs) p.slack -= p.rate;  // carried to the next segment's start
   }
-  res.t = t;  // out of steps: not certified, no pair to blame
+  res.free = true;
+  res.t = static_cast<double>(segments);
   return res;
+}
+
+SegmentCheckResult checkSegment(const CollisionModel& model, model::RobotData& rdata,
+                                CollisionData& cdata, const Eigen::VectorXd& q0,
+                                const Eigen::VectorXd& q1, const SegmentCheckOptions& options) {
+  return checkTrajectory(model, rdata, cdata, {q0, q1}, options);
 }
 
 }  // namespace glissade::collision

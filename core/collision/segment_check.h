@@ -30,6 +30,14 @@ SegmentCheckResult checkSegment(const CollisionModel& model, model::RobotData& r
                                 CollisionData& cdata, const Eigen::VectorXd& q0,
                                 const Eigen::VectorXd& q1, const SegmentCheckOptions& options = {});
 
+/// Certifies a whole trajectory, each consecutive pair of configurations joined by its geodesic,
+/// as checkSegment does for one: a pair far from contact is measured once for the whole
+/// trajectory and again only when the motion since could have closed its gap. The result's t is
+/// segment index + parameter where certification stopped.
+SegmentCheckResult checkTrajectory(const CollisionModel& model, model::RobotData& rdata,
+                                   CollisionData& cdata, const std::vector<Eigen::VectorXd>& qs,
+                                   const SegmentCheckOptions& options = {});
+
 /// Upper bound on how far any point of each robot geometry moves along q0 -> q1 (m).
 std::vector<double> displacementBounds(const CollisionModel& model, const Eigen::VectorXd& dv);
 

@@ -166,10 +166,28 @@ class FrameOrientation : public Constraint {
   std::string label_;
 };
 
+class ComXY : public Constraint {
+ public:
+  explicit ComXY(const Eigen::Vector2d& target) : target_(target) {}
+  int dim() const override { return 2; }
+  std::string name() const override { return "CoM x-y"; }
+  void compute(const model::RobotModel& m, const model::RobotData& d, const Eigen::VectorXd&,
+               Eigen::Ref<Eigen::VectorXd> e, Eigen::Ref<Eigen::MatrixXd> J) const override {
+    e = d.com.head<2>() - target_;
+    Eigen::Matrix3Xd Jc;
+    model::comJacobian(m, d, Jc);
+    J = Jc.topRows<2>();
+  }
+
+ private:
+  Eigen::Vector2d target_;
+};
+
 class LockedJoints : public Constraint {
  public:
   LockedJoints(const model::RobotModel& m, const std::vector<int>& links,
-               const Eigen::VectorXd& ref) {
+               const Eigen::VectorXd& ref, std::string label)
+      : label_(std::move(label)) {
     for (int l : links) {
       iq_.push_back(m.links[l].idx_q);
       iv_.push_back(m.links[l].idx_v);
@@ -177,7 +195,7 @@ class LockedJoints : public Constraint {
     }
   }
   int dim() const override { return static_cast<int>(iq_.size()); }
-  std::string name() const override { return "locked joints"; }
+  std::string name() const override { return label_; }
   void compute(const model::RobotModel&, const model::RobotData&, const Eigen::VectorXd& q,
                Eigen::Ref<Eigen::VectorXd> e, Eigen::Ref<Eigen::MatrixXd> J) const override {
     J.setZero();
@@ -188,6 +206,7 @@ class LockedJoints : public Constraint {
   }
 
  private:
+  std::string label_;
   std::vector<int> iq_, iv_;
   std::vector<double> value_;
 };
@@ -216,8 +235,11 @@ ConstraintPtr frameOrientation(int f, const Eigen::Matrix3d& t, const std::strin
   return std::make_shared<FrameOrientation>(f, t, label);
 }
 ConstraintPtr lockedJoints(const model::RobotModel& m, const std::vector<int>& links,
-                           const Eigen::VectorXd& ref) {
-  return std::make_shared<LockedJoints>(m, links, ref);
+                           const Eigen::VectorXd& ref, const std::string& label) {
+  return std::make_shared<LockedJoints>(m, links, ref, label);
+}
+ConstraintPtr comXY(const Eigen::Vector2d& target) {
+  return std::make_shared<ComXY>(target);
 }
 
 }  // namespace glissade::constraints

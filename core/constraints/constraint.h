@@ -36,9 +36,13 @@ ConstraintPtr comHeight(double height);
 ConstraintPtr framePosition(int frame, const Eigen::Vector3d& target, const std::string& label);
 /// Frame orientation equal to a world rotation (log of the rotation error).
 ConstraintPtr frameOrientation(int frame, const Eigen::Matrix3d& target, const std::string& label);
-/// The given joints held at their values in `reference` (links with one-dof joints).
+/// The given joints held at their values in `reference` (links with one-dof joints); as a soft
+/// level, a posture task.
 ConstraintPtr lockedJoints(const model::RobotModel& model, const std::vector<int>& links,
-                           const Eigen::VectorXd& reference);
+                           const Eigen::VectorXd& reference,
+                           const std::string& label = "locked joints");
+/// CoM x-y at a world point.
+ConstraintPtr comXY(const Eigen::Vector2d& target);
 
 /// Inverse of the right Jacobian of SO(3) at log vector w: d log(R)/dt = Jr^-1 w_body.
 Eigen::Matrix3d inverseRightJacobianSO3(const Eigen::Vector3d& w);

@@ -99,12 +99,21 @@ ProjectionResult Projector::project(Eigen::VectorXd& q) {
   const double tol = options_.tolerance;
   std::vector<bool> frozen(m.nv, false);
   Eigen::VectorXd dv;
-  while (res.residual > options_.tolerance && res.iterations < options_.max_iterations) {
+  int soft_steps = 0;
+  while ((res.residual > tol || soft_steps < options_.soft_iterations) &&
+         res.iterations < options_.max_iterations && !levels_.empty()) {
     ++res.iterations;
     // Levels up to the first unmet required one: lower levels wait until it is met, so a far
-    // low-priority target cannot swamp the step (a cascade of Newton solves).
+    // low-priority target cannot swamp the step (a cascade of Newton solves). With every
+    // required level met, a soft-iteration step takes all levels down to the last.
     size_t k = 0;
     while (k < levels_.size() && (!levels_[k].required || levelMax(k) <= tol)) ++k;
+    const bool soft = k == levels_.size();
+    if (soft) {
+      k = levels_.size() - 1;
+      if (levels_[k].required) break;  // nothing soft below: done
+      ++soft_steps;
+    }
     // Freeze joints at a limit that the step would push outward, then solve again.
     std::fill(frozen.begin(), frozen.end(), false);
     for (int pass = 0; pass < 3; ++pass) {
@@ -127,7 +136,7 @@ ProjectionResult Projector::project(Eigen::VectorXd& q) {
     // then starts from them), so an infeasible low-priority task never trades away stability.
     // The last iterations allow no slack, so the upper levels end met.
     const double current = levelNorm(k);
-    const double slack = res.iterations + 3 > options_.max_iterations ? tol : 1e-3;
+    const double slack = soft || res.iterations + 3 > options_.max_iterations ? tol : 1e-3;
     double alpha = 1;
     bool accepted = false;
     Eigen::VectorXd trial;

@@ -22,6 +22,8 @@ struct ProjectorOptions {
   int max_iterations = 40;
   double damping = 1e-6;   ///< Tikhonov damping of each level's pseudo-inverse
   int max_backtracks = 8;  ///< line search halvings
+  /// Steps taken for a soft last level once the required ones are met (an IK posture task).
+  int soft_iterations = 0;
 };
 
 struct ProjectionResult {

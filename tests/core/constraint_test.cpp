@@ -62,7 +62,8 @@ TEST(Constraints, JacobiansMatchFiniteDifferences) {
         frameOrientation(m->hands[0].frame,
                          Eigen::AngleAxisd(1.0, Eigen::Vector3d::UnitY()).toRotationMatrix(),
                          "hand"),
-        lockedJoints(*m, m->locked_joints, m->half_sitting)};
+        lockedJoints(*m, m->locked_joints, m->half_sitting),
+        comXY({0.1, -0.2})};
     for (const auto& c : all) expectJacobianMatches(*m, *c, q);
   }
 }

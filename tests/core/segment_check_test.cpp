@@ -46,6 +46,23 @@ TEST(SegmentCheck, ArmSweepingThroughAThinPlateIsCaught) {
   EXPECT_GT(r.t, 0.3);
 }
 
+// The same sweep as 200 small segments: caught in the right segment, and far from the plate
+// the pair is measured far fewer times than there are segments.
+TEST(SegmentCheck, TrajectoryOfSmallSegmentsIsCertifiedAsAWhole) {
+  std::vector<Eigen::VectorXd> qs;
+  PlateSweep near(0.6), far(3.0);
+  for (int i = 0; i <= 200; ++i) qs.push_back(near.at(M_PI * i / 200));
+  const SegmentCheckResult hit = checkTrajectory(near.cm, near.rd, near.cd, qs);
+  EXPECT_FALSE(hit.free);
+  EXPECT_EQ(hit.contact.second, "plate");
+  EXPECT_GT(hit.t, 0.3 * 200);
+  EXPECT_LT(hit.t, 0.5 * 200);
+  const SegmentCheckResult ok = checkTrajectory(far.cm, far.rd, far.cd, qs);
+  EXPECT_TRUE(ok.free);
+  EXPECT_EQ(ok.t, 200);
+  EXPECT_LT(ok.steps, 20);
+}
+
 TEST(SegmentCheck, FreeSweepIsCertified) {
   PlateSweep sweep(1.2);  // beyond the 1 m link
   const SegmentCheckResult r = sweep.check();
