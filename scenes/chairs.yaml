@@ -8,5 +8,5 @@ environment:
     urdf: chairs/chairs.urdf
 start: { base: [-1.2, 0.0, 0.0] }
 goal: { base: [1.2, 0.0, 0.0] }
-planner: { seed: 1, timeout: 30, bounds: [-2.0, -1.5, 2.0, 1.5] }
+planner: { seed: 1, timeout: 30, bounds: [-2.0, -0.35, 2.0, 0.35] }   # the base stays between the chairs
 walk: { single_support: 0.75, double_support: 0.1, step_height: 0.05 }
