@@ -16,5 +16,6 @@ Command addCheckScene(CLI::App& app);
 Command addPlan(CLI::App& app);
 Command addVerify(CLI::App& app);
 Command addBench(CLI::App& app);
+Command addPreviewGains(CLI::App& app);
 
 }  // namespace glissade::cli

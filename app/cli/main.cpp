@@ -10,7 +10,7 @@ int main(int argc, char** argv) {
   const std::vector<glissade::cli::Command> commands = {
       glissade::cli::addCheckRobot(app), glissade::cli::addCheckScene(app),
       glissade::cli::addPlan(app),       glissade::cli::addVerify(app),
-      glissade::cli::addBench(app),
+      glissade::cli::addBench(app),      glissade::cli::addPreviewGains(app),
   };
   try {
     app.parse(argc, argv);

@@ -109,6 +109,10 @@ ProjectionResult Projector::project(Eigen::VectorXd& q) {
     size_t k = 0;
     while (k < levels_.size() && (!levels_[k].required || levelMax(k) <= tol)) ++k;
     const bool soft = k == levels_.size();
+    size_t last_required = 0;
+    for (size_t l = 0; l < levels_.size(); ++l)
+      if (levels_[l].required) last_required = l;
+    const size_t solve_to = options_.cascade ? k : last_required;
     if (soft) {
       k = levels_.size() - 1;
       if (levels_[k].required) break;  // nothing soft below: done
@@ -117,7 +121,7 @@ ProjectionResult Projector::project(Eigen::VectorXd& q) {
     // Freeze joints at a limit that the step would push outward, then solve again.
     std::fill(frozen.begin(), frozen.end(), false);
     for (int pass = 0; pass < 3; ++pass) {
-      step(frozen, k, dv);
+      step(frozen, soft ? levels_.size() - 1 : solve_to, dv);
       bool changed = false;
       for (const auto& link : m.links) {
         if (link.idx_v < 0 || link.joint_type == model::JointType::FreeFlyer) continue;
@@ -131,21 +135,33 @@ ProjectionResult Projector::project(Eigen::VectorXd& q) {
       }
       if (!changed) break;
     }
-    // Lexicographic line search: the first unmet required level must decrease while the met
-    // levels above it stay within a linearisation slack (restored by the next iteration, which
-    // then starts from them), so an infeasible low-priority task never trades away stability.
-    // The last iterations allow no slack, so the upper levels end met.
-    const double current = levelNorm(k);
-    const double slack = soft || res.iterations + 3 > options_.max_iterations ? tol : 1e-3;
+    // Cascade: a lexicographic line search, the first unmet required level must decrease while
+    // the met levels above it stay within a linearisation slack (restored by the next
+    // iteration, which then starts from them), so an infeasible low-priority task never trades
+    // away stability; the last iterations allow no slack, so the upper levels end met. Without
+    // cascade (feasible, nearby targets): the required levels' summed squares must decrease.
+    // A soft step must lower the soft level and keep the required ones within the slack (the
+    // next iterations meet them again).
+    auto requiredNorm = [&] {
+      double sum = 0;
+      for (size_t l = 0; l < levels_.size(); ++l)
+        if (levels_[l].required) sum += levelNorm(l);
+      return sum;
+    };
+    const bool lexicographic = options_.cascade || soft;
+    const double current = lexicographic ? levelNorm(k) : requiredNorm();
+    const double slack = res.iterations + 3 > options_.max_iterations ? tol : 1e-3;
     double alpha = 1;
     bool accepted = false;
     Eigen::VectorXd trial;
-    for (int b = 0; b <= options_.max_backtracks; ++b, alpha *= 0.5) {
+    const int backtracks = soft ? 2 : options_.max_backtracks;
+    for (int b = 0; b <= backtracks; ++b, alpha *= 0.5) {
       trial = model::integrate(m, q, alpha * dv);
       model::clampToLimits(m, trial);
       evaluate(trial);
-      bool ok = levelNorm(k) < current * (1 - 1e-4 * alpha);
-      for (size_t l = 0; l < k && ok; ++l) ok = !levels_[l].required || levelMax(l) <= slack;
+      bool ok = (lexicographic ? levelNorm(k) : requiredNorm()) < current * (1 - 1e-4 * alpha);
+      for (size_t l = 0; l < k && ok && lexicographic; ++l)
+        ok = !levels_[l].required || levelMax(l) <= slack;
       if (ok) {
         q = trial;
         accepted = true;
@@ -166,6 +182,12 @@ ProjectionResult Projector::project(Eigen::VectorXd& q) {
 double Projector::residual(const Eigen::VectorXd& q, std::string* worst) {
   evaluate(q);
   return maxRequired(worst);
+}
+
+std::vector<double> Projector::levelResiduals() const {
+  std::vector<double> out;
+  for (size_t l = 0; l < levels_.size(); ++l) out.push_back(levelMax(l));
+  return out;
 }
 
 Eigen::VectorXd Projector::errors(const Eigen::VectorXd& q) {

@@ -24,6 +24,10 @@ struct ProjectorOptions {
   int max_backtracks = 8;  ///< line search halvings
   /// Steps taken for a soft last level once the required ones are met (an IK posture task).
   int soft_iterations = 0;
+  /// Solve only down to the first unmet required level (robust when a low level is far or
+  /// infeasible, as a hand target can be); false solves every level each iteration (an IK
+  /// stack tracking nearby targets converges in one or two iterations that way).
+  bool cascade = true;
 };
 
 struct ProjectionResult {
@@ -49,6 +53,8 @@ class Projector {
   double residual(const Eigen::VectorXd& q, std::string* worst = nullptr);
   /// Residual vector of every constraint of every level at q, in order (for reports).
   Eigen::VectorXd errors(const Eigen::VectorXd& q);
+  /// Max |e| of each level at the configuration last projected or evaluated.
+  std::vector<double> levelResiduals() const;
 
   const std::vector<Level>& levels() const { return levels_; }
   const ProjectorOptions& options() const { return options_; }

@@ -1,9 +1,9 @@
 #include "core/planning/goals.h"
 
 #include <cmath>
-#include <sstream>
 
 #include "core/constraints/stability.h"
+#include "core/io/format.h"
 #include "core/model/configuration.h"
 #include "core/planning/sliding_planner.h"
 
@@ -11,14 +11,9 @@ namespace glissade::planning {
 
 namespace {
 
-using scene::Goal;
+using io::fmt;
 
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(3);
-  s << v;
-  return s.str();
-}
+using scene::Goal;
 
 // The reference posture at a base pose: position x-y and yaw replaced, tilt and height kept.
 Eigen::VectorXd atBase(const Eigen::VectorXd& reference, double x, double y, double yaw) {

@@ -1,12 +1,12 @@
 #include "core/planning/path_check.h"
 
 #include <cmath>
-#include <sstream>
 
 #include "core/collision/queries.h"
 #include "core/collision/segment_check.h"
 #include "core/constraints/projector.h"
 #include "core/constraints/stability.h"
+#include "core/io/format.h"
 #include "core/model/configuration.h"
 #include "core/model/kinematics.h"
 #include "core/planning/sliding_planner.h"
@@ -15,11 +15,8 @@ namespace glissade::planning {
 
 namespace {
 
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(4);
-  s << v;
-  return s.str();
+std::string fmtd(double v) {
+  return io::fmt(v, 4);
 }
 
 double yawOf(const Eigen::VectorXd& q) {
@@ -59,20 +56,20 @@ PathCheck checkSlidingPath(const scene::Scene& sc, const collision::CollisionMod
   auto fail = [&](double at, std::string what) {
     res.ok = false;
     res.at = at;
-    res.violation = "s = " + fmt(at) + ": " + what;
+    res.violation = "s = " + fmtd(at) + ": " + what;
     return res;
   };
   if (path.size() == 0) return fail(0, "empty path");
   const double d0 = model::distance(m, path.configurations.front(), sc.start_configuration);
   if (d0 > o.start_tolerance)
     return fail(
-        0, "path does not start at the scene's start (configuration distance " + fmt(d0) + ")");
+        0, "path does not start at the scene's start (configuration distance " + fmtd(d0) + ")");
   model::RobotData rd(m);
   std::string goal_what;
   const double ge = goalError(sc, m, rd, path.configurations.back(), goal_what);
   if (ge > o.goal_tolerance)
     return fail(path.length(),
-                "path does not end at the goal: " + goal_what + " off by " + fmt(ge));
+                "path does not end at the goal: " + goal_what + " off by " + fmtd(ge));
 
   constraints::Projector stability(
       cm.robotPtr(), {{constraints::staticStability(m, path.configurations.front()), true}});
@@ -96,14 +93,14 @@ PathCheck checkSlidingPath(const scene::Scene& sc, const collision::CollisionMod
         for (const auto& l : m.links)
           if (l.idx_q >= 0 && l.joint_type != model::JointType::FreeFlyer &&
               (q[l.idx_q] < m.lower[l.idx_q] - 1e-9 || q[l.idx_q] > m.upper[l.idx_q] + 1e-9))
-            return fail(s, "joint " + m.q_names[l.idx_q] + " = " + fmt(q[l.idx_q]) + " outside [" +
-                               fmt(m.lower[l.idx_q]) + ", " + fmt(m.upper[l.idx_q]) + "]");
+            return fail(s, "joint " + m.q_names[l.idx_q] + " = " + fmtd(q[l.idx_q]) + " outside [" +
+                               fmtd(m.lower[l.idx_q]) + ", " + fmtd(m.upper[l.idx_q]) + "]");
       }
       std::string worst;
       const double r = stability.residual(q, &worst);
       res.max_residual = std::max(res.max_residual, k == 0 ? r : 0.0);
       if (r > (k == 0 ? o.tolerance : o.between))
-        return fail(s, "constraint '" + worst + "' residual " + fmt(r) +
+        return fail(s, "constraint '" + worst + "' residual " + fmtd(r) +
                            (k == 0 ? " at row " + std::to_string(i + 2) : " between rows"));
       model::forwardKinematics(m, rd, q);
       collision::updatePlacements(cm, rd, cd);

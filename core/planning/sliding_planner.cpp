@@ -10,9 +10,9 @@
 #include <ompl/util/Console.h>
 
 #include <chrono>
-#include <sstream>
 
 #include "core/constraints/stability.h"
+#include "core/io/format.h"
 #include "core/model/configuration.h"
 #include "core/planning/goals.h"
 #include "core/planning/ompl_space.h"
@@ -51,15 +51,10 @@ std::string describeContacts(const std::vector<collision::Contact>& contacts) {
 
 namespace {
 
+using io::fmt;
+
 double since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(3);
-  s << v;
-  return s.str();
 }
 
 // The start must lie on the manifold it defines: soles flat, CoM over the support centre,

@@ -167,8 +167,24 @@ TEST(Cli, BenchPrintsOneRowPerScene) {
   EXPECT_LE(j[0]["min_seconds"].get<double>(), j[0]["median_seconds"].get<double>());
 }
 
+TEST(Cli, PreviewGainsFollowTheParameters) {
+  const CliRun a = run("preview-gains --json");
+  ASSERT_EQ(a.code, 0) << a.err;
+  const auto ja = nlohmann::json::parse(a.out);
+  EXPECT_EQ(ja["preview_gains"], 320);
+  EXPECT_EQ(ja["Kx"].size(), 3u);
+  EXPECT_LT(ja["riccati_residual"].get<double>(), 1e-12);
+  const CliRun b = run("preview-gains --zc 0.6 --dt 0.01 --preview 1.0 --json");
+  ASSERT_EQ(b.code, 0) << b.err;
+  const auto jb = nlohmann::json::parse(b.out);
+  EXPECT_EQ(jb["preview_gains"], 100);
+  EXPECT_NE(jb["Ks"].get<double>(), ja["Ks"].get<double>());
+  EXPECT_EQ(run("preview-gains --dt -1").code, 1);
+}
+
 TEST(Cli, HelpOnEveryCommand) {
-  for (const char* c : {"", "check-robot ", "check-scene ", "plan ", "verify ", "bench "}) {
+  for (const char* c :
+       {"", "check-robot ", "check-scene ", "plan ", "verify ", "bench ", "preview-gains "}) {
     const CliRun r = run(std::string(c) + "--help");
     EXPECT_EQ(r.code, 0) << c;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << c;

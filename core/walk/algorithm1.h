@@ -1,0 +1,35 @@
+#pragma once
+#include <string>
+
+#include "core/collision/collision_model.h"
+#include "core/planning/termination.h"
+#include "core/walk/walk_generator.h"
+
+namespace glissade::walk {
+
+struct Algorithm1Options {
+  AnimationOptions animation;
+  double min_piece = 0.05;  ///< give up on pieces shorter than this (configuration distance)
+  double margin = 1e-3;     ///< clearance certified along the walk (m)
+};
+
+struct WalkResult {
+  bool ok = false;
+  std::string message;
+  WalkTrajectory trajectory;
+  int cuts = 0;               ///< times a piece was cut in half
+  int pieces = 0;             ///< pieces animated in the final walk
+  double min_step_ratio = 1;  ///< shortest step's share of the nominal time and height
+};
+
+/// Algorithm 1 of Dalibard et al. (2011): animate the sliding path; certify the whole walk
+/// collision-free (checkTrajectory); where it collides, or the IK cannot follow, cut the piece
+/// in half and animate each half, recursively. Short pieces get short steps, which the step
+/// rule makes faster and lower. Pieces start and end at rest on both feet on the path, so they
+/// join continuously.
+WalkResult animateSlidingPath(const collision::CollisionModel& cm,
+                              const planning::SlidingPath& path, const Eigen::VectorXd& start,
+                              const scene::WalkParameters& wp, const Algorithm1Options& options,
+                              const planning::Termination& stop);
+
+}  // namespace glissade::walk

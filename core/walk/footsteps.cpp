@@ -1,0 +1,147 @@
+#include "core/walk/footsteps.h"
+
+#include <cmath>
+
+#include "core/model/kinematics.h"
+
+namespace glissade::walk {
+
+Eigen::Isometry3d Footprint::pose() const {
+  Eigen::Isometry3d m = Eigen::Isometry3d::Identity();
+  m.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  m.translation() << x, y, 0;
+  return m;
+}
+
+namespace {
+
+// Separating-axis test of two rectangles of half-size h, the second grown by `gap`.
+bool rectanglesApart(const Footprint& a, const Footprint& b, const Eigen::Vector2d& h, double gap) {
+  const Eigen::Vector2d d(b.x - a.x, b.y - a.y);
+  const Eigen::Vector2d axes[4] = {{std::cos(a.yaw), std::sin(a.yaw)},
+                                   {-std::sin(a.yaw), std::cos(a.yaw)},
+                                   {std::cos(b.yaw), std::sin(b.yaw)},
+                                   {-std::sin(b.yaw), std::cos(b.yaw)}};
+  for (const auto& u : axes) {
+    double ra = 0, rb = gap;
+    for (int i = 0; i < 2; ++i) {
+      ra += h[i] * std::abs(axes[i].dot(u));
+      rb += h[i] * std::abs(axes[2 + i].dot(u));
+    }
+    if (std::abs(d.dot(u)) > ra + rb) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+bool FootstepLimits::allows(const Footprint& stance, const Footprint& next) const {
+  if (!rectanglesApart(stance, next, 0.5 * sole, clearance)) return false;
+  const double c = std::cos(stance.yaw), s = std::sin(stance.yaw);
+  const double dx = next.x - stance.x, dy = next.y - stance.y;
+  double rx = c * dx + s * dy, ry = -s * dx + c * dy;
+  double ryaw = std::remainder(next.yaw - stance.yaw, 2 * M_PI);
+  if (next.side == model::kLeft) {  // mirror: left relative to right
+    ry = -ry;
+    ryaw = -ryaw;
+  }
+  return rx >= x_min && rx <= x_max && ry >= y_min && ry <= y_max && ryaw >= yaw_min &&
+         ryaw <= yaw_max;
+}
+
+std::array<Footprint, 2> footprintsAt(const model::RobotModel& m, const planning::SlidingPath& path,
+                                      double s) {
+  model::RobotData d(m);
+  model::forwardKinematics(m, d, path.at(m, s));
+  std::array<Footprint, 2> out;
+  for (int side : {model::kLeft, model::kRight}) {
+    const Eigen::Isometry3d& f = d.oMf[m.feet[side].frame];
+    Footprint& p = out[side];
+    p.side = static_cast<model::Side>(side);
+    p.x = f.translation().x();
+    p.y = f.translation().y();
+    p.yaw = std::atan2(f.linear()(1, 0), f.linear()(0, 0));
+    p.s = s;
+  }
+  return out;
+}
+
+namespace {
+
+// Farthest parameter in [from, to] where the moving foot's path footprint stays allowed from
+// `stance`: scan the path's own configurations, then bisect the first violation.
+double farthestAllowed(const model::RobotModel& m, const planning::SlidingPath& path,
+                       const FootstepLimits& lim, const Footprint& stance, model::Side side,
+                       double from, double to) {
+  auto ok = [&](double s) { return lim.allows(stance, footprintsAt(m, path, s)[side]); };
+  double good = from;
+  for (size_t i = 0; i < path.size(); ++i) {
+    const double s = path.s[i];
+    if (s <= from) continue;
+    if (s >= to) break;
+    if (!ok(s)) {
+      double bad = s;
+      for (int k = 0; k < 20; ++k) {
+        const double mid = 0.5 * (good + bad);
+        (ok(mid) ? good : bad) = mid;
+      }
+      return good;
+    }
+    good = s;
+  }
+  if (ok(to)) return to;
+  double bad = to;
+  for (int k = 0; k < 20; ++k) {
+    const double mid = 0.5 * (good + bad);
+    (ok(mid) ? good : bad) = mid;
+  }
+  return good;
+}
+
+}  // namespace
+
+std::vector<Footprint> placeFootsteps(const model::RobotModel& m, const planning::SlidingPath& path,
+                                      double s_begin, double s_end, FootstepLimits lim) {
+  lim.sole = m.feet[model::kLeft].sole_size;
+  std::array<Footprint, 2> feet = footprintsAt(m, path, s_begin);
+  std::vector<Footprint> out;
+  if (s_end <= s_begin) return out;
+  // The foot that can go farther moves first.
+  const double reach_r =
+      farthestAllowed(m, path, lim, feet[model::kLeft], model::kRight, s_begin, s_end);
+  const double reach_l =
+      farthestAllowed(m, path, lim, feet[model::kRight], model::kLeft, s_begin, s_end);
+  model::Side moving = reach_r >= reach_l ? model::kRight : model::kLeft;
+  const double min_progress = 1e-6 * std::max(1.0, s_end - s_begin);
+  int stalled = 0;
+  for (int guard = 0; guard < 10000; ++guard) {
+    const model::Side stance = moving == model::kLeft ? model::kRight : model::kLeft;
+    double s = farthestAllowed(m, path, lim, feet[stance], moving, feet[moving].s, s_end);
+    // Greedy steps can corner the other foot where the path turns: shorten this one until the
+    // other foot can still advance from it.
+    auto otherCanAdvance = [&](double at) {
+      if (at >= s_end) return true;
+      const Footprint f = footprintsAt(m, path, at)[moving];
+      return farthestAllowed(m, path, lim, f, stance, feet[stance].s, s_end) >
+             feet[stance].s + min_progress;
+    };
+    if (!otherCanAdvance(s)) {
+      double lo = feet[moving].s, hi = s;
+      for (int k = 0; k < 12; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        (otherCanAdvance(mid) ? lo : hi) = mid;
+      }
+      s = lo;
+    }
+    // A step in place is allowed once; two in a row means neither foot can advance.
+    stalled = s - feet[moving].s < min_progress ? stalled + 1 : 0;
+    if (stalled >= 2) return {};
+    feet[moving] = footprintsAt(m, path, s)[moving];
+    out.push_back(feet[moving]);
+    if (feet[moving].s >= s_end && feet[stance].s >= s_end) return out;
+    moving = stance;
+  }
+  return {};
+}
+
+}  // namespace glissade::walk

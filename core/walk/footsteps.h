@@ -1,0 +1,44 @@
+#pragma once
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "core/model/robot_model.h"
+#include "core/planning/sliding_path.h"
+
+namespace glissade::walk {
+
+/// A sole on the floor: its centre (x, y), its yaw, and the sliding-path parameter it comes from.
+struct Footprint {
+  model::Side side = model::kLeft;
+  double x = 0, y = 0, yaw = 0;
+  double s = 0;
+  Eigen::Isometry3d pose() const;  ///< sole frame in the world (on z = 0, flat)
+};
+
+/// Where the next right foot may land relative to the left one (HRP-2's sliding-path animator,
+/// ../shared/FACTS.md); mirrored for the left foot.
+struct FootstepLimits {
+  double x_min = -0.2, x_max = 0.2;
+  double y_min = -0.25, y_max = -0.13;
+  double yaw_min = -M_PI / 4, yaw_max = 0.1;
+  Eigen::Vector2d sole = Eigen::Vector2d(0.24, 0.14);  ///< sole rectangle (length, width)
+  double clearance = 0.02;  ///< the two sole rectangles stay this far apart (m)
+  /// True when `next` (a right foot, or a left one mirrored) lies within the limits from
+  /// `stance` and the two soles keep their clearance.
+  bool allows(const Footprint& stance, const Footprint& next) const;
+};
+
+/// Sole footprints of the sliding path's configuration at parameter s.
+std::array<Footprint, 2> footprintsAt(const model::RobotModel& m, const planning::SlidingPath& path,
+                                      double s);
+
+/// Alternating footprints from s_begin to s_end (Dalibard et al. 2011, section V): each one is
+/// the moving foot's pose on the sliding path at the farthest parameter that stays within the
+/// limits from the stance foot; the last two bring the feet side by side at s_end. Footprints
+/// lie on the path, so they are collision-free where the path is, and keep the soles apart (the
+/// limits' sole size is taken from the model). The first to move is the foot that goes
+/// farther. Empty when no step makes progress.
+std::vector<Footprint> placeFootsteps(const model::RobotModel& m, const planning::SlidingPath& path,
+                                      double s_begin, double s_end, FootstepLimits limits = {});
+
+}  // namespace glissade::walk

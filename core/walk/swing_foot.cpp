@@ -1,0 +1,20 @@
+#include "core/walk/swing_foot.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace glissade::walk {
+
+Eigen::Isometry3d swingPose(const Footprint& from, const Footprint& to, double height, double tau) {
+  const double t = std::clamp(tau, 0.0, 1.0);
+  const double a = t * t * t * (10 - 15 * t + 6 * t * t);
+  const double dyaw = std::remainder(to.yaw - from.yaw, 2 * M_PI);
+  Eigen::Isometry3d m = Eigen::Isometry3d::Identity();
+  m.linear() = Eigen::AngleAxisd(from.yaw + a * dyaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const double u = t * (1 - t);
+  m.translation() << from.x + a * (to.x - from.x), from.y + a * (to.y - from.y),
+      64 * height * u * u * u;
+  return m;
+}
+
+}  // namespace glissade::walk

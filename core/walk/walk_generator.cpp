@@ -1,0 +1,193 @@
+#include "core/walk/walk_generator.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/constraints/projector.h"
+#include "core/io/format.h"
+#include "core/model/configuration.h"
+#include "core/model/kinematics.h"
+#include "core/walk/swing_foot.h"
+
+namespace glissade::walk {
+
+namespace {
+
+using io::fmt;
+
+// A stretch of the timeline: the ZMP reference ramps from zmp0 to zmp1 (constant in single
+// support); in single support, step holds the swing.
+struct Phase {
+  Support support = Support::kDouble;
+  double t0 = 0, t1 = 0;
+  Eigen::Vector2d zmp0, zmp1;
+  int step = -1;
+};
+
+Eigen::Vector2d centre(const Footprint& f) {
+  return {f.x, f.y};
+}
+
+Support standingOn(model::Side side) {
+  return side == model::kLeft ? Support::kLeft : Support::kRight;
+}
+
+// The paper's rule for short steps: time and height scale by sqrt(max(|dx|/maxX, |dyaw|/maxYaw)).
+double stepRatio(const Footprint& from, const Footprint& to, const AnimationOptions& o) {
+  const double dx = std::hypot(to.x - from.x, to.y - from.y);
+  const double dyaw = std::abs(std::remainder(to.yaw - from.yaw, 2 * M_PI));
+  const double r = std::sqrt(std::max(dx / o.limits.x_max, dyaw / o.limits.yaw_max));
+  return std::clamp(r, o.min_ratio, 1.0);
+}
+
+}  // namespace
+
+PieceResult animatePiece(const model::RobotModelPtr& mp, const planning::SlidingPath& path,
+                         double s_a, double s_b, const Eigen::VectorXd& q_start,
+                         const scene::WalkParameters& wp, const PreviewGains& gains,
+                         const AnimationOptions& o) {
+  const model::RobotModel& m = *mp;
+  PieceResult res;
+  WalkTrajectory& traj = res.trajectory;
+  traj.dt = gains.params.dt;
+  const std::vector<Footprint> prints = placeFootsteps(m, path, s_a, s_b, o.limits);
+  if (prints.empty() && s_b > s_a) {
+    res.message = "no footstep makes progress along the sliding path at s = " + fmt(s_a);
+    return res;
+  }
+  model::RobotData d(m);
+  model::forwardKinematics(m, d, q_start);
+  const Eigen::Vector3d com0 = model::centerOfMass(m, d);
+
+  // Timeline: weight onto the first stance foot, then single support / double support per step,
+  // then back onto both feet and standing still.
+  std::array<Footprint, 2> feet = footprintsAt(m, path, s_a);
+  std::vector<Phase> phases;
+  double t = 0;
+  auto add = [&](Support s, double dur, const Eigen::Vector2d& z0, const Eigen::Vector2d& z1,
+                 int step) {
+    phases.push_back({s, t, t + dur, z0, z1, step});
+    t += dur;
+  };
+  Eigen::Vector2d zmp = com0.head<2>();
+  if (!prints.empty()) add(Support::kDouble, o.start_hold, zmp, zmp, -1);
+  for (size_t i = 0; i < prints.size(); ++i) {
+    const model::Side side = prints[i].side;
+    const model::Side stance = side == model::kLeft ? model::kRight : model::kLeft;
+    const Eigen::Vector2d c = centre(feet[stance]);
+    add(Support::kDouble, i == 0 ? o.start_time : wp.double_support, zmp, c, -1);
+    const double r = stepRatio(feet[side], prints[i], o);
+    Step st{feet[side], prints[i], t, t + r * wp.single_support, r * wp.step_height};
+    traj.steps.push_back(st);
+    add(standingOn(stance), r * wp.single_support, c, c, static_cast<int>(i));
+    feet[side] = prints[i];
+    zmp = c;
+  }
+  const Eigen::Vector2d mid = 0.5 * (centre(feet[0]) + centre(feet[1]));
+  add(Support::kDouble, prints.empty() ? traj.dt : o.end_time, zmp, mid, -1);
+  add(Support::kDouble, o.settle, mid, mid, -1);
+
+  // Sample it: ZMP reference, feet, posture parameter.
+  const int n = static_cast<int>(std::ceil(t / traj.dt)) + 1;
+  std::vector<double> zx(n), zy(n);
+  traj.samples.resize(n);
+  feet = footprintsAt(m, path, s_a);
+  size_t ph = 0;
+  for (int k = 0; k < n; ++k) {
+    WalkSample& w = traj.samples[k];
+    w.t = k * traj.dt;
+    while (ph + 1 < phases.size() && w.t >= phases[ph].t1) {
+      if (phases[ph].step >= 0)
+        feet[traj.steps[phases[ph].step].to.side] = traj.steps[phases[ph].step].to;
+      ++ph;
+    }
+    const Phase& p = phases[ph];
+    const double tau = std::clamp((w.t - p.t0) / std::max(p.t1 - p.t0, 1e-12), 0.0, 1.0);
+    w.zmp_ref = p.zmp0 + tau * (p.zmp1 - p.zmp0);
+    zx[k] = w.zmp_ref.x();
+    zy[k] = w.zmp_ref.y();
+    w.support = p.support;
+    w.feet = feet;
+    w.s = 0.5 * (feet[0].s + feet[1].s);
+    if (p.step >= 0) {
+      const Step& st = traj.steps[p.step];
+      w.s = 0.5 * (feet[1 - st.to.side].s + st.from.s + tau * (st.to.s - st.from.s));
+    }
+  }
+  const AxisTrajectory cx = previewTrack(gains, zx, com0.x());
+  const AxisTrajectory cy = previewTrack(gains, zy, com0.y());
+
+  // Whole-body IK at every sample, warm-started from the previous one.
+  std::vector<int> posture_links;
+  for (size_t l = 0; l < m.links.size(); ++l)
+    if (m.links[l].idx_v >= 0 && m.links[l].joint_type != model::JointType::FreeFlyer &&
+        std::find(m.locked_joints.begin(), m.locked_joints.end(), static_cast<int>(l)) ==
+            m.locked_joints.end())
+      posture_links.push_back(static_cast<int>(l));
+  constraints::ProjectorOptions po;
+  po.tolerance = o.ik_tolerance;
+  po.max_iterations = 20;
+  po.soft_iterations = 2;
+  po.cascade = false;
+  Eigen::VectorXd q = q_start;
+  const int lf = m.feet[model::kLeft].frame, rf = m.feet[model::kRight].frame;
+  for (int k = 0; k < n; ++k) {
+    WalkSample& w = traj.samples[k];
+    w.zmp_cart << cx.zmp[k], cy.zmp[k];
+    std::array<Eigen::Isometry3d, 2> sole = {w.feet[0].pose(), w.feet[1].pose()};
+    const Phase* p = nullptr;
+    for (const auto& ph2 : phases)
+      if (w.t >= ph2.t0 && w.t < ph2.t1) p = &ph2;
+    if (p && p->step >= 0) {
+      const Step& st = traj.steps[p->step];
+      sole[st.to.side] =
+          swingPose(st.from, st.to, st.height, (w.t - st.t_lift) / (st.t_land - st.t_lift));
+    }
+    std::vector<constraints::ConstraintPtr> feet_task;
+    feet_task.reserve(5);
+    feet_task.push_back(constraints::framePosition(lf, sole[0].translation(), "left sole"));
+    feet_task.push_back(constraints::frameOrientation(lf, sole[0].linear(), "left sole"));
+    feet_task.push_back(constraints::framePosition(rf, sole[1].translation(), "right sole"));
+    feet_task.push_back(constraints::frameOrientation(rf, sole[1].linear(), "right sole"));
+    if (!m.locked_joints.empty())
+      feet_task.push_back(constraints::lockedJoints(m, m.locked_joints, q_start));
+    constraints::Projector ik(
+        mp,
+        {{feet_task, true},
+         {{constraints::comXY({cx.c[k], cy.c[k]})}, true},
+         {{constraints::comHeight(com0.z())}, true},
+         {{constraints::frameVertical(0, "waist")}, true},
+         {{constraints::lockedJoints(m, posture_links, path.at(m, w.s), "posture")}, false}},
+        po);
+    // Warm start extrapolated from the last two samples: Newton then needs one or two steps.
+    // Near a limit or a stretched knee the guess can mislead it: then retry from the last one.
+    const Eigen::VectorXd previous = q;
+    if (k >= 2) q = model::integrate(m, q, model::difference(m, traj.samples[k - 2].q, q));
+    std::vector<double> r;
+    auto met = [&] {
+      r = ik.levelResiduals();
+      return std::max({r[0], r[1], r[2], r[3]}) <= 1e-5;
+    };
+    ik.project(q);
+    if (!met() && k >= 2) {
+      q = previous;
+      ik.project(q);
+      met();
+    }
+    traj.residuals.merge({r[0], r[1], r[2], r[3]});
+    if (std::max({r[0], r[1], r[2], r[3]}) > 1e-5) {
+      res.message = "whole-body IK cannot follow the walk at t = " + fmt(w.t) +
+                    " s: residuals feet " + fmt(r[0]) + ", CoM x-y " + fmt(r[1]) + ", CoM height " +
+                    fmt(r[2]) + ", waist " + fmt(r[3]);
+      traj.samples.resize(k);
+      return res;
+    }
+    w.q = q;
+    model::forwardKinematics(m, d, q);
+    w.com = model::centerOfMass(m, d);
+  }
+  res.ok = true;
+  return res;
+}
+
+}  // namespace glissade::walk

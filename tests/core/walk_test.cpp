@@ -1,0 +1,133 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/constraints/projector.h"
+#include "core/constraints/stability.h"
+#include "core/model/kinematics.h"
+#include "core/model/robot_loader.h"
+#include "core/walk/footsteps.h"
+#include "core/walk/preview_control.h"
+#include "core/walk/swing_foot.h"
+#include "core/walk/walk_generator.h"
+#include "test_util.h"
+
+namespace glissade::walk {
+namespace {
+
+TEST(PreviewControl, RiccatiSolutionSatisfiesItsEquation) {
+  for (double zc : {0.6, 0.814, 1.0}) {
+    PreviewParameters p;
+    p.zc = zc;
+    const PreviewGains g = computePreviewGains(p);
+    EXPECT_LT(g.riccatiResidual(), 1e-12) << zc;
+    EXPECT_EQ(g.Gp.size(), 320u);  // 1.6 s at 5 ms
+    EXPECT_GT(g.Ks, 0);
+    EXPECT_DOUBLE_EQ(g.Gp[0], -g.Ks);  // Gp(1) = -Ks (Katayama)
+    // The preview gains fade with the horizon.
+    EXPECT_LT(std::abs(g.Gp.back()), 0.01 * std::abs(*std::min_element(g.Gp.begin(), g.Gp.end())));
+  }
+  EXPECT_THROW(computePreviewGains({0.8, 0.0}), std::invalid_argument);
+}
+
+TEST(PreviewControl, TracksAZmpStepAndComesToRest) {
+  const PreviewGains g = computePreviewGains({});
+  std::vector<double> ref(1200, 0.0);
+  for (size_t k = 400; k < ref.size(); ++k) ref[k] = k < 420 ? 0.1 * (k - 400) / 20.0 : 0.1;
+  const AxisTrajectory t = previewTrack(g, ref, 0);
+  double err = 0;
+  for (size_t k = 0; k < ref.size(); ++k) err = std::max(err, std::abs(t.zmp[k] - ref[k]));
+  EXPECT_LT(err, 3e-3);
+  EXPECT_NEAR(t.c.back(), 0.1, 1e-4);
+  EXPECT_NEAR(t.dc.back(), 0, 1e-4);
+  // The cart-table ZMP is what the trajectory implies: p = c - zc/g c''.
+  for (size_t k = 0; k < ref.size(); k += 50)
+    EXPECT_NEAR(t.zmp[k], t.c[k] - g.params.zc / g.params.g * t.ddc[k], 1e-12);
+}
+
+TEST(SwingFoot, LiftsToItsHeightAndLandsFlatAtRest) {
+  Footprint a{model::kRight, 0, -0.1, 0, 0}, b{model::kRight, 0.2, -0.12, 0.3, 1};
+  const double h = 0.05, e = 1e-4;
+  EXPECT_TRUE(swingPose(a, b, h, 0).translation().isApprox(Eigen::Vector3d(0, -0.1, 0)));
+  EXPECT_TRUE(swingPose(a, b, h, 1).translation().isApprox(Eigen::Vector3d(0.2, -0.12, 0)));
+  EXPECT_NEAR(swingPose(a, b, h, 0.5).translation().z(), h, 1e-12);
+  for (double tau : {0.0, 1.0}) {
+    // Zero velocity at lift-off and touch-down (one-sided differences).
+    const double t2 = tau == 0 ? e : 1 - e;
+    EXPECT_LT((swingPose(a, b, h, t2).translation() - swingPose(a, b, h, tau).translation()).norm(),
+              1e-6);
+  }
+  EXPECT_NEAR(swingPose(a, b, h, 0.7).linear().col(2).z(), 1, 1e-12);  // flat all along
+}
+
+// A straight sliding path in free space: the shipped robot standing at x = 0 .. 1.2 m.
+struct StraightPath {
+  StraightPath() {
+    const Eigen::VectorXd ref = m->halfSittingAt(0, 0, 0);
+    constraints::Projector p(m, {{constraints::staticStability(*m, ref), true}});
+    for (int i = 0; i <= 24; ++i) {
+      Eigen::VectorXd q = m->halfSittingAt(0.05 * i, 0, 0);
+      EXPECT_TRUE(p.project(q).success);
+      path.configurations.push_back(q);
+    }
+    planning::computeParameter(*m, path);
+  }
+  model::RobotModelPtr m = model::loadRobot(test::robotProfile());
+  planning::SlidingPath path;
+};
+
+TEST(Footsteps, AlternateWithinTheLimitsAndEndSideBySide) {
+  StraightPath sp;
+  const FootstepLimits lim;
+  const auto steps = placeFootsteps(*sp.m, sp.path, 0, sp.path.length());
+  ASSERT_GE(steps.size(), 6u);  // 1.2 m in steps of at most 0.2 m past the other foot
+  auto feet = footprintsAt(*sp.m, sp.path, 0);
+  for (size_t i = 0; i < steps.size(); ++i) {
+    if (i > 0) {
+      EXPECT_NE(steps[i].side, steps[i - 1].side);
+    }
+    const auto& stance = feet[1 - steps[i].side];
+    EXPECT_TRUE(lim.allows(stance, steps[i])) << i;
+    EXPECT_GE(steps[i].s, feet[steps[i].side].s);
+    feet[steps[i].side] = steps[i];
+  }
+  EXPECT_DOUBLE_EQ(feet[0].s, sp.path.length());
+  EXPECT_DOUBLE_EQ(feet[1].s, sp.path.length());
+  EXPECT_NEAR(feet[0].x, feet[1].x, 1e-9);
+}
+
+TEST(WalkGenerator, StraightWalkMeetsItsTasksAndTracksTheZmp) {
+  StraightPath sp;
+  const Eigen::VectorXd& q0 = sp.path.configurations.front();
+  model::RobotData d(*sp.m);
+  model::forwardKinematics(*sp.m, d, q0);
+  PreviewParameters pp;
+  pp.zc = model::centerOfMass(*sp.m, d).z();
+  const PreviewGains gains = computePreviewGains(pp);
+  const scene::WalkParameters wp;
+  const PieceResult r = animatePiece(sp.m, sp.path, 0, sp.path.length(), q0, wp, gains);
+  ASSERT_TRUE(r.ok) << r.message;
+  const WalkTrajectory& t = r.trajectory;
+  EXPECT_LE(t.residuals.feet, 1e-5);
+  EXPECT_LE(t.residuals.com_xy, 1e-5);
+  EXPECT_LE(t.residuals.com_z, 1e-5);
+  EXPECT_LE(t.residuals.waist, 1e-5);
+  double zmp_err = 0;
+  for (const auto& w : t.samples) zmp_err = std::max(zmp_err, (w.zmp_cart - w.zmp_ref).norm());
+  EXPECT_LT(zmp_err, 0.01);  // a few millimetres
+  // The robot ends where the path ends, at rest, and a stance foot never slips.
+  EXPECT_NEAR(t.samples.back().q[0], sp.path.configurations.back()[0], 0.01);
+  for (size_t k = 1; k < t.samples.size(); ++k) {
+    const auto& a = t.samples[k - 1];
+    const auto& b = t.samples[k];
+    if (a.support == Support::kDouble || b.support == Support::kDouble) continue;
+    const int stance = b.support == Support::kLeft ? model::kLeft : model::kRight;
+    model::forwardKinematics(*sp.m, d, a.q);
+    const Eigen::Vector3d pa = d.oMf[sp.m->feet[stance].frame].translation();
+    model::forwardKinematics(*sp.m, d, b.q);
+    EXPECT_LT((d.oMf[sp.m->feet[stance].frame].translation() - pa).norm(), 1e-4) << b.t;
+  }
+}
+
+}  // namespace
+}  // namespace glissade::walk
