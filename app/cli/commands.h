@@ -17,5 +17,6 @@ Command addPlan(CLI::App& app);
 Command addVerify(CLI::App& app);
 Command addBench(CLI::App& app);
 Command addPreviewGains(CLI::App& app);
+Command addWalkInPlace(CLI::App& app);
 
 }  // namespace glissade::cli

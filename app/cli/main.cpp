@@ -8,9 +8,10 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "glissade-cli 0.1.0");
   const std::vector<glissade::cli::Command> commands = {
-      glissade::cli::addCheckRobot(app), glissade::cli::addCheckScene(app),
-      glissade::cli::addPlan(app),       glissade::cli::addVerify(app),
-      glissade::cli::addBench(app),      glissade::cli::addPreviewGains(app),
+      glissade::cli::addCheckRobot(app),  glissade::cli::addCheckScene(app),
+      glissade::cli::addPlan(app),        glissade::cli::addVerify(app),
+      glissade::cli::addBench(app),       glissade::cli::addPreviewGains(app),
+      glissade::cli::addWalkInPlace(app),
   };
   try {
     app.parse(argc, argv);

@@ -154,8 +154,17 @@ ProjectionResult Projector::project(Eigen::VectorXd& q) {
     double alpha = 1;
     bool accepted = false;
     Eigen::VectorXd trial;
-    const int backtracks = soft ? 2 : options_.max_backtracks;
-    for (int b = 0; b <= backtracks; ++b, alpha *= 0.5) {
+    if (soft && options_.soft_gain > 0) {
+      // A fixed fraction of the soft step, always taken: a smooth first-order pull toward the
+      // posture (an accept-or-reject line search would make the motion jerk); the required
+      // levels are met again by the next iterations.
+      q = model::integrate(m, q, options_.soft_gain * dv);
+      model::clampToLimits(m, q);
+      evaluate(q);
+      res.residual = maxRequired(nullptr);
+      continue;
+    }
+    for (int b = 0; b <= options_.max_backtracks; ++b, alpha *= 0.5) {
       trial = model::integrate(m, q, alpha * dv);
       model::clampToLimits(m, trial);
       evaluate(trial);

@@ -24,6 +24,8 @@ struct ProjectorOptions {
   int max_backtracks = 8;  ///< line search halvings
   /// Steps taken for a soft last level once the required ones are met (an IK posture task).
   int soft_iterations = 0;
+  /// When > 0, each soft step is this fraction of the full step, always taken (no line search).
+  double soft_gain = 0;
   /// Solve only down to the first unmet required level (robust when a low level is far or
   /// infeasible, as a hand target can be); false solves every level each iteration (an IK
   /// stack tracking nearby targets converges in one or two iterations that way).

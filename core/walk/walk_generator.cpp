@@ -74,9 +74,13 @@ PieceResult animatePiece(const model::RobotModelPtr& mp, const planning::Sliding
   for (size_t i = 0; i < prints.size(); ++i) {
     const model::Side side = prints[i].side;
     const model::Side stance = side == model::kLeft ? model::kRight : model::kLeft;
-    const Eigen::Vector2d c = centre(feet[stance]);
-    add(Support::kDouble, i == 0 ? o.start_time : wp.double_support, zmp, c, -1);
     const double r = stepRatio(feet[side], prints[i], o);
+    // Short steps also keep the ZMP nearer the inner edge of the stance sole (within it by
+    // o.zmp_edge), so the CoM sways less: the walk stays closer to the sliding path.
+    const Eigen::Vector2d inward = centre(feet[side]) - centre(feet[stance]);
+    const double room = std::max(0.0, 0.5 * m.feet[stance].sole_size.y() - o.zmp_edge);
+    const Eigen::Vector2d c = centre(feet[stance]) + (1 - r) * room * inward.normalized();
+    add(Support::kDouble, i == 0 ? o.start_time : wp.double_support, zmp, c, -1);
     Step st{feet[side], prints[i], t, t + r * wp.single_support, r * wp.step_height};
     traj.steps.push_back(st);
     add(standingOn(stance), r * wp.single_support, c, c, static_cast<int>(i));
@@ -127,7 +131,8 @@ PieceResult animatePiece(const model::RobotModelPtr& mp, const planning::Sliding
   constraints::ProjectorOptions po;
   po.tolerance = o.ik_tolerance;
   po.max_iterations = 20;
-  po.soft_iterations = 2;
+  po.soft_iterations = 1;
+  po.soft_gain = 0.2;  // the posture follows with a time constant of about 5 samples
   po.cascade = false;
   Eigen::VectorXd q = q_start;
   const int lf = m.feet[model::kLeft].frame, rf = m.feet[model::kRight].frame;

@@ -10,7 +10,8 @@ namespace glissade::walk {
 
 struct AnimationOptions {
   FootstepLimits limits;
-  double min_ratio = 0.35;  ///< shortest steps keep this share of the nominal time and height
+  double min_ratio = 0.2;   ///< shortest steps keep this share of the nominal time and height
+  double zmp_edge = 0.02;   ///< short steps move the ZMP up to this far from the sole's inner edge
   double start_hold = 1.6;  ///< standing still first, as long as the preview window: less makes the
                             ///< preview's anticipation jerk the CoM at t = 0 (cm of ZMP error)
   double start_time = 0.4;  ///< first weight transfer (s)

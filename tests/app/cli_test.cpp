@@ -182,6 +182,21 @@ TEST(Cli, PreviewGainsFollowTheParameters) {
   EXPECT_EQ(run("preview-gains --dt -1").code, 1);
 }
 
+TEST(Cli, WalkInPlaceWritesATrajectoryWithinEpsilon) {
+  const std::string dir = glissade::test::tempDir("cli_wip");
+  const CliRun r = run("walk-in-place --epsilon 0.005 --json --out " + dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_LE(j["max_abs_com_y"].get<double>(), 0.005 + 1e-12);
+  EXPECT_GT(j["min_zmp_margin"].get<double>(), 0);
+  std::ifstream csv(dir + "/walk_in_place.csv");
+  std::string header, row;
+  std::getline(csv, header);
+  EXPECT_EQ(header, "t,com_y,zmp_y,support");
+  EXPECT_TRUE(static_cast<bool>(std::getline(csv, row)));
+  EXPECT_EQ(run("walk-in-place --epsilon 0.5 --out " + dir).code, 1);  // beyond the feet
+}
+
 TEST(Cli, HelpOnEveryCommand) {
   for (const char* c :
        {"", "check-robot ", "check-scene ", "plan ", "verify ", "bench ", "preview-gains "}) {

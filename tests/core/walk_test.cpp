@@ -4,12 +4,15 @@
 
 #include "core/constraints/projector.h"
 #include "core/constraints/stability.h"
+#include "core/model/configuration.h"
 #include "core/model/kinematics.h"
 #include "core/model/robot_loader.h"
 #include "core/walk/footsteps.h"
+#include "core/walk/multibody_zmp.h"
 #include "core/walk/preview_control.h"
 #include "core/walk/swing_foot.h"
 #include "core/walk/walk_generator.h"
+#include "core/walk/walk_in_place.h"
 #include "test_util.h"
 
 namespace glissade::walk {
@@ -126,6 +129,76 @@ TEST(WalkGenerator, StraightWalkMeetsItsTasksAndTracksTheZmp) {
     const Eigen::Vector3d pa = d.oMf[sp.m->feet[stance].frame].translation();
     model::forwardKinematics(*sp.m, d, b.q);
     EXPECT_LT((d.oMf[sp.m->feet[stance].frame].translation() - pa).norm(), 1e-4) << b.t;
+  }
+}
+
+// Standing still, the ZMP is under the CoM; translating the whole robot at constant
+// acceleration a, it is the cart-table's c - (c_z / g) a.
+TEST(MultibodyZmp, MatchesTheClosedFormsOfRigidMotions) {
+  const auto m = model::loadRobot(test::robotProfile());
+  model::RobotData d(*m);
+  const Eigen::VectorXd q0 = m->halfSittingAt(0.3, -0.2, 0.4);
+  model::forwardKinematics(*m, d, q0);
+  const Eigen::Vector3d com = model::centerOfMass(*m, d);
+  const double dt = 0.005, a = 1.5;
+  const std::vector<Eigen::VectorXd> still(5, q0);
+  const auto zs = multibodyZmp(*m, still, dt);
+  EXPECT_LT((zs[2] - com.head<2>()).norm(), 1e-12);
+  std::vector<Eigen::VectorXd> moving;
+  for (int k = 0; k < 7; ++k) {
+    Eigen::VectorXd q = q0;
+    q[0] += 0.5 * a * (k * dt) * (k * dt);
+    moving.push_back(q);
+  }
+  const auto zm = multibodyZmp(*m, moving, dt);
+  model::forwardKinematics(*m, d, moving[3]);
+  const Eigen::Vector3d c3 = model::centerOfMass(*m, d);
+  EXPECT_NEAR(zm[3].x(), c3.x() - c3.z() / 9.81 * a, 1e-6);
+  EXPECT_NEAR(zm[3].y(), c3.y(), 1e-9);
+}
+
+TEST(MultibodyZmp, SupportPolygonMargins) {
+  WalkSample s;
+  s.feet[model::kLeft] = {model::kLeft, 0, 0.1, 0, 0};
+  s.feet[model::kRight] = {model::kRight, 0, -0.1, 0, 0};
+  const Eigen::Vector2d sole(0.24, 0.14);
+  s.support = Support::kDouble;
+  const auto both = supportPolygon(s, sole);
+  EXPECT_EQ(both.size(), 4u);  // the hull of two aligned rectangles
+  EXPECT_NEAR(polygonMargin(both, {0, 0}), 0.12, 1e-12);
+  EXPECT_NEAR(polygonMargin(both, {0, 0.17}), 0, 1e-12);
+  s.support = Support::kLeft;
+  const auto left = supportPolygon(s, sole);
+  EXPECT_NEAR(polygonMargin(left, {0, 0.1}), 0.07, 1e-12);
+  EXPECT_NEAR(polygonMargin(left, {0, 0}), -0.03, 1e-12);  // between the feet: outside
+}
+
+TEST(WalkInPlace, ComStaysWithinEpsilonAndZmpInsideTheSupport) {
+  for (double eps : {0.002, 0.01, 0.03}) {
+    WalkInPlaceParameters p;
+    p.epsilon = eps;
+    const WalkInPlace w = walkInPlace(p);
+    EXPECT_LE(w.max_abs_y, eps + 1e-12) << eps;
+    EXPECT_GT(w.min_margin, 0) << eps;
+    EXPECT_GT(w.single_support_share, 0.05) << eps;  // the feet do leave the floor
+    EXPECT_NEAR(w.w, w.w0 * std::sqrt(p.L / eps - 1), 1e-12);
+    // In steady state (after the transient) the ZMP swings out to the feet centres.
+    double zmax = 0;
+    for (size_t i = 0; i < w.t.size(); ++i)
+      if (w.t[i] > w.T) zmax = std::max(zmax, std::abs(w.zmp[i]));
+    EXPECT_NEAR(zmax, p.L, 0.01 * p.L) << eps;
+  }
+  EXPECT_THROW(walkInPlace({0.2}), std::invalid_argument);  // epsilon beyond the feet
+}
+
+TEST(WalkInPlace, PreviewComAmplitudeFallsWithStepFrequency) {
+  const WalkInPlaceParameters p;
+  double last = 1;
+  for (double f : {0.8, 1.2, 2.0, 3.0}) {
+    const double a = previewComAmplitude(f, p);
+    EXPECT_LT(a, last) << f;
+    EXPECT_LT(a, p.L);
+    last = a;
   }
 }
 
