@@ -58,9 +58,9 @@ SegmentCheckResult checkTrajectory(const CollisionModel& model, model::RobotData
   // current segment) uses up; it is measured again only when the slack runs out, so pairs far
   // from contact are measured once for the whole trajectory. Slack is kept relative to the
   // start of the current segment: certified on [0, slack / rate].
-  const double half = 0.5 * options.margin;
   SegmentCheckResult res;
   if (qs.empty()) return res;
+  const double obstacle_margin = std::max(options.margin, options.obstacle_margin);
   const size_t segments = std::max<size_t>(1, qs.size() - 1);
   for (size_t seg = 0; seg < segments; ++seg) {
     const Eigen::VectorXd& q0 = qs[seg];
@@ -91,14 +91,15 @@ SegmentCheckResult checkTrajectory(const CollisionModel& model, model::RobotData
           next = std::min(next, safeUntil(p));
           continue;
         }
-        const double reach = p.rate * (1 - t) + options.margin;
+        const double margin = p.self ? options.margin : obstacle_margin;
+        const double reach = p.rate * (1 - t) + margin;
         double d = p.self ? (cdata.centers[p.a] - cdata.centers[p.b]).norm() - gs[p.a].radius -
                                 gs[p.b].radius
                           : obstacleDistanceLowerBound(model, cdata, p.a, p.b);
         if (d <= reach) {
           d = p.self ? selfDistance(model, cdata, p.a, p.b)
                      : obstacleDistance(model, cdata, p.a, p.b);
-          if (d <= options.margin) {
+          if (d <= margin) {
             const auto& links = robot.links;
             res.contact = {links[gs[p.a].link].name,
                            p.self ? links[gs[p.b].link].name : model.obstacles()[p.b].name, p.self,
@@ -107,7 +108,7 @@ SegmentCheckResult checkTrajectory(const CollisionModel& model, model::RobotData
             return res;
           }
         }
-        p.slack = d - half + p.rate * t;
+        p.slack = d - 0.5 * margin + p.rate * t;
         next = std::min(next, safeUntil(p));
       }
       if (next >= 1) break;

@@ -10,6 +10,8 @@ struct SegmentCheckOptions {
   /// Clearance every evaluated configuration must keep (m); the whole segment keeps margin / 2.
   /// Must be > 0 so that advancement ends.
   double margin = 1e-3;
+  /// Larger clearance kept from the environment when set (stage 1 leaves the walk room to sway).
+  double obstacle_margin = 0;
   bool check_self = true;
   int max_steps = 100000;
 };

@@ -39,9 +39,8 @@ GoalSet single(Manifold& mf, Eigen::VectorXd q, const std::string& what) {
     out.message = what + " is in collision: " + describeContacts(c);
     return out;
   }
-  if (const auto c = mf.clearance(q); c.distance <= 2 * mf.options().margin) {
-    out.message = what + " is closer than twice the margin (" + fmt(mf.options().margin) +
-                  " m): " + c.first + " - " + c.second + " at " + fmt(c.distance) + " m";
+  if (std::string why; !mf.roomy(q, why)) {
+    out.message = what + " is too close: " + why;
     return out;
   }
   out.ok = true;
@@ -90,9 +89,9 @@ GoalSet handGoals(const scene::Scene& sc, const Eigen::VectorXd& start, Manifold
       last_contact = describeContacts(c);
       continue;
     }
-    // Closer than twice the margin, every certified motion out of it would fail at once.
-    if (const auto c = reach.clearance(q); c.distance <= 2 * mf.options().margin) {
-      last_contact = c.first + " - " + c.second + " within the margin";
+    // Too close, every certified motion out of it would fail at once.
+    if (std::string why; !reach.roomy(q, why)) {
+      last_contact = why;
       continue;
     }
     bool diverse = true;

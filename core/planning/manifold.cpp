@@ -1,5 +1,6 @@
 #include "core/planning/manifold.h"
 
+#include "core/io/format.h"
 #include "core/model/configuration.h"
 #include "core/model/kinematics.h"
 
@@ -42,6 +43,25 @@ collision::Contact Manifold::clearance(const Eigen::VectorXd& q) {
   return collision::minimumDistance(cm_, cdata_);
 }
 
+bool Manifold::roomy(const Eigen::VectorXd& q, std::string& why) {
+  model::forwardKinematics(robot(), rdata_, q);
+  collision::updatePlacements(cm_, rdata_, cdata_);
+  const auto obstacle = collision::minimumDistance(cm_, cdata_, false);
+  const double need_obstacle =
+      std::max(options_.margin, options_.obstacle_margin) + options_.margin;
+  if (obstacle.distance <= need_obstacle) {
+    why = obstacle.first + " - " + obstacle.second + " at " + io::fmt(obstacle.distance) +
+          " m (stage 1 keeps " + io::fmt(need_obstacle) + " m from obstacles)";
+    return false;
+  }
+  const auto all = collision::minimumDistance(cm_, cdata_, true);
+  if (all.self && all.distance <= 2 * options_.margin) {
+    why = all.first + " - " + all.second + " at " + io::fmt(all.distance) + " m";
+    return false;
+  }
+  return true;
+}
+
 bool Manifold::walk(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double max_length,
                     std::vector<Eigen::VectorXd>& chain) {
   const model::RobotModel& m = robot();
@@ -75,6 +95,7 @@ collision::SegmentCheckResult Manifold::checkSegment(const Eigen::VectorXd& a,
   ++stats_.segment_checks;
   collision::SegmentCheckOptions opt;
   opt.margin = options_.margin;
+  opt.obstacle_margin = options_.obstacle_margin;
   auto res = collision::checkSegment(cm_, rdata_, cdata_, a, b, opt);
   stats_.segment_steps += res.steps;
   return res;

@@ -12,6 +12,9 @@ struct ManifoldOptions {
   double step = 0.1;     ///< local-path resolution: configuration distance between projections
   double jump = 2.0;     ///< a projection moving more than jump * step is a jump: rejected
   double margin = 1e-3;  ///< clearance certified along every segment (m)
+  /// Clearance from the environment along stage 1 (m): room for the walk's sway around the
+  /// sliding path, which the walk itself then only needs to keep `margin` from.
+  double obstacle_margin = 0;
   double tolerance = 1e-6;
 };
 
@@ -46,6 +49,9 @@ class Manifold {
   std::vector<collision::Contact> contacts(const Eigen::VectorXd& q);
   /// Smallest distance at q with its pair.
   collision::Contact clearance(const Eigen::VectorXd& q);
+  /// False when q is too close to leave it by a certified motion: an obstacle within
+  /// obstacle_margin + margin, or a robot pair within 2 margin; `why` names the pair.
+  bool roomy(const Eigen::VectorXd& q, std::string& why);
   /// Local path on the manifold from a toward b: repeated interpolate-then-project steps of
   /// `step`, rejecting jumps and steps that do not get closer. Stops after max_length; chain gets
   /// a, the projected configurations and, when reached, b. Returns true when b was reached.

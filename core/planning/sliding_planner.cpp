@@ -83,9 +83,8 @@ bool checkStart(Manifold& mf, Eigen::VectorXd& q, std::string& why) {
     why = "start is in collision: " + describeContacts(c);
     return false;
   }
-  if (const auto c = mf.clearance(q); c.distance <= 2 * mf.options().margin) {
-    why = "start is closer than twice the margin: " + c.first + " - " + c.second + " at " +
-          fmt(c.distance) + " m";
+  if (std::string close; !mf.roomy(q, close)) {
+    why = "start is too close: " + close;
     return false;
   }
   return true;
@@ -117,6 +116,7 @@ SlidingResult planSliding(const scene::Scene& sc, const collision::CollisionMode
   res.start = sc.start_configuration;
   ManifoldOptions mo = options.manifold;
   mo.margin = sc.planner.margin;
+  mo.obstacle_margin = sc.planner.clearance;
   Manifold mf(cm, {{constraints::staticStability(m, res.start), true}}, mo);
   auto finish = [&](Status s, std::string message) {
     res.status = s;

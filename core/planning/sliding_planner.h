@@ -15,7 +15,7 @@ enum class Status { kSolved, kTimeout, kCancelled, kInvalidStart, kInvalidGoal, 
 const char* statusName(Status s);
 
 struct SlidingOptions {
-  ManifoldOptions manifold;    ///< margin is taken from the scene's planner parameters
+  ManifoldOptions manifold;    ///< margins are taken from the scene's planner parameters
   double range = 0.6;          ///< RRTConnect's longest extension (configuration distance)
   int shortcut_attempts = 60;  ///< random shortcuts tried on the solution (a count, not a time,
                                ///< so that a seed gives one path on any machine)

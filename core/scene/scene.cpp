@@ -194,10 +194,11 @@ Scene loadScene(const std::string& path) {
   }
 
   if (auto p = r.optional(y, "planner")) {
-    r.onlyKeys(p, "planner", {"seed", "timeout", "margin", "bounds"});
+    r.onlyKeys(p, "planner", {"seed", "timeout", "margin", "clearance", "bounds"});
     if (r.optional(p, "seed")) s.planner.seed = static_cast<unsigned>(r.number(p, "seed"));
     if (r.optional(p, "timeout")) s.planner.timeout = r.number(p, "timeout");
     if (r.optional(p, "margin")) s.planner.margin = r.number(p, "margin");
+    if (r.optional(p, "clearance")) s.planner.clearance = r.number(p, "clearance");
     if (auto b = r.optional(p, "bounds")) {
       const Eigen::VectorXd v = r.vector(p, "bounds", 4);
       s.planner.bounds_lo = v.head<2>();

@@ -45,6 +45,9 @@ struct PlannerParameters {
   unsigned seed = 1;
   double timeout = 30;   ///< s
   double margin = 1e-3;  ///< clearance every certified segment keeps (m)
+  /// Clearance the sliding path keeps from the environment, if larger (m): room for the walk's
+  /// sway around it (0: the margin).
+  double clearance = 0;
   Eigen::Vector2d bounds_lo = Eigen::Vector2d(-5, -5);  ///< base x-y sampling region
   Eigen::Vector2d bounds_hi = Eigen::Vector2d(5, 5);
 };

@@ -2,10 +2,12 @@
 
 #include <atomic>
 
+#include "core/collision/queries.h"
 #include "core/constraints/projector.h"
 #include "core/constraints/stability.h"
 #include "core/model/configuration.h"
 #include "core/model/errors.h"
+#include "core/model/kinematics.h"
 #include "core/planning/path_check.h"
 #include "core/planning/sliding_planner.h"
 #include "test_util.h"
@@ -80,6 +82,26 @@ TEST(SlidingPlanner, StartInCollisionNamesThePair) {
   const SlidingResult r = p.plan();
   EXPECT_EQ(r.status, Status::kInvalidStart);
   EXPECT_NE(r.message.find("head_bar"), std::string::npos) << r.message;
+}
+
+// With a clearance from the environment, the whole path keeps it (room for the walk's sway),
+// and a start closer than that is refused with the pair named.
+TEST(SlidingPlanner, ClearanceIsKeptFromTheEnvironment) {
+  Problem p("chairs");
+  p.scene.planner.clearance = 0.015;
+  const SlidingResult r = p.plan();
+  ASSERT_EQ(r.status, Status::kSolved) << r.message;
+  model::RobotData d(*p.scene.robot);
+  collision::CollisionData cd(*p.cm);
+  for (const auto& q : r.path.configurations) {
+    model::forwardKinematics(*p.scene.robot, d, q);
+    collision::updatePlacements(*p.cm, d, cd);
+    EXPECT_GT(collision::minimumDistance(*p.cm, cd, false).distance, 0.015);
+  }
+  p.scene.planner.clearance = 1.0;  // the chairs are nearer than that to the start
+  const SlidingResult far = p.plan();
+  EXPECT_NE(far.status, Status::kSolved);
+  EXPECT_NE(far.message.find("too close"), std::string::npos) << far.message;
 }
 
 TEST(SlidingPlanner, UnstableStartNamesTheConstraint) {
