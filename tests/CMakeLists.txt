@@ -32,7 +32,7 @@ endif()
 if(GLISSADE_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(glissade_bench bench/kinematics_bench.cpp bench/collision_bench.cpp
-    bench/projector_bench.cpp)
-  target_link_libraries(glissade_bench PRIVATE glissade_constraints glissade_scene glissade_collision glissade_model
+    bench/projector_bench.cpp bench/walk_bench.cpp)
+  target_link_libraries(glissade_bench PRIVATE glissade_walk glissade_constraints glissade_scene glissade_collision glissade_model
     glissade_test_util glissade_warnings benchmark::benchmark_main)
 endif()

@@ -13,7 +13,7 @@
 #include "core/walk/swing_foot.h"
 #include "core/walk/walk_generator.h"
 #include "core/walk/walk_in_place.h"
-#include "test_util.h"
+#include "walk_fixtures.h"
 
 namespace glissade::walk {
 namespace {
@@ -63,24 +63,11 @@ TEST(SwingFoot, LiftsToItsHeightAndLandsFlatAtRest) {
   EXPECT_NEAR(swingPose(a, b, h, 0.7).linear().col(2).z(), 1, 1e-12);  // flat all along
 }
 
-// A straight sliding path in free space: the shipped robot standing at x = 0 .. 1.2 m.
-struct StraightPath {
-  StraightPath() {
-    const Eigen::VectorXd ref = m->halfSittingAt(0, 0, 0);
-    constraints::Projector p(m, {{constraints::staticStability(*m, ref), true}});
-    for (int i = 0; i <= 24; ++i) {
-      Eigen::VectorXd q = m->halfSittingAt(0.05 * i, 0, 0);
-      EXPECT_TRUE(p.project(q).success);
-      path.configurations.push_back(q);
-    }
-    planning::computeParameter(*m, path);
-  }
-  model::RobotModelPtr m = model::loadRobot(test::robotProfile());
-  planning::SlidingPath path;
-};
+using test::StraightPath;
 
 TEST(Footsteps, AlternateWithinTheLimitsAndEndSideBySide) {
   StraightPath sp;
+  ASSERT_TRUE(sp.ok);
   const FootstepLimits lim;
   const auto steps = placeFootsteps(*sp.m, sp.path, 0, sp.path.length());
   ASSERT_GE(steps.size(), 6u);  // 1.2 m in steps of at most 0.2 m past the other foot

@@ -1,0 +1,29 @@
+#pragma once
+// A straight sliding path in free space for the stage-2 tests and benchmarks.
+#include "core/constraints/projector.h"
+#include "core/constraints/stability.h"
+#include "core/model/robot_loader.h"
+#include "core/planning/sliding_path.h"
+#include "test_util.h"
+
+namespace glissade::test {
+
+/// The shipped robot standing at x = 0 .. 0.05 n m, each configuration projected onto the
+/// static-stability manifold.
+struct StraightPath {
+  explicit StraightPath(int n = 24) {
+    const Eigen::VectorXd ref = m->halfSittingAt(0, 0, 0);
+    constraints::Projector p(m, {{constraints::staticStability(*m, ref), true}});
+    for (int i = 0; i <= n; ++i) {
+      Eigen::VectorXd q = m->halfSittingAt(0.05 * i, 0, 0);
+      ok = p.project(q).success && ok;
+      path.configurations.push_back(q);
+    }
+    planning::computeParameter(*m, path);
+  }
+  model::RobotModelPtr m = model::loadRobot(robotProfile());
+  planning::SlidingPath path;
+  bool ok = true;
+};
+
+}  // namespace glissade::test
