@@ -1,6 +1,6 @@
 #include "core/constraints/projector.h"
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/Cholesky>
 #include <cmath>
 
 #include "core/model/configuration.h"
@@ -68,25 +68,24 @@ void Projector::step(const std::vector<bool>& frozen, size_t last, Eigen::Vector
     if (frozen[i]) N(i, i) = 0;
   dv.setZero(nv);
   const double lambda2 = options_.damping * options_.damping;
+  const double soft_lambda2 = options_.soft_damping * options_.soft_damping;
   for (size_t l = 0; l <= last && l < levels_.size(); ++l) {
     const int r0 = level_row_[l], m = level_row_[l + 1] - r0;
     if (m == 0) continue;
     const auto J = J_.middleRows(r0, m);
     const Eigen::MatrixXd A = J * N;
     const Eigen::VectorXd rhs = -e_.segment(r0, m) - J * dv;
-    // The SVD of A from the eigen-decomposition of its m x m Gram matrix A A^T = U S^2 U^T
-    // (m <= 16 rows here, far cheaper than an SVD of the m x nv matrix): V_i = A^T U_i / s_i.
-    gram_.compute(A * A.transpose());
-    const Eigen::VectorXd s2 = gram_.eigenvalues().cwiseMax(0.0);
-    const double cut = 1e-12 * std::max(1.0, s2.maxCoeff());
-    const Eigen::VectorXd ur = gram_.eigenvectors().transpose() * rhs;
-    for (int i = 0; i < m; ++i) {
-      // Damped pseudo-inverse: x = sum_i V_i s_i / (s_i^2 + lambda^2) U_i^T rhs.
-      const Eigen::VectorXd vi = A.transpose() * gram_.eigenvectors().col(i);  // s_i V_i
-      dv += vi * (ur[i] / (s2[i] + lambda2));
-      // A's rows lie in N's range, so removing V_i keeps N a projector (Siciliano and Slotine).
-      if (s2[i] > cut) N.noalias() -= vi * (vi.transpose() / s2[i]);
-    }
+    // Damped least squares: x = A^T (A A^T + lambda^2 I)^-1 rhs, and the null space shrinks by
+    // A^T (A A^T + lambda^2 I)^-1 A (the projector onto A's row space, with directions of
+    // singular value below lambda fading out instead of being cut). A's rows lie in N's range,
+    // so N stays a projector (Siciliano and Slotine). m <= 16 rows: an m x m LDLT.
+    // A soft level (a posture over many joints, rank-deficient by design) gets the stronger
+    // soft damping, which keeps G well conditioned; nothing below the last level needs N.
+    Eigen::MatrixXd G = A * A.transpose();
+    G.diagonal().array() += levels_[l].required ? lambda2 : soft_lambda2;
+    ldlt_.compute(G);
+    dv.noalias() += A.transpose() * ldlt_.solve(rhs);
+    if (l < last && l + 1 < levels_.size()) N.noalias() -= A.transpose() * ldlt_.solve(A);
   }
 }
 

@@ -1,6 +1,6 @@
 #pragma once
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
-#include <Eigen/Eigenvalues>
 #include <string>
 #include <vector>
 
@@ -20,8 +20,9 @@ struct Level {
 struct ProjectorOptions {
   double tolerance = 1e-6;  ///< success: max |e| over required levels below this
   int max_iterations = 40;
-  double damping = 1e-6;   ///< Tikhonov damping of each level's pseudo-inverse
-  int max_backtracks = 8;  ///< line search halvings
+  double damping = 1e-6;       ///< Tikhonov damping of each required level's pseudo-inverse
+  double soft_damping = 1e-2;  ///< and of soft levels
+  int max_backtracks = 8;      ///< line search halvings
   /// Steps taken for a soft last level once the required ones are met (an IK posture task).
   int soft_iterations = 0;
   /// When > 0, each soft step is this fraction of the full step, always taken (no line search).
@@ -41,7 +42,7 @@ struct ProjectionResult {
 
 /// Hierarchical Newton-Raphson: each iteration solves the levels down to the first unmet
 /// required one, each in the null space of the levels above (Siciliano and Slotine 1991) with
-/// damped pseudo-inverses (singular values of each level's Gram matrix), then backtracks
+/// damped pseudo-inverses (an LDLT of each level's damped Gram matrix), then backtracks
 /// lexicographically: the first unmet required level must decrease and the met ones above it stay
 /// met. Joints stay within limits: a joint at a limit that the step pushes outward is frozen for
 /// that step. Holds scratch data: one per thread.
@@ -78,7 +79,7 @@ class Projector {
   std::vector<int> rows_;       // first row of each constraint, flattened over levels
   Eigen::VectorXd e_;
   Eigen::MatrixXd J_;
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> gram_;
+  Eigen::LDLT<Eigen::MatrixXd> ldlt_;
 };
 
 }  // namespace glissade::constraints
