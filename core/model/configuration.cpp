@@ -1,5 +1,6 @@
 #include "core/model/configuration.h"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "core/model/lie.h"
@@ -100,11 +101,44 @@ void clampToLimits(const RobotModel& model, Eigen::VectorXd& q) {
   for (int i = oq; i < model.nq; ++i) q[i] = std::clamp(q[i], model.lower[i], model.upper[i]);
 }
 
-bool withinLimits(const RobotModel& model, const Eigen::VectorXd& q, double tol) {
+int jointOutsideLimits(const RobotModel& model, const Eigen::VectorXd& q, double tol) {
   const int oq = model.free_flyer ? 7 : 0;
   for (int i = oq; i < model.nq; ++i)
-    if (q[i] < model.lower[i] - tol || q[i] > model.upper[i] + tol) return false;
-  return true;
+    if (q[i] < model.lower[i] - tol || q[i] > model.upper[i] + tol) return i;
+  return -1;
+}
+
+bool withinLimits(const RobotModel& model, const Eigen::VectorXd& q, double tol) {
+  return jointOutsideLimits(model, q, tol) < 0;
+}
+
+void perturbJoints(const RobotModel& model, Eigen::VectorXd& q, const Eigen::VectorXd& spread,
+                   std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (const Link& link : model.links) {
+    if (link.idx_q < 0 || link.joint_type == JointType::FreeFlyer) continue;
+    const int i = link.idx_q;
+    const double range =
+        std::isfinite(model.upper[i] - model.lower[i]) ? model.upper[i] - model.lower[i] : 2 * M_PI;
+    q[i] += spread[i] * 0.5 * range * u(rng);
+  }
+  clampToLimits(model, q);
+}
+
+double baseYaw(const Eigen::VectorXd& q) {
+  const Eigen::Matrix3d r = Eigen::Quaterniond(q[6], q[3], q[4], q[5]).toRotationMatrix();
+  return std::atan2(r(1, 0), r(0, 0));
+}
+
+Eigen::VectorXd withBasePose(const Eigen::VectorXd& q, double x, double y, double yaw) {
+  Eigen::VectorXd out = q;
+  const Eigen::Quaterniond r(q[6], q[3], q[4], q[5]);
+  const Eigen::Quaterniond turned(Eigen::AngleAxisd(yaw - baseYaw(q), Eigen::Vector3d::UnitZ()) *
+                                  r);
+  out[0] = x;
+  out[1] = y;
+  out.segment<4>(3) << turned.x(), turned.y(), turned.z(), turned.w();
+  return out;
 }
 
 Eigen::VectorXd neutral(const RobotModel& model) {

@@ -27,6 +27,17 @@ Eigen::VectorXd randomConfiguration(const RobotModel& model, std::mt19937_64& rn
                                     const Eigen::Vector3d& base_lo, const Eigen::Vector3d& base_hi);
 /// Clamps joints to their limits and normalises the quaternion.
 void clampToLimits(const RobotModel& model, Eigen::VectorXd& q);
+/// Adds spread[i] * (half the range) * U(-1, 1) to each joint's position q[i] (continuous joints:
+/// a range of 2 pi), in link order, then clamps. spread has nq entries (base ones unused).
+void perturbJoints(const RobotModel& model, Eigen::VectorXd& q, const Eigen::VectorXd& spread,
+                   std::mt19937_64& rng);
+/// The free flyer's yaw: its rotation about the world vertical.
+double baseYaw(const Eigen::VectorXd& q);
+/// q with the free flyer moved to (x, y) and turned to yaw about the world vertical; its height,
+/// its tilt and the joints kept.
+Eigen::VectorXd withBasePose(const Eigen::VectorXd& q, double x, double y, double yaw);
+/// Configuration index of the first joint outside its limits by more than tol, -1 if none.
+int jointOutsideLimits(const RobotModel& model, const Eigen::VectorXd& q, double tol = 1e-9);
 /// True when joints are within limits (tolerance tol).
 bool withinLimits(const RobotModel& model, const Eigen::VectorXd& q, double tol = 1e-9);
 /// The neutral configuration: base at the origin, identity orientation, joints 0 (clamped).

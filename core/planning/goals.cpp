@@ -15,18 +15,6 @@ using io::fmt;
 
 using scene::Goal;
 
-// The reference posture at a base pose: position x-y and yaw replaced, tilt and height kept.
-Eigen::VectorXd atBase(const Eigen::VectorXd& reference, double x, double y, double yaw) {
-  Eigen::VectorXd q = reference;
-  const Eigen::Quaterniond r(reference[6], reference[3], reference[4], reference[5]);
-  const double ryaw = std::atan2(r.toRotationMatrix()(1, 0), r.toRotationMatrix()(0, 0));
-  const Eigen::Quaterniond qy(Eigen::AngleAxisd(yaw - ryaw, Eigen::Vector3d::UnitZ()) * r);
-  q[0] = x;
-  q[1] = y;
-  q.segment<4>(3) << qy.x(), qy.y(), qy.z(), qy.w();
-  return q;
-}
-
 GoalSet single(Manifold& mf, Eigen::VectorXd q, const std::string& what) {
   GoalSet out;
   const auto res = mf.projector().project(q);
@@ -64,6 +52,7 @@ GoalSet handGoals(const scene::Scene& sc, const Eigen::VectorXd& start, Manifold
   levels.push_back({constraints::handTask(m, hand, g.position, rot), true});
   Manifold reach(mf.collisionModel(), levels, mf.options());
   std::uniform_real_distribution<double> u(-1, 1);
+  const Eigen::VectorXd spreads = Eigen::VectorXd::Constant(m.nq, spread);
   double best = std::numeric_limits<double>::infinity();
   std::string best_name, last_contact;
   int reached = 0;
@@ -72,12 +61,8 @@ GoalSet handGoals(const scene::Scene& sc, const Eigen::VectorXd& start, Manifold
     // Stand 0.25-0.6 m from the target, roughly facing it; the projection settles the rest.
     const double dir = M_PI * u(rng), r = 0.425 + 0.175 * u(rng);
     const double x = g.position.x() - r * std::cos(dir), y = g.position.y() - r * std::sin(dir);
-    Eigen::VectorXd q = atBase(start, x, y, dir + 0.6 * u(rng));
-    for (const auto& link : m.links) {
-      if (link.idx_q < 0 || link.joint_type == model::JointType::FreeFlyer) continue;
-      q[link.idx_q] += spread * 0.5 * (m.upper[link.idx_q] - m.lower[link.idx_q]) * u(rng);
-    }
-    model::clampToLimits(m, q);
+    Eigen::VectorXd q = model::withBasePose(start, x, y, dir + 0.6 * u(rng));
+    model::perturbJoints(m, q, spreads, rng);
     const auto res = reach.projector().project(q);
     if (res.residual < best) {
       best = res.residual;
@@ -116,7 +101,8 @@ GoalSet makeGoals(const scene::Scene& sc, const Eigen::VectorXd& start, Manifold
                   int attempts, double spread, std::mt19937_64& rng, const Termination& stop) {
   switch (sc.goal.kind) {
     case Goal::Kind::kBase:
-      return single(mf, atBase(start, sc.goal.base.x, sc.goal.base.y, sc.goal.base.yaw),
+      return single(mf,
+                    model::withBasePose(start, sc.goal.base.x, sc.goal.base.y, sc.goal.base.yaw),
                     "goal pose");
     case Goal::Kind::kConfiguration:
       return single(mf, sc.goal.configuration, "goal configuration");

@@ -46,7 +46,9 @@ collision::Contact Manifold::clearance(const Eigen::VectorXd& q) {
 bool Manifold::roomy(const Eigen::VectorXd& q, std::string& why) {
   model::forwardKinematics(robot(), rdata_, q);
   collision::updatePlacements(cm_, rdata_, cdata_);
-  const auto obstacle = collision::minimumDistance(cm_, cdata_, false);
+  // One pass over every pair; the obstacles again only when a robot pair was the closest.
+  const auto all = collision::minimumDistance(cm_, cdata_, true);
+  const auto obstacle = all.self ? collision::minimumDistance(cm_, cdata_, false) : all;
   const double need_obstacle =
       std::max(options_.margin, options_.obstacle_margin) + options_.margin;
   if (obstacle.distance <= need_obstacle) {
@@ -54,7 +56,6 @@ bool Manifold::roomy(const Eigen::VectorXd& q, std::string& why) {
           " m (stage 1 keeps " + io::fmt(need_obstacle) + " m from obstacles)";
     return false;
   }
-  const auto all = collision::minimumDistance(cm_, cdata_, true);
   if (all.self && all.distance <= 2 * options_.margin) {
     why = all.first + " - " + all.second + " at " + io::fmt(all.distance) + " m";
     return false;

@@ -96,19 +96,16 @@ void ConfigurationSpace::storeChain(const std::vector<Eigen::VectorXd>& chain) c
 }
 
 ManifoldSampler::ManifoldSampler(const ConfigurationSpace* space)
-    : StateSampler(space), cs_(space) {}
-
-namespace {
-
-// Joints of the legs (from the hips down) get the leg spread.
-bool isLegJoint(const model::RobotModel& m, int link) {
+    : StateSampler(space), cs_(space) {
+  // Joints of the legs (from the hips down) get the leg spread, the others the joint spread.
+  const model::RobotModel& m = space->manifold().robot();
+  const SamplingRegion& r = space->region();
+  spread_ = Eigen::VectorXd::Constant(m.nq, r.joint_spread);
   for (const auto& foot : m.feet)
     for (int k = foot.link; k >= 0; k = m.links[k].parent)
-      if (k == link) return true;
-  return false;
+      if (m.links[k].idx_q >= 0 && m.links[k].joint_type != model::JointType::FreeFlyer)
+        spread_[m.links[k].idx_q] = r.leg_spread;
 }
-
-}  // namespace
 
 void ManifoldSampler::sampleUniform(ob::State* state) {
   const model::RobotModel& m = cs_->manifold().robot();
@@ -119,21 +116,9 @@ void ManifoldSampler::sampleUniform(ob::State* state) {
   for (int attempt = 0; attempt < 100; ++attempt) {
     const double x = r.lo.x() + (r.hi.x() - r.lo.x()) * 0.5 * (u(rng) + 1);
     const double y = r.lo.y() + (r.hi.y() - r.lo.y()) * 0.5 * (u(rng) + 1);
-    const double yaw = M_PI * u(rng);
-    Eigen::VectorXd q = r.reference;
-    q.head<3>() << x, y, r.reference[2];
-    const Eigen::Quaterniond base(r.reference[6], r.reference[3], r.reference[4], r.reference[5]);
-    // Yaw about the world vertical, keeping the reference's tilt (projection fixes it anyway).
-    const Eigen::Quaterniond qy(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * base);
-    q.segment<4>(3) << qy.x(), qy.y(), qy.z(), qy.w();
-    for (size_t l = 0; l < m.links.size(); ++l) {
-      const model::Link& link = m.links[l];
-      if (link.idx_q < 0 || link.joint_type == model::JointType::FreeFlyer) continue;
-      const double half = 0.5 * (m.upper[link.idx_q] - m.lower[link.idx_q]);
-      const double spread = isLegJoint(m, static_cast<int>(l)) ? r.leg_spread : r.joint_spread;
-      q[link.idx_q] += spread * half * u(rng);
-    }
-    model::clampToLimits(m, q);
+    // Any yaw, the reference's height and tilt (the projection settles them anyway).
+    Eigen::VectorXd q = model::withBasePose(r.reference, x, y, M_PI * u(rng));
+    model::perturbJoints(m, q, spread_, rng);
     if (cs_->manifold().project(q)) {
       cs_->vec(state) = q;
       return;

@@ -68,6 +68,7 @@ class ManifoldSampler : public ompl::base::StateSampler {
 
  private:
   const ConfigurationSpace* cs_;
+  Eigen::VectorXd spread_;  ///< per configuration index: the region's leg or joint spread
 };
 
 class ValidityChecker : public ompl::base::StateValidityChecker {

@@ -19,18 +19,13 @@ std::string fmtd(double v) {
   return io::fmt(v, 4);
 }
 
-double yawOf(const Eigen::VectorXd& q) {
-  const Eigen::Matrix3d r = Eigen::Quaterniond(q[6], q[3], q[4], q[5]).toRotationMatrix();
-  return std::atan2(r(1, 0), r(0, 0));
-}
-
 // Distance of the path's end from the goal, in the goal's own unit (m or rad).
 double goalError(const scene::Scene& sc, const model::RobotModel& m, model::RobotData& d,
                  const Eigen::VectorXd& q, std::string& what) {
   switch (sc.goal.kind) {
     case scene::Goal::Kind::kBase: {
       what = "base pose";
-      const double dyaw = std::remainder(yawOf(q) - sc.goal.base.yaw, 2 * M_PI);
+      const double dyaw = std::remainder(model::baseYaw(q) - sc.goal.base.yaw, 2 * M_PI);
       return std::max(
           {std::abs(q[0] - sc.goal.base.x), std::abs(q[1] - sc.goal.base.y), std::abs(dyaw)});
     }
@@ -89,13 +84,9 @@ PathCheck checkSlidingPath(const scene::Scene& sc, const collision::CollisionMod
       const double t = static_cast<double>(k) / n, s = s0 + t * ds;
       const Eigen::VectorXd q = k == 0 ? q0 : model::integrate(m, q0, t * dv);
       ++res.samples;
-      if (!model::withinLimits(m, q, 1e-9)) {
-        for (const auto& l : m.links)
-          if (l.idx_q >= 0 && l.joint_type != model::JointType::FreeFlyer &&
-              (q[l.idx_q] < m.lower[l.idx_q] - 1e-9 || q[l.idx_q] > m.upper[l.idx_q] + 1e-9))
-            return fail(s, "joint " + m.q_names[l.idx_q] + " = " + fmtd(q[l.idx_q]) + " outside [" +
-                               fmtd(m.lower[l.idx_q]) + ", " + fmtd(m.upper[l.idx_q]) + "]");
-      }
+      if (const int j = model::jointOutsideLimits(m, q, 1e-9); j >= 0)
+        return fail(s, "joint " + m.q_names[j] + " = " + fmtd(q[j]) + " outside [" +
+                           fmtd(m.lower[j]) + ", " + fmtd(m.upper[j]) + "]");
       std::string worst;
       const double r = stability.residual(q, &worst);
       res.max_residual = std::max(res.max_residual, k == 0 ? r : 0.0);

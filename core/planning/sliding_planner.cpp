@@ -61,12 +61,9 @@ double since(std::chrono::steady_clock::time_point t0) {
 // waist vertical. A start within 5 cm of it is projected; farther is an error.
 bool checkStart(Manifold& mf, Eigen::VectorXd& q, std::string& why) {
   const model::RobotModel& m = mf.robot();
-  if (!model::withinLimits(m, q, 1e-6)) {
-    for (const auto& l : m.links)
-      if (l.idx_q >= 0 && l.joint_type != model::JointType::FreeFlyer &&
-          (q[l.idx_q] < m.lower[l.idx_q] - 1e-6 || q[l.idx_q] > m.upper[l.idx_q] + 1e-6))
-        why = "start: joint " + m.q_names[l.idx_q] + " = " + fmt(q[l.idx_q]) +
-              " outside its limits [" + fmt(m.lower[l.idx_q]) + ", " + fmt(m.upper[l.idx_q]) + "]";
+  if (const int j = model::jointOutsideLimits(m, q, 1e-6); j >= 0) {
+    why = "start: joint " + m.q_names[j] + " = " + fmt(q[j]) + " outside its limits [" +
+          fmt(m.lower[j]) + ", " + fmt(m.upper[j]) + "]";
     return false;
   }
   std::string worst;

@@ -43,18 +43,15 @@ void projectDrawn(benchmark::State& state, Draw draw) {
   state.counters["iterations"] = static_cast<double>(iters) / n;
 }
 
-// The planner's samples: base anywhere in 4 x 4 m, any yaw, upper-body joints over half their
-// half-range around half-sitting (legs over a tenth): what ManifoldSampler draws.
+// Planner-like samples: base anywhere in 4 x 4 m, any yaw, every joint over half its half-range
+// around half-sitting (ManifoldSampler gives the legs only a tenth: these are harder).
 void BM_ProjectRandom(benchmark::State& state) {
   auto& f = fixture();
   std::mt19937_64 rng(1);
   std::uniform_real_distribution<double> u(-1, 1);
   projectDrawn(state, [&] {
     Eigen::VectorXd q = f.m->halfSittingAt(2 * u(rng), 2 * u(rng), M_PI * u(rng));
-    for (const auto& l : f.m->links)
-      if (l.idx_q >= 0 && l.joint_type != model::JointType::FreeFlyer)
-        q[l.idx_q] += 0.25 * (f.m->upper[l.idx_q] - f.m->lower[l.idx_q]) * u(rng);
-    model::clampToLimits(*f.m, q);
+    model::perturbJoints(*f.m, q, Eigen::VectorXd::Constant(f.m->nq, 0.5), rng);
     return q;
   });
 }

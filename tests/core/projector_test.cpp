@@ -25,10 +25,7 @@ struct Fixture {
 Eigen::VectorXd randomSample(const model::RobotModel& m, std::mt19937_64& rng, double spread) {
   std::uniform_real_distribution<double> u(-1, 1);
   Eigen::VectorXd q = m.halfSittingAt(2 * u(rng), 2 * u(rng), M_PI * u(rng));
-  for (const auto& l : m.links)
-    if (l.idx_q >= 0 && l.joint_type != model::JointType::FreeFlyer)
-      q[l.idx_q] += spread * 0.5 * (m.upper[l.idx_q] - m.lower[l.idx_q]) * u(rng);
-  model::clampToLimits(m, q);
+  model::perturbJoints(m, q, Eigen::VectorXd::Constant(m.nq, spread), rng);
   return q;
 }
 
