@@ -10,7 +10,14 @@ namespace glissade::constraints {
 
 Projector::Projector(model::RobotModelPtr model, std::vector<Level> levels,
                      ProjectorOptions options)
-    : model_(std::move(model)), levels_(std::move(levels)), options_(options), data_(*model_) {
+    : model_(std::move(model)), options_(options), data_(*model_) {
+  setLevels(std::move(levels));
+}
+
+void Projector::setLevels(std::vector<Level> levels) {
+  levels_ = std::move(levels);
+  level_row_.clear();
+  rows_.clear();
   int row = 0;
   for (const Level& level : levels_) {
     level_row_.push_back(row);
@@ -20,7 +27,7 @@ Projector::Projector(model::RobotModelPtr model, std::vector<Level> levels,
     }
   }
   level_row_.push_back(row);
-  e_.setZero(row);
+  e_.setZero(row);  // no reallocation when the size is unchanged
   J_.setZero(row, model_->nv);
 }
 
@@ -73,7 +80,8 @@ void Projector::step(const std::vector<bool>& frozen, size_t last, Eigen::Vector
     const int r0 = level_row_[l], m = level_row_[l + 1] - r0;
     if (m == 0) continue;
     const auto J = J_.middleRows(r0, m);
-    const Eigen::MatrixXd A = J * N;
+    Eigen::MatrixXd A = J * N;
+    for (int i : levels_[l].fixed_dofs) A.col(i).setZero();
     const Eigen::VectorXd rhs = -e_.segment(r0, m) - J * dv;
     // Damped least squares: x = A^T (A A^T + lambda^2 I)^-1 rhs, and the null space shrinks by
     // A^T (A A^T + lambda^2 I)^-1 A (the projector onto A's row space, with directions of

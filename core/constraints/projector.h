@@ -15,6 +15,10 @@ struct Level {
   /// in the null space of the levels above, while a required level below it is unmet, and never
   /// decides success.
   bool required = true;
+  /// Velocity indices this level may not use (its Jacobian columns are dropped); a lower level
+  /// moves them, and the next iterations restore this level with the others. The walk's IK
+  /// meets feet and CoM with the legs alone, so the upper body is free to follow its posture.
+  std::vector<int> fixed_dofs = {};
 };
 
 struct ProjectorOptions {
@@ -49,6 +53,9 @@ struct ProjectionResult {
 class Projector {
  public:
   Projector(model::RobotModelPtr model, std::vector<Level> levels, ProjectorOptions options = {});
+
+  /// Replaces the levels, keeping the scratch data (an IK that changes its targets every sample).
+  void setLevels(std::vector<Level> levels);
 
   /// Projects q in place (q stays within limits whatever the outcome).
   ProjectionResult project(Eigen::VectorXd& q);
