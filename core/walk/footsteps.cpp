@@ -73,7 +73,12 @@ namespace {
 double farthestAllowed(const model::RobotModel& m, const planning::SlidingPath& path,
                        const FootstepLimits& lim, const Footprint& stance, model::Side side,
                        double from, double to) {
-  auto ok = [&](double s) { return lim.allows(stance, footprintsAt(m, path, s)[side]); };
+  const Footprint start = footprintsAt(m, path, from)[side];
+  auto ok = [&](double s) {
+    const Footprint f = footprintsAt(m, path, s)[side];
+    return lim.allows(stance, f) && std::hypot(f.x - start.x, f.y - start.y) <= lim.max_stride &&
+           std::abs(std::remainder(f.yaw - start.yaw, 2 * M_PI)) <= lim.max_turn;
+  };
   double good = from;
   for (size_t i = 0; i < path.size(); ++i) {
     const double s = path.s[i];
@@ -120,7 +125,7 @@ std::vector<Footprint> placeFootsteps(const model::RobotModel& m, const planning
     // Greedy steps can corner the other foot where the path turns: shorten this one until the
     // other foot can still advance from it.
     auto otherCanAdvance = [&](double at) {
-      if (at >= s_end) return true;
+      if (at >= s_end || feet[stance].s >= s_end) return true;  // the other foot is done
       const Footprint f = footprintsAt(m, path, at)[moving];
       return farthestAllowed(m, path, lim, f, stance, feet[stance].s, s_end) >
              feet[stance].s + min_progress;

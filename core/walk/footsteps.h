@@ -1,5 +1,6 @@
 #pragma once
 #include <Eigen/Geometry>
+#include <limits>
 #include <vector>
 
 #include "core/model/robot_model.h"
@@ -23,6 +24,10 @@ struct FootstepLimits {
   double yaw_min = -M_PI / 4, yaw_max = 0.1;
   Eigen::Vector2d sole = Eigen::Vector2d(0.24, 0.14);  ///< sole rectangle (length, width)
   double clearance = 0.02;  ///< the two sole rectangles stay this far apart (m)
+  /// How far the moving foot may go from where it stood (m, rad): Algorithm 1 shortens steps
+  /// with these where a walk collides.
+  double max_stride = std::numeric_limits<double>::infinity();
+  double max_turn = std::numeric_limits<double>::infinity();
   /// True when `next` (a right foot, or a left one mirrored) lies within the limits from
   /// `stance` and the two soles keep their clearance.
   bool allows(const Footprint& stance, const Footprint& next) const;

@@ -5,9 +5,14 @@
 
 namespace glissade::walk {
 
+double minimumJerk(double t) {
+  t = std::clamp(t, 0.0, 1.0);
+  return t * t * t * (10 - 15 * t + 6 * t * t);
+}
+
 Eigen::Isometry3d swingPose(const Footprint& from, const Footprint& to, double height, double tau) {
   const double t = std::clamp(tau, 0.0, 1.0);
-  const double a = t * t * t * (10 - 15 * t + 6 * t * t);
+  const double a = minimumJerk(t);
   const double dyaw = std::remainder(to.yaw - from.yaw, 2 * M_PI);
   Eigen::Isometry3d m = Eigen::Isometry3d::Identity();
   m.linear() = Eigen::AngleAxisd(from.yaw + a * dyaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();

@@ -27,7 +27,7 @@ WalkInPlace walkInPlace(const WalkInPlaceParameters& p) {
   const double half_w = 0.5 * p.foot_width;
   for (int i = 0; i < n; ++i) {
     const double t = i * p.dt, u = std::min(t / out.T, 1.0);
-    const double f = u * u * (6 - 8 * u + 3 * u * u);
+    const double f = transient(u);
     const double df = t < out.T ? 12 * u * (1 - u) * (1 - u) / out.T : 0;
     const double ddf = t < out.T ? (12 - 48 * u + 36 * u * u) / (out.T * out.T) : 0;
     const double s = std::sin(out.w * t), co = std::cos(out.w * t);

@@ -10,6 +10,11 @@ namespace glissade::walk {
 /// the degree-4 transient f = 6u^2 - 8u^3 + 3u^4 (u = t / T: f(0) = f'(0) = 0, f(T) = 1,
 /// f'(T) = f''(T) = 0) ramps it up, with T long enough that the extra ZMP terms
 /// (eps / w0^2)(|f''| + 2 w |f'|) stay below a quarter of the foot width.
+/// The transient f(u) = 6u^2 - 8u^3 + 3u^4 above, u in [0, 1].
+inline double transient(double u) {
+  return u * u * (6 - 8 * u + 3 * u * u);
+}
+
 struct WalkInPlaceParameters {
   double epsilon = 0.01;  ///< CoM bound (m)
   double L = 0.095;       ///< half the distance between the feet centres (m)
