@@ -2,12 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/constraints/projector.h"
 #include "core/io/format.h"
 #include "core/model/configuration.h"
 #include "core/model/kinematics.h"
+#include "core/walk/multibody_zmp.h"
 #include "core/walk/swing_foot.h"
+#include "core/walk/walk_in_place.h"
 
 namespace glissade::walk {
 
@@ -41,11 +44,14 @@ double stepRatio(const Footprint& from, const Footprint& to, const AnimationOpti
 }
 
 // Timeline: stand still, shift the weight onto the first stance foot, then single support and
-// double support per step, then back onto both feet and still. Fills steps.
+// double support per step, then back onto both feet and still. Fills steps. Short steps are
+// faster (the step rule), keep the ZMP nearer the inner sole edges and start and end with a
+// rocking transient: the CoM then sways little about the sliding path (section IV).
 std::vector<Phase> buildTimeline(const model::RobotModel& m, std::array<Footprint, 2> feet,
                                  const std::vector<Footprint>& prints, const Eigen::Vector2d& com0,
                                  const scene::WalkParameters& wp, const AnimationOptions& o,
-                                 double dt, std::vector<Step>& steps) {
+                                 const std::vector<double>& min_swing, double dt,
+                                 std::vector<Step>& steps) {
   std::vector<Phase> phases;
   double t = 0;
   auto add = [&](Support s, double dur, const Eigen::Vector2d& z0, const Eigen::Vector2d& z1,
@@ -53,27 +59,94 @@ std::vector<Phase> buildTimeline(const model::RobotModel& m, std::array<Footprin
     phases.push_back({s, t, t + dur, z0, z1, step});
     t += dur;
   };
+  // ZMP while standing on `stance`, for a step of ratio r.
+  auto zmpOn = [&](model::Side stance, double r) {
+    const Footprint& other = feet[1 - stance];
+    const Eigen::Vector2d inward = (centre(other) - centre(feet[stance])).normalized();
+    const double room = std::max(0.0, 0.5 * m.feet[stance].sole_size.y() - o.zmp_edge);
+    return Eigen::Vector2d(centre(feet[stance]) + std::min(1.0, 2 * (1 - r)) * room * inward);
+  };
+  std::vector<double> ratio;
+  double r_max = 0;
+  {
+    std::array<Footprint, 2> at = feet;
+    for (const Footprint& p : prints) {
+      ratio.push_back(stepRatio(at[p.side], p, o));
+      r_max = std::max(r_max, ratio.back());
+      at[p.side] = p;
+    }
+  }
+  // Rocking copies the steps' ZMP pattern (ramp, then hold), so the CoM's sway grows into the
+  // walk's own periodic sway.
+  const double ramp = std::max(r_max, 0.5) * wp.double_support, hold = r_max * wp.single_support;
+  // Rocks n times on both feet, first toward `first`, then alternating, amplitude f(k / (n+1)).
+  auto rock = [&](Eigen::Vector2d& zmp, model::Side first, bool growing) {
+    const Eigen::Vector2d mid = 0.5 * (centre(feet[0]) + centre(feet[1]));
+    const int n = o.rock_half_cycles;
+    for (int k = 1; k <= n; ++k) {
+      const model::Side side = k % 2 == 1 ? first : static_cast<model::Side>(1 - first);
+      const double a = transient(static_cast<double>(growing ? k : n + 1 - k) / (n + 1));
+      const Eigen::Vector2d z = mid + a * (zmpOn(side, r_max) - mid);
+      add(Support::kDouble, ramp, zmp, z, -1);
+      add(Support::kDouble, hold, z, z, -1);
+      zmp = z;
+    }
+  };
+  const bool short_steps = r_max < 1;
   Eigen::Vector2d zmp = com0;
-  if (!prints.empty()) add(Support::kDouble, o.start_hold, zmp, zmp, -1);
+  if (!prints.empty()) {
+    add(Support::kDouble, o.start_hold, zmp, zmp, -1);
+    // The rocking ends on the side of the first moving foot, then swings onto the stance.
+    const model::Side mover = prints[0].side;
+    if (short_steps)
+      rock(zmp, o.rock_half_cycles % 2 == 1 ? mover : static_cast<model::Side>(1 - mover), true);
+  }
   for (size_t i = 0; i < prints.size(); ++i) {
     const model::Side side = prints[i].side;
     const model::Side stance = side == model::kLeft ? model::kRight : model::kLeft;
-    const double r = stepRatio(feet[side], prints[i], o);
-    // Short steps also keep the ZMP nearer the inner edge of the stance sole (within it by
-    // o.zmp_edge), so the CoM sways less: the walk stays closer to the sliding path.
-    const Eigen::Vector2d inward = centre(feet[side]) - centre(feet[stance]);
-    const double room = std::max(0.0, 0.5 * m.feet[stance].sole_size.y() - o.zmp_edge);
-    const Eigen::Vector2d c = centre(feet[stance]) + (1 - r) * room * inward.normalized();
-    add(Support::kDouble, i == 0 ? o.start_time : wp.double_support, zmp, c, -1);
-    steps.push_back({feet[side], prints[i], t, t + r * wp.single_support, r * wp.step_height});
-    add(standingOn(stance), r * wp.single_support, c, c, static_cast<int>(i));
+    const double r = ratio[i];
+    const Eigen::Vector2d c = zmpOn(stance, r);
+    const double transfer = i > 0         ? std::max(r, 0.5) * wp.double_support
+                            : short_steps ? ramp
+                                          : o.start_time;
+    add(Support::kDouble, transfer, zmp, c, -1);
+    const double swing = std::max(r * wp.single_support, min_swing[i]);
+    steps.push_back({feet[side], prints[i], t, t + swing, r * wp.step_height});
+    add(standingOn(stance), swing, c, c, static_cast<int>(i));
     feet[side] = prints[i];
     zmp = c;
   }
   const Eigen::Vector2d mid = 0.5 * (centre(feet[0]) + centre(feet[1]));
-  add(Support::kDouble, prints.empty() ? dt : o.end_time, zmp, mid, -1);
+  if (short_steps && !prints.empty()) {
+    rock(zmp, prints.back().side, false);
+    add(Support::kDouble, ramp + hold, zmp, mid, -1);
+  } else {
+    add(Support::kDouble, prints.empty() ? dt : o.end_time, zmp, mid, -1);
+  }
   add(Support::kDouble, o.settle, mid, mid, -1);
   return phases;
+}
+
+// The posture follows the path during each swing (sampleTimeline), by a minimum-jerk profile
+// whose peak speed is 1.875 d / T and peak acceleration 5.77 d / T^2 for a joint moving d in T:
+// a swing lasts long enough to keep both under the limits where the path moves its upper body
+// more than its feet (its angular momentum moves the multibody ZMP; the cart-table model does
+// not see it).
+std::vector<double> minSwingTimes(const model::RobotModel& m, const planning::SlidingPath& path,
+                                  std::array<Footprint, 2> feet,
+                                  const std::vector<Footprint>& prints, const AnimationOptions& o) {
+  std::vector<double> out;
+  const int j0 = m.free_flyer ? 7 : 0;
+  Eigen::VectorXd q0 = path.at(m, 0.5 * (feet[0].s + feet[1].s));
+  for (const Footprint& p : prints) {
+    feet[p.side] = p;
+    Eigen::VectorXd q1 = path.at(m, 0.5 * (feet[0].s + feet[1].s));
+    const double d = (q1 - q0).tail(m.nq - j0).cwiseAbs().maxCoeff();
+    out.push_back(
+        std::max(1.875 * d / o.posture_speed, std::sqrt(5.77 * d / o.posture_acceleration)));
+    q0 = std::move(q1);
+  }
+  return out;
 }
 
 // Samples the timeline every dt: ZMP reference, support, feet, posture parameter; returns each
@@ -102,20 +175,25 @@ std::vector<size_t> sampleTimeline(const std::vector<Phase>& phases, std::array<
     w.s = 0.5 * (feet[0].s + feet[1].s);
     if (p.step >= 0) {
       const Step& st = traj.steps[p.step];
-      w.s = 0.5 * (feet[1 - st.to.side].s + st.from.s + tau * (st.to.s - st.from.s));
+      // Smooth like the swing foot: a posture that starts moving abruptly at lift-off jerks the
+      // upper body, and the multibody ZMP with it.
+      w.s = 0.5 * (feet[1 - st.to.side].s + st.from.s + minimumJerk(tau) * (st.to.s - st.from.s));
     }
   }
   return phase_of;
 }
 
 // The paper's IK stack at one sample: (1) feet (and locked joints), (2) CoM x-y, (3) CoM height,
-// (4) waist vertical, all required; (5) posture toward the path configuration, soft.
+// (4) waist vertical and facing the path's yaw, all required and met by the legs and the base
+// alone: 18 equations in 18 unknowns, so the legs have no freedom left and (5), the posture
+// task in the null space of (1)-(4), is exactly the upper body, set outside the projector.
+// Were the CoM task free to move the chest and arms, its least-norm steps would swing them
+// and their angular momentum would shake the multibody ZMP by centimetres.
 std::vector<constraints::Level> ikStack(const model::RobotModel& m,
                                         const std::array<Eigen::Isometry3d, 2>& sole,
                                         const Eigen::Vector2d& com_xy, double com_z,
-                                        const Eigen::VectorXd& locked_ref,
-                                        const std::vector<int>& posture_links,
-                                        const Eigen::VectorXd& posture) {
+                                        double waist_yaw, const Eigen::VectorXd& locked_ref,
+                                        const std::vector<int>& upper_dofs) {
   std::vector<constraints::ConstraintPtr> feet;
   feet.reserve(5);
   const char* names[] = {"left sole", "right sole"};
@@ -126,24 +204,134 @@ std::vector<constraints::Level> ikStack(const model::RobotModel& m,
   }
   if (!m.locked_joints.empty())
     feet.push_back(constraints::lockedJoints(m, m.locked_joints, locked_ref));
-  return {{feet, true},
-          {{constraints::comXY(com_xy)}, true},
-          {{constraints::comHeight(com_z)}, true},
-          {{constraints::frameVertical(0, "waist")}, true},
-          {{constraints::lockedJoints(m, posture_links, posture, "posture")}, false}};
+  const Eigen::Matrix3d waist =
+      Eigen::AngleAxisd(waist_yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return {{feet, true, upper_dofs},
+          {{constraints::comXY(com_xy)}, true, upper_dofs},
+          {{constraints::comHeight(com_z)}, true, upper_dofs},
+          {{constraints::frameOrientation(0, waist, "waist")}, true, upper_dofs}};
 }
+
+// Links whose one-dof joint is on no chain from the base to a foot, locked ones excepted (the
+// first level holds those).
+std::vector<int> upperBodyJoints(const model::RobotModel& m) {
+  std::vector<bool> leg(m.links.size(), false);
+  for (int l : m.locked_joints) leg[l] = true;
+  for (const auto& foot : m.feet)
+    for (int l = foot.link; l >= 0; l = m.links[l].parent) leg[l] = true;
+  std::vector<int> out;
+  for (size_t l = 0; l < m.links.size(); ++l)
+    if (!leg[l] && m.links[l].nv() == 1) out.push_back(static_cast<int>(l));
+  return out;
+}
+
+// Solves the IK stack at every sample of a timeline for given CoM trajectories.
+class WholeBody {
+ public:
+  WholeBody(const model::RobotModelPtr& m, const AnimationOptions& o) : mp_(m), o_(o) {
+    for (int l : upperBodyJoints(*m)) {
+      upper_q_.push_back(m->links[l].idx_q);
+      upper_v_.push_back(m->links[l].idx_v);
+    }
+  }
+
+  // Fills res.trajectory's samples (q, com, zmp_cart); false with res.message on failure, the
+  // samples then cut after the last good one.
+  bool solve(const planning::SlidingPath& path, const std::vector<Phase>& phases,
+             const std::vector<size_t>& phase_of, const AxisTrajectory& cx,
+             const AxisTrajectory& cy, double com_z, const Eigen::VectorXd& q_start,
+             const SampleMonitor& monitor, PieceResult& res) const {
+    const model::RobotModel& m = *mp_;
+    WalkTrajectory& traj = res.trajectory;
+    const size_t n = traj.samples.size();
+    constraints::ProjectorOptions po;
+    po.tolerance = o_.ik_tolerance;
+    po.max_iterations = 20;
+    po.cascade = false;
+    constraints::Projector ik(mp_, {}, po);
+    model::RobotData d(m);
+    constexpr size_t kMonitorEvery = 100;  // samples
+    size_t watched = 0;
+    Eigen::VectorXd q = q_start;
+    for (size_t k = 0; k < n; ++k) {
+      WalkSample& w = traj.samples[k];
+      w.zmp_cart << cx.zmp[k], cy.zmp[k];
+      std::array<Eigen::Isometry3d, 2> sole = {w.feet[0].pose(), w.feet[1].pose()};
+      if (const Phase& p = phases[phase_of[k]]; p.step >= 0) {
+        const Step& st = traj.steps[p.step];
+        sole[st.to.side] =
+            swingPose(st.from, st.to, st.height, (w.t - st.t_lift) / (st.t_land - st.t_lift));
+      }
+      const Eigen::VectorXd posture = path.at(m, w.s);
+      ik.setLevels(
+          ikStack(m, sole, {cx.c[k], cy.c[k]}, com_z, model::baseYaw(posture), q_start, upper_v_));
+      // Task (5): the upper body follows the path's posture through a first-order lag of about
+      // five samples, which smooths the posture's own corners.
+      for (int i : upper_q_) q[i] += o_.posture_gain * (posture[i] - q[i]);
+      // Warm start of the legs extrapolated from the last two samples: Newton then needs one or
+      // two steps. Near a limit or a stretched knee the guess can mislead it: then retry from
+      // the last one.
+      const Eigen::VectorXd previous = q;
+      if (k >= 2) {
+        Eigen::VectorXd dv = model::difference(m, traj.samples[k - 2].q, traj.samples[k - 1].q);
+        for (int i : upper_v_) dv[i] = 0;
+        q = model::integrate(m, q, dv);
+      }
+      std::vector<double> r;
+      auto met = [&] {
+        r = ik.levelResiduals();
+        return std::max({r[0], r[1], r[2], r[3]}) <= 1e-5;
+      };
+      ik.project(q);
+      if (!met() && k >= 2) {
+        q = previous;
+        ik.project(q);
+        met();
+      }
+      traj.residuals.merge({r[0], r[1], r[2], r[3]});
+      if (std::max({r[0], r[1], r[2], r[3]}) > 1e-5) {
+        res.message = "whole-body IK cannot follow the walk at t = " + fmt(w.t) +
+                      " s: residuals feet " + fmt(r[0]) + ", CoM x-y " + fmt(r[1]) +
+                      ", CoM height " + fmt(r[2]) + ", waist " + fmt(r[3]);
+        traj.samples.resize(k);
+        return false;
+      }
+      w.q = q;
+      model::forwardKinematics(m, d, q);
+      w.com = model::centerOfMass(m, d);
+      if (monitor && (k + 1 - watched >= kMonitorEvery || k + 1 == n)) {
+        if (const long bad = monitor(traj, watched, k + 1, res.message); bad >= 0) {
+          traj.samples.resize(bad + 1);
+          return false;
+        }
+        watched = k + 1;
+      }
+    }
+    return true;
+  }
+
+ private:
+  model::RobotModelPtr mp_;
+  const AnimationOptions& o_;
+  std::vector<int> upper_q_, upper_v_;
+};
 
 }  // namespace
 
 PieceResult animatePiece(const model::RobotModelPtr& mp, const planning::SlidingPath& path,
                          double s_a, double s_b, const Eigen::VectorXd& q_start,
                          const scene::WalkParameters& wp, const PreviewGains& gains,
-                         const AnimationOptions& o) {
+                         const AnimationOptions& o, const SampleMonitor& monitor) {
   const model::RobotModel& m = *mp;
   PieceResult res;
   WalkTrajectory& traj = res.trajectory;
   traj.dt = gains.params.dt;
-  const std::vector<Footprint> prints = placeFootsteps(m, path, s_a, s_b, o.limits);
+  FootstepLimits scaled = o.limits;
+  if (o.step_scale < 1) {
+    scaled.max_stride = o.step_scale * o.limits.x_max;
+    scaled.max_turn = o.step_scale * M_PI / 4;
+  }
+  const std::vector<Footprint> prints = placeFootsteps(m, path, s_a, s_b, scaled);
   if (prints.empty() && s_b > s_a) {
     res.message = "no footstep makes progress along the sliding path at s = " + fmt(s_a);
     return res;
@@ -153,7 +341,8 @@ PieceResult animatePiece(const model::RobotModelPtr& mp, const planning::Sliding
   const Eigen::Vector3d com0 = model::centerOfMass(m, d);
   const std::array<Footprint, 2> feet0 = footprintsAt(m, path, s_a);
   const std::vector<Phase> phases =
-      buildTimeline(m, feet0, prints, com0.head<2>(), wp, o, traj.dt, traj.steps);
+      buildTimeline(m, feet0, prints, com0.head<2>(), wp, o,
+                    minSwingTimes(m, path, feet0, prints, o), traj.dt, traj.steps);
   const std::vector<size_t> phase_of = sampleTimeline(phases, feet0, traj);
   const size_t n = traj.samples.size();
   std::vector<double> zx(n), zy(n);
@@ -163,59 +352,34 @@ PieceResult animatePiece(const model::RobotModelPtr& mp, const planning::Sliding
   }
   const AxisTrajectory cx = previewTrack(gains, zx, com0.x());
   const AxisTrajectory cy = previewTrack(gains, zy, com0.y());
-
-  std::vector<int> posture_links;
-  for (size_t l = 0; l < m.links.size(); ++l)
-    if (m.links[l].idx_v >= 0 && m.links[l].joint_type != model::JointType::FreeFlyer &&
-        std::find(m.locked_joints.begin(), m.locked_joints.end(), static_cast<int>(l)) ==
-            m.locked_joints.end())
-      posture_links.push_back(static_cast<int>(l));
-  constraints::ProjectorOptions po;
-  po.tolerance = o.ik_tolerance;
-  po.max_iterations = 20;
-  po.soft_iterations = 1;
-  po.soft_gain = 0.2;  // the posture follows with a time constant of about 5 samples
-  po.cascade = false;
-  Eigen::VectorXd q = q_start;
-  for (size_t k = 0; k < n; ++k) {
-    WalkSample& w = traj.samples[k];
-    w.zmp_cart << cx.zmp[k], cy.zmp[k];
-    std::array<Eigen::Isometry3d, 2> sole = {w.feet[0].pose(), w.feet[1].pose()};
-    if (const Phase& p = phases[phase_of[k]]; p.step >= 0) {
-      const Step& st = traj.steps[p.step];
-      sole[st.to.side] =
-          swingPose(st.from, st.to, st.height, (w.t - st.t_lift) / (st.t_land - st.t_lift));
-    }
-    constraints::Projector ik(
-        mp, ikStack(m, sole, {cx.c[k], cy.c[k]}, com0.z(), q_start, posture_links, path.at(m, w.s)),
-        po);
-    // Warm start extrapolated from the last two samples: Newton then needs one or two steps.
-    // Near a limit or a stretched knee the guess can mislead it: then retry from the last one.
-    const Eigen::VectorXd previous = q;
-    if (k >= 2) q = model::integrate(m, q, model::difference(m, traj.samples[k - 2].q, q));
-    std::vector<double> r;
-    auto met = [&] {
-      r = ik.levelResiduals();
-      return std::max({r[0], r[1], r[2], r[3]}) <= 1e-5;
-    };
-    ik.project(q);
-    if (!met() && k >= 2) {
-      q = previous;
-      ik.project(q);
-      met();
-    }
-    traj.residuals.merge({r[0], r[1], r[2], r[3]});
-    if (std::max({r[0], r[1], r[2], r[3]}) > 1e-5) {
-      res.message = "whole-body IK cannot follow the walk at t = " + fmt(w.t) +
-                    " s: residuals feet " + fmt(r[0]) + ", CoM x-y " + fmt(r[1]) + ", CoM height " +
-                    fmt(r[2]) + ", waist " + fmt(r[3]);
-      traj.samples.resize(k);
-      return res;
-    }
-    w.q = q;
-    model::forwardKinematics(m, d, q);
-    w.com = model::centerOfMass(m, d);
+  const WholeBody wb(mp, o);
+  if (!wb.solve(path, phases, phase_of, cx, cy, com0.z(), q_start, monitor, res)) return res;
+  if (o.zmp_correction_below <= 0) {
+    res.ok = true;
+    return res;
   }
+  // Section 6 of the issue, as HRP-2's pattern generators do: where the multibody ZMP strays
+  // from the cart-table one (the legs' and the upper body's own dynamics), track the
+  // reference minus that error with a second preview pass and solve the whole body again.
+  std::vector<Eigen::VectorXd> qs;
+  qs.reserve(n);
+  for (const auto& w : traj.samples) qs.push_back(w.q);
+  const std::vector<Eigen::Vector2d> mb = multibodyZmp(m, qs, traj.dt);
+  double worst = std::numeric_limits<double>::infinity();
+  for (size_t k = 0; k < n; ++k)
+    worst =
+        std::min(worst, polygonMargin(supportPolygon(traj.samples[k], m.feet[0].sole_size), mb[k]));
+  if (worst >= o.zmp_correction_below) {
+    res.ok = true;
+    return res;
+  }
+  for (size_t k = 0; k < n; ++k) {
+    zx[k] -= mb[k].x() - traj.samples[k].zmp_cart.x();
+    zy[k] -= mb[k].y() - traj.samples[k].zmp_cart.y();
+  }
+  if (!wb.solve(path, phases, phase_of, previewTrack(gains, zx, com0.x()),
+                previewTrack(gains, zy, com0.y()), com0.z(), q_start, monitor, res))
+    return res;
   res.ok = true;
   return res;
 }

@@ -1,4 +1,5 @@
 #pragma once
+#include <functional>
 #include <string>
 
 #include "core/planning/sliding_path.h"
@@ -9,15 +10,26 @@
 namespace glissade::walk {
 
 struct AnimationOptions {
-  FootstepLimits limits;
+  FootstepLimits limits;    ///< nominal footstep limits
+  double step_scale = 1;    ///< scales the limits' forward and yaw ranges: Algorithm 1 halves it
+                            ///< where a walk collides, for shorter, faster, lower steps
   double min_ratio = 0.2;   ///< shortest steps keep this share of the nominal time and height
   double zmp_edge = 0.02;   ///< short steps move the ZMP up to this far from the sole's inner edge
   double start_hold = 1.6;  ///< standing still first, as long as the preview window: less makes the
                             ///< preview's anticipation jerk the CoM at t = 0 (cm of ZMP error)
-  double start_time = 0.4;  ///< first weight transfer (s)
+  double start_time = 0.4;  ///< first weight transfer of nominal steps (s)
   double end_time = 0.4;    ///< last weight transfer back to both feet (s)
   double settle = 0.8;      ///< standing still at the end, so the CoM comes to rest (s)
+  int rock_half_cycles = 3;  ///< short steps start (end) rocking on both feet this many times with
+                             ///< growing (falling) amplitude: the section-IV transient, so the
+                             ///< first weight shift does not swing the CoM out
+  double posture_speed = 0.5;         ///< peak joint speed of the posture during a swing (rad/s)
+  double posture_acceleration = 2.0;  ///< and its peak acceleration (rad/s^2)
+  double posture_gain = 0.2;  ///< share of the posture error the upper body closes per sample
   double ik_tolerance = 1e-7;
+  /// A piece whose multibody ZMP comes closer than this to the support polygon's edge (m) is
+  /// generated again from a preview pass that corrects the ZMP error; 0 turns it off.
+  double zmp_correction_below = 0.01;
 };
 
 struct PieceResult {
@@ -25,6 +37,12 @@ struct PieceResult {
   std::string message;
   WalkTrajectory trajectory;
 };
+
+/// Watches a piece as it is generated, every few samples: given the samples [begin, end) made
+/// since the last call, returns the index of the first bad one (setting why), or -1. Algorithm 1
+/// certifies collisions this way, so a colliding piece stops where it collides.
+using SampleMonitor =
+    std::function<long(const WalkTrajectory& piece, size_t begin, size_t end, std::string& why)>;
 
 /// Animates the sliding path between s_a and s_b into a walk that starts and ends at rest on
 /// both feet (Dalibard et al. 2011, section V): footsteps on the path, a ZMP reference through
@@ -35,6 +53,6 @@ struct PieceResult {
 PieceResult animatePiece(const model::RobotModelPtr& m, const planning::SlidingPath& path,
                          double s_a, double s_b, const Eigen::VectorXd& q_start,
                          const scene::WalkParameters& wp, const PreviewGains& gains,
-                         const AnimationOptions& options = {});
+                         const AnimationOptions& options = {}, const SampleMonitor& monitor = {});
 
 }  // namespace glissade::walk
