@@ -1,5 +1,7 @@
 #include "core/walk/algorithm1.h"
 
+#include <algorithm>
+
 #include "core/collision/segment_check.h"
 #include "core/io/format.h"
 #include "core/model/kinematics.h"
@@ -22,39 +24,62 @@ struct Recursion {
   WalkResult& out;
 
   // Animates [a, b] from q (the end of the walk so far) and appends it; false on failure.
-  bool run(double a, double b, const Eigen::VectorXd& q) {
+  bool run(double a, double b, const Eigen::VectorXd& q, double scale) {
     if (stop()) {
       out.message = stop.cancelled() ? "cancelled" : "timeout during stage 2";
       return false;
     }
-    PieceResult piece = animatePiece(cm.robotPtr(), path, a, b, q, wp, gains, o.animation);
-    std::string why = piece.message;
-    if (piece.ok) {
+    AnimationOptions ao = o.animation;
+    ao.step_scale = scale;
+    // Certify each new stretch of the walk as it is made (joined to the walk so far), so a
+    // colliding piece stops where it collides.
+    // Certify each new stretch of the walk as it is made (joined to the walk so far), so a
+    // colliding piece stops where it collides. Each stretch is measured afresh: carried over
+    // a swaying walk, the pairs' approach bounds add up its back-and-forth motion and would ask
+    // for more measurements, not fewer.
+    auto certify = [&](const WalkTrajectory& t, size_t begin, size_t end, std::string& why) {
+      if (stop()) {  // the recursion reports it
+        why = "stopped";
+        return static_cast<long>(end) - 1;
+      }
       std::vector<Eigen::VectorXd> qs;
-      if (!out.trajectory.samples.empty()) qs.push_back(out.trajectory.samples.back().q);
-      for (const auto& s : piece.trajectory.samples) qs.push_back(s.q);
+      const bool joined = begin > 0 || !out.trajectory.samples.empty();
+      if (joined)
+        qs.push_back(begin > 0 ? t.samples[begin - 1].q : out.trajectory.samples.back().q);
+      for (size_t i = begin; i < end; ++i) qs.push_back(t.samples[i].q);
       collision::SegmentCheckOptions so;
       so.margin = o.margin;
       const auto c = collision::checkTrajectory(cm, rd, cd, qs, so);
-      if (c.free) {
-        for (const auto& st : piece.trajectory.steps)
-          out.min_step_ratio =
-              std::min(out.min_step_ratio, (st.t_land - st.t_lift) / wp.single_support);
-        out.trajectory.append(piece.trajectory);
-        ++out.pieces;
-        return true;
-      }
+      if (c.free) return -1L;
       why = "collision " + c.contact.first + " - " + c.contact.second;
+      // Segment i ends at qs[i + 1]; qs[0] is sample begin - 1 when joined.
+      const long k = static_cast<long>(begin) + static_cast<long>(c.t) + (joined ? 0 : 1);
+      return std::clamp(k, 0L, static_cast<long>(end) - 1);
+    };
+    const PieceResult piece = animatePiece(cm.robotPtr(), path, a, b, q, wp, gains, ao, certify);
+    if (piece.ok) {
+      for (const auto& st : piece.trajectory.steps)
+        out.min_step_ratio =
+            std::min(out.min_step_ratio, (st.t_land - st.t_lift) / wp.single_support);
+      out.trajectory.append(piece.trajectory);
+      ++out.pieces;
+      return true;
     }
-    if (b - a < 2 * o.min_piece) {
+    const std::string& why = piece.message;
+    // Path parameter where it failed: the strides are halved on that side of the cut only.
+    const double where = piece.trajectory.samples.empty() ? a : piece.trajectory.samples.back().s;
+    const bool can_cut = b - a >= 2 * o.min_piece, can_shorten = scale > o.min_step_scale;
+    if (!can_cut && !can_shorten) {
       out.message = "cannot animate the sliding path between s = " + fmt(a) + " and " + fmt(b) +
-                    ": " + why + " (piece below the minimum length)";
+                    ": " + why + " (shortest piece and strides)";
       return false;
     }
+    const double shorter = std::max(0.5 * scale, o.min_step_scale);
+    if (!can_cut) return run(a, b, q, shorter);
     ++out.cuts;
     const double mid = 0.5 * (a + b);
-    if (!run(a, mid, q)) return false;
-    return run(mid, b, out.trajectory.samples.back().q);
+    if (!run(a, mid, q, where <= mid ? shorter : scale)) return false;
+    return run(mid, b, out.trajectory.samples.back().q, where >= mid ? shorter : scale);
   }
 };
 
@@ -82,7 +107,7 @@ WalkResult animateSlidingPath(const collision::CollisionModel& cm,
               collision::CollisionData(cm),
               out};
   out.trajectory.dt = wp.dt;
-  out.ok = r.run(0, path.length(), start);
+  out.ok = r.run(0, path.length(), start, o.animation.step_scale);
   if (out.ok)
     out.message = "walk of " + fmt(out.trajectory.duration()) + " s, " +
                   std::to_string(out.trajectory.steps.size()) + " steps, " +

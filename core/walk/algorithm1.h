@@ -11,6 +11,7 @@ struct Algorithm1Options {
   AnimationOptions animation;
   double min_piece = 0.05;  ///< give up on pieces shorter than this (configuration distance)
   double margin = 1e-3;     ///< clearance certified along the walk (m)
+  double min_step_scale = 1.0 / 32;  ///< shortest stride allowed, as a share of the nominal
 };
 
 struct WalkResult {
@@ -24,9 +25,10 @@ struct WalkResult {
 
 /// Algorithm 1 of Dalibard et al. (2011): animate the sliding path; certify the whole walk
 /// collision-free (checkTrajectory); where it collides, or the IK cannot follow, cut the piece
-/// in half and animate each half, recursively. Short pieces get short steps, which the step
-/// rule makes faster and lower. Pieces start and end at rest on both feet on the path, so they
-/// join continuously.
+/// in half and animate each half, recursively, with strides halved (AnimationOptions::
+/// step_scale; a piece too short to cut only halves its strides). Short steps are faster and
+/// lower by the step rule, so the CoM sways less about the path. Pieces start and end at rest on
+/// both feet on the path, so they join continuously.
 WalkResult animateSlidingPath(const collision::CollisionModel& cm,
                               const planning::SlidingPath& path, const Eigen::VectorXd& start,
                               const scene::WalkParameters& wp, const Algorithm1Options& options,
