@@ -1,4 +1,5 @@
-// glissade-cli plan: runs stage 1 on a scene and writes report.json and sliding_path.csv.
+// glissade-cli plan: stage 1 (sliding path) and, by default, stage 2 (walk) on a scene; writes
+// report.json, sliding_path.csv, walk.csv and footsteps.csv.
 #include <filesystem>
 #include <iostream>
 
@@ -6,50 +7,76 @@
 #include "app/cli/commands.h"
 #include "core/planning/report.h"
 #include "core/planning/sliding_planner.h"
+#include "core/walk/walk_csv.h"
+#include "core/walk/walk_report.h"
 
 namespace glissade::cli {
 
 namespace {
 
 struct PlanArgs {
-  std::string scene, stage = "sliding", out = "out/plan";
+  std::string scene, stage = "all", out = "out/plan";
   std::optional<unsigned> seed;
   std::optional<double> timeout;
   bool json = false;
 };
 
+// Writes text to dir/name when there is something to write, else removes an older file of that
+// name: files left from an earlier run would not match this report.
+void writeOrRemove(const std::string& dir, const std::string& name, bool write,
+                   const std::function<std::string()>& text) {
+  const std::string file = dir + "/" + name;
+  if (write)
+    writeFileAtomic(file, text());
+  else
+    std::filesystem::remove(file);
+}
+
 int run(const PlanArgs& a) {
-  if (a.stage != "sliding")
-    throw std::runtime_error("--stage " + a.stage +
-                             ": expected 'sliding' (stage 2 is not built yet)");
   scene::Scene s = scene::loadScene(a.scene);
   if (a.seed) s.planner.seed = *a.seed;
   if (a.timeout) s.planner.timeout = *a.timeout;
   const collision::CollisionModel cm(s.robot, s.obstacles);
-  const planning::SlidingResult r =
-      planning::planSliding(s, cm, {}, planning::Termination(s.planner.timeout));
+  const planning::Termination stop(s.planner.timeout);
+  const planning::SlidingResult r = planning::planSliding(s, cm, {}, stop);
+  const bool sliding_ok = r.status == planning::Status::kSolved;
+  nlohmann::json report = planning::slidingReport(r, s.planner.seed);
+  std::optional<walk::WalkPlan> w;
+  if (sliding_ok && a.stage == "all") {
+    w = walk::planWalk(cm, r.path, r.start, s.walk, {}, stop);
+    walk::addWalkReport(report, *w);
+  }
+  const bool walk_ok = w && w->ok;
   std::filesystem::create_directories(a.out);
-  const nlohmann::json report = planning::slidingReport(r, s.planner.seed);
   writeFileAtomic(a.out + "/report.json", report.dump(2) + "\n");
-  const std::string csv = a.out + "/sliding_path.csv";
-  if (r.status == planning::Status::kSolved)
-    writeFileAtomic(csv, planning::slidingPathCsv(*s.robot, r.path));
-  else
-    std::filesystem::remove(csv);  // a path from an earlier run would not match this report
+  writeOrRemove(a.out, "sliding_path.csv", sliding_ok,
+                [&] { return planning::slidingPathCsv(*s.robot, r.path); });
+  writeOrRemove(a.out, "walk.csv", walk_ok, [&] { return walk::walkCsv(*s.robot, w->trajectory); });
+  writeOrRemove(a.out, "footsteps.csv", walk_ok, [&] { return walk::footstepsCsv(w->trajectory); });
+  const bool ok = sliding_ok && (a.stage == "sliding" || walk_ok);
   if (a.json) {
     printJson(report);
   } else {
-    std::cout << planning::statusName(r.status) << ": " << r.message << " in " << r.seconds
-              << " s\n";
-    if (r.status == planning::Status::kSolved)
-      std::cout << "max residual " << r.max_residual << ", min clearance "
+    std::cout << "stage 1 " << planning::statusName(r.status) << ": " << r.message << " in "
+              << r.seconds << " s\n";
+    if (sliding_ok)
+      std::cout << "  max residual " << r.max_residual << ", min clearance "
                 << r.min_clearance.distance << " m (" << r.min_clearance.first << " - "
-                << r.min_clearance.second << "); wrote " << a.out << "/report.json, " << a.out
-                << "/sliding_path.csv\n";
+                << r.min_clearance.second << ")\n";
+    if (w) {
+      std::cout << "stage 2 " << planning::statusName(w->status) << ": " << w->message << " in "
+                << w->seconds << " s\n";
+      if (walk_ok)
+        std::cout << "  min multibody ZMP margin " << w->min_zmp_margin << " m, min clearance "
+                  << w->min_clearance.distance << " m (" << w->min_clearance.first << " - "
+                  << w->min_clearance.second << ")\n";
+    }
+    std::cout << "wrote " << a.out << "/report.json" << (sliding_ok ? ", sliding_path.csv" : "")
+              << (walk_ok ? ", walk.csv, footsteps.csv" : "") << "\n";
   }
-  if (r.status != planning::Status::kSolved) {
-    std::cerr << "glissade-cli: " << a.scene << ": " << planning::statusName(r.status) << ": "
-              << r.message << "\n";
+  if (!ok) {
+    std::cerr << "glissade-cli: " << a.scene << ": " << report["status"].get<std::string>() << ": "
+              << report["message"].get<std::string>() << "\n";
     return 1;
   }
   return 0;
@@ -58,12 +85,14 @@ int run(const PlanArgs& a) {
 }  // namespace
 
 Command addPlan(CLI::App& app) {
-  auto* sub = app.add_subcommand("plan", "Plan a sliding path (stage 1) for a scene");
+  auto* sub = app.add_subcommand("plan", "Plan a sliding path (stage 1) and a walk (stage 2)");
   auto a = std::make_shared<PlanArgs>();
   sub->add_option("scene", a->scene, "Scene file (YAML)")->required()->check(CLI::ExistingFile);
-  sub->add_option("--stage", a->stage, "Stages to run: sliding")->check(CLI::IsMember({"sliding"}));
+  sub->add_option("--stage", a->stage, "Stages to run: all (default) or sliding")
+      ->check(CLI::IsMember({"all", "sliding"}));
   sub->add_option("--seed", a->seed, "Random seed (default: the scene's)");
-  sub->add_option("--timeout", a->timeout, "Seconds before giving up (default: the scene's)")
+  sub->add_option("--timeout", a->timeout,
+                  "Seconds before giving up, both stages (default: the scene's)")
       ->check(CLI::PositiveNumber);
   sub->add_option("--out", a->out, "Output folder (default out/plan)");
   sub->add_flag("--json", a->json, "Print the report as JSON");

@@ -38,15 +38,17 @@ std::string slidingPathCsv(const model::RobotModel& m, const SlidingPath& path) 
   return out;
 }
 
-SlidingPath readSlidingPathCsv(const model::RobotModel& m, const std::string& file) {
-  const io::CsvTable t = io::CsvTable::read(file);
+std::vector<Eigen::VectorXd> configurationsFromCsv(const model::RobotModel& m,
+                                                   const io::CsvTable& t) {
+  const std::string& file = t.path();
   std::vector<int> cols;
   for (const auto& n : m.q_names) {
     const int c = t.column(n);
     if (c < 0) throw LoadError(file + ": header: missing configuration column '" + n + "'");
     cols.push_back(c);
   }
-  SlidingPath path;
+  std::vector<Eigen::VectorXd> qs;
+  qs.reserve(t.rows());
   for (size_t r = 0; r < t.rows(); ++r) {
     Eigen::VectorXd q(m.nq);
     for (int i = 0; i < m.nq; ++i) q[i] = t.number(r, cols[i]);
@@ -57,8 +59,14 @@ SlidingPath readSlidingPathCsv(const model::RobotModel& m, const std::string& fi
                         std::to_string(n) + ", expected 1");
       q.segment<4>(3) /= n;
     }
-    path.configurations.push_back(q);
+    qs.push_back(q);
   }
+  return qs;
+}
+
+SlidingPath readSlidingPathCsv(const model::RobotModel& m, const std::string& file) {
+  SlidingPath path;
+  path.configurations = configurationsFromCsv(m, io::CsvTable::read(file));
   if (path.configurations.empty()) throw LoadError(file + ": no rows, expected a path");
   computeParameter(m, path);
   path.residuals.assign(path.size(), 0.0);

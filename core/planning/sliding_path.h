@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "core/io/csv.h"
 #include "core/model/robot_model.h"
 
 namespace glissade::planning {
@@ -25,6 +26,11 @@ void computeParameter(const model::RobotModel& m, SlidingPath& path);
 /// CSV text: header "s" then the configuration columns (model.q_names), one row per
 /// configuration.
 std::string slidingPathCsv(const model::RobotModel& m, const SlidingPath& path);
+
+/// The configuration columns (model.q_names, any order) of every row; base quaternion normalised.
+/// Throws LoadError naming the file, line and column.
+std::vector<Eigen::VectorXd> configurationsFromCsv(const model::RobotModel& m,
+                                                   const io::CsvTable& table);
 
 /// Reads a path CSV (the `s` column optional; configuration columns by name, any order; base
 /// quaternion normalised). Throws LoadError naming the file, line and column.

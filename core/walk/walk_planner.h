@@ -1,0 +1,37 @@
+#pragma once
+#include <string>
+
+#include "core/planning/sliding_planner.h"
+#include "core/walk/algorithm1.h"
+
+namespace glissade::walk {
+
+struct WalkPlanOptions {
+  Algorithm1Options algorithm;
+  double clearance_every = 0.1;  ///< time between clearance measurements along the walk (s)
+};
+
+/// Stage 2's result: the walk, with the multibody ZMP filled in at every sample.
+struct WalkPlan {
+  bool ok = false;
+  planning::Status status = planning::Status::kFailed;
+  std::string message;
+  WalkTrajectory trajectory;
+  int cuts = 0, pieces = 0;
+  double min_step_ratio = 1;
+  double seconds = 0;
+  double min_zmp_margin = 0;    ///< multibody ZMP to the support polygon's edge (m, > 0 inside)
+  double min_zmp_margin_t = 0;  ///< where it is smallest (s)
+  collision::Contact min_clearance;  ///< smallest distance at the measured samples
+};
+
+/// Runs Algorithm 1 on a sliding path, then computes the multibody ZMP, its support-polygon
+/// margins and the walk's clearance.
+WalkPlan planWalk(const collision::CollisionModel& cm, const planning::SlidingPath& path,
+                  const Eigen::VectorXd& start, const scene::WalkParameters& wp,
+                  const WalkPlanOptions& options, const planning::Termination& stop);
+
+/// Fills each sample's multibody ZMP; returns the smallest support-polygon margin and its sample.
+std::pair<double, size_t> fillMultibodyZmp(const model::RobotModel& m, WalkTrajectory& traj);
+
+}  // namespace glissade::walk
