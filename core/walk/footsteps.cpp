@@ -76,8 +76,10 @@ double farthestAllowed(const model::RobotModel& m, const planning::SlidingPath& 
   const Footprint start = footprintsAt(m, path, from)[side];
   auto ok = [&](double s) {
     const Footprint f = footprintsAt(m, path, s)[side];
-    return lim.allows(stance, f) && std::hypot(f.x - start.x, f.y - start.y) <= lim.max_stride &&
-           std::abs(std::remainder(f.yaw - start.yaw, 2 * M_PI)) <= lim.max_turn;
+    constexpr double kRound = 1e-9;  // a stride exactly as long as the limit is allowed
+    return lim.allows(stance, f) &&
+           std::hypot(f.x - start.x, f.y - start.y) <= lim.max_stride + kRound &&
+           std::abs(std::remainder(f.yaw - start.yaw, 2 * M_PI)) <= lim.max_turn + kRound;
   };
   double good = from;
   for (size_t i = 0; i < path.size(); ++i) {
@@ -86,7 +88,7 @@ double farthestAllowed(const model::RobotModel& m, const planning::SlidingPath& 
     if (s >= to) break;
     if (!ok(s)) {
       double bad = s;
-      for (int k = 0; k < 20; ++k) {
+      for (int k = 0; k < 40; ++k) {  // to 1e-12 of a segment: strides add up exactly
         const double mid = 0.5 * (good + bad);
         (ok(mid) ? good : bad) = mid;
       }
@@ -96,7 +98,7 @@ double farthestAllowed(const model::RobotModel& m, const planning::SlidingPath& 
   }
   if (ok(to)) return to;
   double bad = to;
-  for (int k = 0; k < 20; ++k) {
+  for (int k = 0; k < 40; ++k) {  // to 1e-12 of a segment: strides add up exactly
     const double mid = 0.5 * (good + bad);
     (ok(mid) ? good : bad) = mid;
   }
@@ -138,8 +140,9 @@ std::vector<Footprint> placeFootsteps(const model::RobotModel& m, const planning
       }
       s = lo;
     }
-    // A step in place is allowed once; two in a row means neither foot can advance.
-    stalled = s - feet[moving].s < min_progress ? stalled + 1 : 0;
+    // A step in place is allowed once; two in a row means neither foot can advance (reaching
+    // the end, however little, is progress).
+    stalled = s - feet[moving].s < min_progress && s < s_end ? stalled + 1 : 0;
     if (stalled >= 2) return {};
     feet[moving] = footprintsAt(m, path, s)[moving];
     out.push_back(feet[moving]);
