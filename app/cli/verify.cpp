@@ -1,21 +1,26 @@
-// glissade-cli verify: re-checks a planned sliding path independently of the planner.
+// glissade-cli verify: re-checks a planned sliding path or walk independently of the planner.
 #include <iostream>
 
 #include "app/cli/cli_util.h"
 #include "app/cli/commands.h"
 #include "core/io/csv.h"
 #include "core/planning/path_check.h"
+#include "core/walk/walk_check.h"
+#include "core/walk/walk_csv.h"
 
 namespace glissade::cli {
 
 namespace {
 
-int run(const std::string& scene_path, const std::string& file, bool json) {
-  const scene::Scene s = scene::loadScene(scene_path);
-  if (io::CsvTable::read(file).column("s") < 0)
-    throw std::runtime_error(file + ": header: expected a sliding path (a column 's')");
+int reportFailure(const std::string& file, bool ok, const std::string& violation) {
+  if (ok) return 0;
+  std::cerr << "glissade-cli: " << file << ": " << violation << "\n";
+  return 1;
+}
+
+int verifyPath(const scene::Scene& s, const collision::CollisionModel& cm, const std::string& file,
+               bool json) {
   const planning::SlidingPath path = planning::readSlidingPathCsv(*s.robot, file);
-  const collision::CollisionModel cm(s.robot, s.obstacles);
   const double t0 = now();
   const planning::PathCheck c = planning::checkSlidingPath(s, cm, path);
   const double seconds = now() - t0;
@@ -32,23 +37,60 @@ int run(const std::string& scene_path, const std::string& file, bool json) {
               << " checked, max residual " << c.max_residual << ", min clearance "
               << c.min_clearance << " m\n";
   }
-  if (!c.ok) {
-    std::cerr << "glissade-cli: " << file << ": " << c.violation << "\n";
-    return 1;
+  return reportFailure(file, c.ok, c.violation);
+}
+
+int verifyWalk(const scene::Scene& s, const collision::CollisionModel& cm, const std::string& file,
+               bool json) {
+  const walk::WalkTrajectory w = walk::readWalkCsv(*s.robot, file);
+  const double t0 = now();
+  const walk::WalkCheck c = walk::checkWalk(s, cm, w);
+  const double seconds = now() - t0;
+  if (json) {
+    nlohmann::json j{{"ok", c.ok},
+                     {"kind", "walk"},
+                     {"rows", w.samples.size()},
+                     {"duration", w.duration()},
+                     {"samples", c.samples},
+                     {"max_slip", c.max_slip},
+                     {"max_contact", c.max_contact},
+                     {"max_com_height", c.max_com_height},
+                     {"max_waist", c.max_waist},
+                     {"seconds", seconds}};
+    j["violation"] = c.ok ? nlohmann::json() : nlohmann::json(c.violation);
+    j["at"] = c.ok ? nlohmann::json() : nlohmann::json(c.at);
+    j["min_zmp_margin"] = c.ok ? nlohmann::json(c.min_zmp_margin) : nlohmann::json();
+    printJson(j);
+  } else if (c.ok) {
+    std::cout << file << ": sound: " << w.samples.size() << " samples (" << w.duration() << " s), "
+              << c.samples << " collision checks; max slip " << c.max_slip << ", max sole lift "
+              << c.max_contact << ", CoM height within " << c.max_com_height << " m, waist within "
+              << c.max_waist << " rad, min multibody ZMP margin " << c.min_zmp_margin << " m\n";
   }
-  return 0;
+  return reportFailure(file, c.ok, c.violation);
+}
+
+int run(const std::string& scene_path, const std::string& file, bool json) {
+  const scene::Scene s = scene::loadScene(scene_path);
+  const io::CsvTable table = io::CsvTable::read(file);
+  const collision::CollisionModel cm(s.robot, s.obstacles);
+  if (table.column("s") >= 0) return verifyPath(s, cm, file, json);
+  if (table.column("t") >= 0 && table.column("support") >= 0) return verifyWalk(s, cm, file, json);
+  throw std::runtime_error(file +
+                           ": header: expected a sliding path (a column 's') or a walk (columns "
+                           "'t' and 'support')");
 }
 
 }  // namespace
 
 Command addVerify(CLI::App& app) {
-  auto* sub =
-      app.add_subcommand("verify", "Re-check a sliding path (collisions, limits, stability)");
+  auto* sub = app.add_subcommand(
+      "verify", "Re-check a sliding path or a walk (collisions, limits, stability)");
   auto scene = std::make_shared<std::string>();
   auto file = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
   sub->add_option("scene", *scene, "Scene file (YAML)")->required()->check(CLI::ExistingFile);
-  sub->add_option("path", *file, "sliding_path.csv from plan")
+  sub->add_option("path", *file, "sliding_path.csv or walk.csv from plan")
       ->required()
       ->check(CLI::ExistingFile);
   sub->add_flag("--json", *json, "Print JSON");

@@ -19,7 +19,8 @@ std::string fmtd(double v) {
   return io::fmt(v, 4);
 }
 
-// Distance of the path's end from the goal, in the goal's own unit (m or rad).
+}  // namespace
+
 double goalError(const scene::Scene& sc, const model::RobotModel& m, model::RobotData& d,
                  const Eigen::VectorXd& q, std::string& what) {
   switch (sc.goal.kind) {
@@ -41,8 +42,6 @@ double goalError(const scene::Scene& sc, const model::RobotModel& m, model::Robo
   }
   return 0;
 }
-
-}  // namespace
 
 PathCheck checkSlidingPath(const scene::Scene& sc, const collision::CollisionModel& cm,
                            const SlidingPath& path, const PathCheckOptions& o) {

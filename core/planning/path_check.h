@@ -1,6 +1,7 @@
 #pragma once
 #include <string>
 
+#include "core/model/robot_data.h"
 #include "core/planning/sliding_path.h"
 #include "core/scene/scene.h"
 
@@ -22,6 +23,11 @@ struct PathCheck {
   double max_residual = 0;
   double min_clearance = 0;  ///< at the path's configurations
 };
+
+/// Distance of q from the scene's goal in the goal's own unit (base pose: max of m and rad; hand
+/// point: m; configuration: 0 or 1 beyond 0.05), naming what was measured.
+double goalError(const scene::Scene& scene, const model::RobotModel& m, model::RobotData& d,
+                 const Eigen::VectorXd& q, std::string& what);
 
 /// Re-checks a sliding path independently of the planner: it starts at the scene's start and
 /// ends at its goal; dense interpolation (displacement bounds keep every robot point's motion

@@ -1,0 +1,36 @@
+#pragma once
+#include <string>
+
+#include "core/scene/scene.h"
+#include "core/walk/walk_trajectory.h"
+
+namespace glissade::walk {
+
+struct WalkCheckOptions {
+  double max_motion = 0.005;  ///< no robot point moves more than this between collision checks (m)
+  double slip = 1e-4;         ///< a supporting sole moves less than this while it supports (m, rad)
+  double contact = 1e-4;      ///< supporting soles lie this close to the floor and level (m, rad)
+  double com_height = 1e-4;   ///< CoM height stays within this of its start (m)
+  double waist = 1e-4;        ///< waist tilt from vertical (rad)
+  double start_tolerance = 0.05;  ///< configuration distance from the scene's start
+  double goal_tolerance = 1e-3;   ///< as for sliding paths
+};
+
+struct WalkCheck {
+  bool ok = true;
+  std::string violation;  ///< the first one: what, when (t and CSV line), which links, what value
+  double at = 0;          ///< its time (s)
+  long samples = 0;       ///< configurations checked for collisions
+  double max_slip = 0, max_contact = 0, max_com_height = 0, max_waist = 0;
+  double min_zmp_margin = 0;  ///< multibody ZMP recomputed from the configurations
+};
+
+/// Re-checks a walk from its configurations, times and support labels alone: it starts at the
+/// scene's start and ends at its goal; dense collision checks (FCL) between samples, joint
+/// limits; supporting soles flat on the floor and not slipping; CoM height constant; waist
+/// vertical; the multibody ZMP inside the support polygon of the supporting soles (their poses
+/// by forward kinematics).
+WalkCheck checkWalk(const scene::Scene& scene, const collision::CollisionModel& cm,
+                    const WalkTrajectory& walk, const WalkCheckOptions& options = {});
+
+}  // namespace glissade::walk
