@@ -39,7 +39,8 @@ Support standingOn(model::Side side) {
 double stepRatio(const Footprint& from, const Footprint& to, const AnimationOptions& o) {
   const double dx = std::hypot(to.x - from.x, to.y - from.y);
   const double dyaw = std::abs(std::remainder(to.yaw - from.yaw, 2 * M_PI));
-  const double r = std::sqrt(std::max(dx / o.limits.x_max, dyaw / o.limits.yaw_max));
+  const double max_yaw = std::max(std::abs(o.limits.yaw_min), std::abs(o.limits.yaw_max));
+  const double r = std::sqrt(std::max(dx / o.limits.x_max, dyaw / max_yaw));
   return std::clamp(r, o.min_ratio, 1.0);
 }
 
@@ -78,7 +79,8 @@ std::vector<Phase> buildTimeline(const model::RobotModel& m, std::array<Footprin
   }
   // Rocking copies the steps' ZMP pattern (ramp, then hold), so the CoM's sway grows into the
   // walk's own periodic sway.
-  const double ramp = std::max(r_max, 0.5) * wp.double_support, hold = r_max * wp.single_support;
+  const double ramp = std::max(r_max, o.min_double_ratio) * wp.double_support,
+               hold = r_max * wp.single_support;
   // Rocks n times on both feet, first toward `first`, then alternating, amplitude f(k / (n+1)).
   auto rock = [&](Eigen::Vector2d& zmp, model::Side first, bool growing) {
     const Eigen::Vector2d mid = 0.5 * (centre(feet[0]) + centre(feet[1]));
@@ -106,7 +108,7 @@ std::vector<Phase> buildTimeline(const model::RobotModel& m, std::array<Footprin
     const model::Side stance = side == model::kLeft ? model::kRight : model::kLeft;
     const double r = ratio[i];
     const Eigen::Vector2d c = zmpOn(stance, r);
-    const double transfer = i > 0         ? std::max(r, 0.5) * wp.double_support
+    const double transfer = i > 0         ? std::max(r, o.min_double_ratio) * wp.double_support
                             : short_steps ? ramp
                                           : o.start_time;
     add(Support::kDouble, transfer, zmp, c, -1);
@@ -127,6 +129,19 @@ std::vector<Phase> buildTimeline(const model::RobotModel& m, std::array<Footprin
   return phases;
 }
 
+// Links whose one-dof joint is on no chain from the base to a foot, locked ones excepted (the
+// first level holds those).
+std::vector<int> upperBodyJoints(const model::RobotModel& m) {
+  std::vector<bool> leg(m.links.size(), false);
+  for (int l : m.locked_joints) leg[l] = true;
+  for (const auto& foot : m.feet)
+    for (int l = foot.link; l >= 0; l = m.links[l].parent) leg[l] = true;
+  std::vector<int> out;
+  for (size_t l = 0; l < m.links.size(); ++l)
+    if (!leg[l] && m.links[l].nv() == 1) out.push_back(static_cast<int>(l));
+  return out;
+}
+
 // The posture follows the path during each swing (sampleTimeline), by a minimum-jerk profile
 // whose peak speed is 1.875 d / T and peak acceleration 5.77 d / T^2 for a joint moving d in T:
 // a swing lasts long enough to keep both under the limits where the path moves its upper body
@@ -136,12 +151,13 @@ std::vector<double> minSwingTimes(const model::RobotModel& m, const planning::Sl
                                   std::array<Footprint, 2> feet,
                                   const std::vector<Footprint>& prints, const AnimationOptions& o) {
   std::vector<double> out;
-  const int j0 = m.free_flyer ? 7 : 0;
+  const std::vector<int> upper = upperBodyJoints(m);
   Eigen::VectorXd q0 = path.at(m, 0.5 * (feet[0].s + feet[1].s));
   for (const Footprint& p : prints) {
     feet[p.side] = p;
     Eigen::VectorXd q1 = path.at(m, 0.5 * (feet[0].s + feet[1].s));
-    const double d = (q1 - q0).tail(m.nq - j0).cwiseAbs().maxCoeff();
+    double d = 0;
+    for (int l : upper) d = std::max(d, std::abs(q1[m.links[l].idx_q] - q0[m.links[l].idx_q]));
     out.push_back(
         std::max(1.875 * d / o.posture_speed, std::sqrt(5.77 * d / o.posture_acceleration)));
     q0 = std::move(q1);
@@ -210,19 +226,6 @@ std::vector<constraints::Level> ikStack(const model::RobotModel& m,
           {{constraints::comXY(com_xy)}, true, upper_dofs},
           {{constraints::comHeight(com_z)}, true, upper_dofs},
           {{constraints::frameOrientation(0, waist, "waist")}, true, upper_dofs}};
-}
-
-// Links whose one-dof joint is on no chain from the base to a foot, locked ones excepted (the
-// first level holds those).
-std::vector<int> upperBodyJoints(const model::RobotModel& m) {
-  std::vector<bool> leg(m.links.size(), false);
-  for (int l : m.locked_joints) leg[l] = true;
-  for (const auto& foot : m.feet)
-    for (int l = foot.link; l >= 0; l = m.links[l].parent) leg[l] = true;
-  std::vector<int> out;
-  for (size_t l = 0; l < m.links.size(); ++l)
-    if (!leg[l] && m.links[l].nv() == 1) out.push_back(static_cast<int>(l));
-  return out;
 }
 
 // Solves the IK stack at every sample of a timeline for given CoM trajectories.
@@ -354,32 +357,36 @@ PieceResult animatePiece(const model::RobotModelPtr& mp, const planning::Sliding
   const AxisTrajectory cy = previewTrack(gains, zy, com0.y());
   const WholeBody wb(mp, o);
   if (!wb.solve(path, phases, phase_of, cx, cy, com0.z(), q_start, monitor, res)) return res;
-  if (o.zmp_correction_below <= 0) {
-    res.ok = true;
-    return res;
-  }
   // Section 6 of the issue, as HRP-2's pattern generators do: where the multibody ZMP strays
-  // from the cart-table one (the legs' and the upper body's own dynamics), track the
-  // reference minus that error with a second preview pass and solve the whole body again.
-  std::vector<Eigen::VectorXd> qs;
-  qs.reserve(n);
-  for (const auto& w : traj.samples) qs.push_back(w.q);
-  const std::vector<Eigen::Vector2d> mb = multibodyZmp(m, qs, traj.dt);
-  double worst = std::numeric_limits<double>::infinity();
-  for (size_t k = 0; k < n; ++k)
-    worst =
-        std::min(worst, polygonMargin(supportPolygon(traj.samples[k], m.feet[0].sole_size), mb[k]));
-  if (worst >= o.zmp_correction_below) {
-    res.ok = true;
-    return res;
+  // toward the polygon's edge (the legs' and the upper body's own dynamics, which the cart-table
+  // model leaves out), shift the preview's reference by the remaining error and solve the whole
+  // body again, up to zmp_corrections times; still outside the polygon, the piece fails there.
+  for (int pass = 0;; ++pass) {
+    std::vector<Eigen::VectorXd> qs;
+    qs.reserve(n);
+    for (const auto& w : traj.samples) qs.push_back(w.q);
+    const std::vector<Eigen::Vector2d> mb = multibodyZmp(m, qs, traj.dt);
+    std::pair<double, size_t> worst{std::numeric_limits<double>::infinity(), 0};
+    for (size_t k = 0; k < n; ++k) {
+      const auto& w = traj.samples[k];
+      worst = std::min(worst, {polygonMargin(supportPolygon(w, m.feet[0].sole_size), mb[k]), k});
+    }
+    if (worst.first >= o.zmp_correction_below) break;
+    if (pass == o.zmp_corrections) {
+      if (worst.first >= 0) break;
+      res.message = "the multibody ZMP leaves the support polygon by " + fmt(-worst.first) +
+                    " m at t = " + fmt(traj.samples[worst.second].t) + " s";
+      traj.samples.resize(worst.second + 1);
+      return res;
+    }
+    for (size_t k = 0; k < n; ++k) {
+      zx[k] -= mb[k].x() - traj.samples[k].zmp_ref.x();
+      zy[k] -= mb[k].y() - traj.samples[k].zmp_ref.y();
+    }
+    if (!wb.solve(path, phases, phase_of, previewTrack(gains, zx, com0.x()),
+                  previewTrack(gains, zy, com0.y()), com0.z(), q_start, monitor, res))
+      return res;
   }
-  for (size_t k = 0; k < n; ++k) {
-    zx[k] -= mb[k].x() - traj.samples[k].zmp_cart.x();
-    zy[k] -= mb[k].y() - traj.samples[k].zmp_cart.y();
-  }
-  if (!wb.solve(path, phases, phase_of, previewTrack(gains, zx, com0.x()),
-                previewTrack(gains, zy, com0.y()), com0.z(), q_start, monitor, res))
-    return res;
   res.ok = true;
   return res;
 }

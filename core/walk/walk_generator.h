@@ -10,26 +10,30 @@
 namespace glissade::walk {
 
 struct AnimationOptions {
-  FootstepLimits limits;    ///< nominal footstep limits
-  double step_scale = 1;    ///< scales the limits' forward and yaw ranges: Algorithm 1 halves it
-                            ///< where a walk collides, for shorter, faster, lower steps
-  double min_ratio = 0.2;   ///< shortest steps keep this share of the nominal time and height
+  FootstepLimits limits;   ///< nominal footstep limits
+  double step_scale = 1;   ///< scales the limits' forward and yaw ranges: Algorithm 1 halves it
+                           ///< where a walk collides, for shorter, faster, lower steps
+  double min_ratio = 0.1;  ///< shortest steps keep this share of the nominal time and height
+  double min_double_ratio = 0.25;  ///< and double support at least this share of its own
   double zmp_edge = 0.02;   ///< short steps move the ZMP up to this far from the sole's inner edge
   double start_hold = 1.6;  ///< standing still first, as long as the preview window: less makes the
                             ///< preview's anticipation jerk the CoM at t = 0 (cm of ZMP error)
   double start_time = 0.4;  ///< first weight transfer of nominal steps (s)
   double end_time = 0.4;    ///< last weight transfer back to both feet (s)
-  double settle = 0.8;      ///< standing still at the end, so the CoM comes to rest (s)
+  double settle = 1.6;      ///< standing still at the end, so the CoM comes to rest (s): the
+                            ///< CoM settles with the cart-table time constant (0.29 s), and the
+                            ///< next piece starts at rest
   int rock_half_cycles = 3;  ///< short steps start (end) rocking on both feet this many times with
                              ///< growing (falling) amplitude: the section-IV transient, so the
                              ///< first weight shift does not swing the CoM out
   double posture_speed = 0.5;         ///< peak joint speed of the posture during a swing (rad/s)
-  double posture_acceleration = 2.0;  ///< and its peak acceleration (rad/s^2)
+  double posture_acceleration = 8.0;  ///< and its peak acceleration (rad/s^2)
   double posture_gain = 0.2;  ///< share of the posture error the upper body closes per sample
   double ik_tolerance = 1e-7;
   /// A piece whose multibody ZMP comes closer than this to the support polygon's edge (m) is
   /// generated again from a preview pass that corrects the ZMP error; 0 turns it off.
   double zmp_correction_below = 0.01;
+  int zmp_corrections = 2;  ///< at most this many passes; a ZMP still outside fails the piece
 };
 
 struct PieceResult {

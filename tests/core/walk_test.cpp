@@ -5,12 +5,14 @@
 #include "core/constraints/projector.h"
 #include "core/constraints/stability.h"
 #include "core/model/configuration.h"
+#include "core/model/errors.h"
 #include "core/model/kinematics.h"
 #include "core/model/robot_loader.h"
 #include "core/walk/footsteps.h"
 #include "core/walk/multibody_zmp.h"
 #include "core/walk/preview_control.h"
 #include "core/walk/swing_foot.h"
+#include "core/walk/walk_csv.h"
 #include "core/walk/walk_generator.h"
 #include "core/walk/walk_in_place.h"
 #include "walk_fixtures.h"
@@ -95,16 +97,37 @@ TEST(WalkGenerator, StraightWalkMeetsItsTasksAndTracksTheZmp) {
   pp.zc = model::centerOfMass(*sp.m, d).z();
   const PreviewGains gains = computePreviewGains(pp);
   const scene::WalkParameters wp;
-  const PieceResult r = animatePiece(sp.m, sp.path, 0, sp.path.length(), q0, wp, gains);
+  AnimationOptions plain;
+  plain.zmp_correction_below = 0;  // one preview pass: the cart-table ZMP tracks the reference
+  const PieceResult r = animatePiece(sp.m, sp.path, 0, sp.path.length(), q0, wp, gains, plain);
   ASSERT_TRUE(r.ok) << r.message;
   const WalkTrajectory& t = r.trajectory;
   EXPECT_LE(t.residuals.feet, 1e-5);
   EXPECT_LE(t.residuals.com_xy, 1e-5);
   EXPECT_LE(t.residuals.com_z, 1e-5);
   EXPECT_LE(t.residuals.waist, 1e-5);
-  double zmp_err = 0;
-  for (const auto& w : t.samples) zmp_err = std::max(zmp_err, (w.zmp_cart - w.zmp_ref).norm());
-  EXPECT_LT(zmp_err, 0.01);  // a few millimetres
+  double zmp_max = 0, zmp_rms = 0;
+  for (const auto& w : t.samples) {
+    zmp_max = std::max(zmp_max, (w.zmp_cart - w.zmp_ref).norm());
+    zmp_rms += (w.zmp_cart - w.zmp_ref).squaredNorm();
+  }
+  zmp_rms = std::sqrt(zmp_rms / t.samples.size());
+  EXPECT_LT(zmp_rms, 0.003);  // a few millimetres,
+  EXPECT_LT(zmp_max, 0.02);   // more where the short last step's 25 ms double support jumps
+  // The correction pass brings the multibody ZMP nearer the reference.
+  AnimationOptions corrected;
+  corrected.zmp_correction_below = 1;  // always
+  const PieceResult c = animatePiece(sp.m, sp.path, 0, sp.path.length(), q0, wp, gains, corrected);
+  ASSERT_TRUE(c.ok) << c.message;
+  auto multibodyError = [&](const WalkTrajectory& w) {
+    std::vector<Eigen::VectorXd> qs;
+    for (const auto& s : w.samples) qs.push_back(s.q);
+    const auto mb = multibodyZmp(*sp.m, qs, w.dt);
+    double rms = 0;
+    for (size_t k = 0; k < mb.size(); ++k) rms += (mb[k] - w.samples[k].zmp_ref).squaredNorm();
+    return std::sqrt(rms / mb.size());
+  };
+  EXPECT_LT(multibodyError(c.trajectory), 0.7 * multibodyError(t));
   // The robot ends where the path ends, at rest, and a stance foot never slips.
   EXPECT_NEAR(t.samples.back().q[0], sp.path.configurations.back()[0], 0.01);
   for (size_t k = 1; k < t.samples.size(); ++k) {
@@ -116,6 +139,69 @@ TEST(WalkGenerator, StraightWalkMeetsItsTasksAndTracksTheZmp) {
     const Eigen::Vector3d pa = d.oMf[sp.m->feet[stance].frame].translation();
     model::forwardKinematics(*sp.m, d, b.q);
     EXPECT_LT((d.oMf[sp.m->feet[stance].frame].translation() - pa).norm(), 1e-4) << b.t;
+  }
+}
+
+namespace {
+
+PieceResult animateStraight(const StraightPath& sp, double length, const AnimationOptions& o) {
+  const Eigen::VectorXd& q0 = sp.path.configurations.front();
+  model::RobotData d(*sp.m);
+  model::forwardKinematics(*sp.m, d, q0);
+  PreviewParameters pp;
+  pp.zc = model::centerOfMass(*sp.m, d).z();
+  return animatePiece(sp.m, sp.path, 0, length, q0, scene::WalkParameters{},
+                      computePreviewGains(pp), o);
+}
+
+}  // namespace
+
+// The paper's small-space argument, as Algorithm 1 uses it: shorter strides are faster and
+// sway the CoM less about the sliding path (y = 0 here).
+TEST(WalkGenerator, ShorterStridesSwayLess) {
+  StraightPath sp(8);
+  double previous = 1;
+  for (double scale : {1.0, 0.25, 1.0 / 16}) {
+    AnimationOptions o;
+    o.step_scale = scale;
+    const PieceResult r = animateStraight(sp, 0.2, o);
+    ASSERT_TRUE(r.ok) << r.message;
+    double sway = 0;
+    for (const auto& w : r.trajectory.samples) sway = std::max(sway, std::abs(w.com.y()));
+    EXPECT_LT(sway, 0.6 * previous) << "step scale " << scale;
+    for (const auto& st : r.trajectory.steps)
+      EXPECT_LE(std::hypot(st.to.x - st.from.x, st.to.y - st.from.y), 0.2 * scale + 1e-6);
+    previous = sway;
+  }
+  EXPECT_LT(previous, 0.004);  // a few millimetres with 12.5 mm strides
+}
+
+TEST(WalkCsv, RoundTripsAndNamesABadSupport) {
+  StraightPath sp(4);
+  const PieceResult r = animateStraight(sp, sp.path.length(), {});
+  ASSERT_TRUE(r.ok) << r.message;
+  const std::string dir = test::tempDir("walk_csv");
+  const std::string text = walkCsv(*sp.m, r.trajectory);
+  const WalkTrajectory back = readWalkCsv(*sp.m, test::writeFile(dir + "/walk.csv", text));
+  ASSERT_EQ(back.samples.size(), r.trajectory.samples.size());
+  EXPECT_NEAR(back.dt, r.trajectory.dt, 1e-12);
+  for (size_t k = 0; k < back.samples.size(); k += 97) {
+    const auto& a = r.trajectory.samples[k];
+    const auto& b = back.samples[k];
+    EXPECT_LT((a.q - b.q).cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_LT((a.com - b.com).norm(), 1e-9);
+    EXPECT_EQ(a.support, b.support);
+  }
+  std::string bad = text;
+  bad.replace(bad.rfind(",double"), 7, ",both");
+  try {
+    readWalkCsv(*sp.m, test::writeFile(dir + "/bad.csv", bad));
+    ADD_FAILURE() << "no error";
+  } catch (const LoadError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("bad.csv:" + std::to_string(back.samples.size() + 1)), std::string::npos)
+        << what;
+    EXPECT_NE(what.find("'both'"), std::string::npos) << what;
   }
 }
 
