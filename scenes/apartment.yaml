@@ -14,4 +14,4 @@ environment:
   - { name: sofa, mesh: apartment/sofa.obj, pose: { xyz: [-1.2, 1.4, 0], rpy: [0, 0, -1.5708] }, color: [0.3, 0.4, 0.6, 1] }
 start: { base: [-1.8, -0.8, 0.0] }
 goal: { hand: right, position: [1.45, 0.6, 0.93] }
-planner: { seed: 1, timeout: 60, bounds: [-2.8, -1.8, 2.8, 1.8] }
+planner: { seed: 1, clearance: 0.003, timeout: 60, bounds: [-2.8, -1.8, 2.8, 1.8] }

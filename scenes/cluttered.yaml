@@ -12,4 +12,4 @@ environment:
   - { name: chest_bar, mesh: cluttered/bar_side.obj, pose: { xyz: [0.9, 0.525, 1.05] }, color: [0.8, 0.2, 0.2, 1] }
 start: { base: [-1.5, 0.0, 0.0] }
 goal: { base: [2.0, 0.0, 0.0] }
-planner: { seed: 1, timeout: 60, bounds: [-2.0, -0.75, 2.5, 0.75] }
+planner: { seed: 1, clearance: 0.003, timeout: 60, bounds: [-2.0, -0.75, 2.5, 0.75] }

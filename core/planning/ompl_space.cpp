@@ -116,8 +116,9 @@ void ManifoldSampler::sampleUniform(ob::State* state) {
   for (int attempt = 0; attempt < 100; ++attempt) {
     const double x = r.lo.x() + (r.hi.x() - r.lo.x()) * 0.5 * (u(rng) + 1);
     const double y = r.lo.y() + (r.hi.y() - r.lo.y()) * 0.5 * (u(rng) + 1);
-    // Any yaw, the reference's height and tilt (the projection settles them anyway).
-    Eigen::VectorXd q = model::withBasePose(r.reference, x, y, M_PI * u(rng));
+    // Any yaw in range, the reference's height and tilt (the projection settles them anyway).
+    const double yaw = r.yaw_lo + (r.yaw_hi - r.yaw_lo) * 0.5 * (u(rng) + 1);
+    Eigen::VectorXd q = model::withBasePose(r.reference, x, y, yaw);
     model::perturbJoints(m, q, spread_, rng);
     if (cs_->manifold().project(q)) {
       cs_->vec(state) = q;
@@ -149,7 +150,10 @@ void ManifoldSampler::sampleGaussian(ob::State* state, const ob::State* mean, do
 
 bool ValidityChecker::isValid(const ob::State* state) const {
   const auto* cs = si_->getStateSpace()->as<ConfigurationSpace>();
-  return manifold_->valid(cs->vec(state));
+  const Eigen::VectorXd q = cs->vec(state);
+  const double yaw = model::baseYaw(q);
+  if (yaw < cs->region().yaw_lo || yaw > cs->region().yaw_hi) return false;
+  return manifold_->valid(q);
 }
 
 CertifiedMotionValidator::CertifiedMotionValidator(const ob::SpaceInformationPtr& si)

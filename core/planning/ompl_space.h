@@ -16,9 +16,10 @@ namespace glissade::planning {
 /// Where the sampler draws configurations before projecting them.
 struct SamplingRegion {
   Eigen::Vector2d lo = Eigen::Vector2d(-5, -5), hi = Eigen::Vector2d(5, 5);  ///< base x-y
-  Eigen::VectorXd reference;  ///< joints are drawn around it (nq)
-  double joint_spread = 0.5;  ///< fraction of each joint's half-range (upper body)
-  double leg_spread = 0.1;    ///< the legs follow the constraints anyway
+  double yaw_lo = -M_PI, yaw_hi = M_PI;  ///< base yaw, also required of valid states
+  Eigen::VectorXd reference;             ///< joints are drawn around it (nq)
+  double joint_spread = 0.5;             ///< fraction of each joint's half-range (upper body)
+  double leg_spread = 0.1;               ///< the legs follow the constraints anyway
 };
 
 /// Configurations stored as the nq-vector q. Interpolation walks on the manifold, so states made

@@ -141,6 +141,8 @@ SlidingResult planSliding(const scene::Scene& sc, const collision::CollisionMode
   SamplingRegion region;
   region.lo = sc.planner.bounds_lo;
   region.hi = sc.planner.bounds_hi;
+  region.yaw_lo = sc.planner.yaw_lo;
+  region.yaw_hi = sc.planner.yaw_hi;
   region.reference = res.start;
   region.joint_spread = options.joint_spread;
   auto space = std::make_shared<ConfigurationSpace>(mf, region, sc.planner.seed);

@@ -194,7 +194,7 @@ Scene loadScene(const std::string& path) {
   }
 
   if (auto p = r.optional(y, "planner")) {
-    r.onlyKeys(p, "planner", {"seed", "timeout", "margin", "clearance", "bounds"});
+    r.onlyKeys(p, "planner", {"seed", "timeout", "margin", "clearance", "bounds", "yaw"});
     if (r.optional(p, "seed")) s.planner.seed = static_cast<unsigned>(r.number(p, "seed"));
     if (r.optional(p, "timeout")) s.planner.timeout = r.number(p, "timeout");
     if (r.optional(p, "margin")) s.planner.margin = r.number(p, "margin");
@@ -203,6 +203,15 @@ Scene loadScene(const std::string& path) {
       const Eigen::VectorXd v = r.vector(p, "bounds", 4);
       s.planner.bounds_lo = v.head<2>();
       s.planner.bounds_hi = v.tail<2>();
+    }
+    if (auto b = r.optional(p, "yaw")) {
+      const Eigen::VectorXd v = r.vector(p, "yaw", 2);
+      if (!(v[0] <= 0 && v[1] >= 0 && v[0] >= -M_PI && v[1] <= M_PI))
+        throw LoadError(path +
+                        ": planner.yaw: expected [min, max] in radians with min <= 0 <= max "
+                        "within [-pi, pi]");
+      s.planner.yaw_lo = v[0];
+      s.planner.yaw_hi = v[1];
     }
   }
   if (auto w = r.optional(y, "walk")) {

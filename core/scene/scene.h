@@ -50,6 +50,8 @@ struct PlannerParameters {
   double clearance = 0;
   Eigen::Vector2d bounds_lo = Eigen::Vector2d(-5, -5);  ///< base x-y sampling region
   Eigen::Vector2d bounds_hi = Eigen::Vector2d(5, 5);
+  /// Base yaw the sliding path keeps to (rad): a robot that must walk forward, not sideways.
+  double yaw_lo = -M_PI, yaw_hi = M_PI;
 };
 
 struct WalkParameters {

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- Two armchairs side by side, facing +x; the gap between their armrests is 0.48 m. -->
+<!-- Two armchairs side by side, facing +x; the gap between their armrests is 0.58 m. -->
 <robot name="chairs">
   <material name="wood"><color rgba="0.55 0.36 0.2 1"/></material>
   <link name="floor_anchor"/>
@@ -12,7 +12,7 @@
     <collision><geometry><mesh filename="chair.obj"/></geometry></collision>
   </link>
   <joint name="left" type="fixed"><parent link="floor_anchor"/><child link="chair_left"/>
-    <origin xyz="0 0.465 0"/></joint>
+    <origin xyz="0 0.515 0"/></joint>
   <joint name="right" type="fixed"><parent link="floor_anchor"/><child link="chair_right"/>
-    <origin xyz="0 -0.465 0"/></joint>
+    <origin xyz="0 -0.515 0"/></joint>
 </robot>
