@@ -1,4 +1,4 @@
-// glissade-cli bench: stage-1 statistics over seeds 1..N for each scene.
+// glissade-cli bench: both stages (or stage 1 alone) over seeds 1..N for each scene.
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
@@ -7,6 +7,7 @@
 #include "app/cli/cli_util.h"
 #include "app/cli/commands.h"
 #include "core/planning/sliding_planner.h"
+#include "core/walk/walk_planner.h"
 
 namespace glissade::cli {
 
@@ -14,7 +15,7 @@ namespace {
 
 struct BenchArgs {
   std::vector<std::string> scenes;
-  std::string stage = "sliding";
+  std::string stage = "all";
   int trials = 10;
   std::optional<double> timeout;
   bool json = false;
@@ -27,40 +28,77 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+struct Stats {
+  double mean = 0, median = 0, min = 0, max = 0;
+};
+
+Stats stats(std::vector<double> v) {
+  if (v.empty()) return {};
+  const auto [mn, mx] = std::minmax_element(v.begin(), v.end());
+  return {std::accumulate(v.begin(), v.end(), 0.0) / v.size(), median(v), *mn, *mx};
+}
+
 int run(const BenchArgs& a) {
+  const bool walk = a.stage == "all";
   nlohmann::json out = nlohmann::json::array();
-  if (!a.json)
-    std::printf("%-12s %9s %8s %8s %8s %8s %10s\n", "scene", "solved", "mean s", "median s",
-                "min s", "max s", "length");
+  if (!a.json) {
+    std::printf("%-10s %9s %9s %9s %9s", "scene", "solved", "s1 med s", "s1 max s", "length");
+    if (walk)
+      std::printf(" %9s %9s %9s %9s %9s", "s2 med s", "s2 max s", "walk s", "RTF med", "RTF min");
+    std::printf("\n");
+  }
   for (const auto& path : a.scenes) {
     scene::Scene s = scene::loadScene(path);
     if (a.timeout) s.planner.timeout = *a.timeout;
     const collision::CollisionModel cm(s.robot, s.obstacles);
-    std::vector<double> times, lengths;
-    int solved = 0;
+    std::vector<double> t1, lengths, t2, durations, rtf;
+    int solved = 0, sliding = 0;
     for (int seed = 1; seed <= a.trials; ++seed) {
       s.planner.seed = static_cast<unsigned>(seed);
-      const auto r = planning::planSliding(s, cm, {}, planning::Termination(s.planner.timeout));
-      times.push_back(r.seconds);
-      if (r.status == planning::Status::kSolved) {
+      const planning::Termination stop(s.planner.timeout);
+      const auto r = planning::planSliding(s, cm, {}, stop);
+      t1.push_back(r.seconds);
+      if (r.status != planning::Status::kSolved) continue;
+      ++sliding;
+      lengths.push_back(r.path.length());
+      if (!walk) {
         ++solved;
-        lengths.push_back(r.path.length());
+        continue;
       }
+      const walk::WalkPlan w = walk::planWalk(cm, r.path, r.start, s.walk, {}, stop);
+      t2.push_back(w.seconds);
+      if (!w.ok) continue;
+      ++solved;
+      durations.push_back(w.trajectory.duration());
+      rtf.push_back(w.trajectory.duration() / w.seconds);
     }
-    const double mean = std::accumulate(times.begin(), times.end(), 0.0) / times.size();
-    const auto [mn, mx] = std::minmax_element(times.begin(), times.end());
+    const Stats s1 = stats(t1), s2 = stats(t2), rt = stats(rtf);
     nlohmann::json j{{"scene", s.name},
+                     {"stage", a.stage},
                      {"trials", a.trials},
                      {"successes", solved},
-                     {"mean_seconds", mean},
-                     {"median_seconds", median(times)},
-                     {"min_seconds", *mn},
-                     {"max_seconds", *mx},
+                     {"stage1_successes", sliding},
+                     {"mean_stage1_seconds", s1.mean},
+                     {"median_stage1_seconds", s1.median},
+                     {"min_stage1_seconds", s1.min},
+                     {"max_stage1_seconds", s1.max},
                      {"median_path_length", median(lengths)}};
+    if (walk) {
+      j["median_stage2_seconds"] = s2.median;
+      j["max_stage2_seconds"] = s2.max;
+      j["median_walk_duration"] = median(durations);
+      j["median_real_time_factor"] = rt.median;
+      j["min_real_time_factor"] = rt.min;
+    }
     out.push_back(j);
-    if (!a.json)
-      std::printf("%-12s %4d/%-4d %8.3f %8.3f %8.3f %8.3f %10.3f\n", s.name.c_str(), solved,
-                  a.trials, mean, median(times), *mn, *mx, median(lengths));
+    if (!a.json) {
+      std::printf("%-10s %4d/%-4d %9.3f %9.3f %9.3f", s.name.c_str(), solved, a.trials, s1.median,
+                  s1.max, median(lengths));
+      if (walk)
+        std::printf(" %9.3f %9.3f %9.1f %9.1f %9.1f", s2.median, s2.max, median(durations),
+                    rt.median, rt.min);
+      std::printf("\n");
+    }
   }
   if (a.json) printJson(out);
   return 0;
@@ -72,7 +110,8 @@ Command addBench(CLI::App& app) {
   auto* sub = app.add_subcommand("bench", "Plan each scene for seeds 1..N and print statistics");
   auto a = std::make_shared<BenchArgs>();
   sub->add_option("scenes", a->scenes, "Scene files (YAML)")->required()->check(CLI::ExistingFile);
-  sub->add_option("--stage", a->stage, "Stages to run: sliding")->check(CLI::IsMember({"sliding"}));
+  sub->add_option("--stage", a->stage, "Stages to run: all (default) or sliding")
+      ->check(CLI::IsMember({"all", "sliding"}));
   sub->add_option("--trials", a->trials, "Seeds 1..N (default 10)")->check(CLI::PositiveNumber);
   sub->add_option("--timeout", a->timeout, "Seconds per trial (default: the scene's)")
       ->check(CLI::PositiveNumber);

@@ -3,8 +3,10 @@
 
 #include <unistd.h>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -156,15 +158,97 @@ TEST(Cli, PlanReportsAnInvalidGoalAndWritesTheReport) {
 }
 
 TEST(Cli, BenchPrintsOneRowPerScene) {
-  const CliRun r = run("bench " + glissade::test::sourcePath("scenes/chairs.yaml") +
-                       " --stage sliding --trials 2 --json");
+  const CliRun r =
+      run("bench " + glissade::test::sourcePath("scenes/chairs.yaml") + " --trials 2 --json");
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j.size(), 1u);
   EXPECT_EQ(j[0]["scene"], "chairs");
   EXPECT_EQ(j[0]["successes"], 2);
   EXPECT_GT(j[0]["median_path_length"].get<double>(), 2.4);  // at least the 2.4 m walked
-  EXPECT_LE(j[0]["min_seconds"].get<double>(), j[0]["median_seconds"].get<double>());
+  EXPECT_LE(j[0]["min_stage1_seconds"].get<double>(), j[0]["median_stage1_seconds"].get<double>());
+  EXPECT_GT(j[0]["median_walk_duration"].get<double>(), 10);
+  EXPECT_GT(j[0]["median_real_time_factor"].get<double>(), 1);
+}
+
+// Splits a CSV line, applies f to its cells, joins them again.
+std::string editCells(const std::string& line,
+                      const std::function<void(std::vector<std::string>&)>& f) {
+  std::vector<std::string> cells;
+  std::stringstream ss(line);
+  for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+  f(cells);
+  std::string out;
+  for (size_t i = 0; i < cells.size(); ++i) out += (i ? "," : "") + cells[i];
+  return out;
+}
+
+// Both stages on the chairs: the walk is sound by verify's own checks, faces forward, and a
+// stance foot moved by 1 mm in one row is caught.
+TEST(Cli, PlanThenVerifyAWalk) {
+  const std::string dir = glissade::test::tempDir("cli_walk");
+  const std::string scene = glissade::test::sourcePath("scenes/chairs.yaml");
+  const CliRun r = run("plan " + scene + " --seed 1 --json --out " + dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "solved");
+  for (const char* k : {"stage2_seconds", "walk_duration", "footsteps", "cuts", "max_task_residual",
+                        "min_zmp_margin", "min_clearance", "path_min_clearance"})
+    EXPECT_TRUE(j.contains(k)) << k;
+  for (const char* task : {"feet", "com_xy", "com_z", "waist"})
+    EXPECT_LE(j["max_task_residual"][task].get<double>(), 1e-5) << task;
+  EXPECT_GT(j["min_zmp_margin"].get<double>(), 0);
+  EXPECT_GT(j["min_clearance"].get<double>(), 0);
+  EXPECT_GE(j["footsteps"].get<int>(), 12);  // 2.4 m in strides of at most 0.2 m
+
+  std::ifstream in(dir + "/walk.csv");
+  std::string walk_header;
+  std::getline(in, walk_header);
+  EXPECT_EQ(walk_header.rfind("t,root_x,root_y,root_z,root_qx,root_qy,root_qz,root_qw,", 0), 0u);
+  const std::string tail =
+      "com_x,com_y,com_z,zmp_ref_x,zmp_ref_y,zmp_cart_x,zmp_cart_y,zmp_x,zmp_y,support";
+  ASSERT_GT(walk_header.size(), tail.size());
+  EXPECT_EQ(walk_header.substr(walk_header.size() - tail.size()), tail);
+  std::vector<std::string> rows;
+  for (std::string line; std::getline(in, line);) rows.push_back(line);
+  ASSERT_GT(rows.size(), 1000u);
+  // Facing its direction of motion (+x) all along: yaw from the base quaternion.
+  double max_yaw = 0;
+  for (const auto& row : rows)
+    editCells(row, [&](std::vector<std::string>& c) {
+      const double qx = std::stod(c[4]), qy = std::stod(c[5]), qz = std::stod(c[6]),
+                   qw = std::stod(c[7]);
+      max_yaw = std::max(
+          max_yaw, std::abs(std::atan2(2 * (qw * qz + qx * qy), 1 - 2 * (qy * qy + qz * qz))));
+    });
+  EXPECT_LT(max_yaw, 0.36);
+  std::ifstream steps(dir + "/footsteps.csv");
+  std::string steps_header;
+  std::getline(steps, steps_header);
+  EXPECT_EQ(steps_header, "step,foot,x,y,yaw,s,t_lift,t_land,height");
+
+  const CliRun v = run("verify " + scene + " " + dir + "/walk.csv --json");
+  ASSERT_EQ(v.code, 0) << v.err;
+  const auto jv = nlohmann::json::parse(v.out);
+  EXPECT_TRUE(jv["ok"].get<bool>());
+  EXPECT_EQ(jv["kind"], "walk");
+  EXPECT_GT(jv["min_zmp_margin"].get<double>(), 0);
+
+  // Shift the whole robot 1 mm sideways in one row of single support: its stance foot slips.
+  size_t row = 0;
+  while (row < rows.size() && rows[row].substr(rows[row].rfind(',') + 1) == "double") ++row;
+  ASSERT_LT(row + 5, rows.size());
+  row += 5;
+  rows[row] = editCells(rows[row], [](std::vector<std::string>& c) {
+    c[2] = std::to_string(std::stod(c[2]) + 0.001);  // root_y
+  });
+  std::string text = walk_header + "\n";
+  for (const auto& line : rows) text += line + "\n";
+  const std::string bad = glissade::test::writeFile(dir + "/slipping.csv", text);
+  const CliRun b = run("verify " + scene + " " + bad);
+  EXPECT_EQ(b.code, 1);
+  EXPECT_NE(b.err.find("slips"), std::string::npos) << b.err;
+  EXPECT_NE(b.err.find("line " + std::to_string(row + 2)), std::string::npos) << b.err;
 }
 
 TEST(Cli, PreviewGainsFollowTheParameters) {
