@@ -60,6 +60,13 @@ SegmentCheckResult checkTrajectory(const CollisionModel& model, model::RobotData
   // start of the current segment: certified on [0, slack / rate].
   SegmentCheckResult res;
   if (qs.empty()) return res;
+  double closest_d = std::numeric_limits<double>::infinity();
+  const Pair* closest = nullptr;
+  auto name = [&](const Pair& p) -> Contact {
+    const auto& links = robot.links;
+    return {links[gs[p.a].link].name,
+            p.self ? links[gs[p.b].link].name : model.obstacles()[p.b].name, p.self, closest_d};
+  };
   const double obstacle_margin = std::max(options.margin, options.obstacle_margin);
   const size_t segments = std::max<size_t>(1, qs.size() - 1);
   for (size_t seg = 0; seg < segments; ++seg) {
@@ -99,11 +106,13 @@ SegmentCheckResult checkTrajectory(const CollisionModel& model, model::RobotData
         if (d <= reach) {
           d = p.self ? selfDistance(model, cdata, p.a, p.b)
                      : obstacleDistance(model, cdata, p.a, p.b);
+          if (d < closest_d) {
+            closest_d = d;
+            closest = &p;
+          }
           if (d <= margin) {
-            const auto& links = robot.links;
-            res.contact = {links[gs[p.a].link].name,
-                           p.self ? links[gs[p.b].link].name : model.obstacles()[p.b].name, p.self,
-                           d};
+            res.contact = name(p);
+            res.closest = res.contact;
             res.t = static_cast<double>(seg) + t;
             return res;
           }
@@ -118,6 +127,7 @@ SegmentCheckResult checkTrajectory(const CollisionModel& model, model::RobotData
   }
   res.free = true;
   res.t = static_cast<double>(segments);
+  if (closest) res.closest = name(*closest);
   return res;
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 #include <Eigen/Core>
+#include <limits>
 
 #include "core/collision/queries.h"
 #include "core/model/robot_data.h"
@@ -21,6 +22,9 @@ struct SegmentCheckResult {
   double t = 0;     ///< where certification stopped: 1 when free, else the blocked parameter
   Contact contact;  ///< the pair that blocked it (when not free)
   int steps = 0;    ///< configurations evaluated
+  /// The smallest distance measured exactly on the way (pairs near contact are; distance is
+  /// infinite when none was): the trajectory's clearance where it matters, at no extra cost.
+  Contact closest = {"", "", false, std::numeric_limits<double>::infinity()};
 };
 
 /// Certifies that the whole geodesic q0 -> q1 (interpolate(q0, q1, t), t in [0, 1]) keeps at

@@ -37,6 +37,7 @@ struct Recursion {
     // colliding piece stops where it collides. Each stretch is measured afresh: carried over
     // a swaying walk, the pairs' approach bounds add up its back-and-forth motion and would ask
     // for more measurements, not fewer.
+    collision::Contact closest = out.min_clearance;
     auto certify = [&](const WalkTrajectory& t, size_t begin, size_t end, std::string& why) {
       if (stop()) {  // the recursion reports it
         why = "stopped";
@@ -50,6 +51,7 @@ struct Recursion {
       collision::SegmentCheckOptions so;
       so.margin = o.margin;
       const auto c = collision::checkTrajectory(cm, rd, cd, qs, so);
+      if (c.closest.distance < closest.distance) closest = c.closest;
       if (c.free) return -1L;
       why = "collision " + c.contact.first + " - " + c.contact.second;
       // Segment i ends at qs[i + 1]; qs[0] is sample begin - 1 when joined.
@@ -62,6 +64,7 @@ struct Recursion {
         out.min_step_ratio =
             std::min(out.min_step_ratio, (st.t_land - st.t_lift) / wp.single_support);
       out.trajectory.append(piece.trajectory);
+      out.min_clearance = closest;
       ++out.pieces;
       return true;
     }

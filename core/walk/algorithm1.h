@@ -1,7 +1,9 @@
 #pragma once
+#include <limits>
 #include <string>
 
 #include "core/collision/collision_model.h"
+#include "core/collision/queries.h"
 #include "core/planning/termination.h"
 #include "core/walk/walk_generator.h"
 
@@ -21,6 +23,7 @@ struct WalkResult {
   int cuts = 0;               ///< times a piece was cut in half
   int pieces = 0;             ///< pieces animated in the final walk
   double min_step_ratio = 1;  ///< shortest step's share of the nominal time and height
+  collision::Contact min_clearance = {"", "", false, std::numeric_limits<double>::infinity()};
 };
 
 /// Algorithm 1 of Dalibard et al. (2011): animate the sliding path; certify the whole walk

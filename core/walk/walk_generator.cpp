@@ -368,7 +368,8 @@ PieceResult animatePiece(const model::RobotModelPtr& mp, const planning::Sliding
     const std::vector<Eigen::Vector2d> mb = multibodyZmp(m, qs, traj.dt);
     std::pair<double, size_t> worst{std::numeric_limits<double>::infinity(), 0};
     for (size_t k = 0; k < n; ++k) {
-      const auto& w = traj.samples[k];
+      WalkSample& w = traj.samples[k];
+      w.zmp = mb[k];
       worst = std::min(worst, {polygonMargin(supportPolygon(w, m.feet[0].sole_size), mb[k]), k});
     }
     if (worst.first >= o.zmp_correction_below) break;

@@ -3,23 +3,16 @@
 #include <chrono>
 #include <limits>
 
-#include "core/collision/queries.h"
-#include "core/model/kinematics.h"
 #include "core/walk/multibody_zmp.h"
 
 namespace glissade::walk {
 
-std::pair<double, size_t> fillMultibodyZmp(const model::RobotModel& m, WalkTrajectory& traj) {
-  std::vector<Eigen::VectorXd> qs;
-  qs.reserve(traj.samples.size());
-  for (const auto& s : traj.samples) qs.push_back(s.q);
-  const std::vector<Eigen::Vector2d> zmp = multibodyZmp(m, qs, traj.dt);
+std::pair<double, size_t> minZmpMargin(const model::RobotModel& m, const WalkTrajectory& traj) {
   const Eigen::Vector2d sole = m.feet[model::kLeft].sole_size;
   std::pair<double, size_t> worst{std::numeric_limits<double>::infinity(), 0};
-  for (size_t k = 0; k < zmp.size(); ++k) {
-    traj.samples[k].zmp = zmp[k];
-    const double margin = polygonMargin(supportPolygon(traj.samples[k], sole), zmp[k]);
-    if (margin < worst.first) worst = {margin, k};
+  for (size_t k = 0; k < traj.samples.size(); ++k) {
+    const WalkSample& w = traj.samples[k];
+    worst = std::min(worst, {polygonMargin(supportPolygon(w, sole), w.zmp), k});
   }
   return worst;
 }
@@ -40,22 +33,12 @@ WalkPlan planWalk(const collision::CollisionModel& cm, const planning::SlidingPa
   p.pieces = r.pieces;
   p.min_step_ratio = r.min_step_ratio;
   p.trajectory = std::move(r.trajectory);
+  p.min_clearance = r.min_clearance;
   if (p.ok) {
-    const model::RobotModel& m = cm.robot();
-    const auto [margin, k] = fillMultibodyZmp(m, p.trajectory);
+    // Each piece filled its samples' multibody ZMP (it checks them); pieces join at rest.
+    const auto [margin, k] = minZmpMargin(cm.robot(), p.trajectory);
     p.min_zmp_margin = margin;
     p.min_zmp_margin_t = p.trajectory.samples[k].t;
-    model::RobotData rd(m);
-    collision::CollisionData cd(cm);
-    p.min_clearance.distance = std::numeric_limits<double>::infinity();
-    const auto& samples = p.trajectory.samples;
-    const size_t every = std::max<long>(1, std::lround(o.clearance_every / p.trajectory.dt));
-    for (size_t i = 0; i < samples.size(); i += every) {
-      model::forwardKinematics(m, rd, samples[i].q);
-      collision::updatePlacements(cm, rd, cd);
-      const collision::Contact c = collision::minimumDistance(cm, cd);
-      if (c.distance < p.min_clearance.distance) p.min_clearance = c;
-    }
   }
   p.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return p;

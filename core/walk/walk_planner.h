@@ -22,16 +22,15 @@ struct WalkPlan {
   double seconds = 0;
   double min_zmp_margin = 0;    ///< multibody ZMP to the support polygon's edge (m, > 0 inside)
   double min_zmp_margin_t = 0;  ///< where it is smallest (s)
-  collision::Contact min_clearance;  ///< smallest distance at the measured samples
+  collision::Contact min_clearance;  ///< smallest distance measured while certifying the walk
 };
 
-/// Runs Algorithm 1 on a sliding path, then computes the multibody ZMP, its support-polygon
-/// margins and the walk's clearance.
+/// Runs Algorithm 1 on a sliding path and measures the multibody ZMP's support-polygon margins.
 WalkPlan planWalk(const collision::CollisionModel& cm, const planning::SlidingPath& path,
                   const Eigen::VectorXd& start, const scene::WalkParameters& wp,
                   const WalkPlanOptions& options, const planning::Termination& stop);
 
-/// Fills each sample's multibody ZMP; returns the smallest support-polygon margin and its sample.
-std::pair<double, size_t> fillMultibodyZmp(const model::RobotModel& m, WalkTrajectory& traj);
+/// The smallest support-polygon margin of the samples' multibody ZMP, and its sample.
+std::pair<double, size_t> minZmpMargin(const model::RobotModel& m, const WalkTrajectory& traj);
 
 }  // namespace glissade::walk
