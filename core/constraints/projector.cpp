@@ -27,6 +27,18 @@ void Projector::setLevels(std::vector<Level> levels) {
     }
   }
   level_row_.push_back(row);
+  // Dofs that every level leaves alone are left out of the solve.
+  const int nv = model_->nv;
+  std::vector<int> fixed_by(nv, 0);
+  for (const Level& level : levels_)
+    for (int i : level.fixed_dofs) ++fixed_by[i];
+  active_.clear();
+  reduced_.assign(nv, -1);
+  for (int i = 0; i < nv; ++i)
+    if (levels_.empty() || fixed_by[i] < static_cast<int>(levels_.size())) {
+      reduced_[i] = static_cast<int>(active_.size());
+      active_.push_back(i);
+    }
   e_.setZero(row);  // no reallocation when the size is unchanged
   J_.setZero(row, model_->nv);
 }
@@ -69,20 +81,23 @@ double Projector::maxRequired(std::string* worst) const {
 }
 
 void Projector::step(const std::vector<bool>& frozen, size_t last, Eigen::VectorXd& dv) {
-  const int nv = model_->nv;
-  Eigen::MatrixXd N = Eigen::MatrixXd::Identity(nv, nv);
-  for (int i = 0; i < nv; ++i)
-    if (frozen[i]) N(i, i) = 0;
-  dv.setZero(nv);
+  // Solved over the active dofs only (those some level may use): the walk's IK leaves the upper
+  // body to its posture, which halves the matrices.
+  const int na = static_cast<int>(active_.size());
+  Eigen::MatrixXd N = Eigen::MatrixXd::Identity(na, na);
+  for (int i = 0; i < na; ++i)
+    if (frozen[active_[i]]) N(i, i) = 0;
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(na);
   const double lambda2 = options_.damping * options_.damping;
   const double soft_lambda2 = options_.soft_damping * options_.soft_damping;
   for (size_t l = 0; l <= last && l < levels_.size(); ++l) {
     const int r0 = level_row_[l], m = level_row_[l + 1] - r0;
     if (m == 0) continue;
-    const auto J = J_.middleRows(r0, m);
+    const Eigen::MatrixXd J = J_.middleRows(r0, m)(Eigen::all, active_);
     Eigen::MatrixXd A = J * N;
-    for (int i : levels_[l].fixed_dofs) A.col(i).setZero();
-    const Eigen::VectorXd rhs = -e_.segment(r0, m) - J * dv;
+    for (int i : levels_[l].fixed_dofs)
+      if (reduced_[i] >= 0) A.col(reduced_[i]).setZero();
+    const Eigen::VectorXd rhs = -e_.segment(r0, m) - J * x;
     // Damped least squares: x = A^T (A A^T + lambda^2 I)^-1 rhs, and the null space shrinks by
     // A^T (A A^T + lambda^2 I)^-1 A (the projector onto A's row space, with directions of
     // singular value below lambda fading out instead of being cut). A's rows lie in N's range,
@@ -92,9 +107,11 @@ void Projector::step(const std::vector<bool>& frozen, size_t last, Eigen::Vector
     Eigen::MatrixXd G = A * A.transpose();
     G.diagonal().array() += levels_[l].required ? lambda2 : soft_lambda2;
     ldlt_.compute(G);
-    dv.noalias() += A.transpose() * ldlt_.solve(rhs);
+    x.noalias() += A.transpose() * ldlt_.solve(rhs);
     if (l < last && l + 1 < levels_.size()) N.noalias() -= A.transpose() * ldlt_.solve(A);
   }
+  dv.setZero(model_->nv);
+  dv(active_) = x;
 }
 
 ProjectionResult Projector::project(Eigen::VectorXd& q) {

@@ -84,6 +84,8 @@ class Projector {
   model::RobotData data_;
   std::vector<int> level_row_;  // first row of each level in e_ (size levels + 1)
   std::vector<int> rows_;       // first row of each constraint, flattened over levels
+  std::vector<int> active_;     // dofs some level may move
+  std::vector<int> reduced_;    // each dof's index among them, -1 if none
   Eigen::VectorXd e_;
   Eigen::MatrixXd J_;
   Eigen::LDLT<Eigen::MatrixXd> ldlt_;
