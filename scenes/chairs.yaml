@@ -8,5 +8,5 @@ environment:
     urdf: chairs/chairs.urdf
 start: { base: [-1.2, 0.0, 0.0] }
 goal: { base: [1.2, 0.0, 0.0] }
-planner: { seed: 1, clearance: 0.003, timeout: 30, bounds: [-2.0, -0.35, 2.0, 0.35], yaw: [-0.35, 0.35] }  # between the chairs, facing forward
+planner: { seed: 1, clearance: 0.005, timeout: 30, bounds: [-2.0, -0.35, 2.0, 0.35], yaw: [-0.35, 0.35] }  # between the chairs, facing forward
 walk: { single_support: 0.75, double_support: 0.1, step_height: 0.05 }

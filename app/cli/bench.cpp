@@ -58,7 +58,14 @@ int run(const BenchArgs& a) {
       const planning::Termination stop(s.planner.timeout);
       const auto r = planning::planSliding(s, cm, {}, stop);
       t1.push_back(r.seconds);
-      if (r.status != planning::Status::kSolved) continue;
+      auto failed = [&](planning::Status st, const std::string& why) {
+        std::cerr << s.name << " seed " << seed << ": " << planning::statusName(st) << ": " << why
+                  << "\n";
+      };
+      if (r.status != planning::Status::kSolved) {
+        failed(r.status, r.message);
+        continue;
+      }
       ++sliding;
       lengths.push_back(r.path.length());
       if (!walk) {
@@ -67,7 +74,10 @@ int run(const BenchArgs& a) {
       }
       const walk::WalkPlan w = walk::planWalk(cm, r.path, r.start, s.walk, {}, stop);
       t2.push_back(w.seconds);
-      if (!w.ok) continue;
+      if (!w.ok) {
+        failed(w.status, "stage 2: " + w.message);
+        continue;
+      }
       ++solved;
       durations.push_back(w.trajectory.duration());
       rtf.push_back(w.trajectory.duration() / w.seconds);
