@@ -30,6 +30,7 @@ pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
 set(GLISSADE_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_subdirectory(core)
+add_subdirectory(render)
 add_subdirectory(app)
 
 if(GLISSADE_BUILD_TESTS OR GLISSADE_BUILD_BENCHMARKS)

@@ -25,6 +25,8 @@ if(GLISSADE_BUILD_TESTS)
   target_link_libraries(planning_tests PRIVATE glissade_planning)
   glissade_test(walk_tests core/walk_test.cpp)
   target_link_libraries(walk_tests PRIVATE glissade_walk)
+  glissade_test(render_tests render/render_test.cpp)
+  target_link_libraries(render_tests PRIVATE glissade_offscreen)
   glissade_test(scene_tests core/scene_test.cpp app/cli_test.cpp)
   add_dependencies(scene_tests glissade-cli)
 endif()
@@ -32,7 +34,7 @@ endif()
 if(GLISSADE_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(glissade_bench bench/kinematics_bench.cpp bench/collision_bench.cpp
-    bench/projector_bench.cpp bench/walk_bench.cpp)
-  target_link_libraries(glissade_bench PRIVATE glissade_walk glissade_constraints glissade_scene glissade_collision glissade_model
+    bench/projector_bench.cpp bench/walk_bench.cpp bench/render_bench.cpp)
+  target_link_libraries(glissade_bench PRIVATE glissade_offscreen glissade_walk glissade_constraints glissade_scene glissade_collision glissade_model
     glissade_test_util glissade_warnings benchmark::benchmark_main)
 endif()

@@ -1,0 +1,24 @@
+#pragma once
+#include <Eigen/Geometry>
+
+namespace glissade::render {
+
+/// A perspective camera looking from eye at target, z up.
+struct Camera {
+  Eigen::Vector3d eye = Eigen::Vector3d(4, -4, 3);
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();
+  Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+  double fov_y = 45;  ///< vertical field of view (degrees)
+  double near = 0.05, far = 100;
+
+  Eigen::Matrix4d view() const;                     ///< world to camera (OpenGL conventions)
+  Eigen::Matrix4d projection(double aspect) const;  ///< camera to clip space
+  /// Pixel (x right, y down from the top-left corner) where a world point appears, and its
+  /// depth along the view direction.
+  Eigen::Vector3d project(const Eigen::Vector3d& p, int width, int height) const;
+};
+
+/// A camera from above and to the side that frames the box (the whole scene) at this aspect.
+Camera frameBox(const Eigen::AlignedBox3d& box, double aspect);
+
+}  // namespace glissade::render

@@ -1,0 +1,258 @@
+#include "render/draw_list.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/walk/multibody_zmp.h"
+
+namespace glissade::render {
+
+namespace {
+
+using model::Mesh;
+
+void addQuad(Mesh& m, const Eigen::Vector3f& n, const Eigen::Vector3f (&c)[4]) {
+  const int b = static_cast<int>(m.positions.size());
+  for (const auto& p : c) {
+    m.positions.push_back(p);
+    m.normals.push_back(n);
+  }
+  m.triangles.emplace_back(b, b + 1, b + 2);
+  m.triangles.emplace_back(b, b + 2, b + 3);
+}
+
+// Revolution mesh: rings of (radius, z, normal) around z, `segments` around.
+std::shared_ptr<Mesh> lathe(const std::vector<Eigen::Vector3f>& profile,
+                            const std::vector<Eigen::Vector2f>& normals, int segments) {
+  auto m = std::make_shared<Mesh>();
+  for (size_t i = 0; i < profile.size(); ++i)
+    for (int k = 0; k <= segments; ++k) {
+      const float a = 2 * static_cast<float>(M_PI) * k / segments;
+      const float c = std::cos(a), s = std::sin(a);
+      m->positions.emplace_back(profile[i].x() * c, profile[i].x() * s, profile[i].y());
+      m->normals.push_back(
+          Eigen::Vector3f(normals[i].x() * c, normals[i].x() * s, normals[i].y()).normalized());
+    }
+  for (size_t i = 0; i + 1 < profile.size(); ++i)
+    for (int k = 0; k < segments; ++k) {
+      const int a = static_cast<int>(i) * (segments + 1) + k, b = a + segments + 1;
+      m->triangles.emplace_back(a, b, a + 1);
+      m->triangles.emplace_back(a + 1, b, b + 1);
+    }
+  return m;
+}
+
+Eigen::Matrix4f toMatrix(const Eigen::Isometry3d& pose, const Eigen::Vector3d& scale) {
+  Eigen::Matrix4d m = pose.matrix();
+  m.block<3, 3>(0, 0) *= scale.asDiagonal();
+  return m.cast<float>();
+}
+
+void extend(DrawList& list, const Mesh& mesh, const Eigen::Matrix4f& model) {
+  const Eigen::Vector3f lo = mesh.lower(), hi = mesh.upper();
+  for (int k = 0; k < 8; ++k) {
+    const Eigen::Vector3f c((k & 1) ? hi.x() : lo.x(), (k & 2) ? hi.y() : lo.y(),
+                            (k & 4) ? hi.z() : lo.z());
+    list.bounds.extend((model * c.homogeneous()).head<3>().cast<double>());
+  }
+}
+
+void addPolyline(DrawLines& l, const std::vector<Eigen::Vector3f>& pts, bool closed) {
+  for (size_t i = 0; i + 1 < pts.size() + (closed ? 1 : 0); ++i) {
+    l.points.push_back(pts[i]);
+    l.points.push_back(pts[(i + 1) % pts.size()]);
+  }
+}
+
+}  // namespace
+
+std::shared_ptr<const Mesh> unitBox() {
+  static const std::shared_ptr<const Mesh> box = [] {
+    auto m = std::make_shared<Mesh>();
+    for (int axis = 0; axis < 3; ++axis)
+      for (float side : {-0.5f, 0.5f}) {
+        Eigen::Vector3f n = Eigen::Vector3f::Zero();
+        n[axis] = side > 0 ? 1.f : -1.f;
+        const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+        Eigen::Vector3f c[4];
+        const float us[4] = {-0.5f, 0.5f, 0.5f, -0.5f}, vs[4] = {-0.5f, -0.5f, 0.5f, 0.5f};
+        for (int k = 0; k < 4; ++k) {
+          c[k][axis] = side;
+          c[k][u] = us[k];
+          c[k][v] = side > 0 ? vs[k] : -vs[k];
+        }
+        addQuad(*m, n, c);
+      }
+    return m;
+  }();
+  return box;
+}
+
+std::shared_ptr<const Mesh> unitCylinder() {
+  static const std::shared_ptr<const Mesh> cyl = [] {
+    // Side, then the caps as rings shrinking to the axis (normals along z).
+    auto m = lathe({{1, -0.5f, 0}, {1, 0.5f, 0}}, {{1, 0}, {1, 0}}, 32);
+    for (float z : {-0.5f, 0.5f}) {
+      auto cap =
+          lathe({{1, z, 0}, {0, z, 0}}, {{0, z > 0 ? 1.f : -1.f}, {0, z > 0 ? 1.f : -1.f}}, 32);
+      const int b = static_cast<int>(m->positions.size());
+      m->positions.insert(m->positions.end(), cap->positions.begin(), cap->positions.end());
+      m->normals.insert(m->normals.end(), cap->normals.begin(), cap->normals.end());
+      for (const auto& t : cap->triangles) m->triangles.push_back(t + Eigen::Vector3i::Constant(b));
+    }
+    return std::shared_ptr<const Mesh>(m);
+  }();
+  return cyl;
+}
+
+std::shared_ptr<const Mesh> unitSphere() {
+  static const std::shared_ptr<const Mesh> sphere = [] {
+    std::vector<Eigen::Vector3f> profile;
+    std::vector<Eigen::Vector2f> normals;
+    for (int i = 0; i <= 16; ++i) {
+      const float a = static_cast<float>(M_PI) * (-0.5f + i / 16.f);
+      profile.emplace_back(std::cos(a), std::sin(a), 0);
+      normals.emplace_back(std::cos(a), std::sin(a));
+    }
+    return std::shared_ptr<const Mesh>(lathe(profile, normals, 32));
+  }();
+  return sphere;
+}
+
+void addGeometry(DrawList& list, const model::Geometry& g, const Eigen::Isometry3d& pose,
+                 const Eigen::Vector4f* color) {
+  using Shape = model::Geometry::Shape;
+  DrawMesh d;
+  d.color = color ? *color : g.color;
+  switch (g.shape) {
+    case Shape::Mesh:
+      if (!g.mesh) return;
+      d.mesh = g.mesh;
+      d.model = toMatrix(pose, g.scale);
+      break;
+    case Shape::Box:
+      d.mesh = unitBox();
+      d.model = toMatrix(pose, g.size);
+      break;
+    case Shape::Cylinder:
+      d.mesh = unitCylinder();
+      d.model = toMatrix(pose, Eigen::Vector3d(g.size.x(), g.size.x(), g.size.y()));
+      break;
+    case Shape::Sphere:
+      d.mesh = unitSphere();
+      d.model = toMatrix(pose, Eigen::Vector3d::Constant(g.size.x()));
+      break;
+  }
+  extend(list, *d.mesh, d.model);
+  list.meshes.push_back(std::move(d));
+}
+
+void addRobot(DrawList& list, const model::RobotModel& m, const model::RobotData& data,
+              const Eigen::Vector4f* color) {
+  for (size_t l = 0; l < m.links.size(); ++l)
+    for (const auto& g : m.links[l].visuals) addGeometry(list, g, data.oMl[l] * g.origin, color);
+}
+
+void addEnvironment(DrawList& list, const scene::Scene& scene) {
+  for (const auto& v : scene.visuals) addGeometry(list, v.geometry, v.pose);
+}
+
+void addFloorGrid(DrawList& list, const Eigen::AlignedBox3d& area, double step) {
+  DrawLines l;
+  l.color = Eigen::Vector4f(0.72f, 0.74f, 0.78f, 1.f);
+  const double x0 = std::floor(area.min().x() / step) * step - step;
+  const double x1 = std::ceil(area.max().x() / step) * step + step;
+  const double y0 = std::floor(area.min().y() / step) * step - step;
+  const double y1 = std::ceil(area.max().y() / step) * step + step;
+  for (double x = x0; x <= x1 + 1e-9; x += step) {
+    l.points.emplace_back(x, y0, 0);
+    l.points.emplace_back(x, y1, 0);
+  }
+  for (double y = y0; y <= y1 + 1e-9; y += step) {
+    l.points.emplace_back(x0, y, 0);
+    l.points.emplace_back(x1, y, 0);
+  }
+  list.lines.push_back(std::move(l));
+}
+
+size_t sampleAt(const walk::WalkTrajectory& walk, double t) {
+  if (walk.samples.empty()) return 0;
+  const double t0 = walk.samples.front().t;
+  const long k = std::lround((t - t0) / walk.dt);
+  return static_cast<size_t>(std::clamp<long>(k, 0, walk.samples.size() - 1));
+}
+
+void addWalkOverlays(DrawList& list, const model::RobotModel& m, const walk::WalkTrajectory& walk,
+                     double t, const Overlays& on) {
+  if (walk.samples.empty()) return;
+  const size_t now = sampleAt(walk, t);
+  const walk::WalkSample& cur = walk.samples[now];
+  constexpr float kLift = 0.003f;  // floor overlays just above the floor
+  auto trace = [&](auto point, const Eigen::Vector4f& color) {
+    DrawLines l;
+    l.color = color;
+    std::vector<Eigen::Vector3f> pts;
+    for (size_t k = 0; k < walk.samples.size(); k += 4) pts.push_back(point(walk.samples[k]));
+    addPolyline(l, pts, false);
+    list.lines.push_back(std::move(l));
+  };
+  auto floor = [&](const Eigen::Vector2d& p) {
+    return Eigen::Vector3f(static_cast<float>(p.x()), static_cast<float>(p.y()), kLift);
+  };
+  if (on.com) {
+    trace([](const walk::WalkSample& s) { return Eigen::Vector3f(s.com.cast<float>()); },
+          colors::kCom);
+    DrawMesh ball;
+    ball.mesh = unitSphere();
+    ball.color = colors::kCom;
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translation() = cur.com;
+    ball.model = toMatrix(pose, Eigen::Vector3d::Constant(0.03));
+    list.meshes.push_back(ball);
+    DrawLines drop;
+    drop.color = colors::kCom;
+    drop.points = {cur.com.cast<float>(), floor(cur.com.head<2>())};
+    list.lines.push_back(drop);
+  }
+  if (on.zmp) {
+    trace([&](const walk::WalkSample& s) { return floor(s.zmp_ref); }, colors::kZmpRef);
+    trace([&](const walk::WalkSample& s) { return floor(s.zmp_cart); }, colors::kZmpCart);
+    trace([&](const walk::WalkSample& s) { return floor(s.zmp); }, colors::kZmp);
+    DrawLines cross;  // the current multibody ZMP
+    cross.color = colors::kZmp;
+    const Eigen::Vector3f c = floor(cur.zmp);
+    for (const Eigen::Vector3f& d : {Eigen::Vector3f(0.04f, 0, 0), Eigen::Vector3f(0, 0.04f, 0)}) {
+      cross.points.push_back(c - d);
+      cross.points.push_back(c + d);
+    }
+    list.lines.push_back(cross);
+  }
+  const Eigen::Vector2d sole = m.feet[model::kLeft].sole_size;
+  auto rectangle = [&](const walk::Footprint& f) {
+    const Eigen::Rotation2Dd r(f.yaw);
+    std::vector<Eigen::Vector3f> pts;
+    for (const auto& c : {Eigen::Vector2d(-0.5, -0.5), Eigen::Vector2d(0.5, -0.5),
+                          Eigen::Vector2d(0.5, 0.5), Eigen::Vector2d(-0.5, 0.5)})
+      pts.push_back(floor(Eigen::Vector2d(f.x, f.y) + r * c.cwiseProduct(sole)));
+    return pts;
+  };
+  if (on.footprints) {
+    DrawLines left, right;
+    left.color = colors::kLeft;
+    right.color = colors::kRight;
+    for (const auto& st : walk.steps)
+      addPolyline(st.to.side == model::kLeft ? left : right, rectangle(st.to), true);
+    list.lines.push_back(left);
+    list.lines.push_back(right);
+  }
+  if (on.support) {
+    DrawLines poly;
+    poly.color = colors::kSupport;
+    std::vector<Eigen::Vector3f> pts;
+    for (const auto& p : walk::supportPolygon(cur, sole)) pts.push_back(floor(p));
+    addPolyline(poly, pts, true);
+    list.lines.push_back(poly);
+  }
+}
+
+}  // namespace glissade::render

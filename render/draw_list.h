@@ -1,0 +1,74 @@
+#pragma once
+#include <Eigen/Geometry>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/model/robot_data.h"
+#include "core/model/robot_model.h"
+#include "core/scene/scene.h"
+#include "core/walk/walk_trajectory.h"
+
+namespace glissade::render {
+
+/// A triangle mesh drawn with one colour unless the mesh has per-vertex colours.
+struct DrawMesh {
+  std::shared_ptr<const model::Mesh> mesh;
+  Eigen::Matrix4f model = Eigen::Matrix4f::Identity();  ///< mesh frame (scale included) to world
+  Eigen::Vector4f color = Eigen::Vector4f(0.7f, 0.7f, 0.7f, 1.f);
+};
+
+/// Line segments (pairs of points), drawn unlit.
+struct DrawLines {
+  std::vector<Eigen::Vector3f> points;
+  Eigen::Vector4f color = Eigen::Vector4f::Ones();
+};
+
+/// What one frame shows; plain data, built without any GL (unit-tested), drawn by GlRenderer.
+struct DrawList {
+  std::vector<DrawMesh> meshes;
+  std::vector<DrawLines> lines;
+  Eigen::Vector4f background = Eigen::Vector4f(0.93f, 0.94f, 0.96f, 1.f);
+  Eigen::AlignedBox3d bounds;  ///< of everything added
+};
+
+/// Overlays that can be switched on and off.
+struct Overlays {
+  bool com = true, zmp = true, footprints = true, support = true, path = true;
+};
+
+/// Colours of the overlays: distinct from the robot's grey and the floor.
+namespace colors {
+const Eigen::Vector4f kCom(0.85f, 0.1f, 0.1f, 1.f);
+const Eigen::Vector4f kZmpRef(0.1f, 0.35f, 0.9f, 1.f);
+const Eigen::Vector4f kZmpCart(0.1f, 0.7f, 0.9f, 1.f);
+const Eigen::Vector4f kZmp(0.95f, 0.6f, 0.05f, 1.f);
+const Eigen::Vector4f kLeft(0.15f, 0.65f, 0.2f, 1.f);
+const Eigen::Vector4f kRight(0.7f, 0.2f, 0.7f, 1.f);
+const Eigen::Vector4f kSupport(0.1f, 0.1f, 0.1f, 1.f);
+const Eigen::Vector4f kPath(0.2f, 0.2f, 0.6f, 1.f);
+}  // namespace colors
+
+/// Unit meshes of the primitives (box of side 1, cylinder of radius 1 and length 1 along z,
+/// sphere of radius 1), shared.
+std::shared_ptr<const model::Mesh> unitBox();
+std::shared_ptr<const model::Mesh> unitCylinder();
+std::shared_ptr<const model::Mesh> unitSphere();
+
+/// Adds a geometry at a world pose (primitives scaled from the unit meshes).
+void addGeometry(DrawList& list, const model::Geometry& g, const Eigen::Isometry3d& pose,
+                 const Eigen::Vector4f* color = nullptr);
+/// The robot's visual geometry at the configuration forward kinematics put in data.
+void addRobot(DrawList& list, const model::RobotModel& m, const model::RobotData& data,
+              const Eigen::Vector4f* color = nullptr);
+void addEnvironment(DrawList& list, const scene::Scene& scene);
+/// A floor grid of lines every `step` metres over the x-y extent of `area`.
+void addFloorGrid(DrawList& list, const Eigen::AlignedBox3d& area, double step = 0.5);
+/// The walk's overlays at time t: CoM trajectory and current CoM with its floor projection, the
+/// three ZMP trajectories and the current multibody ZMP, footprints, the support polygon.
+void addWalkOverlays(DrawList& list, const model::RobotModel& m, const walk::WalkTrajectory& walk,
+                     double t, const Overlays& on);
+/// The sample of a walk at time t (clamped).
+size_t sampleAt(const walk::WalkTrajectory& walk, double t);
+
+}  // namespace glissade::render

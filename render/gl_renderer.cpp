@@ -1,0 +1,325 @@
+#include "render/gl_renderer.h"
+
+#include <GL/glcorearb.h>
+
+#include <map>
+#include <stdexcept>
+#include <string>
+
+namespace glissade::render {
+
+namespace {
+
+// The GL 3.3 core functions used, loaded by name.
+#define GLISSADE_GL_FUNCTIONS(X)                                                                   \
+  X(PFNGLCREATESHADERPROC, CreateShader)                                                           \
+  X(PFNGLSHADERSOURCEPROC, ShaderSource)                                                           \
+  X(PFNGLCOMPILESHADERPROC, CompileShader) X(PFNGLGETSHADERIVPROC, GetShaderiv) X(                 \
+      PFNGLGETSHADERINFOLOGPROC, GetShaderInfoLog) X(PFNGLCREATEPROGRAMPROC, CreateProgram)        \
+      X(PFNGLATTACHSHADERPROC, AttachShader) X(PFNGLLINKPROGRAMPROC, LinkProgram) X(               \
+          PFNGLGETPROGRAMIVPROC, GetProgramiv) X(PFNGLGETPROGRAMINFOLOGPROC, GetProgramInfoLog)    \
+          X(PFNGLDELETESHADERPROC, DeleteShader) X(PFNGLDELETEPROGRAMPROC, DeleteProgram) X(       \
+              PFNGLUSEPROGRAMPROC, UseProgram) X(PFNGLGETUNIFORMLOCATIONPROC, GetUniformLocation)  \
+              X(PFNGLUNIFORMMATRIX4FVPROC, UniformMatrix4fv) X(PFNGLUNIFORM4FVPROC, Uniform4fv) X( \
+                  PFNGLUNIFORM3FVPROC, Uniform3fv) X(PFNGLUNIFORM1IPROC, Uniform1i)                \
+                  X(PFNGLGENVERTEXARRAYSPROC, GenVertexArrays) X(                                  \
+                      PFNGLBINDVERTEXARRAYPROC, BindVertexArray) X(PFNGLDELETEVERTEXARRAYSPROC,    \
+                                                                   DeleteVertexArrays)             \
+                      X(PFNGLGENBUFFERSPROC, GenBuffers) X(PFNGLBINDBUFFERPROC, BindBuffer) X(     \
+                          PFNGLBUFFERDATAPROC, BufferData) X(PFNGLDELETEBUFFERSPROC,               \
+                                                             DeleteBuffers)                        \
+                          X(PFNGLENABLEVERTEXATTRIBARRAYPROC, EnableVertexAttribArray) X(          \
+                              PFNGLVERTEXATTRIBPOINTERPROC,                                        \
+                              VertexAttribPointer) X(PFNGLDRAWELEMENTSPROC, DrawElements)          \
+                              X(PFNGLDRAWARRAYSPROC, DrawArrays) X(PFNGLENABLEPROC, Enable) X(     \
+                                  PFNGLDISABLEPROC, Disable) X(PFNGLCLEARCOLORPROC, ClearColor)    \
+                                  X(PFNGLCLEARPROC, Clear) X(PFNGLVIEWPORTPROC, Viewport) X(       \
+                                      PFNGLGETINTEGERVPROC,                                        \
+                                      GetIntegerv) X(PFNGLGENFRAMEBUFFERSPROC,                     \
+                                                     GenFramebuffers) X(PFNGLBINDFRAMEBUFFERPROC,  \
+                                                                        BindFramebuffer)           \
+                                      X(PFNGLDELETEFRAMEBUFFERSPROC, DeleteFramebuffers) X(        \
+                                          PFNGLGENRENDERBUFFERSPROC,                               \
+                                          GenRenderbuffers) X(PFNGLBINDRENDERBUFFERPROC,           \
+                                                              BindRenderbuffer)                    \
+                                          X(PFNGLDELETERENDERBUFFERSPROC, DeleteRenderbuffers) X(  \
+                                              PFNGLRENDERBUFFERSTORAGEMULTISAMPLEPROC,             \
+                                              RenderbufferStorageMultisample)                      \
+                                              X(PFNGLFRAMEBUFFERRENDERBUFFERPROC,                  \
+                                                FramebufferRenderbuffer)                           \
+                                                  X(PFNGLCHECKFRAMEBUFFERSTATUSPROC,               \
+                                                    CheckFramebufferStatus)                        \
+                                                      X(PFNGLBLITFRAMEBUFFERPROC, BlitFramebuffer) \
+                                                          X(PFNGLREADPIXELSPROC, ReadPixels)       \
+                                                              X(PFNGLPIXELSTOREIPROC, PixelStorei) \
+                                                                  X(PFNGLDEPTHFUNCPROC, DepthFunc) \
+                                                                      X(PFNGLPOLYGONOFFSETPROC,    \
+                                                                        PolygonOffset)
+
+struct Gl {
+#define GLISSADE_DECLARE(type, name) type name = nullptr;
+  GLISSADE_GL_FUNCTIONS(GLISSADE_DECLARE)
+#undef GLISSADE_DECLARE
+};
+
+const char* kMeshVertex = R"(#version 330 core
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec3 normal;
+layout(location = 2) in vec4 color;
+uniform mat4 mvp;
+uniform mat4 model;
+uniform vec4 tint;
+uniform int vertex_colors;
+out vec3 n;
+out vec4 c;
+void main() {
+  gl_Position = mvp * vec4(position, 1.0);
+  n = mat3(model) * normal;  // models are rotations times positive scales: renormalised below
+  c = vertex_colors != 0 ? color : tint;
+}
+)";
+
+const char* kMeshFragment = R"(#version 330 core
+in vec3 n;
+in vec4 c;
+uniform vec3 light;
+out vec4 frag;
+void main() {
+  vec3 nn = normalize(n);
+  float d = abs(dot(nn, light));  // two-sided: open meshes look right from inside too
+  frag = vec4(c.rgb * (0.35 + 0.65 * d), c.a);
+}
+)";
+
+const char* kLineVertex = R"(#version 330 core
+layout(location = 0) in vec3 position;
+uniform mat4 mvp;
+void main() { gl_Position = mvp * vec4(position, 1.0); }
+)";
+
+const char* kLineFragment = R"(#version 330 core
+uniform vec4 tint;
+out vec4 frag;
+void main() { frag = tint; }
+)";
+
+struct GpuMesh {
+  GLuint vao = 0, buffers[4] = {0, 0, 0, 0};
+  GLsizei count = 0;
+  bool colors = false;
+};
+
+}  // namespace
+
+struct GlRenderer::Impl {
+  Gl gl;
+  GLuint mesh_program = 0, line_program = 0;
+  GLuint line_vao = 0, line_buffer = 0;
+  std::map<const model::Mesh*, GpuMesh> meshes;
+  std::vector<std::shared_ptr<const model::Mesh>> keep;  // cached meshes stay alive
+
+  GLuint compile(GLenum type, const char* source) {
+    const GLuint s = gl.CreateShader(type);
+    gl.ShaderSource(s, 1, &source, nullptr);
+    gl.CompileShader(s);
+    GLint ok = 0;
+    gl.GetShaderiv(s, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+      char log[1024];
+      gl.GetShaderInfoLog(s, sizeof log, nullptr, log);
+      throw std::runtime_error(std::string("GlRenderer: shader does not compile: ") + log);
+    }
+    return s;
+  }
+
+  GLuint program(const char* vs, const char* fs) {
+    const GLuint p = gl.CreateProgram();
+    const GLuint v = compile(GL_VERTEX_SHADER, vs), f = compile(GL_FRAGMENT_SHADER, fs);
+    gl.AttachShader(p, v);
+    gl.AttachShader(p, f);
+    gl.LinkProgram(p);
+    gl.DeleteShader(v);
+    gl.DeleteShader(f);
+    GLint ok = 0;
+    gl.GetProgramiv(p, GL_LINK_STATUS, &ok);
+    if (!ok) {
+      char log[1024];
+      gl.GetProgramInfoLog(p, sizeof log, nullptr, log);
+      throw std::runtime_error(std::string("GlRenderer: program does not link: ") + log);
+    }
+    return p;
+  }
+
+  const GpuMesh& upload(const std::shared_ptr<const model::Mesh>& mesh) {
+    auto it = meshes.find(mesh.get());
+    if (it != meshes.end()) return it->second;
+    GpuMesh g;
+    gl.GenVertexArrays(1, &g.vao);
+    gl.BindVertexArray(g.vao);
+    gl.GenBuffers(4, g.buffers);
+    auto attribute = [&](int index, GLuint buffer, const void* data, size_t bytes, int size) {
+      gl.BindBuffer(GL_ARRAY_BUFFER, buffer);
+      gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(bytes), data, GL_STATIC_DRAW);
+      gl.EnableVertexAttribArray(index);
+      gl.VertexAttribPointer(index, size, GL_FLOAT, GL_FALSE, 0, nullptr);
+    };
+    const size_t n = mesh->positions.size();
+    attribute(0, g.buffers[0], mesh->positions.data(), n * sizeof(Eigen::Vector3f), 3);
+    if (mesh->normals.size() == n)
+      attribute(1, g.buffers[1], mesh->normals.data(), n * sizeof(Eigen::Vector3f), 3);
+    g.colors = mesh->colors.size() == n && n > 0;
+    if (g.colors) attribute(2, g.buffers[2], mesh->colors.data(), n * sizeof(Eigen::Vector4f), 4);
+    gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.buffers[3]);
+    gl.BufferData(GL_ELEMENT_ARRAY_BUFFER,
+                  static_cast<GLsizeiptr>(mesh->triangles.size() * sizeof(Eigen::Vector3i)),
+                  mesh->triangles.data(), GL_STATIC_DRAW);
+    g.count = static_cast<GLsizei>(3 * mesh->triangles.size());
+    gl.BindVertexArray(0);
+    keep.push_back(mesh);
+    return meshes.emplace(mesh.get(), g).first->second;
+  }
+};
+
+GlRenderer::GlRenderer(const GetProcAddress& get) : impl_(std::make_unique<Impl>()) {
+  Gl& gl = impl_->gl;
+#define GLISSADE_LOAD(type, name)                                   \
+  gl.name = reinterpret_cast<type>(get("gl" #name));                \
+  if (!gl.name)                                                     \
+    throw std::runtime_error("GlRenderer: OpenGL function gl" #name \
+                             " is missing ("                        \
+                             "OpenGL 3.3 core expected)");
+  GLISSADE_GL_FUNCTIONS(GLISSADE_LOAD)
+#undef GLISSADE_LOAD
+  impl_->mesh_program = impl_->program(kMeshVertex, kMeshFragment);
+  impl_->line_program = impl_->program(kLineVertex, kLineFragment);
+  gl.GenVertexArrays(1, &impl_->line_vao);
+  gl.GenBuffers(1, &impl_->line_buffer);
+}
+
+GlRenderer::~GlRenderer() {
+  Gl& gl = impl_->gl;
+  for (auto& [mesh, g] : impl_->meshes) {
+    gl.DeleteBuffers(4, g.buffers);
+    gl.DeleteVertexArrays(1, &g.vao);
+  }
+  gl.DeleteBuffers(1, &impl_->line_buffer);
+  gl.DeleteVertexArrays(1, &impl_->line_vao);
+  gl.DeleteProgram(impl_->mesh_program);
+  gl.DeleteProgram(impl_->line_program);
+}
+
+void GlRenderer::draw(const DrawList& list, const Camera& camera, int width, int height) {
+  Impl& im = *impl_;
+  Gl& gl = im.gl;
+  gl.Viewport(0, 0, width, height);
+  const Eigen::Vector4f& bg = list.background;
+  gl.ClearColor(bg.x(), bg.y(), bg.z(), bg.w());
+  gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  gl.Enable(GL_DEPTH_TEST);
+  gl.DepthFunc(GL_LEQUAL);
+  const Eigen::Matrix4f vp =
+      (camera.projection(static_cast<double>(width) / height) * camera.view()).cast<float>();
+  // Light from over the camera's shoulder.
+  const Eigen::Vector3f light =
+      ((camera.eye - camera.target).normalized() + Eigen::Vector3d(0, 0, 0.6))
+          .normalized()
+          .cast<float>();
+
+  gl.UseProgram(im.mesh_program);
+  const GLint u_mvp = gl.GetUniformLocation(im.mesh_program, "mvp");
+  const GLint u_model = gl.GetUniformLocation(im.mesh_program, "model");
+  const GLint u_tint = gl.GetUniformLocation(im.mesh_program, "tint");
+  const GLint u_vc = gl.GetUniformLocation(im.mesh_program, "vertex_colors");
+  const GLint u_light = gl.GetUniformLocation(im.mesh_program, "light");
+  gl.Uniform3fv(u_light, 1, light.data());
+  // Lines drawn after meshes with a small offset win depth ties on the floor.
+  gl.Enable(GL_POLYGON_OFFSET_FILL);
+  gl.PolygonOffset(1, 1);
+  for (const DrawMesh& d : list.meshes) {
+    const GpuMesh& g = im.upload(d.mesh);
+    const Eigen::Matrix4f mvp = vp * d.model;
+    gl.UniformMatrix4fv(u_mvp, 1, GL_FALSE, mvp.data());
+    gl.UniformMatrix4fv(u_model, 1, GL_FALSE, d.model.data());
+    gl.Uniform4fv(u_tint, 1, d.color.data());
+    gl.Uniform1i(u_vc, g.colors ? 1 : 0);
+    gl.BindVertexArray(g.vao);
+    gl.DrawElements(GL_TRIANGLES, g.count, GL_UNSIGNED_INT, nullptr);
+  }
+  gl.Disable(GL_POLYGON_OFFSET_FILL);
+
+  gl.UseProgram(im.line_program);
+  const GLint l_mvp = gl.GetUniformLocation(im.line_program, "mvp");
+  const GLint l_tint = gl.GetUniformLocation(im.line_program, "tint");
+  gl.UniformMatrix4fv(l_mvp, 1, GL_FALSE, vp.data());
+  gl.BindVertexArray(im.line_vao);
+  gl.BindBuffer(GL_ARRAY_BUFFER, im.line_buffer);
+  gl.EnableVertexAttribArray(0);
+  gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+  for (const DrawLines& l : list.lines) {
+    if (l.points.empty()) continue;
+    gl.BufferData(GL_ARRAY_BUFFER,
+                  static_cast<GLsizeiptr>(l.points.size() * sizeof(Eigen::Vector3f)),
+                  l.points.data(), GL_STREAM_DRAW);
+    gl.Uniform4fv(l_tint, 1, l.color.data());
+    gl.DrawArrays(GL_LINES, 0, static_cast<GLsizei>(l.points.size()));
+  }
+  gl.BindVertexArray(0);
+  gl.UseProgram(0);
+}
+
+std::vector<std::uint8_t> GlRenderer::image(const DrawList& list, const Camera& camera, int width,
+                                            int height, int samples) {
+  Gl& gl = impl_->gl;
+  GLint max_samples = 0;
+  gl.GetIntegerv(GL_MAX_SAMPLES, &max_samples);
+  const bool msaa = samples > 1 && max_samples >= samples;
+  const int scale = msaa || samples <= 1 ? 1 : samples / 2 + 1;  // supersampling otherwise
+  const int w = width * scale, h = height * scale;
+  GLint previous = 0;
+  gl.GetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);
+  // Draw framebuffer (multisampled when the context can), then a resolved one to read.
+  GLuint fbo[2], rbo[3];
+  gl.GenFramebuffers(2, fbo);
+  gl.GenRenderbuffers(3, rbo);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, fbo[0]);
+  gl.BindRenderbuffer(GL_RENDERBUFFER, rbo[0]);
+  gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, msaa ? samples : 0, GL_RGBA8, w, h);
+  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rbo[0]);
+  gl.BindRenderbuffer(GL_RENDERBUFFER, rbo[1]);
+  gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, msaa ? samples : 0, GL_DEPTH_COMPONENT24, w,
+                                    h);
+  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, rbo[1]);
+  if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw std::runtime_error("GlRenderer: offscreen framebuffer incomplete");
+  draw(list, camera, w, h);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, fbo[1]);
+  gl.BindRenderbuffer(GL_RENDERBUFFER, rbo[2]);
+  gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, 0, GL_RGBA8, w, h);
+  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rbo[2]);
+  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, fbo[0]);
+  gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo[1]);
+  gl.BlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, fbo[1]);
+  std::vector<std::uint8_t> big(static_cast<size_t>(w) * h * 4);
+  gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+  gl.ReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, big.data());
+  gl.BindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
+  gl.DeleteFramebuffers(2, fbo);
+  gl.DeleteRenderbuffers(3, rbo);
+  // Flip to rows from the top, averaging scale x scale blocks when supersampled.
+  std::vector<std::uint8_t> out(static_cast<size_t>(width) * height * 4);
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x)
+      for (int c = 0; c < 4; ++c) {
+        int sum = 0;
+        for (int dy = 0; dy < scale; ++dy)
+          for (int dx = 0; dx < scale; ++dx)
+            sum +=
+                big[(static_cast<size_t>(h - 1 - (y * scale + dy)) * w + x * scale + dx) * 4 + c];
+        out[(static_cast<size_t>(y) * width + x) * 4 + c] =
+            static_cast<std::uint8_t>((sum + scale * scale / 2) / (scale * scale));
+      }
+  return out;
+}
+
+}  // namespace glissade::render

@@ -1,0 +1,39 @@
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "render/camera.h"
+#include "render/draw_list.h"
+
+namespace glissade::render {
+
+/// Looks a GL function up by name (OSMesaGetProcAddress, QOpenGLContext::getProcAddress, ...).
+using GetProcAddress = std::function<void*(const char*)>;
+
+/// Draws a DrawList with OpenGL 3.3 core: lit meshes (per-vertex colours where the mesh has
+/// them), unlit lines. The same code runs in an OSMesa context and in Qt's. Needs its context
+/// current for every call, the destructor included.
+class GlRenderer {
+ public:
+  /// Loads the functions it uses; throws std::runtime_error naming one that is missing.
+  explicit GlRenderer(const GetProcAddress& getProcAddress);
+  ~GlRenderer();
+  GlRenderer(const GlRenderer&) = delete;
+  GlRenderer& operator=(const GlRenderer&) = delete;
+
+  /// Draws into the bound framebuffer, viewport width x height.
+  void draw(const DrawList& list, const Camera& camera, int width, int height);
+  /// Draws into an offscreen framebuffer, multisampled (`samples` > 1) where the context can,
+  /// else rendered `samples` times larger per side and averaged down. Returns RGBA rows from
+  /// the top.
+  std::vector<std::uint8_t> image(const DrawList& list, const Camera& camera, int width, int height,
+                                  int samples = 4);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace glissade::render

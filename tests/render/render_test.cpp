@@ -1,0 +1,103 @@
+// The draw list (plain C++) and the OpenGL renderer in a real OSMesa context, checked by pixel.
+#include <gtest/gtest.h>
+
+#include "core/model/kinematics.h"
+#include "core/scene/scene.h"
+#include "render/gl_renderer.h"
+#include "render/osmesa_context.h"
+#include "test_util.h"
+
+namespace glissade::render {
+namespace {
+
+TEST(Camera, ProjectsTheTargetToTheCentreAndKeepsRightAndUp) {
+  Camera c;
+  c.eye = {3, 0, 1};
+  c.target = {0, 0, 1};
+  const Eigen::Vector3d mid = c.project(c.target, 640, 480);
+  EXPECT_NEAR(mid.x(), 320, 1e-9);
+  EXPECT_NEAR(mid.y(), 240, 1e-9);
+  EXPECT_NEAR(mid.z(), 3, 1e-9);
+  // Looking along -x with z up, +y is to the right and +z up (smaller row).
+  EXPECT_GT(c.project({0, 0.5, 1}, 640, 480).x(), 320);
+  EXPECT_LT(c.project({0, 0, 1.5}, 640, 480).y(), 240);
+}
+
+TEST(DrawList, HoldsTheRobotAndTheScene) {
+  const scene::Scene s = scene::loadScene(test::sourcePath("scenes/chairs.yaml"));
+  DrawList list;
+  addEnvironment(list, s);
+  const size_t env = list.meshes.size();
+  EXPECT_EQ(env, s.visuals.size());
+  model::RobotData d(*s.robot);
+  model::forwardKinematics(*s.robot, d, s.start_configuration);
+  addRobot(list, *s.robot, d);
+  size_t visuals = 0;
+  for (const auto& l : s.robot->links) visuals += l.visuals.size();
+  EXPECT_EQ(list.meshes.size() - env, visuals);
+  // The bounds hold the robot's head (1.5 m tall) and both chairs.
+  EXPECT_GT(list.bounds.max().z(), 1.4);
+  EXPECT_LT(list.bounds.min().x(), -1.2);
+  EXPECT_GT(list.bounds.max().y(), 0.5);
+}
+
+struct Rendered {
+  std::vector<std::uint8_t> rgba;
+  int w = 320, h = 240;
+  Eigen::Vector3i at(const Eigen::Vector3d& px) const {
+    const int x = static_cast<int>(px.x()), y = static_cast<int>(px.y());
+    const size_t i = (static_cast<size_t>(y) * w + x) * 4;
+    return {rgba[i], rgba[i + 1], rgba[i + 2]};
+  }
+};
+
+TEST(GlRenderer, DrawsTheRobotWhereTheCameraProjectsIt) {
+  const scene::Scene s = scene::loadScene(test::sourcePath("scenes/chairs.yaml"));
+  model::RobotData d(*s.robot);
+  model::forwardKinematics(*s.robot, d, s.start_configuration);
+  DrawList list;
+  addRobot(list, *s.robot, d);
+  Camera c;
+  c.eye = {1.5, -3, 1.2};
+  c.target = {-1.2, 0, 0.75};
+  OsmesaContext context;
+  GlRenderer renderer(context.procAddress());
+  Rendered r;
+  r.rgba = renderer.image(list, c, r.w, r.h);
+  ASSERT_EQ(r.rgba.size(), static_cast<size_t>(r.w * r.h * 4));
+  const Eigen::Vector3i bg = (list.background.head<3>() * 255).array().round().cast<int>();
+  EXPECT_LE((r.at({2, 2, 0}) - bg).cwiseAbs().maxCoeff(), 1);  // nothing there
+  // The head and a foot: lit grey (the robot's colours), not the background.
+  for (const char* link : {"HEAD_LINK1", "LLEG_LINK5"}) {
+    const Eigen::Vector3d p = d.oMl[s.robot->linkIndex(link)].translation();
+    const Eigen::Vector3i px = r.at(c.project(p, r.w, r.h));
+    EXPECT_GT((px - bg).cwiseAbs().maxCoeff(), 20) << link << " " << px.transpose();
+  }
+  // The same frame twice gives the same image.
+  EXPECT_EQ(renderer.image(list, c, r.w, r.h), r.rgba);
+}
+
+TEST(GlRenderer, DrawsAnOverlayLineInItsColour) {
+  DrawList list;
+  DrawLines zmp;
+  zmp.color = colors::kZmp;
+  for (int k = -10; k < 10; ++k) {  // a dense strip of segments on the floor
+    zmp.points.emplace_back(-1, 0.002f * k, 0.003f);
+    zmp.points.emplace_back(1, 0.002f * k, 0.003f);
+  }
+  list.lines.push_back(zmp);
+  Camera c;
+  c.eye = {0, -2, 2};
+  c.target = {0, 0, 0};
+  OsmesaContext context;
+  GlRenderer renderer(context.procAddress());
+  Rendered r;
+  r.rgba = renderer.image(list, c, r.w, r.h);
+  const Eigen::Vector3i px = r.at(c.project({0.3, 0, 0.003}, r.w, r.h));
+  const Eigen::Vector3i want = (colors::kZmp.head<3>() * 255).array().round().cast<int>();
+  EXPECT_LE((px - want).cwiseAbs().maxCoeff(), 40) << px.transpose();
+  EXPECT_LT(px.z(), 100);  // orange, not the pale background
+}
+
+}  // namespace
+}  // namespace glissade::render
