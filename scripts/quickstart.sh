@@ -5,5 +5,5 @@ cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 cmake --preset release >/dev/null
 cmake --build build --parallel "$(nproc)"
-./build/app/cli/glissade-cli plan scenes/chairs.yaml --out out/plan
+./build/app/cli/glissade-cli plan scenes/chairs.yaml --out out/plan --screenshot out/plan/screenshot.png
 ./build/app/cli/glissade-cli verify scenes/chairs.yaml out/plan/walk.csv

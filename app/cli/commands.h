@@ -18,5 +18,6 @@ Command addVerify(CLI::App& app);
 Command addBench(CLI::App& app);
 Command addPreviewGains(CLI::App& app);
 Command addWalkInPlace(CLI::App& app);
+Command addRender(CLI::App& app);
 
 }  // namespace glissade::cli

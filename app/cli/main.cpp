@@ -11,7 +11,7 @@ int main(int argc, char** argv) {
       glissade::cli::addCheckRobot(app),  glissade::cli::addCheckScene(app),
       glissade::cli::addPlan(app),        glissade::cli::addVerify(app),
       glissade::cli::addBench(app),       glissade::cli::addPreviewGains(app),
-      glissade::cli::addWalkInPlace(app),
+      glissade::cli::addWalkInPlace(app), glissade::cli::addRender(app),
   };
   try {
     app.parse(argc, argv);

@@ -5,6 +5,7 @@
 
 #include "app/cli/cli_util.h"
 #include "app/cli/commands.h"
+#include "app/cli/snapshot.h"
 #include "core/planning/report.h"
 #include "core/planning/sliding_planner.h"
 #include "core/walk/walk_csv.h"
@@ -18,6 +19,7 @@ struct PlanArgs {
   std::string scene, stage = "all", out = "out/plan";
   std::optional<unsigned> seed;
   std::optional<double> timeout;
+  std::string screenshot;
   bool json = false;
 };
 
@@ -54,6 +56,15 @@ int run(const PlanArgs& a) {
   writeOrRemove(a.out, "walk.csv", walk_ok, [&] { return walk::walkCsv(*s.robot, w->trajectory); });
   writeOrRemove(a.out, "footsteps.csv", walk_ok, [&] { return walk::footstepsCsv(w->trajectory); });
   const bool ok = sliding_ok && (a.stage == "sliding" || walk_ok);
+  if (!a.screenshot.empty()) {
+    // The walk mid-way with its overlays, else the end of the path, else the start.
+    if (walk_ok)
+      writeSnapshot(s, w->trajectory.samples[w->trajectory.samples.size() / 2].q, &w->trajectory,
+                    0.5 * w->trajectory.duration(), {}, a.screenshot);
+    else
+      writeSnapshot(s, sliding_ok ? r.path.configurations.back() : s.start_configuration, nullptr,
+                    0, {}, a.screenshot);
+  }
   if (a.json) {
     printJson(report);
   } else {
@@ -95,6 +106,7 @@ Command addPlan(CLI::App& app) {
                   "Seconds before giving up, both stages (default: the scene's)")
       ->check(CLI::PositiveNumber);
   sub->add_option("--out", a->out, "Output folder (default out/plan)");
+  sub->add_option("--screenshot", a->screenshot, "Also render a still of the result (PNG)");
   sub->add_flag("--json", a->json, "Print the report as JSON");
   return {sub, [=] { return run(*a); }};
 }

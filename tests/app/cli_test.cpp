@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <unistd.h>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -171,6 +172,17 @@ TEST(Cli, BenchPrintsOneRowPerScene) {
   EXPECT_GT(j[0]["median_real_time_factor"].get<double>(), 1);
 }
 
+// Width and height from a PNG's IHDR chunk, or {0, 0} if the file is not a PNG.
+std::pair<int, int> pngSize(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::array<unsigned char, 24> h{};
+  in.read(reinterpret_cast<char*>(h.data()), h.size());
+  const unsigned char sig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (!in || !std::equal(sig, sig + 8, h.begin())) return {0, 0};
+  auto be = [&](int i) { return (h[i] << 24) | (h[i + 1] << 16) | (h[i + 2] << 8) | h[i + 3]; };
+  return {be(16), be(20)};
+}
+
 // Splits a CSV line, applies f to its cells, joins them again.
 std::string editCells(const std::string& line,
                       const std::function<void(std::vector<std::string>&)>& f) {
@@ -188,8 +200,10 @@ std::string editCells(const std::string& line,
 TEST(Cli, PlanThenVerifyAWalk) {
   const std::string dir = glissade::test::tempDir("cli_walk");
   const std::string scene = glissade::test::sourcePath("scenes/chairs.yaml");
-  const CliRun r = run("plan " + scene + " --seed 1 --json --out " + dir);
+  const CliRun r =
+      run("plan " + scene + " --seed 1 --json --out " + dir + " --screenshot " + dir + "/s.png");
   ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(pngSize(dir + "/s.png"), std::make_pair(1280, 720));
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["status"], "solved");
   for (const char* k : {"stage2_seconds", "walk_duration", "footsteps", "cuts", "max_task_residual",
@@ -281,9 +295,23 @@ TEST(Cli, WalkInPlaceWritesATrajectoryWithinEpsilon) {
   EXPECT_EQ(run("walk-in-place --epsilon 0.5 --out " + dir).code, 1);  // beyond the feet
 }
 
+TEST(Cli, RenderWritesAPngWithoutADisplay) {
+  const std::string dir = glissade::test::tempDir("cli_render");
+  const std::string scene = glissade::test::sourcePath("scenes/cluttered.yaml");
+  const CliRun r = run("render " + scene + " --size 320x200 --out " + dir + "/still.png");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(pngSize(dir + "/still.png"), std::make_pair(320, 200));
+  const CliRun bad = run("render " + scene + " --size 3x2 --out " + dir + "/bad.png");
+  EXPECT_EQ(bad.code, 1);
+  EXPECT_NE(bad.err.find("--size"), std::string::npos) << bad.err;
+  const CliRun overlay = run("render " + scene + " --overlays com,feet --out " + dir + "/o.png");
+  EXPECT_EQ(overlay.code, 1);
+  EXPECT_NE(overlay.err.find("'feet'"), std::string::npos) << overlay.err;
+}
+
 TEST(Cli, HelpOnEveryCommand) {
-  for (const char* c :
-       {"", "check-robot ", "check-scene ", "plan ", "verify ", "bench ", "preview-gains "}) {
+  for (const char* c : {"", "check-robot ", "check-scene ", "plan ", "verify ", "bench ",
+                        "preview-gains ", "render "}) {
     const CliRun r = run(std::string(c) + "--help");
     EXPECT_EQ(r.code, 0) << c;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << c;
