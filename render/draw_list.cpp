@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/model/kinematics.h"
 #include "core/walk/multibody_zmp.h"
 
 namespace glissade::render {
@@ -55,6 +56,17 @@ void extend(DrawList& list, const Mesh& mesh, const Eigen::Matrix4f& model) {
                             (k & 4) ? hi.z() : lo.z());
     list.bounds.extend((model * c.homogeneous()).head<3>().cast<double>());
   }
+}
+
+void addBall(DrawList& list, const Eigen::Vector3d& centre, double radius,
+             const Eigen::Vector4f& color) {
+  DrawMesh ball;
+  ball.mesh = unitSphere();
+  ball.color = color;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = centre;
+  ball.model = toMatrix(pose, Eigen::Vector3d::Constant(radius));
+  list.meshes.push_back(ball);
 }
 
 void addPolyline(DrawLines& l, const std::vector<Eigen::Vector3f>& pts, bool closed) {
@@ -175,6 +187,55 @@ void addFloorGrid(DrawList& list, const Eigen::AlignedBox3d& area, double step) 
   list.lines.push_back(std::move(l));
 }
 
+void addSlidingPath(DrawList& list, const model::RobotModel& m, const planning::SlidingPath& path,
+                    const Overlays& on, int ghosts) {
+  if (path.size() == 0) return;
+  if (on.path) {
+    DrawLines base;
+    base.color = colors::kPath;
+    std::vector<Eigen::Vector3f> pts;
+    for (const auto& q : path.configurations) pts.push_back(q.head<3>().cast<float>());
+    addPolyline(base, pts, false);
+    list.lines.push_back(std::move(base));
+  }
+  if (on.ghosts && ghosts > 0) {
+    model::RobotData d(m);
+    for (int i = 1; i <= ghosts; ++i) {
+      model::forwardKinematics(m, d, path.at(m, path.length() * i / (ghosts + 1)));
+      addRobot(list, m, d, &colors::kGhost);
+    }
+  }
+}
+
+void addGoal(DrawList& list, const scene::Scene& scene) {
+  const scene::Goal& g = scene.goal;
+  if (g.kind == scene::Goal::Kind::kHand) {
+    addBall(list, g.position, 0.025, colors::kGoal);
+    return;
+  }
+  double x = g.base.x, y = g.base.y, yaw = g.base.yaw;
+  if (g.kind == scene::Goal::Kind::kConfiguration && g.configuration.size() >= 7) {
+    x = g.configuration[0];
+    y = g.configuration[1];
+    const Eigen::Quaterniond r(g.configuration[6], g.configuration[3], g.configuration[4],
+                               g.configuration[5]);
+    const Eigen::Vector3d ax = r * Eigen::Vector3d::UnitX();
+    yaw = std::atan2(ax.y(), ax.x());
+  }
+  DrawLines marker;
+  marker.color = colors::kGoal;
+  std::vector<Eigen::Vector3f> ring;
+  for (int k = 0; k < 48; ++k) {
+    const double a = 2 * M_PI * k / 48;
+    ring.emplace_back(x + 0.25 * std::cos(a), y + 0.25 * std::sin(a), 0.004);
+  }
+  addPolyline(marker, ring, true);
+  const Eigen::Vector3f c(x, y, 0.004),
+      tip(x + 0.35 * std::cos(yaw), y + 0.35 * std::sin(yaw), 0.004);
+  marker.points.insert(marker.points.end(), {c, tip});
+  list.lines.push_back(std::move(marker));
+}
+
 size_t sampleAt(const walk::WalkTrajectory& walk, double t) {
   if (walk.samples.empty()) return 0;
   const double t0 = walk.samples.front().t;
@@ -202,13 +263,7 @@ void addWalkOverlays(DrawList& list, const model::RobotModel& m, const walk::Wal
   if (on.com) {
     trace([](const walk::WalkSample& s) { return Eigen::Vector3f(s.com.cast<float>()); },
           colors::kCom);
-    DrawMesh ball;
-    ball.mesh = unitSphere();
-    ball.color = colors::kCom;
-    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-    pose.translation() = cur.com;
-    ball.model = toMatrix(pose, Eigen::Vector3d::Constant(0.03));
-    list.meshes.push_back(ball);
+    addBall(list, cur.com, 0.03, colors::kCom);
     DrawLines drop;
     drop.color = colors::kCom;
     drop.points = {cur.com.cast<float>(), floor(cur.com.head<2>())};

@@ -6,6 +6,7 @@
 
 #include "core/model/robot_data.h"
 #include "core/model/robot_model.h"
+#include "core/planning/sliding_path.h"
 #include "core/scene/scene.h"
 #include "core/walk/walk_trajectory.h"
 
@@ -34,7 +35,8 @@ struct DrawList {
 
 /// Overlays that can be switched on and off.
 struct Overlays {
-  bool com = true, zmp = true, footprints = true, support = true, path = true;
+  bool com = true, zmp = true, footprints = true, support = true, path = true, ghosts = false,
+       goal = true;
 };
 
 /// Colours of the overlays: distinct from the robot's grey and the floor.
@@ -47,6 +49,8 @@ const Eigen::Vector4f kLeft(0.15f, 0.65f, 0.2f, 1.f);
 const Eigen::Vector4f kRight(0.7f, 0.2f, 0.7f, 1.f);
 const Eigen::Vector4f kSupport(0.1f, 0.1f, 0.1f, 1.f);
 const Eigen::Vector4f kPath(0.2f, 0.2f, 0.6f, 1.f);
+const Eigen::Vector4f kGhost(0.62f, 0.7f, 0.88f, 1.f);
+const Eigen::Vector4f kGoal(0.1f, 0.6f, 0.3f, 1.f);
 }  // namespace colors
 
 /// Unit meshes of the primitives (box of side 1, cylinder of radius 1 and length 1 along z,
@@ -68,6 +72,12 @@ void addFloorGrid(DrawList& list, const Eigen::AlignedBox3d& area, double step =
 /// three ZMP trajectories and the current multibody ZMP, footprints, the support polygon.
 void addWalkOverlays(DrawList& list, const model::RobotModel& m, const walk::WalkTrajectory& walk,
                      double t, const Overlays& on);
+/// The sliding path: the base's line and, with on.ghosts, the robot at `ghosts` configurations
+/// spread along it.
+void addSlidingPath(DrawList& list, const model::RobotModel& m, const planning::SlidingPath& path,
+                    const Overlays& on, int ghosts = 5);
+/// The goal: a ring with an arrow on the floor for a base pose, a ball for a hand target.
+void addGoal(DrawList& list, const scene::Scene& scene);
 /// The sample of a walk at time t (clamped).
 size_t sampleAt(const walk::WalkTrajectory& walk, double t);
 

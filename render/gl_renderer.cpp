@@ -14,34 +14,33 @@ namespace {
 #define GLISSADE_GL_FUNCTIONS(X)                                                                   \
   X(PFNGLCREATESHADERPROC, CreateShader)                                                           \
   X(PFNGLSHADERSOURCEPROC, ShaderSource)                                                           \
-  X(PFNGLCOMPILESHADERPROC, CompileShader) X(PFNGLGETSHADERIVPROC, GetShaderiv) X(                 \
-      PFNGLGETSHADERINFOLOGPROC, GetShaderInfoLog) X(PFNGLCREATEPROGRAMPROC, CreateProgram)        \
-      X(PFNGLATTACHSHADERPROC, AttachShader) X(PFNGLLINKPROGRAMPROC, LinkProgram) X(               \
-          PFNGLGETPROGRAMIVPROC, GetProgramiv) X(PFNGLGETPROGRAMINFOLOGPROC, GetProgramInfoLog)    \
-          X(PFNGLDELETESHADERPROC, DeleteShader) X(PFNGLDELETEPROGRAMPROC, DeleteProgram) X(       \
-              PFNGLUSEPROGRAMPROC, UseProgram) X(PFNGLGETUNIFORMLOCATIONPROC, GetUniformLocation)  \
-              X(PFNGLUNIFORMMATRIX4FVPROC, UniformMatrix4fv) X(PFNGLUNIFORM4FVPROC, Uniform4fv) X( \
-                  PFNGLUNIFORM3FVPROC, Uniform3fv) X(PFNGLUNIFORM1IPROC, Uniform1i)                \
-                  X(PFNGLGENVERTEXARRAYSPROC, GenVertexArrays) X(                                  \
-                      PFNGLBINDVERTEXARRAYPROC, BindVertexArray) X(PFNGLDELETEVERTEXARRAYSPROC,    \
-                                                                   DeleteVertexArrays)             \
-                      X(PFNGLGENBUFFERSPROC, GenBuffers) X(PFNGLBINDBUFFERPROC, BindBuffer) X(     \
-                          PFNGLBUFFERDATAPROC, BufferData) X(PFNGLDELETEBUFFERSPROC,               \
-                                                             DeleteBuffers)                        \
-                          X(PFNGLENABLEVERTEXATTRIBARRAYPROC, EnableVertexAttribArray) X(          \
-                              PFNGLVERTEXATTRIBPOINTERPROC,                                        \
-                              VertexAttribPointer) X(PFNGLDRAWELEMENTSPROC, DrawElements)          \
-                              X(PFNGLDRAWARRAYSPROC, DrawArrays) X(PFNGLENABLEPROC, Enable) X(     \
-                                  PFNGLDISABLEPROC, Disable) X(PFNGLCLEARCOLORPROC, ClearColor)    \
-                                  X(PFNGLCLEARPROC, Clear) X(PFNGLVIEWPORTPROC, Viewport) X(       \
-                                      PFNGLGETINTEGERVPROC,                                        \
-                                      GetIntegerv) X(PFNGLGENFRAMEBUFFERSPROC,                     \
-                                                     GenFramebuffers) X(PFNGLBINDFRAMEBUFFERPROC,  \
-                                                                        BindFramebuffer)           \
-                                      X(PFNGLDELETEFRAMEBUFFERSPROC, DeleteFramebuffers) X(        \
-                                          PFNGLGENRENDERBUFFERSPROC,                               \
-                                          GenRenderbuffers) X(PFNGLBINDRENDERBUFFERPROC,           \
-                                                              BindRenderbuffer)                    \
+  X(PFNGLCOMPILESHADERPROC, CompileShader)                                                         \
+  X(PFNGLGETSHADERIVPROC, GetShaderiv) X(PFNGLGETSHADERINFOLOGPROC, GetShaderInfoLog) X(           \
+      PFNGLCREATEPROGRAMPROC, CreateProgram) X(PFNGLATTACHSHADERPROC,                              \
+                                               AttachShader) X(PFNGLLINKPROGRAMPROC, LinkProgram)  \
+      X(PFNGLGETPROGRAMIVPROC, GetProgramiv) X(PFNGLGETPROGRAMINFOLOGPROC, GetProgramInfoLog) X(   \
+          PFNGLDELETESHADERPROC, DeleteShader) X(PFNGLDELETEPROGRAMPROC, DeleteProgram)            \
+          X(PFNGLUSEPROGRAMPROC, UseProgram) X(PFNGLGETUNIFORMLOCATIONPROC, GetUniformLocation) X( \
+              PFNGLUNIFORMMATRIX4FVPROC, UniformMatrix4fv) X(PFNGLUNIFORM4FVPROC, Uniform4fv)      \
+              X(PFNGLUNIFORM3FVPROC, Uniform3fv) X(PFNGLUNIFORM1IPROC, Uniform1i) X(               \
+                  PFNGLGENVERTEXARRAYSPROC,                                                        \
+                  GenVertexArrays) X(PFNGLBINDVERTEXARRAYPROC,                                     \
+                                     BindVertexArray) X(PFNGLDELETEVERTEXARRAYSPROC,               \
+                                                        DeleteVertexArrays)                        \
+                  X(PFNGLGENBUFFERSPROC, GenBuffers) X(PFNGLBINDBUFFERPROC, BindBuffer) X(         \
+                      PFNGLBUFFERDATAPROC, BufferData) X(PFNGLDELETEBUFFERSPROC, DeleteBuffers)    \
+                      X(PFNGLENABLEVERTEXATTRIBARRAYPROC, EnableVertexAttribArray) X(              \
+                          PFNGLVERTEXATTRIBPOINTERPROC,                                            \
+                          VertexAttribPointer) X(PFNGLDRAWELEMENTSPROC, DrawElements)              \
+                          X(PFNGLDRAWARRAYSPROC, DrawArrays) X(PFNGLENABLEPROC, Enable) X(         \
+                              PFNGLDISABLEPROC, Disable) X(PFNGLCLEARCOLORPROC, ClearColor)        \
+                              X(PFNGLCLEARPROC, Clear) X(PFNGLVIEWPORTPROC, Viewport) X(           \
+                                  PFNGLGETINTEGERVPROC, GetIntegerv) X(PFNGLGENFRAMEBUFFERSPROC,   \
+                                                                       GenFramebuffers)            \
+                                  X(PFNGLBINDFRAMEBUFFERPROC, BindFramebuffer) X(                  \
+                                      PFNGLDELETEFRAMEBUFFERSPROC, DeleteFramebuffers)             \
+                                      X(PFNGLGENRENDERBUFFERSPROC, GenRenderbuffers) X(            \
+                                          PFNGLBINDRENDERBUFFERPROC, BindRenderbuffer)             \
                                           X(PFNGLDELETERENDERBUFFERSPROC, DeleteRenderbuffers) X(  \
                                               PFNGLRENDERBUFFERSTORAGEMULTISAMPLEPROC,             \
                                               RenderbufferStorageMultisample)                      \

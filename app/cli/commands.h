@@ -19,5 +19,6 @@ Command addBench(CLI::App& app);
 Command addPreviewGains(CLI::App& app);
 Command addWalkInPlace(CLI::App& app);
 Command addRender(CLI::App& app);
+Command addVideo(CLI::App& app);
 
 }  // namespace glissade::cli

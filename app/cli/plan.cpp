@@ -58,12 +58,15 @@ int run(const PlanArgs& a) {
   const bool ok = sliding_ok && (a.stage == "sliding" || walk_ok);
   if (!a.screenshot.empty()) {
     // The walk mid-way with its overlays, else the end of the path, else the start.
-    if (walk_ok)
-      writeSnapshot(s, w->trajectory.samples[w->trajectory.samples.size() / 2].q, &w->trajectory,
-                    0.5 * w->trajectory.duration(), {}, a.screenshot);
-    else
-      writeSnapshot(s, sliding_ok ? r.path.configurations.back() : s.start_configuration, nullptr,
-                    0, {}, a.screenshot);
+    const planning::SlidingPath* path = sliding_ok ? &r.path : nullptr;
+    if (walk_ok) {
+      const auto& tr = w->trajectory;
+      writeSnapshot(s, tr.samples[tr.samples.size() / 2].q, {path, &tr, 0.5 * tr.duration()}, {},
+                    a.screenshot);
+    } else {
+      writeSnapshot(s, sliding_ok ? r.path.configurations.back() : s.start_configuration,
+                    {path, nullptr, 0}, {}, a.screenshot);
+    }
   }
   if (a.json) {
     printJson(report);

@@ -14,29 +14,30 @@ namespace glissade::cli {
 namespace {
 
 struct RenderArgs {
-  std::string scene, trajectory, size = "1280x720", overlays = "com,zmp,footprints,support", out;
+  std::string scene, trajectory, size = "1280x720",
+                                 overlays = "com,zmp,footprints,support,path,goal", out;
   std::optional<double> time;
   std::optional<long> frame;
   std::vector<double> eye, target;
 };
 
 render::Overlays parseOverlays(const std::string& list) {
-  render::Overlays o{false, false, false, false, false};
+  render::Overlays o{false, false, false, false, false, false, false};
+  const std::pair<const char*, bool*> names[] = {
+      {"com", &o.com},         {"zmp", &o.zmp},   {"footprints", &o.footprints},
+      {"support", &o.support}, {"path", &o.path}, {"ghosts", &o.ghosts},
+      {"goal", &o.goal}};
   std::stringstream ss(list);
   for (std::string item; std::getline(ss, item, ',');) {
-    if (item == "com")
-      o.com = true;
-    else if (item == "zmp")
-      o.zmp = true;
-    else if (item == "footprints")
-      o.footprints = true;
-    else if (item == "support")
-      o.support = true;
-    else if (item == "path")
-      o.path = true;
-    else if (item != "none" && !item.empty())
+    if (item == "none" || item.empty()) continue;
+    bool* flag = nullptr;
+    for (const auto& [name, f] : names)
+      if (item == name) flag = f;
+    if (!flag)
       throw std::runtime_error("--overlays: '" + item +
-                               "': expected com, zmp, footprints, support, path or none");
+                               "': expected com, zmp, footprints, support, path, ghosts, goal or "
+                               "none");
+    *flag = true;
   }
   return o;
 }
@@ -58,6 +59,7 @@ int run(const RenderArgs& a) {
   o.overlays = parseOverlays(a.overlays);
   Eigen::VectorXd q = s.start_configuration;
   std::optional<walk::WalkTrajectory> walk;
+  std::optional<planning::SlidingPath> path;
   double t = 0;
   if (!a.trajectory.empty()) {
     const io::CsvTable table = io::CsvTable::read(a.trajectory);
@@ -66,12 +68,12 @@ int run(const RenderArgs& a) {
       t = a.time ? *a.time : a.frame ? walk->samples.front().t + *a.frame * walk->dt : 0.0;
       q = walk->samples[render::sampleAt(*walk, t)].q;
     } else {
-      const planning::SlidingPath path = planning::readSlidingPathCsv(*s.robot, a.trajectory);
-      const long k = std::clamp<long>(a.frame.value_or(0), 0, path.size() - 1);
-      q = path.configurations[k];
+      path = planning::readSlidingPathCsv(*s.robot, a.trajectory);
+      const long k = std::clamp<long>(a.frame.value_or(0), 0, path->size() - 1);
+      q = path->configurations[k];
     }
   }
-  writeSnapshot(s, q, walk ? &*walk : nullptr, t, o, a.out);
+  writeSnapshot(s, q, {path ? &*path : nullptr, walk ? &*walk : nullptr, t}, o, a.out);
   std::cout << "wrote " << a.out << " (" << o.width << "x" << o.height << ")\n";
   return 0;
 }
@@ -90,7 +92,7 @@ Command addRender(CLI::App& app) {
   sub->add_option("--target", a->target, "Camera target x,y,z")->delimiter(',')->expected(3);
   sub->add_option("--size", a->size, "Image size WxH (default 1280x720)");
   sub->add_option("--overlays", a->overlays,
-                  "Comma-separated: com, zmp, footprints, support, path, none");
+                  "Comma-separated: com, zmp, footprints, support, path, ghosts, goal, none");
   sub->add_option("--out", a->out, "PNG file")->required();
   return {sub, [=] { return run(*a); }};
 }

@@ -21,14 +21,14 @@ struct CliRun {
   std::string err;
 };
 
-CliRun run(const std::string& args) {
+CliRun run(const std::string& args, const std::string& env = "") {
   // ctest runs tests in parallel processes: one stderr file per process and call.
   static int calls = 0;
   const std::string err_file =
       (std::filesystem::temp_directory_path() /
        ("glissade_cli_" + std::to_string(getpid()) + "_" + std::to_string(calls++) + ".err"))
           .string();
-  const std::string cmd = std::string(GLISSADE_CLI) + " " + args + " 2>" + err_file;
+  const std::string cmd = env + std::string(GLISSADE_CLI) + " " + args + " 2>" + err_file;
   FILE* p = popen(cmd.c_str(), "r");
   std::string out;
   std::array<char, 4096> buf;
@@ -240,6 +240,20 @@ TEST(Cli, PlanThenVerifyAWalk) {
   std::string steps_header;
   std::getline(steps, steps_header);
   EXPECT_EQ(steps_header, "step,foot,x,y,yaw,s,t_lift,t_land,height");
+
+  // A (tiny) video of it, and a clear error where ffmpeg cannot be found.
+  const CliRun mp4 =
+      run("video " + scene + " " + dir + "/walk.csv --size 160x90 --fps 1 --out " + dir + "/w.mp4");
+  ASSERT_EQ(mp4.code, 0) << mp4.err;
+  std::ifstream video(dir + "/w.mp4", std::ios::binary);
+  std::string box(8, '\0');
+  video.read(box.data(), 8);
+  EXPECT_EQ(box.substr(4), "ftyp");
+  const CliRun none =
+      run("video " + scene + " " + dir + "/walk.csv --out " + dir + "/x.mp4", "PATH=/nonexistent ");
+  EXPECT_EQ(none.code, 1);
+  EXPECT_NE(none.err.find("ffmpeg"), std::string::npos) << none.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/x.mp4"));
 
   const CliRun v = run("verify " + scene + " " + dir + "/walk.csv --json");
   ASSERT_EQ(v.code, 0) << v.err;
