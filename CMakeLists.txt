@@ -31,6 +31,7 @@ set(GLISSADE_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_subdirectory(core)
 add_subdirectory(render)
+add_subdirectory(widgets)
 add_subdirectory(app)
 
 if(GLISSADE_BUILD_TESTS OR GLISSADE_BUILD_BENCHMARKS)

@@ -20,5 +20,6 @@ Command addPreviewGains(CLI::App& app);
 Command addWalkInPlace(CLI::App& app);
 Command addRender(CLI::App& app);
 Command addVideo(CLI::App& app);
+Command addPlot(CLI::App& app);
 
 }  // namespace glissade::cli

@@ -5,6 +5,7 @@
 
 #include "app/cli/cli_util.h"
 #include "app/cli/commands.h"
+#include "app/cli/plots.h"
 #include "app/cli/snapshot.h"
 #include "core/planning/report.h"
 #include "core/planning/sliding_planner.h"
@@ -20,6 +21,7 @@ struct PlanArgs {
   std::optional<unsigned> seed;
   std::optional<double> timeout;
   std::string screenshot;
+  bool plots = false;
   bool json = false;
 };
 
@@ -56,6 +58,7 @@ int run(const PlanArgs& a) {
   writeOrRemove(a.out, "walk.csv", walk_ok, [&] { return walk::walkCsv(*s.robot, w->trajectory); });
   writeOrRemove(a.out, "footsteps.csv", walk_ok, [&] { return walk::footstepsCsv(w->trajectory); });
   const bool ok = sliding_ok && (a.stage == "sliding" || walk_ok);
+  if (a.plots && walk_ok) writePlots(a.out, a.out + "/plots");
   if (!a.screenshot.empty()) {
     // The walk mid-way with its overlays, else the end of the path, else the start.
     const planning::SlidingPath* path = sliding_ok ? &r.path : nullptr;
@@ -110,6 +113,7 @@ Command addPlan(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   sub->add_option("--out", a->out, "Output folder (default out/plan)");
   sub->add_option("--screenshot", a->screenshot, "Also render a still of the result (PNG)");
+  sub->add_flag("--plots", a->plots, "Also plot CoM and ZMP into OUT/plots (PNG and SVG)");
   sub->add_flag("--json", a->json, "Print the report as JSON");
   return {sub, [=] { return run(*a); }};
 }

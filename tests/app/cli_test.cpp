@@ -241,6 +241,16 @@ TEST(Cli, PlanThenVerifyAWalk) {
   std::getline(steps, steps_header);
   EXPECT_EQ(steps_header, "step,foot,x,y,yaw,s,t_lift,t_land,height");
 
+  // The paper's figures, offscreen.
+  const CliRun plots = run("plot " + dir);
+  ASSERT_EQ(plots.code, 0) << plots.err;
+  for (const char* name : {"com_zmp_x", "com_zmp_y", "top_view"}) {
+    EXPECT_EQ(pngSize(dir + "/plots/" + name + ".png"), std::make_pair(1200, 600)) << name;
+    std::ifstream svg(dir + "/plots/" + name + ".svg");
+    const std::string text((std::istreambuf_iterator<char>(svg)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("<svg"), std::string::npos) << name;
+    EXPECT_NE(text.find(name[0] == 't' ? "x (m)" : "time (s)"), std::string::npos) << name;
+  }
   // A (tiny) video of it, and a clear error where ffmpeg cannot be found.
   const CliRun mp4 =
       run("video " + scene + " " + dir + "/walk.csv --size 160x90 --fps 1 --out " + dir + "/w.mp4");

@@ -1,0 +1,157 @@
+#include "widgets/walk_charts.h"
+
+#include <QFile>
+#include <QGraphicsScene>
+#include <QImage>
+#include <QPainter>
+#include <QSvgGenerator>
+#include <QtCharts/QLegendMarker>
+#include <QtCharts/QLineSeries>
+#include <QtCharts/QValueAxis>
+#include <algorithm>
+#include <cmath>
+
+#include "core/io/csv.h"
+#include "core/model/errors.h"
+
+namespace glissade::widgets {
+
+namespace {
+
+std::vector<double> column(const io::CsvTable& t, const std::string& name) {
+  const int c = t.column(name);
+  if (c < 0) throw LoadError(t.path() + ": header: missing column '" + name + "'");
+  std::vector<double> v(t.rows());
+  for (size_t r = 0; r < t.rows(); ++r) v[r] = t.number(r, c);
+  return v;
+}
+
+QLineSeries* series(const QString& name, const std::vector<double>& x, const std::vector<double>& y,
+                    const QColor& color, size_t every = 2) {
+  auto* s = new QLineSeries;
+  s->setName(name);
+  s->setColor(color);
+  QList<QPointF> pts;
+  for (size_t i = 0; i < x.size(); i += every) pts.append(QPointF(x[i], y[i]));
+  s->replace(pts);
+  return s;
+}
+
+void addAxes(QChart& chart, const QString& x, const QString& y) {
+  auto* ax = new QValueAxis;
+  auto* ay = new QValueAxis;
+  ax->setTitleText(x);
+  ay->setTitleText(y);
+  chart.addAxis(ax, Qt::AlignBottom);
+  chart.addAxis(ay, Qt::AlignLeft);
+  // Every series fits: the axes do not fit them on their own.
+  double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+  for (auto* s : chart.series()) {
+    s->attachAxis(ax);
+    s->attachAxis(ay);
+    for (const QPointF& p : static_cast<QLineSeries*>(s)->points()) {
+      x0 = std::min(x0, p.x());
+      x1 = std::max(x1, p.x());
+      y0 = std::min(y0, p.y());
+      y1 = std::max(y1, p.y());
+    }
+  }
+  if (!(x1 >= x0 && y1 >= y0)) return;
+  const double px = 0.03 * (x1 - x0) + 1e-6, py = 0.05 * (y1 - y0) + 1e-6;
+  ax->setRange(x0 - px, x1 + px);
+  ay->setRange(y0 - py, y1 + py);
+}
+
+// Colours of render/'s overlays, so figures and 3D views agree.
+const QColor kCom(217, 26, 26), kRef(26, 89, 230), kCart(26, 179, 230), kZmp(242, 153, 13);
+
+}  // namespace
+
+WalkSeries readWalkSeries(const std::string& dir) {
+  const io::CsvTable t = io::CsvTable::read(dir + "/walk.csv");
+  WalkSeries w;
+  w.t = column(t, "t");
+  w.com_x = column(t, "com_x");
+  w.com_y = column(t, "com_y");
+  w.ref_x = column(t, "zmp_ref_x");
+  w.ref_y = column(t, "zmp_ref_y");
+  w.cart_x = column(t, "zmp_cart_x");
+  w.cart_y = column(t, "zmp_cart_y");
+  w.zmp_x = column(t, "zmp_x");
+  w.zmp_y = column(t, "zmp_y");
+  w.waist_x = column(t, "root_x");
+  w.waist_y = column(t, "root_y");
+  if (QFile::exists(QString::fromStdString(dir + "/footsteps.csv"))) {
+    const io::CsvTable f = io::CsvTable::read(dir + "/footsteps.csv");
+    const std::vector<double> x = column(f, "x"), y = column(f, "y"), yaw = column(f, "yaw");
+    const int foot = f.column("foot");
+    for (size_t r = 0; r < f.rows(); ++r)
+      w.footprints.push_back({foot >= 0 && f.text(r, foot) == "left", x[r], y[r], yaw[r]});
+  }
+  return w;
+}
+
+std::unique_ptr<QChart> comZmpChart(const WalkSeries& w, int axis) {
+  auto chart = std::make_unique<QChart>();
+  const bool x = axis == 0;
+  chart->setTitle(x ? "CoM and ZMP, x" : "CoM and ZMP, y");
+  chart->addSeries(series("CoM", w.t, x ? w.com_x : w.com_y, kCom));
+  chart->addSeries(series("ZMP reference", w.t, x ? w.ref_x : w.ref_y, kRef));
+  chart->addSeries(series("cart-table ZMP", w.t, x ? w.cart_x : w.cart_y, kCart));
+  chart->addSeries(series("multibody ZMP", w.t, x ? w.zmp_x : w.zmp_y, kZmp));
+  addAxes(*chart, "time (s)", x ? "x (m)" : "y (m)");
+  return chart;
+}
+
+std::unique_ptr<QChart> topViewChart(const WalkSeries& w) {
+  auto chart = std::make_unique<QChart>();
+  chart->setTitle("Top view: CoM and waist over the footprints");
+  for (const auto& f : w.footprints) {
+    auto* s = new QLineSeries;
+    s->setColor(f.left ? QColor(38, 166, 51) : QColor(179, 51, 179));
+    const double c = std::cos(f.yaw), sn = std::sin(f.yaw);
+    const double hx = 0.5 * w.sole_length, hy = 0.5 * w.sole_width;
+    for (const auto& [u, v] : {std::pair{-hx, -hy}, {hx, -hy}, {hx, hy}, {-hx, hy}, {-hx, -hy}})
+      s->append(f.x + c * u - sn * v, f.y + sn * u + c * v);
+    chart->addSeries(s);
+  }
+  for (auto* m : chart->legend()->markers()) m->setVisible(false);  // footprints: no legend
+  chart->addSeries(series("CoM", w.com_x, w.com_y, kCom));
+  chart->addSeries(series("waist", w.waist_x, w.waist_y, QColor(60, 60, 60)));
+  addAxes(*chart, "x (m)", "y (m)");
+  return chart;
+}
+
+void writeChart(QChart& chart, const QString& png, const QString& svg, int width, int height) {
+  QGraphicsScene scene;
+  scene.addItem(&chart);
+  chart.resize(width, height);
+  scene.setSceneRect(0, 0, width, height);
+  auto commit = [](const QString& tmp, const QString& file) {
+    QFile::remove(file);
+    if (!QFile::rename(tmp, file)) throw std::runtime_error(file.toStdString() + ": cannot write");
+  };
+  QImage image(width, height, QImage::Format_ARGB32);
+  image.fill(Qt::white);
+  {
+    QPainter p(&image);
+    p.setRenderHint(QPainter::Antialiasing);
+    scene.render(&p);
+  }
+  if (!image.save(png + ".tmp", "PNG"))
+    throw std::runtime_error(png.toStdString() + ": cannot write");
+  commit(png + ".tmp", png);
+  {
+    QSvgGenerator gen;
+    gen.setFileName(svg + ".tmp");
+    gen.setSize(QSize(width, height));
+    gen.setViewBox(QRect(0, 0, width, height));
+    gen.setTitle(chart.title());
+    QPainter p(&gen);
+    scene.render(&p);
+  }
+  commit(svg + ".tmp", svg);
+  scene.removeItem(&chart);
+}
+
+}  // namespace glissade::widgets

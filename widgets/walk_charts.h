@@ -1,0 +1,33 @@
+#pragma once
+#include <QString>
+#include <QtCharts/QChart>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace glissade::widgets {
+
+/// A walk as plotted: read from walk.csv and footsteps.csv by column name, no robot needed.
+struct WalkSeries {
+  std::vector<double> t, com_x, com_y, ref_x, ref_y, cart_x, cart_y, zmp_x, zmp_y, waist_x, waist_y;
+  struct Print {
+    bool left = true;
+    double x = 0, y = 0, yaw = 0;
+  };
+  std::vector<Print> footprints;
+  double sole_length = 0.24, sole_width = 0.14;
+};
+
+/// Reads DIR/walk.csv and, where present, DIR/footsteps.csv. Throws LoadError naming the file.
+WalkSeries readWalkSeries(const std::string& dir);
+
+/// The paper's figures: CoM and the three ZMPs against time for one axis (0 = x, 1 = y), with
+/// axis titles, units and a legend; and the top view of the CoM and waist paths over the
+/// footprints.
+std::unique_ptr<QChart> comZmpChart(const WalkSeries& w, int axis);
+std::unique_ptr<QChart> topViewChart(const WalkSeries& w);
+
+/// Writes the chart as PNG and SVG (temporary names, then renamed) at width x height pixels.
+void writeChart(QChart& chart, const QString& png, const QString& svg, int width, int height);
+
+}  // namespace glissade::widgets
