@@ -122,6 +122,30 @@ std::unique_ptr<QChart> topViewChart(const WalkSeries& w) {
   return chart;
 }
 
+std::unique_ptr<QChart> walkInPlaceChart(const std::vector<double>& t,
+                                         const std::vector<double>& com_y,
+                                         const std::vector<double>& zmp_y, double epsilon,
+                                         double half_width) {
+  auto chart = std::make_unique<QChart>();
+  chart->setTitle("Walking in place (section IV): CoM within epsilon");
+  auto level = [&](const QString& name, double y, const QColor& color) {
+    const std::vector<double> ends = {t.front(), t.back()}, ys = {y, y};
+    QLineSeries* s = series(name, ends, ys, color, 1);
+    s->setPen(QPen(color, 1, Qt::DashLine));
+    return s;
+  };
+  chart->addSeries(series("CoM y", t, com_y, kCom, 1));
+  chart->addSeries(series("ZMP y", t, zmp_y, kZmp, 1));
+  chart->addSeries(level("+epsilon", epsilon, kCom));
+  chart->addSeries(level("-epsilon", -epsilon, kCom));
+  chart->addSeries(level("feet centres", half_width, QColor(90, 90, 90)));
+  chart->addSeries(level("", -half_width, QColor(90, 90, 90)));
+  for (auto* m : chart->legend()->markers())
+    if (m->label().isEmpty()) m->setVisible(false);
+  addAxes(*chart, "time (s)", "y (m)");
+  return chart;
+}
+
 void writeChart(QChart& chart, const QString& png, const QString& svg, int width, int height) {
   QGraphicsScene scene;
   scene.addItem(&chart);

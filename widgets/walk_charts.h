@@ -27,6 +27,13 @@ WalkSeries readWalkSeries(const std::string& dir);
 std::unique_ptr<QChart> comZmpChart(const WalkSeries& w, int axis);
 std::unique_ptr<QChart> topViewChart(const WalkSeries& w);
 
+/// Section IV's walk in place (figure 4): CoM y within +-epsilon, the ZMP swinging between the
+/// feet centres +-L.
+std::unique_ptr<QChart> walkInPlaceChart(const std::vector<double>& t,
+                                         const std::vector<double>& com_y,
+                                         const std::vector<double>& zmp_y, double epsilon,
+                                         double half_width);
+
 /// Writes the chart as PNG and SVG (temporary names, then renamed) at width x height pixels.
 void writeChart(QChart& chart, const QString& png, const QString& svg, int width, int height);
 

@@ -9,15 +9,18 @@
 
 namespace glissade::cli {
 
-void writePlots(const std::string& dir, const std::string& out) {
+void ensureOffscreenQt() {
   // Qt Charts draws through a QApplication; the offscreen platform needs no display.
-  if (!QApplication::instance()) {
-    static int argc = 1;
-    static char name[] = "glissade-cli";
-    static char* argv[] = {name, nullptr};
-    qputenv("QT_QPA_PLATFORM", "offscreen");
-    static QApplication app(argc, argv);
-  }
+  if (QApplication::instance()) return;
+  static int argc = 1;
+  static char name[] = "glissade-cli";
+  static char* argv[] = {name, nullptr};
+  qputenv("QT_QPA_PLATFORM", "offscreen");
+  static QApplication app(argc, argv);
+}
+
+void writePlots(const std::string& dir, const std::string& out) {
+  ensureOffscreenQt();
   const widgets::WalkSeries w = widgets::readWalkSeries(dir);
   std::filesystem::create_directories(out);
   const QString base = QString::fromStdString(out) + "/";

@@ -7,4 +7,7 @@ namespace glissade::cli {
 /// com_zmp_x, com_zmp_y and top_view, each as PNG and SVG.
 void writePlots(const std::string& dir, const std::string& out);
 
+/// Creates the QApplication Qt Charts needs, on the offscreen platform (no display), once.
+void ensureOffscreenQt();
+
 }  // namespace glissade::cli

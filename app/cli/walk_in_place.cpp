@@ -4,8 +4,10 @@
 
 #include "app/cli/cli_util.h"
 #include "app/cli/commands.h"
+#include "app/cli/plots.h"
 #include "core/io/csv.h"
 #include "core/walk/walk_in_place.h"
+#include "widgets/walk_charts.h"
 
 namespace glissade::cli {
 
@@ -32,12 +34,17 @@ int run(const walk::WalkInPlaceParameters& p, const std::string& out, bool json)
                          {"single_support_share", w.single_support_share},
                          {"preview_com_amplitude", amplitude}};
   writeFileAtomic(out + "/walk_in_place.json", j.dump(2) + "\n");
+  // Figure 4's plot beside the data.
+  ensureOffscreenQt();
+  const QString base = QString::fromStdString(out) + "/walk_in_place";
+  widgets::writeChart(*widgets::walkInPlaceChart(w.t, w.y, w.zmp, p.epsilon, p.L), base + ".png",
+                      base + ".svg", 1200, 600);
   if (json) {
     printJson(j);
   } else {
     std::cout << "epsilon " << p.epsilon << " m: w = " << w.w << " rad/s, transient " << w.T
               << " s, max |com_y| " << w.max_abs_y << " m, min ZMP margin " << w.min_margin
-              << " m; wrote " << out << "/walk_in_place.csv\n";
+              << " m; wrote " << out << "/walk_in_place.{csv,json,png,svg}\n";
   }
   return 0;
 }

@@ -315,6 +315,7 @@ TEST(Cli, WalkInPlaceWritesATrajectoryWithinEpsilon) {
   std::string header, row;
   std::getline(csv, header);
   EXPECT_EQ(header, "t,com_y,zmp_y,support");
+  EXPECT_EQ(pngSize(dir + "/walk_in_place.png"), std::make_pair(1200, 600));
   EXPECT_TRUE(static_cast<bool>(std::getline(csv, row)));
   EXPECT_EQ(run("walk-in-place --epsilon 0.5 --out " + dir).code, 1);  // beyond the feet
 }
