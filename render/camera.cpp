@@ -44,8 +44,8 @@ Camera frameBox(const Eigen::AlignedBox3d& box, double aspect) {
   const double half = 0.5 * c.fov_y * M_PI / 180;
   const double fit = std::min(std::tan(half), std::tan(half) * aspect);
   const double dist = radius / std::sin(std::atan(fit));
-  // From the side and well above, so that rooms show their insides.
-  const Eigen::Vector3d dir = Eigen::Vector3d(0.45, -0.65, 0.9).normalized();
+  // From the side and well above, so that rooms and corridors show their insides.
+  const Eigen::Vector3d dir = Eigen::Vector3d(0.3, -0.55, 1.3).normalized();
   c.eye = c.target + dist * dir;
   c.near = std::max(0.01, dist - 2 * radius);
   c.far = dist + 2 * radius;
