@@ -32,8 +32,6 @@ struct Recursion {
     AnimationOptions ao = o.animation;
     ao.step_scale = scale;
     // Certify each new stretch of the walk as it is made (joined to the walk so far), so a
-    // colliding piece stops where it collides.
-    // Certify each new stretch of the walk as it is made (joined to the walk so far), so a
     // colliding piece stops where it collides. Each stretch is measured afresh: carried over
     // a swaying walk, the pairs' approach bounds add up its back-and-forth motion and would ask
     // for more measurements, not fewer.

@@ -357,10 +357,12 @@ PieceResult animatePiece(const model::RobotModelPtr& mp, const planning::Sliding
   const AxisTrajectory cy = previewTrack(gains, zy, com0.y());
   const WholeBody wb(mp, o);
   if (!wb.solve(path, phases, phase_of, cx, cy, com0.z(), q_start, monitor, res)) return res;
-  // Section 6 of the issue, as HRP-2's pattern generators do: where the multibody ZMP strays
-  // toward the polygon's edge (the legs' and the upper body's own dynamics, which the cart-table
-  // model leaves out), shift the preview's reference by the remaining error and solve the whole
-  // body again, up to zmp_corrections times; still outside the polygon, the piece fails there.
+  // As HRP-2's pattern generators do (Kajita et al. 2003, a second preview stage): where the
+  // multibody ZMP strays toward the polygon's edge (the legs' and the upper body's own
+  // dynamics, which the cart-table model leaves out), shift the preview's reference by the
+  // remaining error and solve the whole body again, up to zmp_corrections times; still outside
+  // the polygon, the piece fails there.
+  const int corrections = o.zmp_correction_below > 0 ? o.zmp_corrections : 0;
   for (int pass = 0;; ++pass) {
     std::vector<Eigen::VectorXd> qs;
     qs.reserve(n);
@@ -373,7 +375,7 @@ PieceResult animatePiece(const model::RobotModelPtr& mp, const planning::Sliding
       worst = std::min(worst, {polygonMargin(supportPolygon(w, m.feet[0].sole_size), mb[k]), k});
     }
     if (worst.first >= o.zmp_correction_below) break;
-    if (pass == o.zmp_corrections) {
+    if (pass == corrections) {
       if (worst.first >= 0) break;
       res.message = "the multibody ZMP leaves the support polygon by " + fmt(-worst.first) +
                     " m at t = " + fmt(traj.samples[worst.second].t) + " s";

@@ -31,7 +31,8 @@ struct AnimationOptions {
   double posture_gain = 0.2;  ///< share of the posture error the upper body closes per sample
   double ik_tolerance = 1e-7;
   /// A piece whose multibody ZMP comes closer than this to the support polygon's edge (m) is
-  /// generated again from a preview pass that corrects the ZMP error; 0 turns it off.
+  /// generated again from a preview pass that corrects the ZMP error; 0 or less: no correction
+  /// (a ZMP outside the polygon still fails the piece).
   double zmp_correction_below = 0.01;
   int zmp_corrections = 2;  ///< at most this many passes; a ZMP still outside fails the piece
 };
