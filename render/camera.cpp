@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace glissade::render {
 
@@ -36,20 +37,42 @@ Eigen::Vector3d Camera::project(const Eigen::Vector3d& p, int width, int height)
           -(view() * p.homogeneous()).z()};
 }
 
-Camera frameBox(const Eigen::AlignedBox3d& box, double aspect) {
+namespace {
+
+// Frames the box's bounding sphere from direction dir (unit, from the target to the eye).
+Camera frameFrom(const Eigen::AlignedBox3d& box, double aspect, const Eigen::Vector3d& dir,
+                 const Eigen::Vector3d& up) {
   Camera c;
+  c.up = up;
   c.target = box.center();
   const double radius = 0.5 * box.diagonal().norm();
   // Far enough that the bounding sphere fits the narrower field of view.
   const double half = 0.5 * c.fov_y * M_PI / 180;
   const double fit = std::min(std::tan(half), std::tan(half) * aspect);
   const double dist = radius / std::sin(std::atan(fit));
-  // From the side and well above, so that rooms and corridors show their insides.
-  const Eigen::Vector3d dir = Eigen::Vector3d(0.3, -0.55, 1.3).normalized();
   c.eye = c.target + dist * dir;
   c.near = std::max(0.01, dist - 2 * radius);
   c.far = dist + 2 * radius;
   return c;
+}
+
+}  // namespace
+
+Camera frameBox(const Eigen::AlignedBox3d& box, double aspect) {
+  // From the side and well above, so that rooms and corridors show their insides.
+  return frameFrom(box, aspect, Eigen::Vector3d(0.3, -0.55, 1.3).normalized(),
+                   Eigen::Vector3d::UnitZ());
+}
+
+Camera namedView(const std::string& name, const Eigen::AlignedBox3d& box, double aspect) {
+  if (name == "default") return frameBox(box, aspect);
+  if (name == "front")
+    return frameFrom(box, aspect, -Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ());
+  if (name == "side")
+    return frameFrom(box, aspect, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitZ());
+  if (name == "top")
+    return frameFrom(box, aspect, Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitY());
+  throw std::invalid_argument("camera '" + name + "': expected default, front, side or top");
 }
 
 }  // namespace glissade::render

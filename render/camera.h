@@ -1,5 +1,6 @@
 #pragma once
 #include <Eigen/Geometry>
+#include <string>
 
 namespace glissade::render {
 
@@ -20,5 +21,9 @@ struct Camera {
 
 /// A camera from above and to the side that frames the box (the whole scene) at this aspect.
 Camera frameBox(const Eigen::AlignedBox3d& box, double aspect);
+
+/// Named views of the box: "default" (as frameBox), "front" (from -y), "side" (from +x),
+/// "top" (from above, x to the right). Throws std::invalid_argument for another name.
+Camera namedView(const std::string& name, const Eigen::AlignedBox3d& box, double aspect);
 
 }  // namespace glissade::render

@@ -19,6 +19,7 @@ struct RenderArgs {
   std::optional<double> time;
   std::optional<long> frame;
   std::vector<double> eye, target;
+  std::string camera = "default";
 };
 
 render::Overlays parseOverlays(const std::string& list) {
@@ -57,6 +58,9 @@ int run(const RenderArgs& a) {
     throw std::runtime_error("--eye and --target: expected both, as x,y,z");
   }
   o.overlays = parseOverlays(a.overlays);
+  o.view = a.camera;
+  render::namedView(o.view, Eigen::AlignedBox3d(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones()),
+                    1);  // an unknown name fails before any work
   Eigen::VectorXd q = s.start_configuration;
   std::optional<walk::WalkTrajectory> walk;
   std::optional<planning::SlidingPath> path;
@@ -88,7 +92,9 @@ Command addRender(CLI::App& app) {
       ->check(CLI::ExistingFile);
   auto* time = sub->add_option("--time", a->time, "Walk time (s)");
   sub->add_option("--frame", a->frame, "Row of the trajectory")->excludes(time);
-  sub->add_option("--eye", a->eye, "Camera position x,y,z")->delimiter(',')->expected(3);
+  auto* eye =
+      sub->add_option("--eye", a->eye, "Camera position x,y,z")->delimiter(',')->expected(3);
+  sub->add_option("--camera", a->camera, "Named view: default, front, side, top")->excludes(eye);
   sub->add_option("--target", a->target, "Camera target x,y,z")->delimiter(',')->expected(3);
   sub->add_option("--size", a->size, "Image size WxH (default 1280x720)");
   sub->add_option("--overlays", a->overlays,

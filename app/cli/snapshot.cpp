@@ -35,7 +35,8 @@ void writeSnapshot(const scene::Scene& s, const Eigen::VectorXd& q, const Snapsh
   Eigen::AlignedBox3d box;
   const render::DrawList list = sceneDrawList(s, q, c, o.overlays, &box);
   const render::Camera camera =
-      o.camera ? *o.camera : render::frameBox(box, static_cast<double>(o.width) / o.height);
+      o.camera ? *o.camera
+               : render::namedView(o.view, box, static_cast<double>(o.width) / o.height);
   OffscreenView view;
   render::writePng(png, o.width, o.height, view.image(list, camera, o.width, o.height));
 }

@@ -14,7 +14,8 @@ namespace glissade::cli {
 
 struct SnapshotOptions {
   int width = 1280, height = 720;
-  std::optional<render::Camera> camera;  ///< default: frame the whole scene
+  std::optional<render::Camera> camera;  ///< else the named view of the whole scene
+  std::string view = "default";
   render::Overlays overlays;
 };
 

@@ -23,6 +23,22 @@ TEST(Camera, ProjectsTheTargetToTheCentreAndKeepsRightAndUp) {
   EXPECT_LT(c.project({0, 0, 1.5}, 640, 480).y(), 240);
 }
 
+TEST(Camera, NamedViewsFrameTheBoxFromTheirSide) {
+  const Eigen::AlignedBox3d box(Eigen::Vector3d(-2, -1, 0), Eigen::Vector3d(2, 1, 1));
+  const Camera top = namedView("top", box, 1.6);
+  // From above with x to the right and y up the image; every corner inside the frame.
+  EXPECT_GT(top.project({1, 0, 0.5}, 640, 400).x(), 320);
+  EXPECT_LT(top.project({0, 0.5, 0.5}, 640, 400).y(), 200);
+  for (int k = 0; k < 8; ++k) {
+    const Eigen::Vector3d p =
+        top.project(box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(k)), 640, 400);
+    EXPECT_TRUE(p.x() >= 0 && p.x() <= 640 && p.y() >= 0 && p.y() <= 400) << k;
+  }
+  EXPECT_LT(namedView("front", box, 1.6).eye.y(), -1);
+  EXPECT_GT(namedView("side", box, 1.6).eye.x(), 2);
+  EXPECT_THROW(namedView("back", box, 1.6), std::invalid_argument);
+}
+
 TEST(DrawList, HoldsTheRobotAndTheScene) {
   const scene::Scene s = scene::loadScene(test::sourcePath("scenes/chairs.yaml"));
   DrawList list;
