@@ -2,6 +2,7 @@
 
 #include <GL/glcorearb.h>
 
+#include <algorithm>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -307,6 +308,12 @@ std::vector<std::uint8_t> GlRenderer::image(const DrawList& list, const Camera& 
   gl.DeleteRenderbuffers(3, rbo);
   // Flip to rows from the top, averaging scale x scale blocks when supersampled.
   std::vector<std::uint8_t> out(static_cast<size_t>(width) * height * 4);
+  const size_t row = static_cast<size_t>(width) * 4;
+  if (scale == 1) {
+    for (int y = 0; y < height; ++y)
+      std::copy_n(big.begin() + (height - 1 - y) * row, row, out.begin() + y * row);
+    return out;
+  }
   for (int y = 0; y < height; ++y)
     for (int x = 0; x < width; ++x)
       for (int c = 0; c < 4; ++c) {

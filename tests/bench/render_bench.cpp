@@ -27,10 +27,14 @@ void BM_RenderFrame(benchmark::State& state, const char* scene_file) {
   state.SetLabel("1280x720, 4x MSAA, read back");
 }
 
-BENCHMARK_CAPTURE(BM_RenderFrame, chairs, "scenes/chairs.yaml")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RenderFrame, chairs, "scenes/chairs.yaml")
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(1);  // llvmpipe compiles its first frames: let them pass
 BENCHMARK_CAPTURE(BM_RenderFrame, cluttered, "scenes/cluttered.yaml")
-    ->Unit(benchmark::kMillisecond);
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(1);
 BENCHMARK_CAPTURE(BM_RenderFrame, apartment, "scenes/apartment.yaml")
-    ->Unit(benchmark::kMillisecond);
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(1);
 
 }  // namespace
