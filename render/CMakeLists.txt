@@ -1,11 +1,12 @@
-# render/: draw lists (plain C++) and the OpenGL 3.3 renderer; no Qt. glissade_offscreen adds
-# the OSMesa context and PNG files for the headless commands.
-add_library(glissade_render camera.cpp draw_list.cpp gl_renderer.cpp)
+# render/: draw lists (plain C++), PNG files and the OpenGL 3.3 renderer; no Qt.
+# glissade_offscreen adds the OSMesa context for the headless commands.
+find_package(PNG REQUIRED)
+add_library(glissade_render camera.cpp draw_list.cpp gl_renderer.cpp png_file.cpp)
 target_include_directories(glissade_render PUBLIC ${GLISSADE_SOURCE_DIR})
-target_link_libraries(glissade_render PUBLIC glissade_walk Eigen3::Eigen PRIVATE glissade_warnings)
+target_link_libraries(glissade_render PUBLIC glissade_walk Eigen3::Eigen PRIVATE PNG::PNG
+  glissade_warnings)
 
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-find_package(PNG REQUIRED)
-add_library(glissade_offscreen osmesa_context.cpp png_file.cpp)
-target_link_libraries(glissade_offscreen PUBLIC glissade_render PRIVATE PkgConfig::OSMESA PNG::PNG
+add_library(glissade_offscreen osmesa_context.cpp)
+target_link_libraries(glissade_offscreen PUBLIC glissade_render PRIVATE PkgConfig::OSMESA
   glissade_warnings)

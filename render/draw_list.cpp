@@ -141,6 +141,7 @@ void addGeometry(DrawList& list, const model::Geometry& g, const Eigen::Isometry
       if (!g.mesh) return;
       d.mesh = g.mesh;
       d.model = toMatrix(pose, g.scale);
+      if (!g.mesh->texture.empty()) d.texture = readPngCached(g.mesh->texture);
       break;
     case Shape::Box:
       d.mesh = unitBox();

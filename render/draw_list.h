@@ -9,6 +9,7 @@
 #include "core/planning/sliding_path.h"
 #include "core/scene/scene.h"
 #include "core/walk/walk_trajectory.h"
+#include "render/png_file.h"
 
 namespace glissade::render {
 
@@ -17,6 +18,7 @@ struct DrawMesh {
   std::shared_ptr<const model::Mesh> mesh;
   Eigen::Matrix4f model = Eigen::Matrix4f::Identity();  ///< mesh frame (scale included) to world
   Eigen::Vector4f color = Eigen::Vector4f(0.7f, 0.7f, 0.7f, 1.f);
+  std::shared_ptr<const Image> texture;  ///< the mesh's texture image, if it has one
 };
 
 /// Line segments (pairs of points), drawn unlit.
@@ -59,7 +61,8 @@ std::shared_ptr<const model::Mesh> unitBox();
 std::shared_ptr<const model::Mesh> unitCylinder();
 std::shared_ptr<const model::Mesh> unitSphere();
 
-/// Adds a geometry at a world pose (primitives scaled from the unit meshes).
+/// Adds a geometry at a world pose (primitives scaled from the unit meshes); loads its mesh's
+/// texture (PNG; throws std::runtime_error naming the file otherwise).
 void addGeometry(DrawList& list, const model::Geometry& g, const Eigen::Isometry3d& pose,
                  const Eigen::Vector4f* color = nullptr);
 /// The robot's visual geometry at the configuration forward kinematics put in data.

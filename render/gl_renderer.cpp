@@ -12,49 +12,65 @@ namespace glissade::render {
 namespace {
 
 // The GL 3.3 core functions used, loaded by name.
-#define GLISSADE_GL_FUNCTIONS(X)                                                                   \
-  X(PFNGLCREATESHADERPROC, CreateShader)                                                           \
-  X(PFNGLSHADERSOURCEPROC, ShaderSource)                                                           \
-  X(PFNGLCOMPILESHADERPROC, CompileShader)                                                         \
-  X(PFNGLGETSHADERIVPROC, GetShaderiv) X(PFNGLGETSHADERINFOLOGPROC, GetShaderInfoLog) X(           \
-      PFNGLCREATEPROGRAMPROC, CreateProgram) X(PFNGLATTACHSHADERPROC,                              \
-                                               AttachShader) X(PFNGLLINKPROGRAMPROC, LinkProgram)  \
-      X(PFNGLGETPROGRAMIVPROC, GetProgramiv) X(PFNGLGETPROGRAMINFOLOGPROC, GetProgramInfoLog) X(   \
-          PFNGLDELETESHADERPROC, DeleteShader) X(PFNGLDELETEPROGRAMPROC, DeleteProgram)            \
-          X(PFNGLUSEPROGRAMPROC, UseProgram) X(PFNGLGETUNIFORMLOCATIONPROC, GetUniformLocation) X( \
-              PFNGLUNIFORMMATRIX4FVPROC, UniformMatrix4fv) X(PFNGLUNIFORM4FVPROC, Uniform4fv)      \
-              X(PFNGLUNIFORM3FVPROC, Uniform3fv) X(PFNGLUNIFORM1IPROC, Uniform1i) X(               \
-                  PFNGLGENVERTEXARRAYSPROC,                                                        \
-                  GenVertexArrays) X(PFNGLBINDVERTEXARRAYPROC,                                     \
-                                     BindVertexArray) X(PFNGLDELETEVERTEXARRAYSPROC,               \
-                                                        DeleteVertexArrays)                        \
-                  X(PFNGLGENBUFFERSPROC, GenBuffers) X(PFNGLBINDBUFFERPROC, BindBuffer) X(         \
-                      PFNGLBUFFERDATAPROC, BufferData) X(PFNGLDELETEBUFFERSPROC, DeleteBuffers)    \
-                      X(PFNGLENABLEVERTEXATTRIBARRAYPROC, EnableVertexAttribArray) X(              \
-                          PFNGLVERTEXATTRIBPOINTERPROC,                                            \
-                          VertexAttribPointer) X(PFNGLDRAWELEMENTSPROC, DrawElements)              \
-                          X(PFNGLDRAWARRAYSPROC, DrawArrays) X(PFNGLENABLEPROC, Enable) X(         \
-                              PFNGLDISABLEPROC, Disable) X(PFNGLCLEARCOLORPROC, ClearColor)        \
-                              X(PFNGLCLEARPROC, Clear) X(PFNGLVIEWPORTPROC, Viewport) X(           \
-                                  PFNGLGETINTEGERVPROC, GetIntegerv) X(PFNGLGENFRAMEBUFFERSPROC,   \
-                                                                       GenFramebuffers)            \
-                                  X(PFNGLBINDFRAMEBUFFERPROC, BindFramebuffer) X(                  \
-                                      PFNGLDELETEFRAMEBUFFERSPROC, DeleteFramebuffers)             \
-                                      X(PFNGLGENRENDERBUFFERSPROC, GenRenderbuffers) X(            \
-                                          PFNGLBINDRENDERBUFFERPROC, BindRenderbuffer)             \
-                                          X(PFNGLDELETERENDERBUFFERSPROC, DeleteRenderbuffers) X(  \
-                                              PFNGLRENDERBUFFERSTORAGEMULTISAMPLEPROC,             \
-                                              RenderbufferStorageMultisample)                      \
-                                              X(PFNGLFRAMEBUFFERRENDERBUFFERPROC,                  \
-                                                FramebufferRenderbuffer)                           \
-                                                  X(PFNGLCHECKFRAMEBUFFERSTATUSPROC,               \
-                                                    CheckFramebufferStatus)                        \
-                                                      X(PFNGLBLITFRAMEBUFFERPROC, BlitFramebuffer) \
-                                                          X(PFNGLREADPIXELSPROC, ReadPixels)       \
-                                                              X(PFNGLPIXELSTOREIPROC, PixelStorei) \
-                                                                  X(PFNGLDEPTHFUNCPROC, DepthFunc) \
-                                                                      X(PFNGLPOLYGONOFFSETPROC,    \
-                                                                        PolygonOffset)
+// clang-format off
+#define GLISSADE_GL_FUNCTIONS(X) \
+  X(PFNGLACTIVETEXTUREPROC, ActiveTexture) \
+  X(PFNGLATTACHSHADERPROC, AttachShader) \
+  X(PFNGLBINDBUFFERPROC, BindBuffer) \
+  X(PFNGLBINDFRAMEBUFFERPROC, BindFramebuffer) \
+  X(PFNGLBINDRENDERBUFFERPROC, BindRenderbuffer) \
+  X(PFNGLBINDTEXTUREPROC, BindTexture) \
+  X(PFNGLBINDVERTEXARRAYPROC, BindVertexArray) \
+  X(PFNGLBLITFRAMEBUFFERPROC, BlitFramebuffer) \
+  X(PFNGLBUFFERDATAPROC, BufferData) \
+  X(PFNGLCHECKFRAMEBUFFERSTATUSPROC, CheckFramebufferStatus) \
+  X(PFNGLCLEARPROC, Clear) \
+  X(PFNGLCLEARCOLORPROC, ClearColor) \
+  X(PFNGLCOMPILESHADERPROC, CompileShader) \
+  X(PFNGLCREATEPROGRAMPROC, CreateProgram) \
+  X(PFNGLCREATESHADERPROC, CreateShader) \
+  X(PFNGLDELETEBUFFERSPROC, DeleteBuffers) \
+  X(PFNGLDELETEFRAMEBUFFERSPROC, DeleteFramebuffers) \
+  X(PFNGLDELETEPROGRAMPROC, DeleteProgram) \
+  X(PFNGLDELETERENDERBUFFERSPROC, DeleteRenderbuffers) \
+  X(PFNGLDELETESHADERPROC, DeleteShader) \
+  X(PFNGLDELETETEXTURESPROC, DeleteTextures) \
+  X(PFNGLDELETEVERTEXARRAYSPROC, DeleteVertexArrays) \
+  X(PFNGLDEPTHFUNCPROC, DepthFunc) \
+  X(PFNGLDISABLEPROC, Disable) \
+  X(PFNGLDRAWARRAYSPROC, DrawArrays) \
+  X(PFNGLDRAWELEMENTSPROC, DrawElements) \
+  X(PFNGLENABLEPROC, Enable) \
+  X(PFNGLENABLEVERTEXATTRIBARRAYPROC, EnableVertexAttribArray) \
+  X(PFNGLFRAMEBUFFERRENDERBUFFERPROC, FramebufferRenderbuffer) \
+  X(PFNGLGENBUFFERSPROC, GenBuffers) \
+  X(PFNGLGENFRAMEBUFFERSPROC, GenFramebuffers) \
+  X(PFNGLGENRENDERBUFFERSPROC, GenRenderbuffers) \
+  X(PFNGLGENTEXTURESPROC, GenTextures) \
+  X(PFNGLGENVERTEXARRAYSPROC, GenVertexArrays) \
+  X(PFNGLGENERATEMIPMAPPROC, GenerateMipmap) \
+  X(PFNGLGETINTEGERVPROC, GetIntegerv) \
+  X(PFNGLGETPROGRAMINFOLOGPROC, GetProgramInfoLog) \
+  X(PFNGLGETPROGRAMIVPROC, GetProgramiv) \
+  X(PFNGLGETSHADERINFOLOGPROC, GetShaderInfoLog) \
+  X(PFNGLGETSHADERIVPROC, GetShaderiv) \
+  X(PFNGLGETUNIFORMLOCATIONPROC, GetUniformLocation) \
+  X(PFNGLLINKPROGRAMPROC, LinkProgram) \
+  X(PFNGLPIXELSTOREIPROC, PixelStorei) \
+  X(PFNGLPOLYGONOFFSETPROC, PolygonOffset) \
+  X(PFNGLREADPIXELSPROC, ReadPixels) \
+  X(PFNGLRENDERBUFFERSTORAGEMULTISAMPLEPROC, RenderbufferStorageMultisample) \
+  X(PFNGLSHADERSOURCEPROC, ShaderSource) \
+  X(PFNGLTEXIMAGE2DPROC, TexImage2D) \
+  X(PFNGLTEXPARAMETERIPROC, TexParameteri) \
+  X(PFNGLUNIFORM1IPROC, Uniform1i) \
+  X(PFNGLUNIFORM3FVPROC, Uniform3fv) \
+  X(PFNGLUNIFORM4FVPROC, Uniform4fv) \
+  X(PFNGLUNIFORMMATRIX4FVPROC, UniformMatrix4fv) \
+  X(PFNGLUSEPROGRAMPROC, UseProgram) \
+  X(PFNGLVERTEXATTRIBPOINTERPROC, VertexAttribPointer) \
+  X(PFNGLVIEWPORTPROC, Viewport)
+// clang-format on
 
 struct Gl {
 #define GLISSADE_DECLARE(type, name) type name = nullptr;
@@ -66,28 +82,37 @@ const char* kMeshVertex = R"(#version 330 core
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;
 layout(location = 2) in vec4 color;
+layout(location = 3) in vec2 uv;
 uniform mat4 mvp;
 uniform mat4 model;
 uniform vec4 tint;
 uniform int vertex_colors;
 out vec3 n;
 out vec4 c;
+out vec2 t;
 void main() {
   gl_Position = mvp * vec4(position, 1.0);
   n = mat3(model) * normal;  // models are rotations times positive scales: renormalised below
-  c = vertex_colors != 0 ? color : tint;
+  // Vertices the file gave no colour are marked negative: the object's colour applies.
+  c = vertex_colors != 0 && color.r >= 0.0 ? color : tint;
+  t = uv;
 }
 )";
 
 const char* kMeshFragment = R"(#version 330 core
 in vec3 n;
 in vec4 c;
+in vec2 t;
 uniform vec3 light;
+uniform int textured;
+uniform sampler2D image;
 out vec4 frag;
 void main() {
   vec3 nn = normalize(n);
   float d = abs(dot(nn, light));  // two-sided: open meshes look right from inside too
-  frag = vec4(c.rgb * (0.35 + 0.65 * d), c.a);
+  // Parts of a textured mesh without the texture have coordinates (-1, -1).
+  vec4 base = textured != 0 && t.x >= 0.0 ? texture(image, t) : c;
+  frag = vec4(base.rgb * (0.35 + 0.65 * d), base.a);
 }
 )";
 
@@ -104,7 +129,7 @@ void main() { frag = tint; }
 )";
 
 struct GpuMesh {
-  GLuint vao = 0, buffers[4] = {0, 0, 0, 0};
+  GLuint vao = 0, buffers[5] = {0, 0, 0, 0, 0};
   GLsizei count = 0;
   bool colors = false;
 };
@@ -117,6 +142,30 @@ struct GlRenderer::Impl {
   GLuint line_vao = 0, line_buffer = 0;
   std::map<const model::Mesh*, GpuMesh> meshes;
   std::vector<std::shared_ptr<const model::Mesh>> keep;  // cached meshes stay alive
+  std::map<const Image*, GLuint> textures;
+  std::vector<std::shared_ptr<const Image>> keep_images;
+
+  GLuint texture(const std::shared_ptr<const Image>& image) {
+    auto it = textures.find(image.get());
+    if (it != textures.end()) return it->second;
+    GLuint id = 0;
+    gl.GenTextures(1, &id);
+    gl.BindTexture(GL_TEXTURE_2D, id);
+    gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    // Rows from the top, and OBJ's v runs upward: uploading as is puts v = 0 at the bottom row.
+    std::vector<std::uint8_t> flipped(image->rgba.size());
+    const size_t row = static_cast<size_t>(image->width) * 4;
+    for (int y = 0; y < image->height; ++y)
+      std::copy_n(image->rgba.begin() + (image->height - 1 - y) * row, row,
+                  flipped.begin() + y * row);
+    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image->width, image->height, 0, GL_RGBA,
+                  GL_UNSIGNED_BYTE, flipped.data());
+    gl.GenerateMipmap(GL_TEXTURE_2D);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    keep_images.push_back(image);
+    return textures.emplace(image.get(), id).first->second;
+  }
 
   GLuint compile(GLenum type, const char* source) {
     const GLuint s = gl.CreateShader(type);
@@ -156,7 +205,7 @@ struct GlRenderer::Impl {
     GpuMesh g;
     gl.GenVertexArrays(1, &g.vao);
     gl.BindVertexArray(g.vao);
-    gl.GenBuffers(4, g.buffers);
+    gl.GenBuffers(5, g.buffers);
     auto attribute = [&](int index, GLuint buffer, const void* data, size_t bytes, int size) {
       gl.BindBuffer(GL_ARRAY_BUFFER, buffer);
       gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(bytes), data, GL_STATIC_DRAW);
@@ -169,6 +218,8 @@ struct GlRenderer::Impl {
       attribute(1, g.buffers[1], mesh->normals.data(), n * sizeof(Eigen::Vector3f), 3);
     g.colors = mesh->colors.size() == n && n > 0;
     if (g.colors) attribute(2, g.buffers[2], mesh->colors.data(), n * sizeof(Eigen::Vector4f), 4);
+    if (mesh->uvs.size() == n && n > 0)
+      attribute(3, g.buffers[4], mesh->uvs.data(), n * sizeof(Eigen::Vector2f), 2);
     gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.buffers[3]);
     gl.BufferData(GL_ELEMENT_ARRAY_BUFFER,
                   static_cast<GLsizeiptr>(mesh->triangles.size() * sizeof(Eigen::Vector3i)),
@@ -198,8 +249,9 @@ GlRenderer::GlRenderer(const GetProcAddress& get) : impl_(std::make_unique<Impl>
 
 GlRenderer::~GlRenderer() {
   Gl& gl = impl_->gl;
+  for (auto& [image, id] : impl_->textures) gl.DeleteTextures(1, &id);
   for (auto& [mesh, g] : impl_->meshes) {
-    gl.DeleteBuffers(4, g.buffers);
+    gl.DeleteBuffers(5, g.buffers);
     gl.DeleteVertexArrays(1, &g.vao);
   }
   gl.DeleteBuffers(1, &impl_->line_buffer);
@@ -231,6 +283,9 @@ void GlRenderer::draw(const DrawList& list, const Camera& camera, int width, int
   const GLint u_tint = gl.GetUniformLocation(im.mesh_program, "tint");
   const GLint u_vc = gl.GetUniformLocation(im.mesh_program, "vertex_colors");
   const GLint u_light = gl.GetUniformLocation(im.mesh_program, "light");
+  const GLint u_textured = gl.GetUniformLocation(im.mesh_program, "textured");
+  gl.Uniform1i(gl.GetUniformLocation(im.mesh_program, "image"), 0);
+  gl.ActiveTexture(GL_TEXTURE0);
   gl.Uniform3fv(u_light, 1, light.data());
   // Lines drawn after meshes with a small offset win depth ties on the floor.
   gl.Enable(GL_POLYGON_OFFSET_FILL);
@@ -242,6 +297,8 @@ void GlRenderer::draw(const DrawList& list, const Camera& camera, int width, int
     gl.UniformMatrix4fv(u_model, 1, GL_FALSE, d.model.data());
     gl.Uniform4fv(u_tint, 1, d.color.data());
     gl.Uniform1i(u_vc, g.colors ? 1 : 0);
+    gl.Uniform1i(u_textured, d.texture ? 1 : 0);
+    if (d.texture) gl.BindTexture(GL_TEXTURE_2D, im.texture(d.texture));
     gl.BindVertexArray(g.vao);
     gl.DrawElements(GL_TRIANGLES, g.count, GL_UNSIGNED_INT, nullptr);
   }

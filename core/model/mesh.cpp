@@ -27,7 +27,8 @@ Eigen::Vector3f Mesh::upper() const {
 
 namespace {
 
-void appendNode(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent, Mesh& out) {
+void appendNode(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent,
+                const std::filesystem::path& dir, Mesh& out) {
   const aiMatrix4x4 world = parent * node->mTransformation;
   aiMatrix3x3 normal_matrix(world);
   normal_matrix.Inverse().Transpose();
@@ -35,7 +36,7 @@ void appendNode(const aiScene* scene, const aiNode* node, const aiMatrix4x4& par
     const aiMesh* mesh = scene->mMeshes[node->mMeshes[m]];
     if (!(mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
     Eigen::Vector4f color(0.7f, 0.7f, 0.7f, 1.0f);
-    bool has_material_color = false;
+    bool has_material_color = false, textured = false;
     if (mesh->mMaterialIndex < scene->mNumMaterials) {
       const aiMaterial* material = scene->mMaterials[mesh->mMaterialIndex];
       aiColor4D c;
@@ -44,6 +45,13 @@ void appendNode(const aiScene* scene, const aiNode* node, const aiMatrix4x4& par
       if (!is_default && material->Get(AI_MATKEY_COLOR_DIFFUSE, c) == AI_SUCCESS) {
         color = Eigen::Vector4f(c.r, c.g, c.b, c.a);
         has_material_color = true;
+      }
+      aiString file;
+      if (material->GetTexture(aiTextureType_DIFFUSE, 0, &file) == AI_SUCCESS &&
+          mesh->HasTextureCoords(0)) {
+        const std::string t = (dir / file.C_Str()).lexically_normal().string();
+        if (out.texture.empty()) out.texture = t;
+        textured = t == out.texture;
       }
     }
     const int base = static_cast<int>(out.positions.size());
@@ -57,6 +65,10 @@ void appendNode(const aiScene* scene, const aiNode* node, const aiMatrix4x4& par
         n = Eigen::Vector3f(nn.x, nn.y, nn.z);
       }
       out.normals.push_back(n);
+      if (textured)
+        out.uvs.emplace_back(mesh->mTextureCoords[0][v].x, mesh->mTextureCoords[0][v].y);
+      else
+        out.uvs.emplace_back(-1, -1);
       if (mesh->HasVertexColors(0)) {
         const aiColor4D& c = mesh->mColors[0][v];
         out.colors.emplace_back(c.r, c.g, c.b, c.a);
@@ -72,7 +84,7 @@ void appendNode(const aiScene* scene, const aiNode* node, const aiMatrix4x4& par
     }
   }
   for (unsigned c = 0; c < node->mNumChildren; ++c)
-    appendNode(scene, node->mChildren[c], world, out);
+    appendNode(scene, node->mChildren[c], world, dir, out);
 }
 
 }  // namespace
@@ -91,7 +103,9 @@ std::shared_ptr<const Mesh> loadMesh(const std::string& path) {
     throw LoadError(path + ": cannot read mesh: " + importer.GetErrorString());
   auto mesh = std::make_shared<Mesh>();
   mesh->path = path;
-  appendNode(scene, scene->mRootNode, aiMatrix4x4(), *mesh);
+  appendNode(scene, scene->mRootNode, aiMatrix4x4(), std::filesystem::path(path).parent_path(),
+             *mesh);
+  if (mesh->texture.empty()) mesh->uvs.clear();
   if (mesh->triangles.empty()) throw LoadError(path + ": mesh has no triangles");
   // Vertices without any colour in the file are marked (-1): the caller's colour applies.
   bool any_color = false;

@@ -13,8 +13,13 @@ struct Mesh {
   std::vector<Eigen::Vector4f>
       colors;  ///< per-vertex RGBA from the file's materials (nvertices or empty)
   std::vector<Eigen::Vector3i> triangles;  ///< vertex indices (ntriangles)
-  std::string path;                        ///< resolved file it came from
-  Eigen::Vector3f lower() const;           ///< bounding box corner
+  /// Diffuse texture: the image file (resolved; empty if none) and per-vertex coordinates
+  /// (empty if no texture; (-1, -1) on vertices of parts without it). One texture per file: the
+  /// first a material names.
+  std::string texture;
+  std::vector<Eigen::Vector2f> uvs;
+  std::string path;               ///< resolved file it came from
+  Eigen::Vector3f lower() const;  ///< bounding box corner
   Eigen::Vector3f upper() const;
 };
 
