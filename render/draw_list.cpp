@@ -285,11 +285,8 @@ void addWalkOverlays(DrawList& list, const model::RobotModel& m, const walk::Wal
   }
   const Eigen::Vector2d sole = m.feet[model::kLeft].sole_size;
   auto rectangle = [&](const walk::Footprint& f) {
-    const Eigen::Rotation2Dd r(f.yaw);
     std::vector<Eigen::Vector3f> pts;
-    for (const auto& c : {Eigen::Vector2d(-0.5, -0.5), Eigen::Vector2d(0.5, -0.5),
-                          Eigen::Vector2d(0.5, 0.5), Eigen::Vector2d(-0.5, 0.5)})
-      pts.push_back(floor(Eigen::Vector2d(f.x, f.y) + r * c.cwiseProduct(sole)));
+    for (const Eigen::Vector2d& c : f.corners(sole)) pts.push_back(floor(c));
     return pts;
   };
   if (on.footprints) {

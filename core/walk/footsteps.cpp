@@ -13,6 +13,23 @@ Eigen::Isometry3d Footprint::pose() const {
   return m;
 }
 
+std::array<Eigen::Vector2d, 4> Footprint::corners(const Eigen::Vector2d& sole) const {
+  const Eigen::Rotation2Dd r(yaw);
+  const Eigen::Vector2d c(x, y), h = 0.5 * sole;
+  return {c + r * Eigen::Vector2d(-h.x(), -h.y()), c + r * Eigen::Vector2d(h.x(), -h.y()),
+          c + r * Eigen::Vector2d(h.x(), h.y()), c + r * Eigen::Vector2d(-h.x(), h.y())};
+}
+
+Footprint Footprint::fromSole(const Eigen::Isometry3d& sole, model::Side side, double s) {
+  Footprint p;
+  p.side = side;
+  p.x = sole.translation().x();
+  p.y = sole.translation().y();
+  p.yaw = std::atan2(sole.linear()(1, 0), sole.linear()(0, 0));
+  p.s = s;
+  return p;
+}
+
 namespace {
 
 // Separating-axis test of two rectangles of half-size h, the second grown by `gap`.
@@ -54,15 +71,8 @@ std::array<Footprint, 2> footprintsAt(const model::RobotModel& m, const planning
   model::RobotData d(m);
   model::forwardKinematics(m, d, path.at(m, s));
   std::array<Footprint, 2> out;
-  for (int side : {model::kLeft, model::kRight}) {
-    const Eigen::Isometry3d& f = d.oMf[m.feet[side].frame];
-    Footprint& p = out[side];
-    p.side = static_cast<model::Side>(side);
-    p.x = f.translation().x();
-    p.y = f.translation().y();
-    p.yaw = std::atan2(f.linear()(1, 0), f.linear()(0, 0));
-    p.s = s;
-  }
+  for (int side : {model::kLeft, model::kRight})
+    out[side] = Footprint::fromSole(d.oMf[m.feet[side].frame], static_cast<model::Side>(side), s);
   return out;
 }
 
@@ -81,23 +91,19 @@ double farthestAllowed(const model::RobotModel& m, const planning::SlidingPath& 
            std::hypot(f.x - start.x, f.y - start.y) <= lim.max_stride + kRound &&
            std::abs(std::remainder(f.yaw - start.yaw, 2 * M_PI)) <= lim.max_turn + kRound;
   };
-  double good = from;
-  for (size_t i = 0; i < path.size(); ++i) {
+  // The first parameter that is not allowed: one of the path's own, or `to`.
+  double good = from, bad = to;
+  bool blocked = false;
+  for (size_t i = 0; i < path.size() && !blocked; ++i) {
     const double s = path.s[i];
     if (s <= from) continue;
     if (s >= to) break;
-    if (!ok(s)) {
-      double bad = s;
-      for (int k = 0; k < 40; ++k) {  // to 1e-12 of a segment: strides add up exactly
-        const double mid = 0.5 * (good + bad);
-        (ok(mid) ? good : bad) = mid;
-      }
-      return good;
-    }
-    good = s;
+    if (ok(s))
+      good = s;
+    else
+      bad = s, blocked = true;
   }
-  if (ok(to)) return to;
-  double bad = to;
+  if (!blocked && ok(to)) return to;
   for (int k = 0; k < 40; ++k) {  // to 1e-12 of a segment: strides add up exactly
     const double mid = 0.5 * (good + bad);
     (ok(mid) ? good : bad) = mid;

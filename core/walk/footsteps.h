@@ -1,5 +1,6 @@
 #pragma once
 #include <Eigen/Geometry>
+#include <array>
 #include <limits>
 #include <vector>
 
@@ -14,6 +15,10 @@ struct Footprint {
   double x = 0, y = 0, yaw = 0;
   double s = 0;
   Eigen::Isometry3d pose() const;  ///< sole frame in the world (on z = 0, flat)
+  /// Corners of a sole rectangle (length, width) at this footprint, counter-clockwise.
+  std::array<Eigen::Vector2d, 4> corners(const Eigen::Vector2d& sole) const;
+  /// The footprint of a sole frame (its position on the floor and its yaw).
+  static Footprint fromSole(const Eigen::Isometry3d& sole, model::Side side, double s = 0);
 };
 
 /// Where the next right foot may land relative to the left one (HRP-2's sliding-path animator,

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/model/kinematics.h"
 #include "core/model/lie.h"
@@ -60,12 +61,7 @@ std::vector<Eigen::Vector2d> supportPolygon(const WalkSample& s, const Eigen::Ve
     if ((side == model::kLeft && s.support == Support::kRight) ||
         (side == model::kRight && s.support == Support::kLeft))
       continue;
-    const Footprint& f = s.feet[side];
-    const Eigen::Rotation2Dd r(f.yaw);
-    for (double sx : {-0.5, 0.5})
-      for (double sy : {-0.5, 0.5})
-        pts.push_back(Eigen::Vector2d(f.x, f.y) +
-                      r * Eigen::Vector2d(sx * sole.x(), sy * sole.y()));
+    for (const Eigen::Vector2d& c : s.feet[side].corners(sole)) pts.push_back(c);
   }
   // Andrew's monotone chain.
   std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) {
@@ -104,6 +100,16 @@ double polygonMargin(const std::vector<Eigen::Vector2d>& hull, const Eigen::Vect
     outside = std::min(outside, (a + t * e - p).norm());
   }
   return out ? -outside : inside;
+}
+
+std::pair<double, size_t> minZmpMargin(const model::RobotModel& m, const WalkTrajectory& traj) {
+  const Eigen::Vector2d sole = m.feet[model::kLeft].sole_size;
+  std::pair<double, size_t> worst{std::numeric_limits<double>::infinity(), 0};
+  for (size_t k = 0; k < traj.samples.size(); ++k) {
+    const WalkSample& w = traj.samples[k];
+    worst = std::min(worst, {polygonMargin(supportPolygon(w, sole), w.zmp), k});
+  }
+  return worst;
 }
 
 }  // namespace glissade::walk

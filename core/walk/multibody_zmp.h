@@ -22,4 +22,8 @@ std::vector<Eigen::Vector2d> supportPolygon(const WalkSample& s, const Eigen::Ve
 /// Signed distance from p to the polygon's boundary: positive inside.
 double polygonMargin(const std::vector<Eigen::Vector2d>& hull, const Eigen::Vector2d& p);
 
+/// The smallest support-polygon margin of the samples' multibody ZMP (their `zmp`), and its
+/// sample.
+std::pair<double, size_t> minZmpMargin(const model::RobotModel& m, const WalkTrajectory& traj);
+
 }  // namespace glissade::walk

@@ -23,15 +23,6 @@ bool supports(Support s, int side) {
   return s == Support::kDouble || (side == model::kLeft) == (s == Support::kLeft);
 }
 
-Footprint footprint(const Eigen::Isometry3d& sole, int side) {
-  Footprint f;
-  f.side = static_cast<model::Side>(side);
-  f.x = sole.translation().x();
-  f.y = sole.translation().y();
-  f.yaw = std::atan2(sole.linear()(1, 0), sole.linear()(0, 0));
-  return f;
-}
-
 // Angle between a frame's z axis and the vertical.
 double tilt(const Eigen::Isometry3d& frame) {
   const Eigen::Vector3d z = frame.linear().col(2);
@@ -137,7 +128,8 @@ WalkCheck checkWalk(const scene::Scene& sc, const collision::CollisionModel& cm,
     WalkSample s;
     s.support = samples[k].support;
     for (int side : {model::kLeft, model::kRight})
-      s.feet[side] = footprint(rd.oMf[m.feet[side].frame], side);
+      s.feet[side] =
+          Footprint::fromSole(rd.oMf[m.feet[side].frame], static_cast<model::Side>(side));
     const double margin = polygonMargin(supportPolygon(s, m.feet[model::kLeft].sole_size), zmp[k]);
     res.min_zmp_margin = std::min(res.min_zmp_margin, margin);
     if (margin < 0)

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "core/constraints/projector.h"
 #include "core/io/format.h"
@@ -368,12 +367,8 @@ PieceResult animatePiece(const model::RobotModelPtr& mp, const planning::Sliding
     qs.reserve(n);
     for (const auto& w : traj.samples) qs.push_back(w.q);
     const std::vector<Eigen::Vector2d> mb = multibodyZmp(m, qs, traj.dt);
-    std::pair<double, size_t> worst{std::numeric_limits<double>::infinity(), 0};
-    for (size_t k = 0; k < n; ++k) {
-      WalkSample& w = traj.samples[k];
-      w.zmp = mb[k];
-      worst = std::min(worst, {polygonMargin(supportPolygon(w, m.feet[0].sole_size), mb[k]), k});
-    }
+    for (size_t k = 0; k < n; ++k) traj.samples[k].zmp = mb[k];
+    const std::pair<double, size_t> worst = minZmpMargin(m, traj);
     if (worst.first >= o.zmp_correction_below) break;
     if (pass == corrections) {
       if (worst.first >= 0) break;

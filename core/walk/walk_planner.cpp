@@ -1,21 +1,10 @@
 #include "core/walk/walk_planner.h"
 
 #include <chrono>
-#include <limits>
 
 #include "core/walk/multibody_zmp.h"
 
 namespace glissade::walk {
-
-std::pair<double, size_t> minZmpMargin(const model::RobotModel& m, const WalkTrajectory& traj) {
-  const Eigen::Vector2d sole = m.feet[model::kLeft].sole_size;
-  std::pair<double, size_t> worst{std::numeric_limits<double>::infinity(), 0};
-  for (size_t k = 0; k < traj.samples.size(); ++k) {
-    const WalkSample& w = traj.samples[k];
-    worst = std::min(worst, {polygonMargin(supportPolygon(w, sole), w.zmp), k});
-  }
-  return worst;
-}
 
 WalkPlan planWalk(const collision::CollisionModel& cm, const planning::SlidingPath& path,
                   const Eigen::VectorXd& start, const scene::WalkParameters& wp,

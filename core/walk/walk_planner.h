@@ -30,7 +30,4 @@ WalkPlan planWalk(const collision::CollisionModel& cm, const planning::SlidingPa
                   const Eigen::VectorXd& start, const scene::WalkParameters& wp,
                   const WalkPlanOptions& options, const planning::Termination& stop);
 
-/// The smallest support-polygon margin of the samples' multibody ZMP, and its sample.
-std::pair<double, size_t> minZmpMargin(const model::RobotModel& m, const WalkTrajectory& traj);
-
 }  // namespace glissade::walk
