@@ -111,6 +111,7 @@ SlidingResult planSliding(const scene::Scene& sc, const collision::CollisionMode
   const model::RobotModel& m = cm.robot();
   SlidingResult res;
   res.start = sc.start_configuration;
+  if (Progress* p = stop.progress()) p->stage = 1;
   ManifoldOptions mo = options.manifold;
   mo.margin = sc.planner.margin;
   mo.obstacle_margin = sc.planner.clearance;
@@ -167,7 +168,10 @@ SlidingResult planSliding(const scene::Scene& sc, const collision::CollisionMode
   rrt->setNearestNeighbors<ompl::NearestNeighborsLinear>();
   rrt->setProblemDefinition(pdef);
   rrt->setup();
-  const ob::PlannerStatus ps = rrt->solve(ob::PlannerTerminationCondition([&] { return stop(); }));
+  const ob::PlannerStatus ps = rrt->solve(ob::PlannerTerminationCondition([&] {
+    if (Progress* p = stop.progress()) p->samples = mf.stats().samples;
+    return stop();
+  }));
   res.stats.rrt_seconds = since(t0);
   ob::PlannerData data(si);
   rrt->getPlannerData(data);

@@ -49,7 +49,7 @@ std::map<std::string, double> readColumns(const YamlReader& r, const YAML::Node&
 }
 
 // Objects from an environment URDF: every link's shapes at the link pose for the given joints.
-void addUrdfObjects(const std::string& file, const ObjectSpec& spec, Scene& s) {
+void addUrdfObjects(const std::string& file, const ObjectSpec& spec, int index, Scene& s) {
   const model::ResourceLocator locator(fs::path(file).parent_path().string());
   const model::RobotModel env = model::loadUrdf(file, locator, /*free_flyer=*/false);
   Eigen::VectorXd q = model::neutral(env);
@@ -66,7 +66,8 @@ void addUrdfObjects(const std::string& file, const ObjectSpec& spec, Scene& s) {
     const Eigen::Isometry3d pose = spec.pose * d.oMl[l];
     const std::string name = spec.name + "/" + env.links[l].name;
     for (const auto& g : env.links[l].collisions) s.obstacles.push_back({name, g, pose * g.origin});
-    for (const auto& g : env.links[l].visuals) s.visuals.push_back({name, g, pose * g.origin});
+    for (const auto& g : env.links[l].visuals)
+      s.visuals.push_back({name, g, pose * g.origin, index});
   }
 }
 
@@ -87,27 +88,65 @@ Eigen::VectorXd configurationFromColumns(const model::RobotModel& robot,
   return q;
 }
 
+std::string sceneRelative(const Scene& s, const std::string& p) {
+  const fs::path dir = fs::path(s.path).parent_path();
+  return fs::path(p).is_absolute() ? p : (dir / p).lexically_normal().string();
+}
+
+void rebuildEnvironment(Scene& s) {
+  s.visuals.clear();
+  s.obstacles.clear();
+  const model::ResourceLocator locator(fs::path(s.path).parent_path().string());
+  for (size_t i = 0; i < s.objects.size(); ++i) {
+    ObjectSpec& spec = s.objects[i];
+    const int index = static_cast<int>(i);
+    const std::string what =
+        s.path + ": environment[" + std::to_string(i) + "] '" + spec.name + "': ";
+    if (!spec.urdf.empty()) {
+      try {
+        addUrdfObjects(sceneRelative(s, spec.urdf), spec, index, s);
+      } catch (const LoadError& e) {
+        throw glissade::LoadError(what + e.what());
+      }
+      continue;
+    }
+    Geometry& g = spec.geometry;
+    if (g.shape == Geometry::Shape::Mesh && !g.mesh) {
+      try {
+        g.mesh = model::loadMeshCached(locator.resolve(g.uri));
+      } catch (const LoadError& e) {
+        throw glissade::LoadError(what + "mesh " + e.what());
+      }
+    }
+    s.obstacles.push_back({spec.name, g, spec.pose});
+    s.visuals.push_back({spec.name, g, spec.pose, index});
+  }
+}
+
+void updateStart(Scene& s) {
+  if (s.start.kind == Goal::Kind::kConfiguration)
+    s.start_configuration = s.start.configuration;
+  else
+    s.start_configuration =
+        s.robot->halfSittingAt(s.start.base.x, s.start.base.y, s.start.base.yaw);
+}
+
 Scene loadScene(const std::string& path) {
   const YamlReader r(path);
   const YAML::Node& y = r.root();
   r.onlyKeys(y, "", {"name", "robot", "environment", "start", "goal", "planner", "walk"});
   Scene s;
   s.path = path;
-  const fs::path dir = fs::path(path).parent_path();
-  auto rel = [&](const std::string& p) {
-    return fs::path(p).is_absolute() ? p : (dir / p).lexically_normal().string();
-  };
   s.name = r.optional(y, "name") ? r.string(y, "name") : fs::path(path).stem().string();
   s.robot_profile = r.string(y, "robot");
   try {
-    s.robot = model::loadRobot(rel(s.robot_profile));
+    s.robot = model::loadRobot(sceneRelative(s, s.robot_profile));
   } catch (const LoadError& e) {
     throw glissade::LoadError(path + ": robot '" + s.robot_profile + "': " + e.what());
   }
 
   if (auto env = r.optional(y, "environment")) {
     if (!env.IsSequence()) r.fail(env, "environment", "a list of objects");
-    const model::ResourceLocator locator(dir.string());
     for (size_t i = 0; i < env.size(); ++i) {
       const YAML::Node o = env[i];
       const std::string key = "environment[" + std::to_string(i) + "]";
@@ -117,19 +156,11 @@ Scene loadScene(const std::string& path) {
       ObjectSpec spec;
       spec.name = r.optional(o, "name") ? r.string(o, "name") : "object" + std::to_string(i);
       spec.pose = readPose(r, o, "pose");
+      Geometry& g = spec.geometry;
       if (r.optional(o, "urdf")) {
         spec.urdf = r.string(o, "urdf");
         if (r.optional(o, "joints")) spec.joints = readColumns(r, o, "joints");
-        try {
-          addUrdfObjects(rel(spec.urdf), spec, s);
-        } catch (const LoadError& e) {
-          throw glissade::LoadError(path + ": " + key + " '" + spec.name + "': " + e.what());
-        }
-        s.objects.push_back(spec);
-        continue;
-      }
-      Geometry& g = spec.geometry;
-      if (r.optional(o, "box")) {
+      } else if (r.optional(o, "box")) {
         g.shape = Geometry::Shape::Box;
         g.size = r.vector(o, "box", 3);
       } else if (auto c = r.optional(o, "cylinder")) {
@@ -142,23 +173,17 @@ Scene loadScene(const std::string& path) {
         g.shape = Geometry::Shape::Mesh;
         g.uri = r.string(o, "mesh");
         if (r.optional(o, "scale")) g.scale = r.vector(o, "scale", 3);
-        try {
-          g.mesh = model::loadMeshCached(locator.resolve(g.uri));
-        } catch (const LoadError& e) {
-          throw glissade::LoadError(path + ": " + key + " '" + spec.name + "': mesh " + e.what());
-        }
       } else {
         r.fail(o, key, "one of urdf, box, cylinder, sphere or mesh");
       }
-      if (g.shape != Geometry::Shape::Mesh &&
+      if (spec.urdf.empty() && g.shape != Geometry::Shape::Mesh &&
           g.size.head(g.shape == Geometry::Shape::Box ? 3 : 1).minCoeff() <= 0)
         r.fail(o, key, "positive dimensions");
       if (r.optional(o, "color")) g.color = r.vector(o, "color", 4).cast<float>();
-      s.obstacles.push_back({spec.name, g, spec.pose});
-      s.visuals.push_back({spec.name, g, spec.pose});
       s.objects.push_back(spec);
     }
   }
+  rebuildEnvironment(s);
 
   const YAML::Node start = r.required(y, "start");
   r.onlyKeys(start, "start", {"base", "configuration"});
@@ -170,8 +195,7 @@ Scene loadScene(const std::string& path) {
   } else {
     s.start.kind = Goal::Kind::kBase;
     s.start.base = readBase(r, start);
-    s.start_configuration =
-        s.robot->halfSittingAt(s.start.base.x, s.start.base.y, s.start.base.yaw);
+    updateStart(s);
   }
 
   const YAML::Node goal = r.required(y, "goal");

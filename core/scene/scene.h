@@ -15,6 +15,7 @@ struct VisualItem {
   std::string name;
   model::Geometry geometry;  ///< origin already folded into pose
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  int object = -1;  ///< index in Scene::objects it comes from
 };
 
 /// One entry of the scene's environment list, as written (kept so scenes can be saved).
@@ -81,6 +82,16 @@ struct Scene {
 /// Loads a scene file (see README, "Scenes"). Throws LoadError naming the file, the key and
 /// what was expected.
 Scene loadScene(const std::string& path);
+
+/// Rebuilds visuals and obstacles from the objects (after an edit), loading meshes and URDFs
+/// not loaded yet. Throws LoadError naming the scene file and the object.
+void rebuildEnvironment(Scene& s);
+
+/// Sets start_configuration from start (half-sitting at a base pose, or the configuration).
+void updateStart(Scene& s);
+
+/// A path as written in the scene (relative to its folder) made usable from here.
+std::string sceneRelative(const Scene& s, const std::string& p);
 
 /// A full configuration from a map of column names (root_x.. and joint names) over half-sitting.
 Eigen::VectorXd configurationFromColumns(const model::RobotModel& robot,

@@ -37,6 +37,8 @@ struct Recursion {
     // for more measurements, not fewer.
     collision::Contact closest = out.min_clearance;
     auto certify = [&](const WalkTrajectory& t, size_t begin, size_t end, std::string& why) {
+      if (planning::Progress* p = stop.progress())
+        p->samples = static_cast<long>(out.trajectory.samples.size() + end);
       if (stop()) {  // the recursion reports it
         why = "stopped";
         return static_cast<long>(end) - 1;
@@ -78,6 +80,7 @@ struct Recursion {
     const double shorter = std::max(0.5 * scale, o.min_step_scale);
     if (!can_cut) return run(a, b, q, shorter);
     ++out.cuts;
+    if (planning::Progress* p = stop.progress()) p->cuts = out.cuts;
     const double mid = 0.5 * (a + b);
     if (!run(a, mid, q, where <= mid ? shorter : scale)) return false;
     return run(mid, b, out.trajectory.samples.back().q, where >= mid ? shorter : scale);

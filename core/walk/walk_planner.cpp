@@ -10,6 +10,10 @@ WalkPlan planWalk(const collision::CollisionModel& cm, const planning::SlidingPa
                   const Eigen::VectorXd& start, const scene::WalkParameters& wp,
                   const WalkPlanOptions& o, const planning::Termination& stop) {
   const auto t0 = std::chrono::steady_clock::now();
+  if (planning::Progress* pr = stop.progress()) {
+    pr->stage = 2;
+    pr->samples = 0;
+  }
   WalkResult r = animateSlidingPath(cm, path, start, wp, o.algorithm, stop);
   WalkPlan p;
   p.ok = r.ok;

@@ -1,4 +1,5 @@
 #include "core/scene/scene.h"
+#include "core/scene/scene_writer.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -124,6 +125,66 @@ TEST(Scene, MissingRobotProfileIsNamed) {
   } catch (const LoadError& e) {
     EXPECT_THAT(e.what(), HasSubstr("nothere.yaml"));
   }
+}
+
+}  // namespace
+}  // namespace glissade::scene
+
+namespace glissade::scene {
+namespace {
+
+// Everything the planner uses, compared to 1e-12.
+void expectSameScene(const Scene& a, const Scene& b) {
+  ASSERT_EQ(a.obstacles.size(), b.obstacles.size());
+  for (size_t i = 0; i < a.obstacles.size(); ++i) {
+    EXPECT_EQ(a.obstacles[i].name, b.obstacles[i].name);
+    EXPECT_TRUE(a.obstacles[i].pose.isApprox(b.obstacles[i].pose, 1e-12)) << a.obstacles[i].name;
+    EXPECT_TRUE(a.obstacles[i].geometry.size.isApprox(b.obstacles[i].geometry.size));
+  }
+  ASSERT_EQ(a.visuals.size(), b.visuals.size());
+  for (size_t i = 0; i < a.visuals.size(); ++i) {
+    EXPECT_EQ(a.visuals[i].object, b.visuals[i].object);
+    EXPECT_EQ(a.visuals[i].geometry.color, b.visuals[i].geometry.color);
+  }
+  EXPECT_TRUE(a.start_configuration.isApprox(b.start_configuration, 1e-12));
+  EXPECT_EQ(static_cast<int>(a.goal.kind), static_cast<int>(b.goal.kind));
+  EXPECT_TRUE(a.goal.position.isApprox(b.goal.position));
+  EXPECT_EQ(a.goal.base.yaw, b.goal.base.yaw);
+  EXPECT_EQ(a.planner.seed, b.planner.seed);
+  EXPECT_EQ(a.planner.clearance, b.planner.clearance);
+  EXPECT_EQ(a.planner.bounds_hi, b.planner.bounds_hi);
+  EXPECT_EQ(a.planner.yaw_lo, b.planner.yaw_lo);
+  EXPECT_EQ(a.walk.single_support, b.walk.single_support);
+}
+
+TEST_P(ShippedScene, SavesAndReloadsElsewhereUnchanged) {
+  const Scene s = loadScene(test::sourcePath(std::string("scenes/") + GetParam() + ".yaml"));
+  const std::string file = test::tempDir("save") + "/sub/" + GetParam() + ".yaml";
+  std::filesystem::create_directories(std::filesystem::path(file).parent_path());
+  saveScene(s, file);
+  const Scene t = loadScene(file);  // paths were rewritten for the new folder
+  expectSameScene(s, t);
+  EXPECT_EQ(sceneYaml(t, file), sceneYaml(s, file));  // a second save changes nothing
+}
+
+TEST(SceneEdit, MovedAndAddedObjectsRebuildTheEnvironment) {
+  Scene s = loadScene(test::sourcePath("scenes/cluttered.yaml"));
+  const size_t n = s.obstacles.size();
+  ObjectSpec box;
+  box.name = "added";
+  box.geometry.shape = model::Geometry::Shape::Box;
+  box.geometry.size = Eigen::Vector3d(0.2, 0.3, 0.4);
+  box.pose.translation() = Eigen::Vector3d(1, 2, 0.2);
+  box.pose.linear() = Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  s.objects.push_back(box);
+  s.objects[0].pose.translation().x() += 0.5;
+  rebuildEnvironment(s);
+  ASSERT_EQ(s.obstacles.size(), n + 1);
+  EXPECT_EQ(s.visuals.back().object, static_cast<int>(s.objects.size()) - 1);
+  EXPECT_TRUE(s.obstacles.back().pose.isApprox(box.pose));
+  const std::string file = test::tempDir("edit") + "/edited.yaml";
+  saveScene(s, file);
+  expectSameScene(s, loadScene(file));
 }
 
 }  // namespace
