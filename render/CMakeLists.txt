@@ -1,7 +1,8 @@
 # render/: draw lists (plain C++), PNG files and the OpenGL 3.3 renderer; no Qt.
 # glissade_offscreen adds the OSMesa context for the headless commands.
 find_package(PNG REQUIRED)
-add_library(glissade_render camera.cpp draw_list.cpp gl_renderer.cpp png_file.cpp)
+add_library(glissade_render camera.cpp draw_list.cpp gizmo.cpp gl_renderer.cpp picking.cpp
+  png_file.cpp scene_draw.cpp)
 target_include_directories(glissade_render PUBLIC ${GLISSADE_SOURCE_DIR})
 target_link_libraries(glissade_render PUBLIC glissade_walk Eigen3::Eigen PRIVATE PNG::PNG
   glissade_warnings)

@@ -37,6 +37,52 @@ Eigen::Vector3d Camera::project(const Eigen::Vector3d& p, int width, int height)
           -(view() * p.homogeneous()).z()};
 }
 
+Ray rayThrough(const Camera& c, double px, double py, int width, int height) {
+  const double t = std::tan(0.5 * c.fov_y * M_PI / 180);
+  const double aspect = static_cast<double>(width) / height;
+  const Eigen::Vector3d d_cam((2 * px / width - 1) * t * aspect, (1 - 2 * py / height) * t, -1);
+  const Eigen::Matrix3d world_from_cam = c.view().block<3, 3>(0, 0).transpose();
+  return {c.eye, (world_from_cam * d_cam).normalized()};
+}
+
+bool hitPlane(const Ray& r, double z, Eigen::Vector3d& point) {
+  if (std::abs(r.direction.z()) < 1e-9) return false;
+  const double s = (z - r.origin.z()) / r.direction.z();
+  if (s <= 0) return false;
+  point = r.origin + s * r.direction;
+  return true;
+}
+
+void orbit(Camera& c, double yaw, double pitch) {
+  const Eigen::Vector3d d = c.eye - c.target;
+  const double dist = d.norm();
+  const double limit = 0.5 * M_PI - 0.01;
+  const double elevation =
+      std::clamp(std::asin(std::clamp(d.z() / dist, -1.0, 1.0)) + pitch, -limit, limit);
+  const double azimuth = std::atan2(d.y(), d.x()) + yaw;
+  c.eye = c.target + dist * Eigen::Vector3d(std::cos(elevation) * std::cos(azimuth),
+                                            std::cos(elevation) * std::sin(azimuth),
+                                            std::sin(elevation));
+  c.up = Eigen::Vector3d::UnitZ();
+}
+
+void pan(Camera& c, double dx, double dy, int height) {
+  const double dist = (c.eye - c.target).norm();
+  const double per_pixel = 2 * dist * std::tan(0.5 * c.fov_y * M_PI / 180) / height;
+  const Eigen::Matrix3d world_from_cam = c.view().block<3, 3>(0, 0).transpose();
+  const Eigen::Vector3d shift = world_from_cam * Eigen::Vector3d(-dx, dy, 0) * per_pixel;
+  c.eye += shift;
+  c.target += shift;
+}
+
+void zoom(Camera& c, double factor) {
+  const Eigen::Vector3d d = c.eye - c.target;
+  const double dist = std::clamp(d.norm() * factor, 0.2, 200.0);
+  c.eye = c.target + dist * d.normalized();
+  c.near = std::max(0.01, 0.02 * dist);
+  c.far = std::max(c.far, 4 * dist);
+}
+
 namespace {
 
 // Frames the box's bounding sphere from direction dir (unit, from the target to the eye).

@@ -19,6 +19,23 @@ struct Camera {
   Eigen::Vector3d project(const Eigen::Vector3d& p, int width, int height) const;
 };
 
+/// A ray from the eye through a pixel (x right, y down), direction unit.
+struct Ray {
+  Eigen::Vector3d origin, direction;
+};
+Ray rayThrough(const Camera& c, double px, double py, int width, int height);
+/// Where the ray meets the horizontal plane at height z, if it does in front of the eye.
+bool hitPlane(const Ray& r, double z, Eigen::Vector3d& point);
+
+/// Turns the eye about the target: yaw about world z, pitch up or down (kept short of the
+/// poles, z up afterwards). Radians.
+void orbit(Camera& c, double yaw, double pitch);
+/// Moves eye and target across the view by a drag of (dx, dy) pixels in a view `height` tall,
+/// so the point under the cursor at the target's depth stays under it.
+void pan(Camera& c, double dx, double dy, int height);
+/// Moves the eye toward the target (factor < 1) or away (> 1).
+void zoom(Camera& c, double factor);
+
 /// A camera from above and to the side that frames the box (the whole scene) at this aspect.
 Camera frameBox(const Eigen::AlignedBox3d& box, double aspect);
 

@@ -162,12 +162,18 @@ void addGeometry(DrawList& list, const model::Geometry& g, const Eigen::Isometry
 
 void addRobot(DrawList& list, const model::RobotModel& m, const model::RobotData& data,
               const Eigen::Vector4f* color) {
+  const size_t before = list.meshes.size();
   for (size_t l = 0; l < m.links.size(); ++l)
     for (const auto& g : m.links[l].visuals) addGeometry(list, g, data.oMl[l] * g.origin, color);
+  for (size_t i = before; i < list.meshes.size(); ++i) list.meshes[i].pick = kPickRobot;
 }
 
 void addEnvironment(DrawList& list, const scene::Scene& scene) {
-  for (const auto& v : scene.visuals) addGeometry(list, v.geometry, v.pose);
+  for (const auto& v : scene.visuals) {
+    const size_t before = list.meshes.size();
+    addGeometry(list, v.geometry, v.pose);
+    for (size_t i = before; i < list.meshes.size(); ++i) list.meshes[i].pick = v.object;
+  }
 }
 
 void addFloorGrid(DrawList& list, const Eigen::AlignedBox3d& area, double step) {
@@ -212,6 +218,7 @@ void addGoal(DrawList& list, const scene::Scene& scene) {
   const scene::Goal& g = scene.goal;
   if (g.kind == scene::Goal::Kind::kHand) {
     addBall(list, g.position, 0.025, colors::kGoal);
+    list.meshes.back().pick = kPickHandTarget;
     return;
   }
   double x = g.base.x, y = g.base.y, yaw = g.base.yaw;

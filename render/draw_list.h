@@ -13,18 +13,23 @@
 
 namespace glissade::render {
 
+/// Pick tags of meshes that are not scene objects.
+constexpr int kPickNone = -1, kPickRobot = -2, kPickHandTarget = -3;
+
 /// A triangle mesh drawn with one colour unless the mesh has per-vertex colours.
 struct DrawMesh {
   std::shared_ptr<const model::Mesh> mesh;
   Eigen::Matrix4f model = Eigen::Matrix4f::Identity();  ///< mesh frame (scale included) to world
   Eigen::Vector4f color = Eigen::Vector4f(0.7f, 0.7f, 0.7f, 1.f);
   std::shared_ptr<const Image> texture;  ///< the mesh's texture image, if it has one
+  int pick = kPickNone;  ///< what a click on it selects: an object index (>= 0) or a kPick tag
 };
 
 /// Line segments (pairs of points), drawn unlit.
 struct DrawLines {
   std::vector<Eigen::Vector3f> points;
   Eigen::Vector4f color = Eigen::Vector4f::Ones();
+  bool on_top = false;  ///< drawn over everything (editing handles)
 };
 
 /// What one frame shows; plain data, built without any GL (unit-tested), drawn by GlRenderer.

@@ -318,7 +318,9 @@ void GlRenderer::draw(const DrawList& list, const Camera& camera, int width, int
                   static_cast<GLsizeiptr>(l.points.size() * sizeof(Eigen::Vector3f)),
                   l.points.data(), GL_STREAM_DRAW);
     gl.Uniform4fv(l_tint, 1, l.color.data());
+    if (l.on_top) gl.Disable(GL_DEPTH_TEST);
     gl.DrawArrays(GL_LINES, 0, static_cast<GLsizei>(l.points.size()));
+    if (l.on_top) gl.Enable(GL_DEPTH_TEST);
   }
   gl.BindVertexArray(0);
   gl.UseProgram(0);

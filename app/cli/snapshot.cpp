@@ -1,25 +1,8 @@
 #include "app/cli/snapshot.h"
 
-#include "core/model/kinematics.h"
 #include "render/png_file.h"
 
 namespace glissade::cli {
-
-render::DrawList sceneDrawList(const scene::Scene& s, const Eigen::VectorXd& q,
-                               const SnapshotContent& c, const render::Overlays& on,
-                               Eigen::AlignedBox3d* scene_box) {
-  render::DrawList list;
-  render::addEnvironment(list, s);
-  model::RobotData d(*s.robot);
-  model::forwardKinematics(*s.robot, d, q);
-  render::addRobot(list, *s.robot, d);
-  if (scene_box) *scene_box = list.bounds;
-  render::addFloorGrid(list, list.bounds);
-  if (on.goal) render::addGoal(list, s);
-  if (c.path) render::addSlidingPath(list, *s.robot, *c.path, on);
-  if (c.walk) render::addWalkOverlays(list, *s.robot, *c.walk, c.t, on);
-  return list;
-}
 
 OffscreenView::OffscreenView() : renderer_(context_.procAddress()) {}
 
@@ -30,10 +13,10 @@ std::vector<std::uint8_t> OffscreenView::image(const render::DrawList& list,
   return renderer_.image(list, camera, width, height);
 }
 
-void writeSnapshot(const scene::Scene& s, const Eigen::VectorXd& q, const SnapshotContent& c,
+void writeSnapshot(const scene::Scene& s, const Eigen::VectorXd& q, const render::SceneContent& c,
                    const SnapshotOptions& o, const std::string& png) {
   Eigen::AlignedBox3d box;
-  const render::DrawList list = sceneDrawList(s, q, c, o.overlays, &box);
+  const render::DrawList list = render::sceneDrawList(s, q, c, o.overlays, &box);
   const render::Camera camera =
       o.camera ? *o.camera
                : render::namedView(o.view, box, static_cast<double>(o.width) / o.height);

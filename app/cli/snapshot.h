@@ -9,6 +9,7 @@
 #include "render/draw_list.h"
 #include "render/gl_renderer.h"
 #include "render/osmesa_context.h"
+#include "render/scene_draw.h"
 
 namespace glissade::cli {
 
@@ -18,19 +19,6 @@ struct SnapshotOptions {
   std::string view = "default";
   render::Overlays overlays;
 };
-
-/// What a still shows besides the scene and the robot.
-struct SnapshotContent {
-  const planning::SlidingPath* path = nullptr;
-  const walk::WalkTrajectory* walk = nullptr;
-  double t = 0;  ///< walk time of the overlays
-};
-
-/// The scene, the robot at q and the content's overlays; scene_box gets the bounds of the scene
-/// and the robot (what the default camera frames).
-render::DrawList sceneDrawList(const scene::Scene& scene, const Eigen::VectorXd& q,
-                               const SnapshotContent& content, const render::Overlays& on,
-                               Eigen::AlignedBox3d* scene_box = nullptr);
 
 /// An OSMesa context and a renderer, kept for many frames.
 class OffscreenView {
@@ -47,7 +35,7 @@ class OffscreenView {
 /// Renders the scene with the robot at q, the goal, the path and the walk's overlays at time t
 /// (where given and switched on) through an OSMesa context, and writes a PNG.
 void writeSnapshot(const scene::Scene& scene, const Eigen::VectorXd& q,
-                   const SnapshotContent& content, const SnapshotOptions& options,
+                   const render::SceneContent& content, const SnapshotOptions& options,
                    const std::string& png);
 
 }  // namespace glissade::cli

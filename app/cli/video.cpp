@@ -50,15 +50,15 @@ int run(const VideoArgs& a) {
   if (!pipe) throw std::runtime_error("cannot start ffmpeg for " + a.out);
   OffscreenView view;
   Eigen::AlignedBox3d box;
-  sceneDrawList(s, walk.samples.front().q, {}, {}, &box);
+  render::sceneDrawList(s, walk.samples.front().q, {}, {}, &box);
   const render::Camera camera = render::frameBox(box, static_cast<double>(w) / h);
   const double t0 = walk.samples.front().t;
   const int frames = static_cast<int>(walk.duration() * a.fps) + 1;
   bool ok = true;
   for (int f = 0; f < frames && ok; ++f) {
     const double t = t0 + f / a.fps;
-    const render::DrawList list = sceneDrawList(s, walk.samples[render::sampleAt(walk, t)].q,
-                                                {nullptr, &walk, t}, {}, nullptr);
+    const render::DrawList list = render::sceneDrawList(
+        s, walk.samples[render::sampleAt(walk, t)].q, {nullptr, &walk, t}, {}, nullptr);
     const std::vector<std::uint8_t> rgba = view.image(list, camera, w, h);
     ok = std::fwrite(rgba.data(), 1, rgba.size(), pipe) == rgba.size();
   }

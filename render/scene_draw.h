@@ -1,0 +1,22 @@
+#pragma once
+#include "core/planning/sliding_path.h"
+#include "core/scene/scene.h"
+#include "core/walk/walk_trajectory.h"
+#include "render/draw_list.h"
+
+namespace glissade::render {
+
+/// What a frame shows besides the scene and the robot.
+struct SceneContent {
+  const planning::SlidingPath* path = nullptr;
+  const walk::WalkTrajectory* walk = nullptr;
+  double t = 0;  ///< walk time of the overlays
+};
+
+/// The scene, the robot at q, the goal and the content's overlays (those switched on);
+/// scene_box gets the bounds of the scene and the robot (what the default camera frames).
+DrawList sceneDrawList(const scene::Scene& scene, const Eigen::VectorXd& q,
+                       const SceneContent& content, const Overlays& on,
+                       Eigen::AlignedBox3d* scene_box = nullptr);
+
+}  // namespace glissade::render
