@@ -8,6 +8,6 @@ target_link_libraries(glissade_render PUBLIC glissade_walk Eigen3::Eigen PRIVATE
   glissade_warnings)
 
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-add_library(glissade_offscreen osmesa_context.cpp)
+add_library(glissade_offscreen osmesa_context.cpp offscreen_view.cpp video_writer.cpp)
 target_link_libraries(glissade_offscreen PUBLIC glissade_render PRIVATE PkgConfig::OSMESA
   glissade_warnings)

@@ -8,7 +8,7 @@
 #include "render/camera.h"
 #include "render/draw_list.h"
 #include "render/gl_renderer.h"
-#include "render/osmesa_context.h"
+#include "render/offscreen_view.h"
 #include "render/scene_draw.h"
 
 namespace glissade::cli {
@@ -18,18 +18,6 @@ struct SnapshotOptions {
   std::optional<render::Camera> camera;  ///< else the named view of the whole scene
   std::string view = "default";
   render::Overlays overlays;
-};
-
-/// An OSMesa context and a renderer, kept for many frames.
-class OffscreenView {
- public:
-  OffscreenView();
-  std::vector<std::uint8_t> image(const render::DrawList& list, const render::Camera& camera,
-                                  int width, int height);
-
- private:
-  render::OsmesaContext context_;
-  render::GlRenderer renderer_;
 };
 
 /// Renders the scene with the robot at q, the goal, the path and the walk's overlays at time t

@@ -1,0 +1,22 @@
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "render/gl_renderer.h"
+#include "render/osmesa_context.h"
+
+namespace glissade::render {
+
+/// An OSMesa context and a renderer, kept for many frames (on the thread that made them).
+class OffscreenView {
+ public:
+  OffscreenView();
+  std::vector<std::uint8_t> image(const DrawList& list, const Camera& camera, int width,
+                                  int height);
+
+ private:
+  OsmesaContext context_;
+  GlRenderer renderer_;
+};
+
+}  // namespace glissade::render
