@@ -8,8 +8,8 @@ PACKAGES=(
   libeigen3-dev libtinyxml2-dev libfcl-dev libccd-dev libompl-dev
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   liburdfdom-dev liburdfdom-headers-dev libassimp-dev
-  qt6-base-dev libqt6opengl6-dev qt6-charts-dev qt6-svg-dev
-  libosmesa6-dev libgl-dev libpng-dev
+  qt6-base-dev libqt6opengl6-dev qt6-charts-dev qt6-svg-dev qt6-qpa-plugins
+  libosmesa6-dev libgl-dev libgl1-mesa-dri libglx-mesa0 libpng-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth ffmpeg fonts-dejavu-core

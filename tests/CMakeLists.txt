@@ -38,3 +38,22 @@ if(GLISSADE_BUILD_BENCHMARKS)
   target_link_libraries(glissade_bench PRIVATE glissade_offscreen glissade_walk glissade_constraints glissade_scene glissade_collision glissade_model
     glissade_test_util glissade_warnings benchmark::benchmark_main)
 endif()
+
+# The desktop app with Qt Test, under a virtual X server where there is no display.
+if(GLISSADE_BUILD_TESTS AND GLISSADE_BUILD_GUI)
+  find_package(Qt6 REQUIRED COMPONENTS Test)
+  add_executable(gui_tests gui/main_window_test.cpp)
+  set_target_properties(gui_tests PROPERTIES AUTOMOC ON)
+  target_link_libraries(gui_tests PRIVATE glissade_gui Qt6::Test glissade_test_util
+    glissade_warnings)
+  target_compile_definitions(gui_tests PRIVATE GLISSADE_APP="$<TARGET_FILE:glissade>")
+  add_dependencies(gui_tests glissade)
+  find_program(XVFB_RUN xvfb-run)
+  if(XVFB_RUN)
+    add_test(NAME gui_tests COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1080x24"
+      $<TARGET_FILE:gui_tests>)
+  else()
+    add_test(NAME gui_tests COMMAND gui_tests)
+  endif()
+  set_tests_properties(gui_tests PROPERTIES TIMEOUT 900)
+endif()

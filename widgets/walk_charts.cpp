@@ -67,6 +67,32 @@ const QColor kCom(217, 26, 26), kRef(26, 89, 230), kCart(26, 179, 230), kZmp(242
 
 }  // namespace
 
+WalkSeries walkSeries(const walk::WalkTrajectory& walk, const model::RobotModel& robot) {
+  WalkSeries w;
+  for (const walk::WalkSample& s : walk.samples) {
+    w.t.push_back(s.t);
+    w.com_x.push_back(s.com.x());
+    w.com_y.push_back(s.com.y());
+    w.ref_x.push_back(s.zmp_ref.x());
+    w.ref_y.push_back(s.zmp_ref.y());
+    w.cart_x.push_back(s.zmp_cart.x());
+    w.cart_y.push_back(s.zmp_cart.y());
+    w.zmp_x.push_back(s.zmp.x());
+    w.zmp_y.push_back(s.zmp.y());
+    w.waist_x.push_back(s.q[0]);
+    w.waist_y.push_back(s.q[1]);
+  }
+  auto print = [&](const walk::Footprint& f) {
+    w.footprints.push_back({f.side == model::kLeft, f.x, f.y, f.yaw});
+  };
+  if (!walk.samples.empty())
+    for (const walk::Footprint& f : walk.samples.front().feet) print(f);
+  for (const walk::Step& st : walk.steps) print(st.to);
+  w.sole_length = robot.feet[0].sole_size.x();
+  w.sole_width = robot.feet[0].sole_size.y();
+  return w;
+}
+
 WalkSeries readWalkSeries(const std::string& dir) {
   const io::CsvTable t = io::CsvTable::read(dir + "/walk.csv");
   WalkSeries w;

@@ -5,6 +5,9 @@
 #include <string>
 #include <vector>
 
+#include "core/model/robot_model.h"
+#include "core/walk/walk_trajectory.h"
+
 namespace glissade::widgets {
 
 /// A walk as plotted: read from walk.csv and footsteps.csv by column name, no robot needed.
@@ -17,6 +20,9 @@ struct WalkSeries {
   std::vector<Print> footprints;
   double sole_length = 0.24, sole_width = 0.14;
 };
+
+/// A walk in memory as plotted.
+WalkSeries walkSeries(const walk::WalkTrajectory& walk, const model::RobotModel& robot);
 
 /// Reads DIR/walk.csv and, where present, DIR/footsteps.csv. Throws LoadError naming the file.
 WalkSeries readWalkSeries(const std::string& dir);

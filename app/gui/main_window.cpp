@@ -1,0 +1,425 @@
+// The main window's layout, menus and view; files, edits, planning and exports are in
+// main_window_actions.cpp.
+#include "app/gui/main_window.h"
+
+#include <QActionGroup>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDateTime>
+#include <QDockWidget>
+#include <QElapsedTimer>
+#include <QFileDialog>
+#include <QKeySequence>
+#include <QLabel>
+#include <QMenuBar>
+#include <QPlainTextEdit>
+#include <QProgressBar>
+#include <QSettings>
+#include <QStatusBar>
+#include <QTimer>
+#include <QToolBar>
+#include <QVBoxLayout>
+#include <iostream>
+
+#include "app/gui/scene_panel.h"
+#include "render/scene_draw.h"
+#include "widgets/timeline.h"
+#include "widgets/viewport.h"
+#include "widgets/walk_plot.h"
+
+namespace glissade::gui {
+
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+  setWindowTitle("Glissade");
+  auto* central = new QWidget;
+  auto* column = new QVBoxLayout(central);
+  column->setContentsMargins(0, 0, 0, 0);
+  column->setSpacing(0);
+  viewport_ = new widgets::Viewport;
+  QSurfaceFormat format;
+  format.setVersion(3, 3);
+  format.setProfile(QSurfaceFormat::CoreProfile);
+  format.setDepthBufferSize(24);
+  format.setSamples(4);
+  viewport_->setFormat(format);
+  viewport_->setTool(&select_tool_);
+  timeline_ = new widgets::Timeline;
+  column->addWidget(viewport_, 1);
+  column->addWidget(timeline_);
+  setCentralWidget(central);
+  timeline_->sourceBox()->addItems({"Start", "Sliding path", "Walk"});
+  connect(timeline_->sourceBox(), &QComboBox::activated, this,
+          [this](int i) { setSource(static_cast<Source>(i)); });
+  connect(timeline_, &widgets::Timeline::timeChanged, this, &MainWindow::timeChanged);
+  // The view frames the scene until the user moves the camera.
+  connect(viewport_, &widgets::Viewport::resized, this, [this] {
+    if (!viewport_->cameraMoved()) fitView();
+  });
+
+  status_ = new QLabel("Open a scene (File > Open) or drop a goal on the floor.");
+  fps_ = new QLabel;
+  progress_ = new QProgressBar;
+  progress_->setRange(0, 0);
+  progress_->setMaximumWidth(160);
+  progress_->hide();
+  statusBar()->addWidget(status_, 1);
+  statusBar()->addPermanentWidget(progress_);
+  statusBar()->addPermanentWidget(fps_);
+
+  buildDocks();
+  buildMenus();
+
+  connect(&doc_, &SceneDocument::changed, this, &MainWindow::sceneChanged);
+  connect(&doc_, &SceneDocument::fileChanged, this, &MainWindow::updateTitle);
+  connect(doc_.undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
+  connect(&runner_, &PlanRunner::finished, this, &MainWindow::planDone);
+  connect(&runner_, &PlanRunner::progress, this,
+          [this](int stage, long samples, int cuts, double seconds) {
+            status_->setText(stage == 1 ? QString("Stage 1 (sliding path): %1 samples, %2 s")
+                                              .arg(samples)
+                                              .arg(seconds, 0, 'f', 1)
+                                        : QString("Stage 2 (walk): %1 samples, %2 cuts, %3 s")
+                                              .arg(samples)
+                                              .arg(cuts)
+                                              .arg(seconds, 0, 'f', 1));
+          });
+  auto* fps_timer = new QTimer(this);
+  connect(fps_timer, &QTimer::timeout, this, [this] {
+    const widgets::FrameStats f = viewport_->frameStats();
+    if (f.frames < 2) return;
+    fps_->setText(
+        QString("%1 fps, frame %2 ms").arg(f.fps(), 0, 'f', 0).arg(f.median_paint_ms, 0, 'f', 1));
+    if (frame_log_ && timeline_->playing())
+      log(QString("frames: %1 fps (median interval %2 ms, paint %3 ms) at %4x%5")
+              .arg(f.fps(), 0, 'f', 1)
+              .arg(f.median_interval_ms, 0, 'f', 1)
+              .arg(f.median_paint_ms, 0, 'f', 1)
+              .arg(viewport_->width())
+              .arg(viewport_->height()));
+  });
+  fps_timer->start(1000);
+  resize(1280, 800);
+  updateTitle();
+  refreshView();
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::buildDocks() {
+  auto dock = [this](const QString& title, QWidget* w, Qt::DockWidgetArea area) {
+    auto* d = new QDockWidget(title, this);
+    d->setObjectName(title);
+    d->setWidget(w);
+    addDockWidget(area, d);
+    return d;
+  };
+  panel_ = new ScenePanel(doc_, [this](const QString& e) { reportError(e); });
+  connect(panel_, &ScenePanel::objectSelected, this, [this](int i) {
+    selected_ = i;
+    refreshView();
+  });
+  QDockWidget* scene_dock = dock("Scene", panel_, Qt::LeftDockWidgetArea);
+  auto* plots = new QWidget;
+  auto* col = new QVBoxLayout(plots);
+  col->setContentsMargins(0, 0, 0, 0);
+  for (int a = 0; a < 2; ++a) {
+    plots_[a] = new widgets::WalkPlot(a);
+    col->addWidget(plots_[a]);
+  }
+  QDockWidget* plot_dock = dock("Plots", plots, Qt::RightDockWidgetArea);
+  resizeDocks({scene_dock, plot_dock}, {250, 340}, Qt::Horizontal);
+  log_ = new QPlainTextEdit;
+  log_->setReadOnly(true);
+  log_->setMaximumBlockCount(5000);
+  // Below the scene panel: the viewport keeps the window's full height.
+  QDockWidget* log_dock = dock("Log", log_, Qt::LeftDockWidgetArea);
+  resizeDocks({scene_dock, log_dock}, {500, 200}, Qt::Vertical);
+}
+
+void MainWindow::buildMenus() {
+  QMenu* file = menuBar()->addMenu("&File");
+  file->addAction("&Open...", QKeySequence::Open, this, [this] {
+    if (!maybeSave()) return;
+    const QString f = QFileDialog::getOpenFileName(this, "Open scene", {}, "Scenes (*.yaml *.yml)");
+    if (!f.isEmpty()) openScene(f);
+  });
+  recent_menu_ = file->addMenu("Open &Recent");
+  connect(recent_menu_, &QMenu::aboutToShow, this, [this] {
+    recent_menu_->clear();
+    for (const QString& f : QSettings().value("recentFiles").toStringList())
+      recent_menu_->addAction(f, this, [this, f] {
+        if (maybeSave()) openScene(f);
+      });
+  });
+  file->addAction("&Save", QKeySequence::Save, this, [this] {
+    if (doc_.isOpen()) saveScene(doc_.file());
+  });
+  file->addAction("Save &As...", QKeySequence::SaveAs, this, [this] {
+    const QString f =
+        QFileDialog::getSaveFileName(this, "Save scene as", doc_.file(), "Scenes (*.yaml)");
+    if (!f.isEmpty()) saveScene(f);
+  });
+  file->addAction("Open Robot &Profile...", this, [this] {
+    const QString f =
+        QFileDialog::getOpenFileName(this, "Open robot profile", {}, "Profiles (*.yaml)");
+    if (!f.isEmpty()) openRobotProfile(f);
+  });
+  file->addSeparator();
+  QMenu* exp = file->addMenu("&Export");
+  auto exportAction = [&](const QString& name, const QString& filter, auto fn) {
+    exp->addAction(name, this, [this, name, filter, fn] {
+      const QString f = QFileDialog::getSaveFileName(this, name, {}, filter);
+      if (!f.isEmpty()) (this->*fn)(f);
+    });
+  };
+  exportAction("Walk CSV...", "CSV (*.csv)", &MainWindow::exportWalkCsv);
+  exportAction("Report JSON...", "JSON (*.json)", &MainWindow::exportReport);
+  exportAction("Screenshot...", "PNG (*.png)", &MainWindow::exportScreenshot);
+  exportAction("Video...", "MP4 (*.mp4)", &MainWindow::exportVideo);
+  file->addSeparator();
+  file->addAction("&Quit", QKeySequence::Quit, this, &QWidget::close);
+
+  QMenu* edit = menuBar()->addMenu("&Edit");
+  QAction* undo = doc_.undoStack()->createUndoAction(this, "&Undo");
+  undo->setShortcut(QKeySequence::Undo);
+  QAction* redo = doc_.undoStack()->createRedoAction(this, "&Redo");
+  redo->setShortcut(QKeySequence::Redo);
+  edit->addActions({undo, redo});
+  edit->addSeparator();
+  edit->addAction("Add &Box", this, [this] { addPrimitive(model::Geometry::Shape::Box); });
+  edit->addAction("Add &Cylinder", this,
+                  [this] { addPrimitive(model::Geometry::Shape::Cylinder); });
+  edit->addAction("Add &Mesh...", this, [this] {
+    const QString f = QFileDialog::getOpenFileName(this, "Add mesh", {},
+                                                   "Meshes (*.obj *.stl *.dae *.ply *.gltf *.glb)");
+    if (!f.isEmpty()) addMesh(f);
+  });
+  edit->addAction("&Duplicate", QKeySequence(Qt::CTRL | Qt::Key_D), this,
+                  &MainWindow::duplicateSelected);
+  edit->addAction("De&lete", QKeySequence::Delete, this, &MainWindow::deleteSelected);
+
+  QMenu* view = menuBar()->addMenu("&View");
+  view->addAction("&Fit View", QKeySequence(Qt::Key_F), this, &MainWindow::fitView);
+  for (const char* name : {"default", "front", "side", "top"})
+    view->addAction(QString(name) + " view", this,
+                    [this, name] { viewport_->setView(name, scene_box_); });
+  view->addSeparator();
+  QToolBar* bar = addToolBar("Main");
+  bar->setObjectName("Main");
+  struct Toggle {
+    const char* name;
+    bool render::Overlays::*flag;
+  };
+  QMenu* over = view->addMenu("&Overlays");
+  for (const Toggle& t : {Toggle{"CoM", &render::Overlays::com},
+                          {"ZMP", &render::Overlays::zmp},
+                          {"Footprints", &render::Overlays::footprints},
+                          {"Support polygon", &render::Overlays::support},
+                          {"Sliding path", &render::Overlays::path},
+                          {"Ghosts", &render::Overlays::ghosts},
+                          {"Goal", &render::Overlays::goal}}) {
+    QAction* a = over->addAction(t.name);
+    a->setCheckable(true);
+    a->setChecked(overlays_.*t.flag);
+    a->setObjectName(QString("overlay ") + t.name);
+    connect(a, &QAction::toggled, this, [this, f = t.flag](bool on) {
+      overlays_.*f = on;
+      refreshView();
+    });
+  }
+  view->addSeparator();
+  for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
+  QAction* frames = view->addAction("Log Frame Times");
+  frames->setCheckable(true);
+  connect(frames, &QAction::toggled, this, [this](bool on) { frame_log_ = on; });
+
+  QMenu* planm = menuBar()->addMenu("&Plan");
+  tools_ = new QActionGroup(this);
+  struct ToolEntry {
+    const char* name;
+    Tool tool;
+    const char* tip;
+  };
+  for (const ToolEntry& t :
+       {ToolEntry{"Select", Tool::kSelect, "Select and move objects (drag the gizmo)"},
+        {"Set Start", Tool::kStart, "Press on the floor for the start, drag for its heading"},
+        {"Set Goal", Tool::kGoal, "Press on the floor for the goal, drag for its heading"},
+        {"Hand Target", Tool::kHand, "Click a surface for the hand target; drag it in 3D"}}) {
+    QAction* a = tools_->addAction(t.name);
+    a->setCheckable(true);
+    a->setChecked(t.tool == Tool::kSelect);
+    a->setToolTip(t.tip);
+    a->setObjectName(QString("tool ") + t.name);
+    connect(a, &QAction::triggered, this, [this, tool = t.tool] { setTool(tool); });
+    planm->addAction(a);
+    bar->addAction(a);
+  }
+  planm->addSeparator();
+  bar->addSeparator();
+  plan_action_ =
+      planm->addAction("&Plan", QKeySequence(Qt::CTRL | Qt::Key_R), this, &MainWindow::plan);
+  cancel_action_ =
+      planm->addAction("&Cancel", QKeySequence(Qt::Key_Escape), this, &MainWindow::cancelPlan);
+  cancel_action_->setEnabled(false);
+  bar->addActions({plan_action_, cancel_action_});
+  bar->addSeparator();
+  bar->addActions(over->actions());
+  auto* play = new QAction("Play/Pause", this);
+  play->setShortcut(Qt::Key_Space);
+  connect(play, &QAction::triggered, timeline_, &widgets::Timeline::togglePlay);
+  addAction(play);
+}
+
+void MainWindow::setTool(Tool t) {
+  tool_ = t;
+  widgets::ViewportTool* tools[] = {&select_tool_, &start_tool_, &goal_tool_, &hand_tool_};
+  viewport_->setTool(tools[static_cast<int>(t)]);
+  tools_->actions()[static_cast<int>(t)]->setChecked(true);
+  refreshView();
+}
+
+void MainWindow::selectObject(int index) {
+  selected_ = index;
+  panel_->showObject(index);
+  refreshView();
+}
+
+std::optional<render::Gizmo> MainWindow::gizmo() const {
+  if (tool_ != Tool::kSelect || selected_ < 0) return std::nullopt;
+  Eigen::AlignedBox3d box;
+  for (const render::DrawMesh& m : viewport_->drawList().meshes) {
+    if (m.pick != selected_) continue;
+    const Eigen::Vector3f lo = m.mesh->lower(), hi = m.mesh->upper();
+    for (int c = 0; c < 8; ++c) {
+      const Eigen::Vector3f p((c & 1) ? hi.x() : lo.x(), (c & 2) ? hi.y() : lo.y(),
+                              (c & 4) ? hi.z() : lo.z());
+      box.extend((m.model * p.homogeneous()).head<3>().cast<double>());
+    }
+  }
+  if (box.isEmpty()) return std::nullopt;
+  return render::Gizmo{box.center(), 0.5 * box.sizes().maxCoeff() + 0.25};
+}
+
+void MainWindow::setActiveHandle(render::GizmoHandle h) {
+  active_handle_ = h;
+  refreshView();
+}
+
+Eigen::VectorXd MainWindow::currentConfiguration() const {
+  const double t = timeline_->time();
+  if (outcome_ && source_ == Source::kWalk && outcome_->ok()) {
+    const walk::WalkTrajectory& w = outcome_->walk->trajectory;
+    return w.samples[render::sampleAt(w, w.samples.front().t + t)].q;
+  }
+  if (outcome_ && source_ == Source::kPath && outcome_->slidingOk())
+    return outcome_->sliding.path.at(*doc_.scene().robot, t);
+  return doc_.scene().start_configuration;
+}
+
+void MainWindow::refreshView() {
+  if (!doc_.isOpen()) {
+    viewport_->setDrawList({});
+    return;
+  }
+  render::SceneContent content;
+  if (outcome_ && outcome_->slidingOk()) content.path = &outcome_->sliding.path;
+  if (outcome_ && outcome_->ok() && source_ == Source::kWalk) {
+    content.walk = &outcome_->walk->trajectory;
+    content.t = content.walk->samples.front().t + timeline_->time();
+  }
+  render::DrawList list =
+      render::sceneDrawList(doc_.scene(), currentConfiguration(), content, overlays_, &scene_box_);
+  // Fit View frames the goal too.
+  const scene::Goal& goal = doc_.scene().goal;
+  if (goal.kind == scene::Goal::Kind::kHand)
+    scene_box_.extend(goal.position);
+  else if (goal.kind == scene::Goal::Kind::kBase)
+    scene_box_.extend(Eigen::Vector3d(goal.base.x, goal.base.y, 0));
+  viewport_->setDrawList(std::move(list));
+  if (const auto g = gizmo()) {
+    render::DrawList with = viewport_->drawList();
+    render::addGizmo(with, *g, active_handle_);
+    viewport_->setDrawList(std::move(with));
+  }
+  if (fit_pending_) {
+    fit_pending_ = false;
+    fitView();
+  }
+}
+
+void MainWindow::fitView() {
+  viewport_->setView("default", scene_box_);
+}
+
+void MainWindow::setSource(Source s) {
+  if (s == Source::kWalk && !(outcome_ && outcome_->ok())) s = Source::kStart;
+  if (s == Source::kPath && !(outcome_ && outcome_->slidingOk())) s = Source::kStart;
+  source_ = s;
+  timeline_->sourceBox()->setCurrentIndex(static_cast<int>(s));
+  if (s == Source::kWalk)
+    timeline_->setRange(outcome_->walk->trajectory.duration(), 1.0 / 30, "s");
+  else if (s == Source::kPath)
+    timeline_->setRange(outcome_->sliding.path.length(), outcome_->sliding.path.length() / 200,
+                        "(path)");
+  else
+    timeline_->setRange(0, 0.04, "s");
+  refreshView();
+}
+
+void MainWindow::timeChanged(double t) {
+  refreshView();
+  if (source_ != Source::kWalk) return;
+  // The charts repaint slowly: during playback their cursor moves ten times a second.
+  const qint64 now = QDateTime::currentMSecsSinceEpoch();
+  if (timeline_->playing() && now - last_plot_update_ < 100) return;
+  last_plot_update_ = now;
+  for (auto* p : plots_) p->setCursor(outcome_->walk->trajectory.samples.front().t + t);
+}
+
+void MainWindow::log(const QString& line) {
+  const QString stamped = QTime::currentTime().toString("HH:mm:ss ") + line;
+  log_->appendPlainText(stamped);
+  if (frame_log_ || !interactive_) std::cout << stamped.toStdString() << std::endl;
+}
+
+QString MainWindow::logText() const {
+  return log_->toPlainText();
+}
+
+void MainWindow::reportError(const QString& what) {
+  log("error: " + what);
+  status_->setText("Error: " + what);
+  if (!interactive_) return;
+  auto* box = new QMessageBox(QMessageBox::Critical, "Glissade", what, QMessageBox::Ok, this);
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->open();  // not modal to the app: the window keeps working
+}
+
+void MainWindow::updateTitle() {
+  const QString name = doc_.isOpen() ? QFileInfo(doc_.file()).fileName() : QString("no scene");
+  setWindowTitle(name + (doc_.modified() ? " *" : "") + " - Glissade");
+}
+
+void MainWindow::sceneChanged() {
+  // A result belongs to the scene it was planned on.
+  if (outcome_) {
+    outcome_.reset();
+    for (auto* p : plots_) p->clear();
+    log("scene changed: the plan was cleared");
+  }
+  if (selected_ >= static_cast<int>(doc_.scene().objects.size())) selected_ = -1;
+  setSource(Source::kStart);
+  updateTitle();
+}
+
+void MainWindow::closeEvent(QCloseEvent* e) {
+  if (!maybeSave()) {
+    e->ignore();
+    return;
+  }
+  runner_.cancel();
+  e->accept();
+}
+
+}  // namespace glissade::gui

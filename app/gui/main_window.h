@@ -1,0 +1,139 @@
+#pragma once
+#include <QMainWindow>
+#include <QMessageBox>
+#include <functional>
+#include <memory>
+
+#include "app/gui/plan_runner.h"
+#include "app/gui/scene_document.h"
+#include "app/gui/viewport_tools.h"
+#include "render/draw_list.h"
+
+class QLabel;
+class QPlainTextEdit;
+class QProgressBar;
+class QActionGroup;
+
+namespace glissade::widgets {
+class Timeline;
+class WalkPlot;
+}  // namespace glissade::widgets
+
+namespace glissade::gui {
+
+class ScenePanel;
+
+/// Glissade's main window: the viewport with its tools, the scene tree and properties, the
+/// timeline, the plots and the log; planning on a worker thread; files and exports.
+class MainWindow : public QMainWindow, public ToolHost {
+  Q_OBJECT
+ public:
+  enum class Tool { kSelect, kStart, kGoal, kHand };
+  /// What the viewport and the timeline show.
+  enum class Source { kStart, kPath, kWalk };
+
+  explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  // Files. Each reports its errors (log panel and a dialog) and returns false on one.
+  bool openScene(const QString& path);
+  bool saveScene(const QString& path);
+  bool openRobotProfile(const QString& path);
+
+  // Editing (all undoable).
+  void addPrimitive(model::Geometry::Shape shape);
+  bool addMesh(const QString& path);
+  void duplicateSelected();
+  void deleteSelected();
+  void setTool(Tool t);
+
+  // Planning.
+  void plan();
+  void cancelPlan();
+  bool planning() const { return runner_.running(); }
+  std::shared_ptr<const PlanOutcome> outcome() const { return outcome_; }
+
+  // Playback.
+  void setSource(Source s);
+  Source source() const { return source_; }
+  widgets::Timeline* timeline() const { return timeline_; }
+  widgets::WalkPlot* plot(int axis) const { return plots_[axis]; }
+  render::Overlays& overlays() { return overlays_; }
+  void refreshView();
+
+  // Exports. Files are written under a temporary name and renamed.
+  bool exportWalkCsv(const QString& path);
+  bool exportReport(const QString& path);
+  bool exportScreenshot(const QString& path);
+  /// Starts writing the walk's video on a worker thread (a progress dialog can cancel it).
+  bool exportVideo(const QString& path);
+
+  QString logText() const;
+  void log(const QString& line);
+  /// Dialogs off (tests, --screenshot): errors go to the log only, unsaved changes are kept
+  /// without asking.
+  void setInteractive(bool on) { interactive_ = on; }
+  /// Logs the viewport's frame rate every second (--frame-log).
+  void setFrameLog(bool on) { frame_log_ = on; }
+  /// Asks what to do with unsaved changes; replaceable for tests.
+  std::function<QMessageBox::StandardButton()> ask_unsaved;
+
+  // ToolHost.
+  widgets::Viewport& viewport() override { return *viewport_; }
+  SceneDocument& document() override { return doc_; }
+  int selectedObject() const override { return selected_; }
+  void selectObject(int index) override;
+  std::optional<render::Gizmo> gizmo() const override;
+  void setActiveHandle(render::GizmoHandle h) override;
+  void reportError(const QString& what) override;
+
+ signals:
+  void planFinished(bool ok);
+
+ protected:
+  void closeEvent(QCloseEvent* e) override;
+
+ private:
+  void buildMenus();
+  void buildDocks();
+  /// False when the user cancels; saves or discards otherwise.
+  bool maybeSave();
+  void addRecent(const QString& path);
+  void updateTitle();
+  void sceneChanged();
+  void planDone(std::shared_ptr<const PlanOutcome> out);
+  void timeChanged(double t);
+  void fitView();
+  Eigen::VectorXd currentConfiguration() const;
+  void editScene(const SceneState& s, const QString& text);
+
+  SceneDocument doc_;
+  PlanRunner runner_;
+  std::shared_ptr<const PlanOutcome> outcome_;
+  widgets::Viewport* viewport_;
+  widgets::Timeline* timeline_;
+  widgets::WalkPlot* plots_[2];
+  ScenePanel* panel_;
+  QPlainTextEdit* log_;
+  QLabel* status_;
+  QLabel* fps_;
+  QProgressBar* progress_;
+  QAction* plan_action_;
+  QAction* cancel_action_;
+  QActionGroup* tools_;
+  QMenu* recent_menu_;
+  SelectTool select_tool_{*this};
+  PoseTool start_tool_{*this, false};
+  PoseTool goal_tool_{*this, true};
+  HandTargetTool hand_tool_{*this};
+  Tool tool_ = Tool::kSelect;
+  Source source_ = Source::kStart;
+  render::Overlays overlays_;
+  render::GizmoHandle active_handle_ = render::GizmoHandle::kNone;
+  Eigen::AlignedBox3d scene_box_;
+  int selected_ = -1;
+  bool interactive_ = true, frame_log_ = false, fit_pending_ = true;
+  qint64 last_plot_update_ = 0;
+};
+
+}  // namespace glissade::gui

@@ -1,0 +1,315 @@
+// The main window's actions: files, edits, planning and exports.
+#include <QAction>
+#include <QDir>
+#include <QFileInfo>
+#include <QLabel>
+#include <QProgressBar>
+#include <QProgressDialog>
+#include <QSaveFile>
+#include <QSettings>
+#include <QTimer>
+#include <filesystem>
+#include <thread>
+
+#include "app/gui/main_window.h"
+#include "core/io/atomic_file.h"
+#include "core/model/robot_loader.h"
+#include "core/walk/walk_csv.h"
+#include "render/video_writer.h"
+#include "widgets/timeline.h"
+#include "widgets/viewport.h"
+#include "widgets/walk_plot.h"
+
+namespace glissade::gui {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// A path as the scene file should hold it: relative to the scene's folder where possible.
+std::string relativeToScene(const scene::Scene& s, const QString& file) {
+  const fs::path dir = fs::absolute(fs::path(s.path).parent_path());
+  const fs::path rel = fs::absolute(file.toStdString()).lexically_relative(dir);
+  return rel.empty() ? fs::absolute(file.toStdString()).string() : rel.generic_string();
+}
+
+std::string uniqueName(const scene::Scene& s, const std::string& base) {
+  for (int k = 1;; ++k) {
+    const std::string name = base + std::to_string(k);
+    if (std::none_of(s.objects.begin(), s.objects.end(),
+                     [&](const scene::ObjectSpec& o) { return o.name == name; }))
+      return name;
+  }
+}
+
+}  // namespace
+
+bool MainWindow::openScene(const QString& path) {
+  try {
+    doc_.load(path);
+  } catch (const std::exception& e) {
+    reportError(QString::fromStdString(e.what()));
+    return false;
+  }
+  selected_ = -1;
+  fit_pending_ = true;
+  addRecent(QFileInfo(path).absoluteFilePath());
+  log("opened " + path);
+  status_->setText("Opened " + path + ": set a goal (Plan > Set Goal) and press Plan (Ctrl+R).");
+  refreshView();
+  return true;
+}
+
+bool MainWindow::saveScene(const QString& path) {
+  try {
+    doc_.save(path);
+  } catch (const std::exception& e) {
+    reportError("cannot save " + path + ": " + QString::fromStdString(e.what()));
+    return false;
+  }
+  addRecent(QFileInfo(path).absoluteFilePath());
+  log("saved " + path);
+  return true;
+}
+
+bool MainWindow::openRobotProfile(const QString& path) {
+  if (!doc_.isOpen()) {
+    reportError("open a scene before its robot profile");
+    return false;
+  }
+  SceneState s = doc_.state();
+  try {
+    s.robot = model::loadRobot(path.toStdString());
+  } catch (const std::exception& e) {
+    reportError(QString::fromStdString(e.what()));
+    return false;
+  }
+  s.robot_profile = relativeToScene(doc_.scene(), path);
+  if (s.goal.kind == scene::Goal::Kind::kHand && s.robot->handIndex(s.goal.hand) < 0) {
+    if (s.robot->hands.empty()) {
+      reportError(path + ": the robot has no hands; the goal needs hand '" +
+                  QString::fromStdString(s.goal.hand) + "'");
+      return false;
+    }
+    s.goal.hand = s.robot->hands.front().name;
+  }
+  s.start.kind = scene::Goal::Kind::kBase;  // a configuration of another robot does not fit
+  if (s.goal.kind == scene::Goal::Kind::kConfiguration) s.goal.kind = scene::Goal::Kind::kBase;
+  editScene(s, "Change robot");
+  return true;
+}
+
+void MainWindow::editScene(const SceneState& s, const QString& text) {
+  try {
+    doc_.edit(s, text);
+  } catch (const std::exception& e) {
+    reportError(QString::fromStdString(e.what()));
+  }
+}
+
+void MainWindow::addPrimitive(model::Geometry::Shape shape) {
+  if (!doc_.isOpen()) return;
+  SceneState s = doc_.state();
+  scene::ObjectSpec o;
+  o.geometry.shape = shape;
+  o.geometry.size = shape == model::Geometry::Shape::Box ? Eigen::Vector3d(0.3, 0.3, 0.3)
+                                                         : Eigen::Vector3d(0.15, 0.5, 0);
+  const double height = shape == model::Geometry::Shape::Box ? 0.3 : 0.5;
+  o.name = uniqueName(doc_.scene(), shape == model::Geometry::Shape::Box ? "box" : "cylinder");
+  // Where the camera looks, on the floor.
+  const Eigen::Vector3d at = viewport_->camera().target;
+  o.pose.translation() = Eigen::Vector3d(at.x(), at.y(), 0.5 * height);
+  s.objects.push_back(o);
+  editScene(s, "Add " + QString::fromStdString(o.name));
+  selectObject(static_cast<int>(doc_.scene().objects.size()) - 1);
+}
+
+bool MainWindow::addMesh(const QString& path) {
+  if (!doc_.isOpen()) return false;
+  SceneState s = doc_.state();
+  scene::ObjectSpec o;
+  o.geometry.shape = model::Geometry::Shape::Mesh;
+  o.geometry.uri = relativeToScene(doc_.scene(), path);
+  o.name = uniqueName(doc_.scene(), QFileInfo(path).baseName().toStdString());
+  const Eigen::Vector3d at = viewport_->camera().target;
+  o.pose.translation() = Eigen::Vector3d(at.x(), at.y(), 0);
+  s.objects.push_back(o);
+  const size_t before = doc_.scene().objects.size();
+  editScene(s, "Add " + QString::fromStdString(o.name));
+  if (doc_.scene().objects.size() == before) return false;  // the mesh did not load
+  selectObject(static_cast<int>(before));
+  return true;
+}
+
+void MainWindow::duplicateSelected() {
+  if (selected_ < 0) return;
+  SceneState s = doc_.state();
+  scene::ObjectSpec o = s.objects[selected_];
+  o.name = uniqueName(doc_.scene(), o.name + "_copy");
+  o.pose.translation().x() += 0.3;
+  s.objects.push_back(o);
+  editScene(s, "Duplicate " + QString::fromStdString(s.objects[selected_].name));
+  selectObject(static_cast<int>(doc_.scene().objects.size()) - 1);
+}
+
+void MainWindow::deleteSelected() {
+  if (selected_ < 0) return;
+  SceneState s = doc_.state();
+  const QString name = QString::fromStdString(s.objects[selected_].name);
+  s.objects.erase(s.objects.begin() + selected_);
+  selectObject(-1);
+  editScene(s, "Delete " + name);
+}
+
+void MainWindow::plan() {
+  if (!doc_.isOpen() || runner_.running()) return;
+  timeline_->pause();
+  runner_.start(doc_.scene());
+  plan_action_->setEnabled(false);
+  cancel_action_->setEnabled(true);
+  progress_->show();
+  log(QString("planning %1 (seed %2)")
+          .arg(QString::fromStdString(doc_.scene().name))
+          .arg(doc_.scene().planner.seed));
+}
+
+void MainWindow::cancelPlan() {
+  if (!runner_.running()) return;
+  runner_.cancel();
+  log("cancelling...");
+}
+
+void MainWindow::planDone(std::shared_ptr<const PlanOutcome> out) {
+  plan_action_->setEnabled(true);
+  cancel_action_->setEnabled(false);
+  progress_->hide();
+  const QString summary = out->summary();
+  if (out->ok()) {
+    outcome_ = out;
+    const widgets::WalkSeries series =
+        widgets::walkSeries(out->walk->trajectory, *out->scene.robot);
+    for (auto* p : plots_) p->setSeries(series);
+    setSource(Source::kWalk);
+    log(summary);
+    status_->setText(summary);
+  } else {
+    // A sliding path without its walk is still worth watching.
+    outcome_ = out->slidingOk() ? out : nullptr;
+    setSource(outcome_ ? Source::kPath : Source::kStart);
+    reportError(summary);
+  }
+  emit planFinished(out->ok());
+}
+
+bool MainWindow::exportWalkCsv(const QString& path) {
+  if (!outcome_ || !outcome_->ok()) {
+    reportError("no walk to export: plan first");
+    return false;
+  }
+  try {
+    const walk::WalkTrajectory& w = outcome_->walk->trajectory;
+    io::writeFileAtomic(path.toStdString(), walk::walkCsv(*outcome_->scene.robot, w));
+    const QFileInfo f(path);
+    const QString steps = f.dir().filePath(f.completeBaseName() + "_footsteps.csv");
+    io::writeFileAtomic(steps.toStdString(), walk::footstepsCsv(w));
+    log("wrote " + path + " and " + steps);
+  } catch (const std::exception& e) {
+    reportError(QString::fromStdString(e.what()));
+    return false;
+  }
+  return true;
+}
+
+bool MainWindow::exportReport(const QString& path) {
+  if (!outcome_) {
+    reportError("no plan to report: plan first");
+    return false;
+  }
+  try {
+    io::writeFileAtomic(path.toStdString(), outcome_->report.dump(2) + "\n");
+    log("wrote " + path);
+  } catch (const std::exception& e) {
+    reportError(QString::fromStdString(e.what()));
+    return false;
+  }
+  return true;
+}
+
+bool MainWindow::exportScreenshot(const QString& path) {
+  QSaveFile file(path);  // a temporary file, renamed on commit
+  if (!file.open(QIODevice::WriteOnly) || !viewport_->grabFramebuffer().save(&file, "PNG") ||
+      !file.commit()) {
+    reportError("cannot write " + path + ": " + file.errorString());
+    return false;
+  }
+  log("wrote " + path);
+  return true;
+}
+
+bool MainWindow::exportVideo(const QString& path) {
+  if (!outcome_ || !outcome_->ok()) {
+    reportError("no walk to film: plan first");
+    return false;
+  }
+  struct Job {
+    std::atomic<int> frame{0}, frames{1};
+    std::atomic<bool> stop{false}, done{false};
+    std::string error;
+  };
+  auto job = std::make_shared<Job>();
+  render::VideoOptions o;
+  o.camera = viewport_->camera();
+  o.overlays = overlays_;
+  const std::string out = path.toStdString();
+  // OSMesa renders on its own thread; the window's GL context stays untouched.
+  std::thread([job, o, out, plan = outcome_] {
+    try {
+      render::writeWalkVideo(plan->scene, plan->walk->trajectory, o, out, [&](int f, int n) {
+        job->frame = f;
+        job->frames = n;
+        return !job->stop;
+      });
+    } catch (const std::exception& e) {
+      job->error = e.what();
+    }
+    job->done = true;
+  }).detach();
+  auto* dialog = new QProgressDialog("Writing " + path, "Cancel", 0, 100, this);
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  dialog->setMinimumDuration(300);
+  auto* poll = new QTimer(dialog);
+  connect(dialog, &QProgressDialog::canceled, this, [job] { job->stop = true; });
+  connect(poll, &QTimer::timeout, this, [this, job, dialog, path] {
+    dialog->setValue(100 * job->frame / std::max(1, job->frames.load()));
+    if (!job->done) return;
+    if (job->error.empty())
+      log("wrote " + path);
+    else
+      reportError(QString::fromStdString(job->error));
+    dialog->close();
+  });
+  poll->start(100);
+  return true;
+}
+
+bool MainWindow::maybeSave() {
+  if (!doc_.isOpen() || !doc_.modified() || !interactive_) return true;
+  const QMessageBox::StandardButton b =
+      ask_unsaved
+          ? ask_unsaved()
+          : QMessageBox::question(this, "Glissade", "The scene has unsaved changes. Save them?",
+                                  QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+  if (b == QMessageBox::Save) return saveScene(doc_.file());
+  return b == QMessageBox::Discard;
+}
+
+void MainWindow::addRecent(const QString& path) {
+  QSettings settings;
+  QStringList files = settings.value("recentFiles").toStringList();
+  files.removeAll(path);
+  files.prepend(path);
+  while (files.size() > 8) files.removeLast();
+  settings.setValue("recentFiles", files);
+}
+
+}  // namespace glissade::gui

@@ -1,0 +1,84 @@
+#include "app/gui/plan_runner.h"
+
+#include "core/planning/report.h"
+#include "core/walk/walk_report.h"
+
+namespace glissade::gui {
+
+QString PlanOutcome::summary() const {
+  if (ok())
+    return QString("solved: %1 (stage 1 %2 s, stage 2 %3 s)")
+        .arg(QString::fromStdString(walk->message))
+        .arg(sliding.seconds, 0, 'f', 2)
+        .arg(walk->seconds, 0, 'f', 2);
+  const bool stage2 = walk.has_value();
+  const planning::Status st = stage2 ? walk->status : sliding.status;
+  const std::string& msg = stage2 ? walk->message : sliding.message;
+  return QString("%1 %2: %3")
+      .arg(stage2 ? "stage 2" : "stage 1", planning::statusName(st), QString::fromStdString(msg));
+}
+
+PlanRunner::PlanRunner(QObject* parent) : QObject(parent) {
+  poll_.setInterval(100);
+  connect(&poll_, &QTimer::timeout, this, [this] {
+    emit progress(
+        counters_.stage, counters_.samples, counters_.cuts,
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count());
+  });
+}
+
+PlanRunner::~PlanRunner() {
+  cancel_ = true;
+  join();
+}
+
+void PlanRunner::join() {
+  if (worker_.joinable()) worker_.join();
+}
+
+bool PlanRunner::start(const scene::Scene& s) {
+  if (running_) return false;
+  join();
+  running_ = true;
+  cancel_ = false;
+  counters_.stage = 1;
+  counters_.samples = 0;
+  counters_.cuts = 0;
+  started_ = std::chrono::steady_clock::now();
+  poll_.start();
+  auto out = std::make_shared<PlanOutcome>();
+  out->scene = s;
+  worker_ = std::thread([this, out] {
+    const scene::Scene& sc = out->scene;
+    try {
+      const collision::CollisionModel cm(sc.robot, sc.obstacles);
+      const planning::Termination stop(sc.planner.timeout, &cancel_, &counters_);
+      out->sliding = planning::planSliding(sc, cm, {}, stop);
+      out->report = planning::slidingReport(out->sliding, sc.planner.seed);
+      if (out->slidingOk()) {
+        out->walk = walk::planWalk(cm, out->sliding.path, out->sliding.start, sc.walk, {}, stop);
+        walk::addWalkReport(out->report, *out->walk);
+      }
+    } catch (const std::exception& e) {  // reported like any failure, never past the thread
+      out->sliding.status = planning::Status::kFailed;
+      out->sliding.message = e.what();
+      out->walk.reset();
+    }
+    QMetaObject::invokeMethod(
+        this,
+        [this, out] {
+          join();
+          poll_.stop();
+          running_ = false;
+          emit finished(out);
+        },
+        Qt::QueuedConnection);
+  });
+  return true;
+}
+
+void PlanRunner::cancel() {
+  cancel_ = true;
+}
+
+}  // namespace glissade::gui

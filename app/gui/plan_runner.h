@@ -1,0 +1,56 @@
+#pragma once
+#include <QObject>
+#include <QTimer>
+#include <atomic>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <thread>
+
+#include "core/planning/sliding_planner.h"
+#include "core/walk/walk_planner.h"
+
+namespace glissade::gui {
+
+/// Both stages' results for the scene they were planned on.
+struct PlanOutcome {
+  scene::Scene scene;  ///< the copy the worker planned on
+  planning::SlidingResult sliding;
+  std::optional<walk::WalkPlan> walk;
+  nlohmann::json report;
+  bool ok() const { return walk && walk->ok; }
+  bool slidingOk() const { return sliding.status == planning::Status::kSolved; }
+  /// "solved ..." or the failure's status and message.
+  QString summary() const;
+};
+
+/// Runs stage 1 then stage 2 on a worker thread, on its own copy of the scene and its own
+/// collision model; reports progress (polled from Progress counters) and can be cancelled.
+class PlanRunner : public QObject {
+  Q_OBJECT
+ public:
+  explicit PlanRunner(QObject* parent = nullptr);
+  ~PlanRunner() override;
+
+  bool running() const { return running_; }
+  /// Starts planning a copy of the scene; false when a run is still going.
+  bool start(const scene::Scene& s);
+  void cancel();
+
+ signals:
+  /// stage 1 or 2, samples so far, cuts so far, seconds since start.
+  void progress(int stage, long samples, int cuts, double seconds);
+  void finished(std::shared_ptr<const PlanOutcome> outcome);
+
+ private:
+  void join();
+
+  std::thread worker_;
+  std::atomic<bool> cancel_{false};
+  planning::Progress counters_;
+  QTimer poll_;
+  std::chrono::steady_clock::time_point started_;
+  bool running_ = false;
+};
+
+}  // namespace glissade::gui

@@ -1,0 +1,124 @@
+#include "app/gui/viewport_tools.h"
+
+#include <cmath>
+
+namespace glissade::gui {
+
+namespace {
+
+// Runs an edit; a failure is reported, never thrown into Qt's event loop.
+void tryEdit(ToolHost& host, const SceneState& s, const QString& text, int merge) {
+  try {
+    host.document().edit(s, text, merge);
+  } catch (const std::exception& e) {
+    host.reportError(QString::fromStdString(e.what()));
+  }
+}
+
+}  // namespace
+
+bool SelectTool::press(const QPointF& pos, Qt::KeyboardModifiers) {
+  widgets::Viewport& v = host_.viewport();
+  if (const auto g = host_.gizmo()) {
+    handle_ = render::gizmoHandleAt(*g, v.camera(), pos.x(), pos.y(), v.width(), v.height());
+    if (handle_ != render::GizmoHandle::kNone) {
+      gizmo_ = *g;
+      start_pose_ = host_.document().scene().objects[host_.selectedObject()].pose;
+      from_ = pos;
+      merge_ = host_.document().newMergeId();
+      host_.setActiveHandle(handle_);
+      return true;
+    }
+  }
+  const auto hit = v.pickAt(pos);
+  host_.selectObject(hit && hit->pick >= 0 ? hit->pick : -1);
+  return false;  // a drag from here orbits
+}
+
+void SelectTool::drag(const QPointF& pos) {
+  const int i = host_.selectedObject();
+  if (i < 0) return;
+  widgets::Viewport& v = host_.viewport();
+  SceneState s = host_.document().state();
+  s.objects[i].pose =
+      render::dragGizmo(handle_, gizmo_, start_pose_, v.camera(), {from_.x(), from_.y()},
+                        {pos.x(), pos.y()}, v.width(), v.height());
+  tryEdit(host_, s,
+          (handle_ == render::GizmoHandle::kYaw ? "Turn " : "Move ") +
+              QString::fromStdString(s.objects[i].name),
+          merge_);
+}
+
+void SelectTool::release(const QPointF&) {
+  handle_ = render::GizmoHandle::kNone;
+  host_.setActiveHandle(handle_);
+}
+
+bool PoseTool::press(const QPointF& pos, Qt::KeyboardModifiers) {
+  if (!render::hitPlane(host_.viewport().rayAt(pos), 0, anchor_)) return false;
+  merge_ = host_.document().newMergeId();
+  set(pos, false);
+  return true;
+}
+
+void PoseTool::drag(const QPointF& pos) {
+  set(pos, true);
+}
+
+void PoseTool::set(const QPointF& pos, bool turn) {
+  SceneState s = host_.document().state();
+  scene::Goal& g = goal_ ? s.goal : s.start;
+  g.kind = scene::Goal::Kind::kBase;
+  g.base.x = anchor_.x();
+  g.base.y = anchor_.y();
+  Eigen::Vector3d p;
+  if (turn && render::hitPlane(host_.viewport().rayAt(pos), 0, p) &&
+      (p - anchor_).head<2>().norm() > 0.05)
+    g.base.yaw = std::atan2(p.y() - anchor_.y(), p.x() - anchor_.x());
+  tryEdit(host_, s, goal_ ? "Set goal" : "Set start", merge_);
+}
+
+bool HandTargetTool::press(const QPointF& pos, Qt::KeyboardModifiers) {
+  widgets::Viewport& v = host_.viewport();
+  const render::Ray ray = v.rayAt(pos);
+  merge_ = host_.document().newMergeId();
+  plane_normal_ = -ray.direction;
+  const auto hit = v.pickAt(pos);
+  if (hit && hit->pick == render::kPickHandTarget) {
+    plane_point_ = host_.document().scene().goal.position;
+    return true;
+  }
+  Eigen::Vector3d p;
+  if (hit && hit->pick != render::kPickRobot)
+    p = hit->point;
+  else if (!render::hitPlane(ray, 0, p))
+    return false;
+  plane_point_ = p;
+  setTarget(p);
+  return true;
+}
+
+void HandTargetTool::drag(const QPointF& pos) {
+  const render::Ray r = host_.viewport().rayAt(pos);
+  const double den = r.direction.dot(plane_normal_);
+  if (std::abs(den) < 1e-9) return;
+  const double s = (plane_point_ - r.origin).dot(plane_normal_) / den;
+  if (s > 0) setTarget(r.origin + s * r.direction);
+}
+
+void HandTargetTool::setTarget(const Eigen::Vector3d& p) {
+  SceneState s = host_.document().state();
+  if (s.goal.kind != scene::Goal::Kind::kHand) {
+    s.goal.kind = scene::Goal::Kind::kHand;
+    if (s.robot->hands.empty()) {
+      host_.reportError("robot '" + QString::fromStdString(s.robot->name) +
+                        "' has no hand in its profile: no hand target");
+      return;
+    }
+    s.goal.hand = s.robot->hands.back().name;
+  }
+  s.goal.position = p;
+  tryEdit(host_, s, "Set hand target", merge_);
+}
+
+}  // namespace glissade::gui

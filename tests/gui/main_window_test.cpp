@@ -1,0 +1,277 @@
+// The desktop app under a real X server (xvfb-run), a real GL context and real planning:
+// open, edit with simulated mouse input, plan, scrub, undo/redo, save and reload.
+#include <QProcess>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QUndoStack>
+#include <QtTest/QtTest>
+
+#include "app/gui/main_window.h"
+#include "core/model/kinematics.h"
+#include "core/scene/scene_writer.h"
+#include "render/picking.h"
+#include "widgets/timeline.h"
+#include "widgets/viewport.h"
+#include "widgets/walk_plot.h"
+
+using glissade::gui::MainWindow;
+namespace render = glissade::render;
+namespace scene = glissade::scene;
+
+namespace {
+
+QString scenePath(const char* name) {
+  return QString(GLISSADE_SOURCE_DIR) + "/scenes/" + name + ".yaml";
+}
+
+QPoint pixelOf(MainWindow& w, const Eigen::Vector3d& p) {
+  return w.viewport().project(p).toPoint();
+}
+
+// Pixels of the image that differ from the viewport's background.
+int nonBackground(const QImage& im) {
+  const QColor bg = QColor::fromRgbF(0.93f, 0.94f, 0.96f);
+  int n = 0;
+  for (int y = 0; y < im.height(); y += 4)
+    for (int x = 0; x < im.width(); x += 4) {
+      const QColor c = im.pixelColor(x, y);
+      if (std::abs(c.red() - bg.red()) + std::abs(c.green() - bg.green()) +
+              std::abs(c.blue() - bg.blue()) >
+          30)
+        ++n;
+    }
+  return n;
+}
+
+int colorDistance(const QColor& a, const QColor& b) {
+  return std::abs(a.red() - b.red()) + std::abs(a.green() - b.green()) +
+         std::abs(a.blue() - b.blue());
+}
+
+}  // namespace
+
+class MainWindowTest : public QObject {
+  Q_OBJECT
+ private:
+  std::unique_ptr<MainWindow> w_;
+
+  void open(const char* name) {
+    QVERIFY(w_->openScene(scenePath(name)));
+    QCoreApplication::processEvents();
+  }
+  // Drags with the left button from a to b in the viewport.
+  void drag(const QPoint& a, const QPoint& b) {
+    QWidget* v = &w_->viewport();
+    QTest::mousePress(v, Qt::LeftButton, {}, a);
+    for (int k = 1; k <= 5; ++k) QTest::mouseMove(v, a + (b - a) * k / 5);
+    QTest::mouseRelease(v, Qt::LeftButton, {}, b);
+  }
+  bool planAndWait() {
+    QSignalSpy done(w_.get(), &MainWindow::planFinished);
+    w_->plan();
+    if (!done.wait(300000)) return false;
+    return done.takeFirst().at(0).toBool();
+  }
+
+ private slots:
+  void initTestCase() { QStandardPaths::setTestModeEnabled(true); }  // recent files apart
+
+  void init() {
+    w_ = std::make_unique<MainWindow>();
+    w_->setInteractive(false);
+    w_->resize(1280, 800);
+    w_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(w_.get()));
+  }
+  void cleanup() { w_.reset(); }
+
+  void opensEachSceneAndDrawsIt() {
+    for (const char* name : {"chairs", "cluttered", "apartment"}) {
+      open(name);
+      QCOMPARE(w_->document().scene().name, std::string(name));
+      const QImage im = w_->viewport().grabFramebuffer();
+      QVERIFY(nonBackground(im) > 500);
+      // The robot is drawn where the camera projects its waist.
+      const Eigen::VectorXd& q = w_->document().scene().start_configuration;
+      const QPoint waist = pixelOf(*w_, q.head<3>());
+      const auto hit = w_->viewport().pickAt(waist);
+      QVERIFY(hit && hit->pick == render::kPickRobot);
+      QVERIFY(colorDistance(im.pixelColor(waist), QColor::fromRgbF(0.93f, 0.94f, 0.96f)) > 20);
+    }
+  }
+
+  void badSceneIsReportedAndTheWindowKeepsWorking() {
+    open("chairs");
+    QTemporaryDir dir;
+    const QString bad = dir.filePath("bad.yaml");
+    QFile f(bad);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("robot: nowhere.yaml\nstart: {base: [0, 0, 0]}\ngoal: {base: [1, 0, 0]}\n");
+    f.close();
+    QVERIFY(!w_->openScene(bad));
+    QVERIFY(w_->logText().contains("bad.yaml"));
+    QVERIFY(w_->logText().contains("nowhere.yaml"));
+    QCOMPARE(w_->document().scene().name, std::string("chairs"));  // still open
+  }
+
+  void goalIsSetByDraggingOnTheFloor() {
+    open("cluttered");
+    w_->setTool(MainWindow::Tool::kGoal);
+    const int steps = w_->document().undoStack()->count();
+    const Eigen::Vector3d at(0.8, 0.3, 0);
+    drag(pixelOf(*w_, at), pixelOf(*w_, at + Eigen::Vector3d(0, 0.5, 0)));  // facing +y
+    const scene::Goal& g = w_->document().scene().goal;
+    QCOMPARE(static_cast<int>(g.kind), static_cast<int>(scene::Goal::Kind::kBase));
+    QVERIFY(std::abs(g.base.x - 0.8) < 0.01 && std::abs(g.base.y - 0.3) < 0.01);
+    QVERIFY(std::abs(g.base.yaw - M_PI / 2) < 0.03);
+    QCOMPARE(w_->document().undoStack()->count(), steps + 1);  // one drag, one step
+  }
+
+  void handTargetIsPlacedOnASurface() {
+    open("apartment");
+    w_->setTool(MainWindow::Tool::kHand);
+    const Eigen::Vector3d table(1.8, 0.95, 0.75);  // on the table, beside the cup
+    const QPoint px = pixelOf(*w_, table);
+    const auto hit = w_->viewport().pickAt(px);
+    QVERIFY(hit && hit->pick >= 0);
+    QTest::mouseClick(&w_->viewport(), Qt::LeftButton, {}, px);
+    const scene::Goal& g = w_->document().scene().goal;
+    QCOMPARE(static_cast<int>(g.kind), static_cast<int>(scene::Goal::Kind::kHand));
+    QVERIFY((g.position - hit->point).norm() < 1e-9);
+    QVERIFY(g.position.z() > 0.5);  // on the table, not the floor
+  }
+
+  void plansScrubsAndTheRobotMoves() {
+    open("chairs");
+    w_->setTool(MainWindow::Tool::kGoal);
+    const Eigen::Vector3d at(-0.5, 0, 0);  // before the chairs: a quick plan
+    drag(pixelOf(*w_, at), pixelOf(*w_, at + Eigen::Vector3d(0.5, 0, 0)));
+    QVERIFY(planAndWait());
+    QCOMPARE(static_cast<int>(w_->source()), static_cast<int>(MainWindow::Source::kWalk));
+    const auto& walk = w_->outcome()->walk->trajectory;
+    QVERIFY(w_->timeline()->duration() > 1);
+    w_->timeline()->setTime(0);
+    const QImage start = w_->viewport().grabFramebuffer();
+    w_->timeline()->setTime(0.5 * w_->timeline()->duration());
+    const QImage mid = w_->viewport().grabFramebuffer();
+    const Eigen::VectorXd& q0 = walk.samples.front().q;
+    const Eigen::VectorXd& qm = walk.samples[walk.samples.size() / 2].q;
+    QVERIFY((qm.head<2>() - q0.head<2>()).norm() > 0.2);
+    // Where the waist is half-way the robot is drawn now and was not at the start.
+    const QPoint waist = pixelOf(*w_, qm.head<3>());
+    const auto hit = w_->viewport().pickAt(waist);
+    QVERIFY(hit && hit->pick == render::kPickRobot);
+    QVERIFY(colorDistance(start.pixelColor(waist), mid.pixelColor(waist)) > 30);
+    QVERIFY(std::abs(w_->plot(0)->cursorTime() -
+                     (walk.samples.front().t + 0.5 * w_->timeline()->duration())) < 1e-9);
+    // Frame steps move by a thirtieth of a second.
+    const double t = w_->timeline()->time();
+    w_->timeline()->stepFrames(3);
+    QVERIFY(std::abs(w_->timeline()->time() - (t + 0.1)) < 1e-9);
+    QTemporaryDir dir;
+    QVERIFY(w_->exportWalkCsv(dir.filePath("walk.csv")));
+    QVERIFY(w_->exportReport(dir.filePath("report.json")));
+    QVERIFY(w_->exportScreenshot(dir.filePath("shot.png")));
+    QVERIFY(QFile::exists(dir.filePath("walk_footsteps.csv")));
+    QCOMPARE(QImage(dir.filePath("shot.png")).size(), w_->viewport().size());
+  }
+
+  void goalInCollisionNamesThePairAndCancelStops() {
+    open("chairs");
+    scene::Scene s = w_->document().scene();
+    glissade::gui::SceneState st = w_->document().state();
+    st.goal.base = {0.0, 0.55, 0.0};  // inside the left chair
+    w_->document().edit(st, "goal in a chair");
+    QVERIFY(!planAndWait());
+    QVERIFY(w_->logText().contains("invalid_goal"));
+    QVERIFY(w_->logText().contains("chairs/"));  // names the chair's link
+    // The default goal takes seconds: cancel it.
+    w_->document().undoStack()->undo();
+    QSignalSpy done(w_.get(), &MainWindow::planFinished);
+    w_->plan();
+    QVERIFY(w_->planning());
+    QTest::qWait(300);
+    w_->cancelPlan();
+    QVERIFY(done.wait(30000));
+    QVERIFY(!done.takeFirst().at(0).toBool());
+    QVERIFY(w_->logText().contains("cancelled"));
+  }
+
+  void gizmoEditsUndoAndRedo() {
+    open("cluttered");
+    w_->setTool(MainWindow::Tool::kSelect);
+    const int n = static_cast<int>(w_->document().scene().objects.size());
+    w_->addPrimitive(glissade::model::Geometry::Shape::Box);
+    QCOMPARE(static_cast<int>(w_->document().scene().objects.size()), n + 1);
+    // Click elsewhere deselects, a click on the box selects it.
+    const Eigen::Vector3d centre = w_->document().scene().objects[n].pose.translation();
+    w_->selectObject(-1);
+    QTest::mouseClick(&w_->viewport(), Qt::LeftButton, {}, pixelOf(*w_, centre));
+    QCOMPARE(w_->selectedObject(), n);
+    const auto g = w_->gizmo();
+    QVERIFY(g.has_value());
+    const Eigen::Vector3d on_x = g->centre + 0.7 * g->size * Eigen::Vector3d::UnitX();
+    drag(pixelOf(*w_, on_x), pixelOf(*w_, on_x + Eigen::Vector3d(0.4, 0, 0)));
+    const double x1 = w_->document().scene().objects[n].pose.translation().x();
+    QVERIFY(std::abs(x1 - (centre.x() + 0.4)) < 0.01);
+    QCOMPARE(w_->document().scene().obstacles.back().pose.translation().x(), x1);
+    QUndoStack* undo = w_->document().undoStack();
+    undo->undo();
+    QCOMPARE(w_->document().scene().objects[n].pose.translation().x(), centre.x());
+    undo->redo();
+    QCOMPARE(w_->document().scene().objects[n].pose.translation().x(), x1);
+    w_->duplicateSelected();
+    QCOMPARE(static_cast<int>(w_->document().scene().objects.size()), n + 2);
+    w_->deleteSelected();
+    w_->deleteSelected();  // nothing selected any more: no change
+    QCOMPARE(static_cast<int>(w_->document().scene().objects.size()), n + 1);
+    undo->undo();  // the delete
+    undo->undo();  // the duplicate
+    undo->undo();  // the move
+    undo->undo();  // the add
+    QCOMPARE(static_cast<int>(w_->document().scene().objects.size()), n);
+    QVERIFY(!w_->document().modified());
+  }
+
+  void savesAndReloadsTheSameScene() {
+    open("apartment");
+    glissade::gui::SceneState st = w_->document().state();
+    st.objects[5].pose.translation().y() -= 0.2;  // the table
+    w_->document().edit(st, "move table");
+    QVERIFY(w_->document().modified());
+    QTemporaryDir dir;
+    const QString file = dir.filePath("apartment.yaml");
+    QVERIFY(w_->saveScene(file));
+    QVERIFY(!w_->document().modified());
+    const scene::Scene saved = w_->document().scene();
+    QVERIFY(w_->openScene(file));
+    const scene::Scene& back = w_->document().scene();
+    QCOMPARE(scene::sceneYaml(back, file.toStdString()),
+             scene::sceneYaml(saved, file.toStdString()));
+    QCOMPARE(back.obstacles.size(), saved.obstacles.size());
+    for (size_t i = 0; i < back.obstacles.size(); ++i)
+      QVERIFY(back.obstacles[i].pose.isApprox(saved.obstacles[i].pose, 1e-12));
+    QVERIFY(std::abs(back.objects[5].pose.translation().y() - 0.6) < 1e-12);
+    QVERIFY(!QFile::exists(file + ".tmp"));
+  }
+
+  void screenshotCommandGrabsTheWindow() {
+    QTemporaryDir dir;
+    const QString png = dir.filePath("window.png");
+    QProcess p;
+    p.start(GLISSADE_APP, {"--screenshot", png, scenePath("cluttered")});
+    QVERIFY(p.waitForFinished(120000));
+    QCOMPARE(p.exitCode(), 0);
+    const QImage im(png);
+    QCOMPARE(im.size(), QSize(1280, 800));
+    QVERIFY(nonBackground(im) > 1000);
+    p.start(GLISSADE_APP, {"--screenshot", png, dir.filePath("missing.yaml")});
+    QVERIFY(p.waitForFinished(60000));
+    QCOMPARE(p.exitCode(), 1);
+    QVERIFY(p.readAllStandardOutput().contains("missing.yaml"));
+  }
+};
+
+QTEST_MAIN(MainWindowTest)
+#include "main_window_test.moc"

@@ -1,0 +1,166 @@
+#include "widgets/viewport.h"
+
+#include <QMouseEvent>
+#include <QOpenGLContext>
+#include <QPainter>
+#include <QWheelEvent>
+#include <algorithm>
+
+#include "render/gl_renderer.h"
+
+namespace glissade::widgets {
+
+namespace {
+
+constexpr size_t kStatsFrames = 120;
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+}  // namespace
+
+Viewport::Viewport(QWidget* parent) : QOpenGLWidget(parent) {
+  setMouseTracking(false);
+  setFocusPolicy(Qt::StrongFocus);
+  setMinimumSize(320, 240);
+  clock_.start();
+}
+
+Viewport::~Viewport() {
+  // The renderer's GL objects belong to this widget's context.
+  makeCurrent();
+  renderer_.reset();
+  doneCurrent();
+}
+
+void Viewport::setDrawList(render::DrawList list) {
+  list_ = std::move(list);
+  update();
+}
+
+void Viewport::setCamera(const render::Camera& c) {
+  camera_ = c;
+  camera_moved_ = false;
+  update();
+}
+
+void Viewport::setView(const std::string& name, const Eigen::AlignedBox3d& box) {
+  setCamera(render::namedView(name, box, static_cast<double>(width()) / std::max(1, height())));
+}
+
+render::Ray Viewport::rayAt(const QPointF& pos) const {
+  return render::rayThrough(camera_, pos.x(), pos.y(), width(), height());
+}
+
+std::optional<render::Hit> Viewport::pickAt(const QPointF& pos) const {
+  return render::pickMesh(list_, rayAt(pos));
+}
+
+QPointF Viewport::project(const Eigen::Vector3d& p) const {
+  const Eigen::Vector3d px = camera_.project(p, width(), height());
+  return {px.x(), px.y()};
+}
+
+FrameStats Viewport::frameStats() const {
+  return {static_cast<int>(intervals_ms_.size()), median(intervals_ms_), median(paints_ms_)};
+}
+
+void Viewport::resetFrameStats() {
+  intervals_ms_.clear();
+  paints_ms_.clear();
+  next_ = 0;
+  last_paint_ns_ = -1;
+}
+
+void Viewport::initializeGL() {
+  try {
+    QOpenGLContext* ctx = context();
+    renderer_ = std::make_unique<render::GlRenderer>(
+        [ctx](const char* name) { return reinterpret_cast<void*>(ctx->getProcAddress(name)); });
+  } catch (const std::exception& e) {
+    gl_error_ = QString::fromStdString(e.what());
+  }
+}
+
+void Viewport::resizeGL(int, int) { emit resized(); }
+
+void Viewport::paintGL() {
+  const qint64 start = clock_.nsecsElapsed();
+  if (!renderer_) {
+    QPainter p(this);
+    p.fillRect(rect(), Qt::white);
+    p.drawText(rect(), Qt::AlignCenter, "OpenGL 3.3 is not available: " + gl_error_);
+    return;
+  }
+  const qreal dpr = devicePixelRatioF();
+  renderer_->draw(list_, camera_, static_cast<int>(width() * dpr),
+                  static_cast<int>(height() * dpr));
+  const qint64 end = clock_.nsecsElapsed();
+  const double paint = (end - start) * 1e-6;
+  if (last_paint_ns_ >= 0) {
+    const double interval = (start - last_paint_ns_) * 1e-6;
+    if (intervals_ms_.size() < kStatsFrames) {
+      intervals_ms_.push_back(interval);
+      paints_ms_.push_back(paint);
+    } else {
+      intervals_ms_[next_] = interval;
+      paints_ms_[next_] = paint;
+      next_ = (next_ + 1) % kStatsFrames;
+    }
+  }
+  last_paint_ns_ = start;
+  emit framePainted();
+}
+
+void Viewport::mousePressEvent(QMouseEvent* e) {
+  press_pos_ = last_pos_ = e->position();
+  moved_ = false;
+  const bool pan = e->button() == Qt::RightButton || e->button() == Qt::MiddleButton ||
+                   (e->button() == Qt::LeftButton && (e->modifiers() & Qt::ShiftModifier));
+  if (pan) {
+    drag_ = Drag::kPan;
+  } else if (e->button() == Qt::LeftButton) {
+    drag_ = tool_ && tool_->press(e->position(), e->modifiers()) ? Drag::kTool : Drag::kOrbit;
+  }
+}
+
+void Viewport::mouseMoveEvent(QMouseEvent* e) {
+  const QPointF d = e->position() - last_pos_;
+  last_pos_ = e->position();
+  if ((e->position() - press_pos_).manhattanLength() > 3) moved_ = true;
+  switch (drag_) {
+    case Drag::kOrbit:
+      render::orbit(camera_, -0.01 * d.x(), 0.01 * d.y());
+      camera_moved_ = true;
+      update();
+      break;
+    case Drag::kPan:
+      render::pan(camera_, d.x(), d.y(), height());
+      camera_moved_ = true;
+      update();
+      break;
+    case Drag::kTool:
+      tool_->drag(e->position());
+      break;
+    case Drag::kNone:
+      break;
+  }
+}
+
+void Viewport::mouseReleaseEvent(QMouseEvent* e) {
+  const Drag was = drag_;
+  drag_ = Drag::kNone;
+  if (was == Drag::kTool) tool_->release(e->position());
+  if (was == Drag::kOrbit && !moved_) emit clicked(e->position());
+}
+
+void Viewport::wheelEvent(QWheelEvent* e) {
+  render::zoom(camera_, std::pow(0.9, e->angleDelta().y() / 120.0));
+  camera_moved_ = true;
+  update();
+}
+
+}  // namespace glissade::widgets
