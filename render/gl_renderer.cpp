@@ -144,6 +144,9 @@ struct GlRenderer::Impl {
   std::vector<std::shared_ptr<const model::Mesh>> keep;  // cached meshes stay alive
   std::map<const Image*, GLuint> textures;
   std::vector<std::shared_ptr<const Image>> keep_images;
+  // drawMultisampled's framebuffer, remade when the size or sample count changes.
+  GLuint ms_fbo = 0, ms_rbo[2] = {0, 0};
+  int ms_width = 0, ms_height = 0, ms_samples = 0;
 
   GLuint texture(const std::shared_ptr<const Image>& image) {
     auto it = textures.find(image.get());
@@ -249,6 +252,10 @@ GlRenderer::GlRenderer(const GetProcAddress& get) : impl_(std::make_unique<Impl>
 
 GlRenderer::~GlRenderer() {
   Gl& gl = impl_->gl;
+  if (impl_->ms_fbo) {
+    gl.DeleteFramebuffers(1, &impl_->ms_fbo);
+    gl.DeleteRenderbuffers(2, impl_->ms_rbo);
+  }
   for (auto& [image, id] : impl_->textures) gl.DeleteTextures(1, &id);
   for (auto& [mesh, g] : impl_->meshes) {
     gl.DeleteBuffers(5, g.buffers);
@@ -324,6 +331,43 @@ void GlRenderer::draw(const DrawList& list, const Camera& camera, int width, int
   }
   gl.BindVertexArray(0);
   gl.UseProgram(0);
+}
+
+void GlRenderer::drawMultisampled(const DrawList& list, const Camera& camera, int width, int height,
+                                  int samples) {
+  Impl& im = *impl_;
+  Gl& gl = im.gl;
+  GLint max_samples = 0;
+  gl.GetIntegerv(GL_MAX_SAMPLES, &max_samples);
+  samples = std::min(samples, static_cast<int>(max_samples));
+  if (samples <= 1) return draw(list, camera, width, height);
+  GLint target = 0;
+  gl.GetIntegerv(GL_FRAMEBUFFER_BINDING, &target);
+  if (!im.ms_fbo || im.ms_width != width || im.ms_height != height || im.ms_samples != samples) {
+    if (im.ms_fbo) {
+      gl.DeleteFramebuffers(1, &im.ms_fbo);
+      gl.DeleteRenderbuffers(2, im.ms_rbo);
+    }
+    gl.GenFramebuffers(1, &im.ms_fbo);
+    gl.GenRenderbuffers(2, im.ms_rbo);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, im.ms_fbo);
+    const GLenum formats[2] = {GL_RGBA8, GL_DEPTH_COMPONENT24};
+    const GLenum attachments[2] = {GL_COLOR_ATTACHMENT0, GL_DEPTH_ATTACHMENT};
+    for (int k = 0; k < 2; ++k) {
+      gl.BindRenderbuffer(GL_RENDERBUFFER, im.ms_rbo[k]);
+      gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, formats[k], width, height);
+      gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, attachments[k], GL_RENDERBUFFER, im.ms_rbo[k]);
+    }
+    im.ms_width = width;
+    im.ms_height = height;
+    im.ms_samples = samples;
+  }
+  gl.BindFramebuffer(GL_FRAMEBUFFER, im.ms_fbo);
+  draw(list, camera, width, height);
+  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, im.ms_fbo);
+  gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(target));
+  gl.BlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target));
 }
 
 std::vector<std::uint8_t> GlRenderer::image(const DrawList& list, const Camera& camera, int width,

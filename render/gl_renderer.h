@@ -25,6 +25,11 @@ class GlRenderer {
 
   /// Draws into the bound framebuffer, viewport width x height.
   void draw(const DrawList& list, const Camera& camera, int width, int height);
+  /// Draws multisampled into a framebuffer kept for the purpose, then resolves into the bound
+  /// one (a window's framebuffer without samples of its own); plain draw where the context has
+  /// no multisampling.
+  void drawMultisampled(const DrawList& list, const Camera& camera, int width, int height,
+                        int samples = 4);
   /// Draws into an offscreen framebuffer, multisampled (`samples` > 1) where the context can,
   /// else rendered `samples` times larger per side and averaged down. Returns RGBA rows from
   /// the top.

@@ -27,6 +27,13 @@ Viewport::Viewport(QWidget* parent) : QOpenGLWidget(parent) {
   setFocusPolicy(Qt::StrongFocus);
   setMinimumSize(320, 240);
   clock_.start();
+  still_ = new QTimer(this);
+  still_->setSingleShot(true);
+  still_->setInterval(150);
+  connect(still_, &QTimer::timeout, this, [this] {
+    smooth_next_ = true;
+    update();
+  });
 }
 
 Viewport::~Viewport() {
@@ -85,7 +92,9 @@ void Viewport::initializeGL() {
   }
 }
 
-void Viewport::resizeGL(int, int) { emit resized(); }
+void Viewport::resizeGL(int, int) {
+  emit resized();
+}
 
 void Viewport::paintGL() {
   const qint64 start = clock_.nsecsElapsed();
@@ -96,8 +105,17 @@ void Viewport::paintGL() {
     return;
   }
   const qreal dpr = devicePixelRatioF();
-  renderer_->draw(list_, camera_, static_cast<int>(width() * dpr),
-                  static_cast<int>(height() * dpr));
+  const int w = static_cast<int>(width() * dpr), h = static_cast<int>(height() * dpr);
+  // llvmpipe takes twice as long for a multisampled frame: only still views get one.
+  if (smooth_next_) {
+    smooth_next_ = false;
+    renderer_->drawMultisampled(list_, camera_, w, h, samples_);
+    last_paint_ns_ = -1;
+    emit framePainted();
+    return;  // not a frame of a motion: kept out of the frame times
+  }
+  renderer_->draw(list_, camera_, w, h);
+  still_->start();
   const qint64 end = clock_.nsecsElapsed();
   const double paint = (end - start) * 1e-6;
   if (last_paint_ns_ >= 0) {

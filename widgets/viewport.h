@@ -1,6 +1,7 @@
 #pragma once
 #include <QElapsedTimer>
 #include <QOpenGLWidget>
+#include <QTimer>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -56,6 +57,11 @@ class Viewport : public QOpenGLWidget {
   /// Pixel where a world point appears (logical pixels, as mouse positions).
   QPointF project(const Eigen::Vector3d& p) const;
 
+  /// Frames drawn while the view keeps changing (playback, drags) skip multisampling; a
+  /// multisampled frame follows once it has been still for a moment.
+  void setSamples(int samples) { samples_ = samples; }
+  /// The next frame is multisampled (before grabbing a screenshot).
+  void smoothNextFrame() { smooth_next_ = true; }
   FrameStats frameStats() const;
   void resetFrameStats();
 
@@ -85,6 +91,9 @@ class Viewport : public QOpenGLWidget {
   QPointF press_pos_, last_pos_;
   bool moved_ = false, camera_moved_ = false;
   QElapsedTimer clock_;
+  QTimer* still_;  // fires when no frame was asked for a while: time for a smooth one
+  bool smooth_next_ = false;
+  int samples_ = 4;
   qint64 last_paint_ns_ = -1;
   std::vector<double> intervals_ms_, paints_ms_;  // ring buffers of the last frames
   size_t next_ = 0;

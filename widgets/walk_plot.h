@@ -1,15 +1,17 @@
 #pragma once
-#include <QtCharts/QChartView>
+#include <QGraphicsScene>
+#include <QPixmap>
+#include <QWidget>
+#include <memory>
 
 #include "widgets/walk_charts.h"
-
-class QLineSeries;
 
 namespace glissade::widgets {
 
 /// CoM and ZMP against time for one axis (comZmpChart) with a vertical cursor at the current
-/// time.
-class WalkPlot : public QChartView {
+/// time. The chart is drawn once into a pixmap; moving the cursor only draws a line over it
+/// (a chart repaint of 4 x 7000 points takes longer than a viewport frame).
+class WalkPlot : public QWidget {
   Q_OBJECT
  public:
   explicit WalkPlot(int axis, QWidget* parent = nullptr);
@@ -17,11 +19,20 @@ class WalkPlot : public QChartView {
   void clear();
   void setCursor(double t);
   double cursorTime() const { return cursor_t_; }
+  bool hasSeries() const { return has_series_; }
+
+ protected:
+  void paintEvent(QPaintEvent* e) override;
+  void resizeEvent(QResizeEvent* e) override;
 
  private:
+  void setChart(std::unique_ptr<QChart> chart);
   int axis_;
-  QLineSeries* cursor_ = nullptr;
-  double y0_ = 0, y1_ = 0, cursor_t_ = 0;
+  QGraphicsScene scene_;  // owns the chart
+  QChart* chart_ = nullptr;
+  QPixmap cache_;
+  bool has_series_ = false;
+  double cursor_t_ = 0;
 };
 
 }  // namespace glissade::widgets

@@ -14,7 +14,8 @@
 namespace {
 
 // Grabs the whole window into a PNG (temporary name, then renamed).
-bool grabWindow(QWidget& w, const QString& png) {
+bool grabWindow(glissade::gui::MainWindow& w, const QString& png) {
+  w.viewport().smoothNextFrame();
   QSaveFile file(png);
   return file.open(QIODevice::WriteOnly) && w.grab().save(&file, "PNG") && file.commit();
 }

@@ -41,7 +41,6 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   format.setVersion(3, 3);
   format.setProfile(QSurfaceFormat::CoreProfile);
   format.setDepthBufferSize(24);
-  format.setSamples(4);
   viewport_->setFormat(format);
   viewport_->setTool(&select_tool_);
   timeline_ = new widgets::Timeline;

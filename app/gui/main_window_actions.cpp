@@ -237,6 +237,7 @@ bool MainWindow::exportReport(const QString& path) {
 
 bool MainWindow::exportScreenshot(const QString& path) {
   QSaveFile file(path);  // a temporary file, renamed on commit
+  viewport_->smoothNextFrame();
   if (!file.open(QIODevice::WriteOnly) || !viewport_->grabFramebuffer().save(&file, "PNG") ||
       !file.commit()) {
     reportError("cannot write " + path + ": " + file.errorString());

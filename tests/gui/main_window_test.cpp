@@ -98,6 +98,15 @@ class MainWindowTest : public QObject {
       const auto hit = w_->viewport().pickAt(waist);
       QVERIFY(hit && hit->pick == render::kPickRobot);
       QVERIFY(colorDistance(im.pixelColor(waist), QColor::fromRgbF(0.93f, 0.94f, 0.96f)) > 20);
+      // A still view is redrawn multisampled: the same picture, edges smoothed.
+      w_->viewport().smoothNextFrame();
+      const QImage smooth = w_->viewport().grabFramebuffer();
+      int changed = 0;
+      for (int y = 0; y < im.height(); ++y)
+        for (int x = 0; x < im.width(); ++x)
+          changed += colorDistance(im.pixelColor(x, y), smooth.pixelColor(x, y)) > 24;
+      QVERIFY(changed > 100);
+      QVERIFY(changed < im.width() * im.height() / 10);
     }
   }
 
