@@ -317,6 +317,18 @@ Eigen::VectorXd MainWindow::currentConfiguration() const {
 }
 
 void MainWindow::refreshView() {
+  try {
+    drawScene();
+    draw_error_.clear();
+  } catch (const std::exception& e) {
+    // Reported once, not at every frame of a playback.
+    const QString what = QString::fromStdString(e.what());
+    if (what != draw_error_) reportError("cannot draw the scene: " + what);
+    draw_error_ = what;
+  }
+}
+
+void MainWindow::drawScene() {
   if (!doc_.isOpen()) {
     viewport_->setDrawList({});
     return;

@@ -104,6 +104,7 @@ class MainWindow : public QMainWindow, public ToolHost {
   void planDone(std::shared_ptr<const PlanOutcome> out);
   void timeChanged(double t);
   void fitView();
+  void drawScene();
   Eigen::VectorXd currentConfiguration() const;
   void editScene(const SceneState& s, const QString& text);
 
@@ -134,6 +135,7 @@ class MainWindow : public QMainWindow, public ToolHost {
   int selected_ = -1;
   bool interactive_ = true, frame_log_ = false, fit_pending_ = true;
   qint64 last_plot_update_ = 0;
+  QString draw_error_;
 };
 
 }  // namespace glissade::gui

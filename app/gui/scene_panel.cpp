@@ -59,6 +59,8 @@ ScenePanel::ScenePanel(SceneDocument& doc, std::function<void(const QString&)> r
   split->addWidget(tree_);
   form_widget_ = new QWidget;
   split->addWidget(form_widget_);
+  split->setStretchFactor(0, 3);
+  split->setStretchFactor(1, 2);
   layout->addWidget(split);
   connect(tree_, &QTreeWidget::currentItemChanged, this, [this] {
     if (rebuilding_) return;

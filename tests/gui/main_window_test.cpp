@@ -122,6 +122,12 @@ class MainWindowTest : public QObject {
     QVERIFY(w_->logText().contains("bad.yaml"));
     QVERIFY(w_->logText().contains("nowhere.yaml"));
     QCOMPARE(w_->document().scene().name, std::string("chairs"));  // still open
+    // A mesh that does not load is named and nothing is added.
+    const size_t n = w_->document().scene().objects.size();
+    QVERIFY(!w_->addMesh(dir.filePath("nope.obj")));
+    QVERIFY(w_->logText().contains("nope.obj"));
+    QCOMPARE(w_->document().scene().objects.size(), n);
+    QVERIFY(!w_->document().modified());
   }
 
   void goalIsSetByDraggingOnTheFloor() {
@@ -263,6 +269,24 @@ class MainWindowTest : public QObject {
       QVERIFY(back.obstacles[i].pose.isApprox(saved.obstacles[i].pose, 1e-12));
     QVERIFY(std::abs(back.objects[5].pose.translation().y() - 0.6) < 1e-12);
     QVERIFY(!QFile::exists(file + ".tmp"));
+  }
+
+  void unsavedChangesAskBeforeClosing() {
+    open("cluttered");
+    w_->addPrimitive(glissade::model::Geometry::Shape::Cylinder);
+    QVERIFY(w_->document().modified());
+    QVERIFY(w_->windowTitle().contains("*"));
+    w_->setInteractive(true);
+    int asked = 0;
+    w_->ask_unsaved = [&] {
+      ++asked;
+      return asked == 1 ? QMessageBox::Cancel : QMessageBox::Discard;
+    };
+    QVERIFY(!w_->close());  // cancelled: the window and the edit stay
+    QVERIFY(w_->isVisible());
+    QVERIFY(w_->document().modified());
+    QVERIFY(w_->close());  // discarded
+    QCOMPARE(asked, 2);
   }
 
   void screenshotCommandGrabsTheWindow() {
