@@ -430,6 +430,7 @@ void MainWindow::closeEvent(QCloseEvent* e) {
     return;
   }
   runner_.cancel();
+  if (video_stop_) *video_stop_ = true;
   e->accept();
 }
 

@@ -184,6 +184,7 @@ void MainWindow::planDone(std::shared_ptr<const PlanOutcome> out) {
   cancel_action_->setEnabled(false);
   progress_->hide();
   const QString summary = out->summary();
+  last_report_ = out->report;  // failures are reported too
   if (out->ok()) {
     outcome_ = out;
     const widgets::WalkSeries series =
@@ -221,12 +222,12 @@ bool MainWindow::exportWalkCsv(const QString& path) {
 }
 
 bool MainWindow::exportReport(const QString& path) {
-  if (!outcome_) {
+  if (last_report_.is_null()) {
     reportError("no plan to report: plan first");
     return false;
   }
   try {
-    io::writeFileAtomic(path.toStdString(), outcome_->report.dump(2) + "\n");
+    io::writeFileAtomic(path.toStdString(), last_report_.dump(2) + "\n");
     log("wrote " + path);
   } catch (const std::exception& e) {
     reportError(QString::fromStdString(e.what()));
@@ -258,6 +259,7 @@ bool MainWindow::exportVideo(const QString& path) {
     std::string error;
   };
   auto job = std::make_shared<Job>();
+  video_stop_ = std::shared_ptr<std::atomic<bool>>(job, &job->stop);  // closing stops it
   render::VideoOptions o;
   o.camera = viewport_->camera();
   o.overlays = overlays_;

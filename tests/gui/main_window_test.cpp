@@ -190,6 +190,14 @@ class MainWindowTest : public QObject {
     QVERIFY(w_->exportScreenshot(dir.filePath("shot.png")));
     QVERIFY(QFile::exists(dir.filePath("walk_footsteps.csv")));
     QCOMPARE(QImage(dir.filePath("shot.png")).size(), w_->viewport().size());
+    // The video is written on a worker thread, under a temporary name until complete.
+    const QString video = dir.filePath("walk.mp4");
+    QVERIFY(w_->exportVideo(video));
+    QTRY_VERIFY_WITH_TIMEOUT(w_->logText().contains("wrote " + video), 240000);
+    QFile mp4(video);
+    QVERIFY(mp4.open(QIODevice::ReadOnly));
+    QVERIFY(mp4.read(12).mid(4, 4) == "ftyp");
+    QVERIFY(!QFile::exists(video + ".part.mp4"));
   }
 
   void goalInCollisionNamesThePairAndCancelStops() {
@@ -269,6 +277,22 @@ class MainWindowTest : public QObject {
       QVERIFY(back.obstacles[i].pose.isApprox(saved.obstacles[i].pose, 1e-12));
     QVERIFY(std::abs(back.objects[5].pose.translation().y() - 0.6) < 1e-12);
     QVERIFY(!QFile::exists(file + ".tmp"));
+  }
+
+  void robotProfileIsOpenedUndoablyOrNamed() {
+    open("apartment");
+    const auto before = w_->document().scene().robot;
+    QVERIFY(!w_->openRobotProfile(QString(GLISSADE_SOURCE_DIR) + "/scenes/apartment.yaml"));
+    QVERIFY(w_->logText().contains("apartment.yaml"));
+    QVERIFY(!w_->document().modified());
+    const QString profile = QString(GLISSADE_SOURCE_DIR) + "/resources/robots/hrp2c/hrp2c.yaml";
+    QVERIFY(w_->openRobotProfile(profile));
+    QVERIFY(w_->document().modified());
+    QCOMPARE(w_->document().scene().robot_profile,
+             std::string("../resources/robots/hrp2c/hrp2c.yaml"));
+    QVERIFY(w_->document().scene().robot != before);  // loaded afresh
+    w_->document().undoStack()->undo();
+    QVERIFY(w_->document().scene().robot == before);
   }
 
   void unsavedChangesAskBeforeClosing() {
