@@ -200,6 +200,73 @@ class MainWindowTest : public QObject {
     QVERIFY(!QFile::exists(video + ".part.mp4"));
   }
 
+  // The new user, on each scene: open, move an obstacle with the gizmo, set a goal on
+  // the floor, plan, watch the walk with its overlays and plots, export.
+  void newUserSessionOnEachScene_data() {
+    QTest::addColumn<QString>("name");
+    QTest::addColumn<QString>("object");
+    QTest::addColumn<int>("axis");
+    QTest::addColumn<double>("gx");
+    QTest::addColumn<double>("gy");
+    QTest::newRow("chairs") << "chairs"
+                            << "chairs" << 0 << 1.2 << 0.0;
+    QTest::newRow("cluttered") << "cluttered"
+                               << "wall_left" << 1 << 2.0 << 0.0;
+    QTest::newRow("apartment") << "apartment"
+                               << "sofa" << 1 << 1.0 << -1.0;
+  }
+  void newUserSessionOnEachScene() {
+    QFETCH(QString, name);
+    QFETCH(QString, object);
+    QFETCH(int, axis);
+    QFETCH(double, gx);
+    QFETCH(double, gy);
+    open(name.toUtf8().constData());
+    const auto& objects = w_->document().scene().objects;
+    const int i = static_cast<int>(
+        std::find_if(objects.begin(), objects.end(),
+                     [&](const scene::ObjectSpec& o) { return o.name == object.toStdString(); }) -
+        objects.begin());
+    QVERIFY(i < static_cast<int>(objects.size()));
+    w_->setTool(MainWindow::Tool::kSelect);
+    w_->selectObject(i);
+    const auto g = w_->gizmo();
+    QVERIFY(g.has_value());
+    const Eigen::Vector3d dir = Eigen::Vector3d::Unit(axis);
+    const Eigen::Vector3d before = objects[i].pose.translation();
+    const Eigen::Vector3d handle = g->centre + 0.8 * g->size * dir;
+    // 20 cm outward (to within the pixels' rounding)
+    drag(pixelOf(*w_, handle), pixelOf(*w_, handle + 0.2 * dir));
+    QVERIFY(std::abs((objects[i].pose.translation() - before).dot(dir) - 0.2) < 0.02);
+
+    w_->setTool(MainWindow::Tool::kGoal);
+    const Eigen::Vector3d goal(gx, gy, 0);
+    drag(pixelOf(*w_, goal), pixelOf(*w_, goal + Eigen::Vector3d(0.5, 0, 0)));
+    QVERIFY(std::abs(w_->document().scene().goal.base.x - gx) < 0.01);
+    QVERIFY(std::abs(w_->document().scene().goal.base.yaw) < 0.03);
+    QVERIFY(planAndWait());
+
+    // Play a second: the time runs, the plots have their curves and cursor.
+    w_->timeline()->play();
+    QTest::qWait(1000);
+    w_->timeline()->pause();
+    QVERIFY(w_->timeline()->time() > 0.3);
+    QVERIFY(w_->plot(0)->hasSeries() && w_->plot(1)->hasSeries());
+    // Overlays come off and on.
+    w_->timeline()->setTime(0.5 * w_->timeline()->duration());
+    const QImage with = w_->viewport().grabFramebuffer();
+    w_->overlays() = render::Overlays{false, false, false, false, false, false, false};
+    w_->refreshView();
+    const QImage without = w_->viewport().grabFramebuffer();
+    QVERIFY(with != without);
+    QTemporaryDir out;
+    QVERIFY(w_->exportWalkCsv(out.filePath("walk.csv")));
+    QVERIFY(w_->exportReport(out.filePath("report.json")));
+    QFile report(out.filePath("report.json"));
+    QVERIFY(report.open(QIODevice::ReadOnly));
+    QVERIFY(report.readAll().contains("\"solved\""));
+  }
+
   void goalInCollisionNamesThePairAndCancelStops() {
     open("chairs");
     scene::Scene s = w_->document().scene();
