@@ -12,23 +12,13 @@
 #include <QVBoxLayout>
 #include <cmath>
 
+#include "core/model/lie.h"
+
 namespace glissade::gui {
 
 namespace {
 
 constexpr double kDeg = M_PI / 180;
-
-Eigen::Vector3d rpyOf(const Eigen::Matrix3d& R) {
-  return {std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)),
-          std::atan2(R(1, 0), R(0, 0))};
-}
-
-Eigen::Matrix3d fromRpy(const Eigen::Vector3d& r) {
-  return (Eigen::AngleAxisd(r.z(), Eigen::Vector3d::UnitZ()) *
-          Eigen::AngleAxisd(r.y(), Eigen::Vector3d::UnitY()) *
-          Eigen::AngleAxisd(r.x(), Eigen::Vector3d::UnitX()))
-      .toRotationMatrix();
-}
 
 QString shapeName(const scene::ObjectSpec& o) {
   if (!o.urdf.empty()) return "URDF";
@@ -196,13 +186,13 @@ void ScenePanel::rebuildForm() {
       addSpin(
           angles[k],
           [item, k](const scene::Scene& sc) {
-            return rpyOf(sc.objects[item].pose.linear())[k] / kDeg;
+            return model::toRpy(sc.objects[item].pose.linear())[k] / kDeg;
           },
           [item, k](SceneState& st, double v) {
             Eigen::Isometry3d& p = st.objects[item].pose;
-            Eigen::Vector3d rpy = rpyOf(p.linear());
+            Eigen::Vector3d rpy = model::toRpy(p.linear());
             rpy[k] = v * kDeg;
-            p.linear() = fromRpy(rpy);
+            p.linear() = model::fromRpy(rpy);
           },
           -180, 180, 1, 5, "Turn " + name);
     const model::Geometry& g = o.geometry;

@@ -1,7 +1,23 @@
 #pragma once
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
 
 namespace glissade::model {
+
+/// R = Rz(yaw) Ry(pitch) Rx(roll) from (roll, pitch, yaw): the URDF and scene-file convention.
+inline Eigen::Matrix3d fromRpy(const Eigen::Vector3d& rpy) {
+  return (Eigen::AngleAxisd(rpy[2], Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(rpy[1], Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(rpy[0], Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
+/// (roll, pitch, yaw) of R, pitch within [-pi/2, pi/2]: fromRpy's inverse.
+inline Eigen::Vector3d toRpy(const Eigen::Matrix3d& R) {
+  return {std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)),
+          std::atan2(R(1, 0), R(0, 0))};
+}
 
 /// Skew-symmetric matrix [w]x such that [w]x v = w x v.
 inline Eigen::Matrix3d skew(const Eigen::Vector3d& w) {

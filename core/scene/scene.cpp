@@ -4,6 +4,7 @@
 
 #include "core/model/configuration.h"
 #include "core/model/kinematics.h"
+#include "core/model/lie.h"
 #include "core/model/robot_loader.h"
 #include "core/model/urdf_loader.h"
 #include "core/model/yaml_util.h"
@@ -25,10 +26,7 @@ Eigen::Isometry3d readPose(const YamlReader& r, const YAML::Node& n, const std::
   if (r.optional(p, "xyz")) m.translation() = r.vector(p, "xyz", 3);
   if (r.optional(p, "rpy")) {
     const Eigen::Vector3d rpy = r.vector(p, "rpy", 3);
-    m.linear() = (Eigen::AngleAxisd(rpy[2], Eigen::Vector3d::UnitZ()) *
-                  Eigen::AngleAxisd(rpy[1], Eigen::Vector3d::UnitY()) *
-                  Eigen::AngleAxisd(rpy[0], Eigen::Vector3d::UnitX()))
-                     .toRotationMatrix();
+    m.linear() = model::fromRpy(rpy);
   }
   return m;
 }

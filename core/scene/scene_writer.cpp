@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/io/atomic_file.h"
+#include "core/model/lie.h"
 
 namespace fs = std::filesystem;
 
@@ -59,14 +60,8 @@ std::string rebase(const std::string& p, const fs::path& from, const fs::path& t
   return rel.empty() ? abs.string() : rel.generic_string();
 }
 
-// Roll, pitch, yaw of R = Rz(yaw) Ry(pitch) Rx(roll), as the loader composes them.
-Eigen::Vector3d rpyOf(const Eigen::Matrix3d& R) {
-  return {std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)),
-          std::atan2(R(1, 0), R(0, 0))};
-}
-
 std::string pose(const Eigen::Isometry3d& m) {
-  const Eigen::Vector3d t = m.translation(), r = rpyOf(m.linear());
+  const Eigen::Vector3d t = m.translation(), r = model::toRpy(m.linear());
   std::string out = "{ xyz: " + list({t.x(), t.y(), t.z()});
   if (r.norm() > 0) out += ", rpy: " + list({r.x(), r.y(), r.z()});
   return out + " }";

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/model/lie.h"
 #include "core/model/robot_loader.h"
 #include "test_util.h"
 
@@ -70,6 +71,28 @@ TEST(Configuration, SameSeedSameSamples) {
   std::mt19937_64 a(42), b(42);
   const auto lo = Eigen::Vector3d::Zero(), hi = Eigen::Vector3d::Ones();
   EXPECT_EQ(randomConfiguration(*m, a, lo, hi), randomConfiguration(*m, b, lo, hi));
+}
+
+}  // namespace
+}  // namespace glissade::model
+
+namespace glissade::model {
+namespace {
+
+TEST(Rotation, RpyRoundTripsAndMatchesUrdfConvention) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int i = 0; i < 100; ++i) {
+    const Eigen::Vector3d rpy(M_PI * u(rng), 0.5 * M_PI * 0.999 * u(rng), M_PI * u(rng));
+    EXPECT_LT((toRpy(fromRpy(rpy)) - rpy).norm(), 1e-9) << rpy.transpose();
+  }
+  // Yaw alone turns x toward y; roll alone turns y toward z.
+  EXPECT_LT(
+      (fromRpy({0, 0, M_PI / 2}) * Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitY()).norm(),
+      1e-12);
+  EXPECT_LT(
+      (fromRpy({M_PI / 2, 0, 0}) * Eigen::Vector3d::UnitY() - Eigen::Vector3d::UnitZ()).norm(),
+      1e-12);
 }
 
 }  // namespace
