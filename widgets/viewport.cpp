@@ -111,7 +111,6 @@ void Viewport::paintGL() {
     smooth_next_ = false;
     renderer_->drawMultisampled(list_, camera_, w, h, samples_);
     last_paint_ns_ = -1;
-    emit framePainted();
     return;  // not a frame of a motion: kept out of the frame times
   }
   renderer_->draw(list_, camera_, w, h);
@@ -130,7 +129,6 @@ void Viewport::paintGL() {
     }
   }
   last_paint_ns_ = start;
-  emit framePainted();
 }
 
 void Viewport::mousePressEvent(QMouseEvent* e) {

@@ -68,7 +68,6 @@ class Viewport : public QOpenGLWidget {
  signals:
   /// A left click that did not drag (and that the tool did not take).
   void clicked(QPointF pos);
-  void framePainted();
   void resized();
 
  protected:

@@ -3,12 +3,10 @@
 #include "app/gui/main_window.h"
 
 #include <QActionGroup>
-#include <QApplication>
 #include <QCloseEvent>
 #include <QComboBox>
 #include <QDateTime>
 #include <QDockWidget>
-#include <QElapsedTimer>
 #include <QFileDialog>
 #include <QKeySequence>
 #include <QLabel>
@@ -56,7 +54,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     if (!viewport_->cameraMoved()) fitView();
   });
 
-  status_ = new QLabel("Open a scene (File > Open) or drop a goal on the floor.");
+  status_ = new QLabel("Open a scene (File > Open).");
   fps_ = new QLabel;
   progress_ = new QProgressBar;
   progress_->setRange(0, 0);
@@ -87,8 +85,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(fps_timer, &QTimer::timeout, this, [this] {
     const widgets::FrameStats f = viewport_->frameStats();
     if (f.frames < 2) return;
-    fps_->setText(
-        QString("%1 fps, frame %2 ms").arg(f.fps(), 0, 'f', 0).arg(f.median_paint_ms, 0, 'f', 1));
+    fps_->setText(QString("%1 fps (%2 ms a frame)")
+                      .arg(f.fps(), 0, 'f', 0)
+                      .arg(f.median_interval_ms, 0, 'f', 1));
     if (frame_log_ && timeline_->playing())
       log(QString("frames: %1 fps (median interval %2 ms, paint %3 ms) at %4x%5")
               .arg(f.fps(), 0, 'f', 1)

@@ -155,6 +155,17 @@ class MainWindowTest : public QObject {
     QCOMPARE(static_cast<int>(g.kind), static_cast<int>(scene::Goal::Kind::kHand));
     QVERIFY((g.position - hit->point).norm() < 1e-9);
     QVERIFY(g.position.z() > 0.5);  // on the table, not the floor
+    // Pressing on the target drags it in the plane through it that faces the camera.
+    const Eigen::Vector3d p0 = g.position;
+    const QPoint ball = pixelOf(*w_, p0);
+    const auto on = w_->viewport().pickAt(ball);
+    QVERIFY(on && on->pick == render::kPickHandTarget);
+    drag(ball, ball + QPoint(0, -40));
+    const Eigen::Vector3d moved = w_->document().scene().goal.position - p0;
+    QVERIFY(moved.norm() > 0.1);
+    const Eigen::Vector3d view = (w_->viewport().camera().eye - p0).normalized();
+    QVERIFY(std::abs(moved.dot(view)) < 0.01 * moved.norm());  // up to the pixel rounding
+    QVERIFY(moved.z() > 0);                                    // up the screen
   }
 
   void plansScrubsAndTheRobotMoves() {
