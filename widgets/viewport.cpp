@@ -132,8 +132,7 @@ void Viewport::paintGL() {
 }
 
 void Viewport::mousePressEvent(QMouseEvent* e) {
-  press_pos_ = last_pos_ = e->position();
-  moved_ = false;
+  last_pos_ = e->position();
   const bool pan = e->button() == Qt::RightButton || e->button() == Qt::MiddleButton ||
                    (e->button() == Qt::LeftButton && (e->modifiers() & Qt::ShiftModifier));
   if (pan) {
@@ -146,7 +145,6 @@ void Viewport::mousePressEvent(QMouseEvent* e) {
 void Viewport::mouseMoveEvent(QMouseEvent* e) {
   const QPointF d = e->position() - last_pos_;
   last_pos_ = e->position();
-  if ((e->position() - press_pos_).manhattanLength() > 3) moved_ = true;
   switch (drag_) {
     case Drag::kOrbit:
       render::orbit(camera_, -0.01 * d.x(), 0.01 * d.y());
@@ -170,7 +168,6 @@ void Viewport::mouseReleaseEvent(QMouseEvent* e) {
   const Drag was = drag_;
   drag_ = Drag::kNone;
   if (was == Drag::kTool) tool_->release(e->position());
-  if (was == Drag::kOrbit && !moved_) emit clicked(e->position());
 }
 
 void Viewport::wheelEvent(QWheelEvent* e) {

@@ -66,8 +66,6 @@ class Viewport : public QOpenGLWidget {
   void resetFrameStats();
 
  signals:
-  /// A left click that did not drag (and that the tool did not take).
-  void clicked(QPointF pos);
   void resized();
 
  protected:
@@ -87,8 +85,8 @@ class Viewport : public QOpenGLWidget {
   QString gl_error_;
   ViewportTool* tool_ = nullptr;
   Drag drag_ = Drag::kNone;
-  QPointF press_pos_, last_pos_;
-  bool moved_ = false, camera_moved_ = false;
+  QPointF last_pos_;
+  bool camera_moved_ = false;
   QElapsedTimer clock_;
   QTimer* still_;  // fires when no frame was asked for a while: time for a smooth one
   bool smooth_next_ = false;
