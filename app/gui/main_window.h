@@ -136,7 +136,7 @@ class MainWindow : public QMainWindow, public ToolHost {
   bool interactive_ = true, frame_log_ = false, fit_pending_ = true;
   qint64 last_plot_update_ = 0;
   QString draw_error_;
-  nlohmann::json last_report_;                    // of the last plan, failed or not
+  nlohmann::json last_report_;                     // of the last plan, failed or not
   std::shared_ptr<std::atomic<bool>> video_stop_;  // the video being written, if any
 };
 

@@ -35,6 +35,18 @@ QString shapeName(const scene::ObjectSpec& o) {
   return {};
 }
 
+// What the tree shows: file, robot, goal kind, seed, object names and kinds.
+QString structureOf(const SceneDocument& doc) {
+  if (!doc.isOpen()) return {};
+  const scene::Scene& s = doc.scene();
+  QString out = QString("%1|%2|%3|%4")
+                    .arg(QString::fromStdString(s.path), QString::fromStdString(s.robot_profile))
+                    .arg(static_cast<int>(s.goal.kind))
+                    .arg(s.planner.seed);
+  for (const auto& o : s.objects) out += "|" + QString::fromStdString(o.name) + shapeName(o);
+  return out;
+}
+
 }  // namespace
 
 ScenePanel::ScenePanel(SceneDocument& doc, std::function<void(const QString&)> report_error,
@@ -59,12 +71,10 @@ ScenePanel::ScenePanel(SceneDocument& doc, std::function<void(const QString&)> r
     emit objectSelected(i >= 0 ? i : -1);
   });
   connect(&doc_, &SceneDocument::changed, this, [this] {
-    const QString before = structure_;
+    // A drag changes values only: the tree and the form stay, their numbers follow.
+    if (structureOf(doc_) == structure_) return refreshForm();
     rebuildTree();
-    if (structure_ == before)
-      refreshForm();
-    else
-      rebuildForm();
+    rebuildForm();
   });
   rebuildTree();
   rebuildForm();
@@ -89,12 +99,9 @@ void ScenePanel::rebuildTree() {
   const int current = currentItem();
   rebuilding_ = true;
   tree_->clear();
-  structure_.clear();
+  structure_ = structureOf(doc_);
   if (doc_.isOpen()) {
     const scene::Scene& s = doc_.scene();
-    structure_ =
-        QString::fromStdString(s.path) + (s.goal.kind == scene::Goal::Kind::kHand ? "h" : "b");
-    for (const auto& o : s.objects) structure_ += "|" + QString::fromStdString(o.name);
     auto top = [&](const QString& name, const QString& kind, int role) {
       auto* it = new QTreeWidgetItem(tree_, {name, kind});
       it->setData(0, Qt::UserRole, role);
@@ -157,6 +164,8 @@ void ScenePanel::rebuildForm() {
   // Replaced, not cleared: the form's own spin box may be the one whose signal got us here.
   auto* fresh = new QWidget;
   static_cast<QSplitter*>(form_widget_->parentWidget())->replaceWidget(1, fresh);
+  form_widget_->hide();
+  form_widget_->setParent(nullptr);  // out of the window at once, deleted once its signal is done
   form_widget_->deleteLater();
   form_widget_ = fresh;
   form_ = new QFormLayout(form_widget_);

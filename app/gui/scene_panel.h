@@ -44,7 +44,7 @@ class ScenePanel : public QWidget {
   QWidget* form_widget_;
   QFormLayout* form_ = nullptr;
   std::vector<std::function<void()>> refreshers_;
-  QString structure_;  // what the tree shows: rebuilt only when it changes
+  QString structure_;  // structureOf the scene the tree shows: rebuilt when it changes
   bool rebuilding_ = false;
 };
 

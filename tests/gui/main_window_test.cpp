@@ -1,5 +1,6 @@
 // The desktop app under a real X server (xvfb-run), a real GL context and real planning:
 // open, edit with simulated mouse input, plan, scrub, undo/redo, save and reload.
+#include <QDoubleSpinBox>
 #include <QProcess>
 #include <QSignalSpy>
 #include <QStandardPaths>
@@ -316,6 +317,17 @@ class MainWindowTest : public QObject {
     drag(pixelOf(*w_, on_x), pixelOf(*w_, on_x + Eigen::Vector3d(0.4, 0, 0)));
     const double x1 = w_->document().scene().objects[n].pose.translation().x();
     QVERIFY(std::abs(x1 - (centre.x() + 0.4)) < 0.01);
+    // The property panel's spin boxes follow the drag, and edit too.
+    auto* x_spin = w_->findChild<QDoubleSpinBox*>("x (m)");
+    auto* yaw_spin = w_->findChild<QDoubleSpinBox*>("yaw (deg)");
+    QVERIFY(x_spin && yaw_spin);
+    QVERIFY(std::abs(x_spin->value() - x1) < 1e-3);
+    yaw_spin->setValue(30);
+    const Eigen::Matrix3d r = w_->document().scene().objects[n].pose.linear();
+    QVERIFY(std::abs(std::atan2(r(1, 0), r(0, 0)) - M_PI / 6) < 1e-9);
+    QVERIFY(std::abs(w_->document().scene().objects[n].pose.translation().x() - x1) < 1e-12);
+    w_->document().undoStack()->undo();  // the turn
+    QVERIFY(std::abs(yaw_spin->value()) < 1e-9);
     QCOMPARE(w_->document().scene().obstacles.back().pose.translation().x(), x1);
     QUndoStack* undo = w_->document().undoStack();
     undo->undo();
