@@ -129,6 +129,12 @@ TEST(SlidingPlanner, TimeoutAndCancelStopTheSearch) {
   std::atomic<bool> cancel{true};
   const SlidingResult c = p.plan(60, &cancel);
   EXPECT_EQ(c.status, Status::kCancelled) << c.message;
+  // The progress counters follow the search (the GUI's progress bar reads them).
+  Progress progress;
+  const SlidingResult r = planSliding(p.scene, *p.cm, {}, Termination(0.3, nullptr, &progress));
+  EXPECT_EQ(progress.stage, 1);
+  EXPECT_GT(progress.samples, 0);
+  EXPECT_LE(progress.samples, r.stats.work.samples);
 }
 
 TEST(PathCheck, FindsCollisionsAndConstraintViolations) {

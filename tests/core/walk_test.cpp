@@ -15,6 +15,7 @@
 #include "core/walk/walk_csv.h"
 #include "core/walk/walk_generator.h"
 #include "core/walk/walk_in_place.h"
+#include "core/walk/walk_planner.h"
 #include "walk_fixtures.h"
 
 namespace glissade::walk {
@@ -273,6 +274,33 @@ TEST(WalkInPlace, PreviewComAmplitudeFallsWithStepFrequency) {
     EXPECT_LT(a, p.L);
     last = a;
   }
+}
+
+}  // namespace
+}  // namespace glissade::walk
+
+namespace glissade::walk {
+namespace {
+
+// planWalk in free space: the walk ends where the path does, its ZMP margin is its samples'
+// smallest, and the progress counters follow the run (the GUI's progress bar reads them).
+TEST(WalkPlanner, ReportsProgressAndTheSmallestZmpMargin) {
+  test::StraightPath sp(16);
+  ASSERT_TRUE(sp.ok);
+  const collision::CollisionModel cm(sp.m, {});
+  planning::Progress progress;
+  const planning::Termination stop(60, nullptr, &progress);
+  const WalkPlan w = planWalk(cm, sp.path, sp.path.configurations.front(), {}, {}, stop);
+  ASSERT_TRUE(w.ok) << w.message;
+  EXPECT_EQ(progress.stage, 2);
+  EXPECT_EQ(progress.samples, static_cast<long>(w.trajectory.samples.size()));
+  EXPECT_EQ(progress.cuts, w.cuts);
+  EXPECT_NEAR(w.trajectory.samples.back().q[0], 0.8, 1e-3);
+  double smallest = INFINITY;
+  for (const WalkSample& s : w.trajectory.samples)
+    smallest = std::min(smallest, polygonMargin(supportPolygon(s, sp.m->feet[0].sole_size), s.zmp));
+  EXPECT_NEAR(w.min_zmp_margin, smallest, 1e-12);
+  EXPECT_GT(w.min_zmp_margin, 0);
 }
 
 }  // namespace
