@@ -228,9 +228,9 @@ void MainWindow::buildMenus() {
   }
   view->addSeparator();
   for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
-  QAction* frames = view->addAction("Log Frame Times");
-  frames->setCheckable(true);
-  connect(frames, &QAction::toggled, this, [this](bool on) { frame_log_ = on; });
+  frame_log_action_ = view->addAction("Log Frame Times");
+  frame_log_action_->setCheckable(true);
+  connect(frame_log_action_, &QAction::toggled, this, [this](bool on) { frame_log_ = on; });
 
   QMenu* planm = menuBar()->addMenu("&Plan");
   tools_ = new QActionGroup(this);
@@ -268,6 +268,8 @@ void MainWindow::buildMenus() {
   connect(play, &QAction::triggered, timeline_, &widgets::Timeline::togglePlay);
   addAction(play);
 }
+
+void MainWindow::setFrameLog(bool on) { frame_log_action_->setChecked(on); }
 
 void MainWindow::setTool(Tool t) {
   tool_ = t;

@@ -74,7 +74,7 @@ class MainWindow : public QMainWindow, public ToolHost {
   /// without asking.
   void setInteractive(bool on) { interactive_ = on; }
   /// Logs the viewport's frame rate every second (--frame-log).
-  void setFrameLog(bool on) { frame_log_ = on; }
+  void setFrameLog(bool on);
   /// Asks what to do with unsaved changes; replaceable for tests.
   std::function<QMessageBox::StandardButton()> ask_unsaved;
 
@@ -121,6 +121,7 @@ class MainWindow : public QMainWindow, public ToolHost {
   QProgressBar* progress_;
   QAction* plan_action_;
   QAction* cancel_action_;
+  QAction* frame_log_action_;
   QActionGroup* tools_;
   QMenu* recent_menu_;
   SelectTool select_tool_{*this};
