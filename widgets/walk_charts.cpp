@@ -121,10 +121,11 @@ std::unique_ptr<QChart> comZmpChart(const WalkSeries& w, int axis) {
   auto chart = std::make_unique<QChart>();
   const bool x = axis == 0;
   chart->setTitle(x ? "CoM and ZMP, x" : "CoM and ZMP, y");
-  chart->addSeries(series("CoM", w.t, x ? w.com_x : w.com_y, kCom));
-  chart->addSeries(series("ZMP reference", w.t, x ? w.ref_x : w.ref_y, kRef));
-  chart->addSeries(series("cart-table ZMP", w.t, x ? w.cart_x : w.cart_y, kCart));
+  // The noisiest curve underneath, the CoM on top.
   chart->addSeries(series("multibody ZMP", w.t, x ? w.zmp_x : w.zmp_y, kZmp));
+  chart->addSeries(series("cart-table ZMP", w.t, x ? w.cart_x : w.cart_y, kCart));
+  chart->addSeries(series("ZMP reference", w.t, x ? w.ref_x : w.ref_y, kRef));
+  chart->addSeries(series("CoM", w.t, x ? w.com_x : w.com_y, kCom));
   addAxes(*chart, "time (s)", x ? "x (m)" : "y (m)");
   return chart;
 }

@@ -132,7 +132,7 @@ void MainWindow::buildDocks() {
   log_->setMaximumBlockCount(5000);
   // Below the scene panel: the viewport keeps the window's full height.
   QDockWidget* log_dock = dock("Log", log_, Qt::LeftDockWidgetArea);
-  resizeDocks({scene_dock, log_dock}, {500, 200}, Qt::Vertical);
+  resizeDocks({scene_dock, log_dock}, {560, 140}, Qt::Vertical);
 }
 
 void MainWindow::buildMenus() {
@@ -269,7 +269,9 @@ void MainWindow::buildMenus() {
   addAction(play);
 }
 
-void MainWindow::setFrameLog(bool on) { frame_log_action_->setChecked(on); }
+void MainWindow::setFrameLog(bool on) {
+  frame_log_action_->setChecked(on);
+}
 
 void MainWindow::setTool(Tool t) {
   tool_ = t;

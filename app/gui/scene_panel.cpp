@@ -6,6 +6,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
+#include <QScrollArea>
 #include <QSignalBlocker>
 #include <QSplitter>
 #include <QTreeWidget>
@@ -59,10 +60,11 @@ ScenePanel::ScenePanel(SceneDocument& doc, std::function<void(const QString&)> r
   tree_->setHeaderLabels({"Item", "Kind"});
   tree_->header()->setSectionResizeMode(0, QHeaderView::Stretch);
   split->addWidget(tree_);
-  form_widget_ = new QWidget;
-  split->addWidget(form_widget_);
-  split->setStretchFactor(0, 3);
-  split->setStretchFactor(1, 2);
+  form_area_ = new QScrollArea;
+  form_area_->setWidgetResizable(true);
+  form_area_->setFrameShape(QFrame::NoFrame);
+  split->addWidget(form_area_);
+  split->setSizes({200, 320});  // the tree's rows and an object's ten property rows
   layout->addWidget(split);
   connect(tree_, &QTreeWidget::currentItemChanged, this, [this] {
     if (rebuilding_) return;
@@ -162,14 +164,19 @@ void ScenePanel::refreshForm() {
 
 void ScenePanel::rebuildForm() {
   // Replaced, not cleared: the form's own spin box may be the one whose signal got us here.
+  // The old form leaves the window at once and is deleted once that signal is done.
+  if (QWidget* old = form_area_->takeWidget()) {
+    old->hide();
+    old->deleteLater();
+  }
   auto* fresh = new QWidget;
-  static_cast<QSplitter*>(form_widget_->parentWidget())->replaceWidget(1, fresh);
-  form_widget_->hide();
-  form_widget_->setParent(nullptr);  // out of the window at once, deleted once its signal is done
-  form_widget_->deleteLater();
-  form_widget_ = fresh;
-  form_ = new QFormLayout(form_widget_);
+  form_ = new QFormLayout(fresh);
   refreshers_.clear();
+  fillForm();
+  form_area_->setWidget(fresh);  // shown with its rows
+}
+
+void ScenePanel::fillForm() {
   if (!doc_.isOpen()) return;
   const scene::Scene& s = doc_.scene();
   const int item = currentItem();

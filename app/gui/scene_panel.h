@@ -5,6 +5,7 @@
 #include "app/gui/scene_document.h"
 
 class QFormLayout;
+class QScrollArea;
 class QTreeWidget;
 class QTreeWidgetItem;
 
@@ -29,6 +30,7 @@ class ScenePanel : public QWidget {
   enum Item { kRobot = -10, kStart, kGoal, kPlanner, kObjects };
   void rebuildTree();
   void rebuildForm();
+  void fillForm();
   int currentItem() const;
   void edit(const SceneState& s, const QString& text);
   using Get = std::function<double(const scene::Scene&)>;
@@ -41,7 +43,7 @@ class ScenePanel : public QWidget {
   SceneDocument& doc_;
   std::function<void(const QString&)> report_error_;
   QTreeWidget* tree_;
-  QWidget* form_widget_;
+  QScrollArea* form_area_;
   QFormLayout* form_ = nullptr;
   std::vector<std::function<void()>> refreshers_;
   QString structure_;  // structureOf the scene the tree shows: rebuilt when it changes
