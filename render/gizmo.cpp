@@ -38,6 +38,24 @@ double closestOnAxis(const Eigen::Vector3d& centre, const Eigen::Vector3d& axis,
 
 }  // namespace
 
+Gizmo gizmoFor(const Eigen::AlignedBox3d& bounds) {
+  return {bounds.center(), 0.5 * bounds.sizes().maxCoeff() + 0.25};
+}
+
+void addBoxOutline(DrawList& list, const Eigen::AlignedBox3d& box, const Eigen::Vector4f& color) {
+  DrawLines l;
+  l.color = color;
+  l.on_top = true;
+  for (int c = 0; c < 8; ++c)
+    for (int axis = 0; axis < 3; ++axis) {
+      if (c & (1 << axis)) continue;  // each edge once, from its lower corner
+      const int d = c | (1 << axis);
+      l.points.push_back(box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)).cast<float>());
+      l.points.push_back(box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(d)).cast<float>());
+    }
+  list.lines.push_back(std::move(l));
+}
+
 void addGizmo(DrawList& list, const Gizmo& g, GizmoHandle active) {
   const Eigen::Vector4f colors[] = {{0.9f, 0.15f, 0.1f, 1},
                                     {0.1f, 0.75f, 0.15f, 1},

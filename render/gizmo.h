@@ -13,7 +13,11 @@ struct Gizmo {
   double size = 0.5;  ///< arrow length and ring radius (m)
 };
 
+/// The gizmo for an object with these bounds: at their centre, reaching past them.
+Gizmo gizmoFor(const Eigen::AlignedBox3d& bounds);
 void addGizmo(DrawList& list, const Gizmo& g, GizmoHandle active = GizmoHandle::kNone);
+/// The twelve edges of a box, drawn over everything (the selection).
+void addBoxOutline(DrawList& list, const Eigen::AlignedBox3d& box, const Eigen::Vector4f& color);
 /// The handle within `tolerance` pixels of (px, py), the nearest one.
 GizmoHandle gizmoHandleAt(const Gizmo& g, const Camera& c, double px, double py, int width,
                           int height, double tolerance = 8);

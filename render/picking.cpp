@@ -64,4 +64,18 @@ std::optional<Hit> pickMesh(const DrawList& list, const Ray& ray) {
   return best;
 }
 
+Eigen::AlignedBox3d pickBounds(const DrawList& list, int pick) {
+  Eigen::AlignedBox3d box;
+  for (const DrawMesh& m : list.meshes) {
+    if (m.pick != pick || !m.mesh) continue;
+    const Eigen::Vector3f lo = m.mesh->lower(), hi = m.mesh->upper();
+    for (int c = 0; c < 8; ++c) {
+      const Eigen::Vector3f p((c & 1) ? hi.x() : lo.x(), (c & 2) ? hi.y() : lo.y(),
+                              (c & 4) ? hi.z() : lo.z());
+      box.extend((m.model * p.homogeneous()).head<3>().cast<double>());
+    }
+  }
+  return box;
+}
+
 }  // namespace glissade::render

@@ -17,4 +17,7 @@ struct Hit {
 /// after a bounding-box test per mesh).
 std::optional<Hit> pickMesh(const DrawList& list, const Ray& ray);
 
+/// World bounds of the meshes with this pick tag (empty if none).
+Eigen::AlignedBox3d pickBounds(const DrawList& list, int pick);
+
 }  // namespace glissade::render

@@ -21,6 +21,7 @@
 #include <iostream>
 
 #include "app/gui/scene_panel.h"
+#include "render/picking.h"
 #include "render/scene_draw.h"
 #include "widgets/timeline.h"
 #include "widgets/viewport.h"
@@ -289,18 +290,9 @@ void MainWindow::selectObject(int index) {
 
 std::optional<render::Gizmo> MainWindow::gizmo() const {
   if (tool_ != Tool::kSelect || selected_ < 0) return std::nullopt;
-  Eigen::AlignedBox3d box;
-  for (const render::DrawMesh& m : viewport_->drawList().meshes) {
-    if (m.pick != selected_) continue;
-    const Eigen::Vector3f lo = m.mesh->lower(), hi = m.mesh->upper();
-    for (int c = 0; c < 8; ++c) {
-      const Eigen::Vector3f p((c & 1) ? hi.x() : lo.x(), (c & 2) ? hi.y() : lo.y(),
-                              (c & 4) ? hi.z() : lo.z());
-      box.extend((m.model * p.homogeneous()).head<3>().cast<double>());
-    }
-  }
+  const Eigen::AlignedBox3d box = render::pickBounds(viewport_->drawList(), selected_);
   if (box.isEmpty()) return std::nullopt;
-  return render::Gizmo{box.center(), 0.5 * box.sizes().maxCoeff() + 0.25};
+  return render::gizmoFor(box);
 }
 
 void MainWindow::setActiveHandle(render::GizmoHandle h) {
@@ -350,12 +342,14 @@ void MainWindow::drawScene() {
     scene_box_.extend(goal.position);
   else if (goal.kind == scene::Goal::Kind::kBase)
     scene_box_.extend(Eigen::Vector3d(goal.base.x, goal.base.y, 0));
-  viewport_->setDrawList(std::move(list));
-  if (const auto g = gizmo()) {
-    render::DrawList with = viewport_->drawList();
-    render::addGizmo(with, *g, active_handle_);
-    viewport_->setDrawList(std::move(with));
+  if (selected_ >= 0) {
+    const Eigen::AlignedBox3d box = render::pickBounds(list, selected_);
+    if (!box.isEmpty()) {
+      render::addBoxOutline(list, box, Eigen::Vector4f(1.f, 0.85f, 0.1f, 1.f));
+      if (tool_ == Tool::kSelect) render::addGizmo(list, render::gizmoFor(box), active_handle_);
+    }
   }
+  viewport_->setDrawList(std::move(list));
   if (fit_pending_) {
     fit_pending_ = false;
     fitView();

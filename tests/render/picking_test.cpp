@@ -78,6 +78,18 @@ TEST(Picking, TheNearestPickableMeshUnderTheCursorIsHit) {
   EXPECT_NEAR(hit->point.z(), 0.4, 1e-6);  // the near box's top face
   EXPECT_NEAR(hit->normal.z(), 1, 1e-9);
   EXPECT_FALSE(pickMesh(list, rayThrough(top, 5, 5, kW, kH)));  // beside the boxes
+
+  // The selection's bounds and outline: the near box only.
+  const Eigen::AlignedBox3d b = pickBounds(list, 3);
+  EXPECT_LT((b.min() - Eigen::Vector3d(-0.2, -0.2, 0)).norm(), 1e-6);
+  EXPECT_LT((b.max() - Eigen::Vector3d(0.2, 0.2, 0.4)).norm(), 1e-6);
+  EXPECT_TRUE(pickBounds(list, 5).isEmpty());
+  DrawList outline;
+  addBoxOutline(outline, b, Eigen::Vector4f::Ones());
+  ASSERT_EQ(outline.lines.size(), 1u);
+  ASSERT_EQ(outline.lines[0].points.size(), 24u);  // twelve edges
+  for (size_t k = 0; k < 24; k += 2)               // each along one axis, as long as the box
+    EXPECT_NEAR((outline.lines[0].points[k + 1] - outline.lines[0].points[k]).norm(), 0.4, 1e-6);
 }
 
 TEST(Gizmo, DraggingAnArrowMovesAlongItsAxisTheRingTurns) {
