@@ -45,9 +45,14 @@ int main(int argc, char** argv) {
   p.process(app);
 
   glissade::gui::MainWindow w;
-  const QStringList wh = p.value(size).split('x');
-  if (wh.size() == 2) w.resize(wh[0].toInt(), wh[1].toInt());
   const bool batch = p.isSet(screenshot) || p.isSet(play);
+  const QStringList wh = p.value(size).split('x');
+  if (p.isSet(size) || batch) {
+    // Batch runs keep the default layout, so their screenshots and timings compare.
+    if (wh.size() == 2) w.resize(wh[0].toInt(), wh[1].toInt());
+  } else {
+    w.restoreLayout();
+  }
   w.setInteractive(!batch);
   w.setFrameLog(p.isSet(frame_log) || p.isSet(play));
   w.show();

@@ -7,10 +7,13 @@
 #include <QComboBox>
 #include <QDateTime>
 #include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QDropEvent>
 #include <QFileDialog>
 #include <QKeySequence>
 #include <QLabel>
 #include <QMenuBar>
+#include <QMimeData>
 #include <QPlainTextEdit>
 #include <QProgressBar>
 #include <QSettings>
@@ -99,6 +102,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   });
   fps_timer->start(1000);
   resize(1280, 800);
+  setAcceptDrops(true);
   updateTitle();
   refreshView();
 }
@@ -267,7 +271,15 @@ void MainWindow::buildMenus() {
   auto* play = new QAction("Play/Pause", this);
   play->setShortcut(Qt::Key_Space);
   connect(play, &QAction::triggered, timeline_, &widgets::Timeline::togglePlay);
-  addAction(play);
+  auto* back = new QAction("Frame Back", this);
+  back->setShortcut(Qt::Key_Left);
+  connect(back, &QAction::triggered, timeline_, [this] { timeline_->stepFrames(-1); });
+  auto* forward = new QAction("Frame Forward", this);
+  forward->setShortcut(Qt::Key_Right);
+  connect(forward, &QAction::triggered, timeline_, [this] { timeline_->stepFrames(1); });
+  // Over the viewport and the timeline only: the tree and the spin boxes keep their keys.
+  for (QAction* a : {play, back, forward}) a->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+  centralWidget()->addActions({play, back, forward});
 }
 
 void MainWindow::setFrameLog(bool on) {
@@ -404,6 +416,23 @@ void MainWindow::reportError(const QString& what) {
   box->open();  // not modal to the app: the window keeps working
 }
 
+void MainWindow::restoreLayout() {
+  const QSettings settings;
+  restoreGeometry(settings.value("window/geometry").toByteArray());
+  restoreState(settings.value("window/state").toByteArray());
+}
+
+// A scene file dropped on the window opens.
+void MainWindow::dragEnterEvent(QDragEnterEvent* e) {
+  if (e->mimeData()->hasUrls()) e->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* e) {
+  const QList<QUrl> urls = e->mimeData()->urls();
+  if (urls.isEmpty() || !urls.front().isLocalFile() || !maybeSave()) return;
+  openScene(urls.front().toLocalFile());
+}
+
 void MainWindow::updateTitle() {
   const QString name = doc_.isOpen() ? QFileInfo(doc_.file()).fileName() : QString("no scene");
   setWindowTitle(name + (doc_.modified() ? " *" : "") + " - Glissade");
@@ -425,6 +454,11 @@ void MainWindow::closeEvent(QCloseEvent* e) {
   if (!maybeSave()) {
     e->ignore();
     return;
+  }
+  if (interactive_) {
+    QSettings settings;
+    settings.setValue("window/geometry", saveGeometry());
+    settings.setValue("window/state", saveState());
   }
   runner_.cancel();
   if (video_stop_) *video_stop_ = true;

@@ -73,6 +73,8 @@ class MainWindow : public QMainWindow, public ToolHost {
   /// Dialogs off (tests, --screenshot): errors go to the log only, unsaved changes are kept
   /// without asking.
   void setInteractive(bool on) { interactive_ = on; }
+  /// The window's size and dock layout as the user left them last time.
+  void restoreLayout();
   /// Logs the viewport's frame rate every second (--frame-log).
   void setFrameLog(bool on);
   /// Asks what to do with unsaved changes; replaceable for tests.
@@ -92,6 +94,8 @@ class MainWindow : public QMainWindow, public ToolHost {
 
  protected:
   void closeEvent(QCloseEvent* e) override;
+  void dragEnterEvent(QDragEnterEvent* e) override;
+  void dropEvent(QDropEvent* e) override;
 
  private:
   void buildMenus();

@@ -1,6 +1,9 @@
 // The desktop app under a real X server (xvfb-run), a real GL context and real planning:
 // open, edit with simulated mouse input, plan, scrub, undo/redo, save and reload.
 #include <QDoubleSpinBox>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QMimeData>
 #include <QProcess>
 #include <QSignalSpy>
 #include <QStandardPaths>
@@ -111,6 +114,18 @@ class MainWindowTest : public QObject {
     }
   }
 
+  void droppedSceneFileOpens() {
+    open("cluttered");
+    QMimeData mime;
+    mime.setUrls({QUrl::fromLocalFile(scenePath("apartment"))});
+    QDragEnterEvent enter(QPoint(400, 300), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(w_.get(), &enter);
+    QVERIFY(enter.isAccepted());
+    QDropEvent drop(QPointF(400, 300), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(w_.get(), &drop);
+    QCOMPARE(w_->document().scene().name, std::string("apartment"));
+  }
+
   void badSceneIsReportedAndTheWindowKeepsWorking() {
     open("chairs");
     QTemporaryDir dir;
@@ -196,6 +211,15 @@ class MainWindowTest : public QObject {
     const double t = w_->timeline()->time();
     w_->timeline()->stepFrames(3);
     QVERIFY(std::abs(w_->timeline()->time() - (t + 0.1)) < 1e-9);
+    // and so does the Right key over the viewport; Space plays.
+    w_->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(w_.get()));
+    w_->viewport().setFocus();
+    QTest::keyClick(&w_->viewport(), Qt::Key_Right);
+    QVERIFY(std::abs(w_->timeline()->time() - (t + 0.1 + 1.0 / 30)) < 1e-9);
+    QTest::keyClick(&w_->viewport(), Qt::Key_Space);
+    QVERIFY(w_->timeline()->playing());
+    w_->timeline()->pause();
     QTemporaryDir dir;
     QVERIFY(w_->exportWalkCsv(dir.filePath("walk.csv")));
     QVERIFY(w_->exportReport(dir.filePath("report.json")));
