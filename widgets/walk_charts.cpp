@@ -82,14 +82,10 @@ WalkSeries walkSeries(const walk::WalkTrajectory& walk, const model::RobotModel&
     w.waist_x.push_back(s.q[0]);
     w.waist_y.push_back(s.q[1]);
   }
-  auto print = [&](const walk::Footprint& f) {
-    w.footprints.push_back({f.side == model::kLeft, f.x, f.y, f.yaw});
-  };
   if (!walk.samples.empty())
-    for (const walk::Footprint& f : walk.samples.front().feet) print(f);
-  for (const walk::Step& st : walk.steps) print(st.to);
-  w.sole_length = robot.feet[0].sole_size.x();
-  w.sole_width = robot.feet[0].sole_size.y();
+    for (const walk::Footprint& f : walk.samples.front().feet) w.footprints.push_back(f);
+  for (const walk::Step& st : walk.steps) w.footprints.push_back(st.to);
+  w.sole = robot.feet[0].sole_size;
   return w;
 }
 
@@ -111,8 +107,14 @@ WalkSeries readWalkSeries(const std::string& dir) {
     const io::CsvTable f = io::CsvTable::read(dir + "/footsteps.csv");
     const std::vector<double> x = column(f, "x"), y = column(f, "y"), yaw = column(f, "yaw");
     const int foot = f.column("foot");
-    for (size_t r = 0; r < f.rows(); ++r)
-      w.footprints.push_back({foot >= 0 && f.text(r, foot) == "left", x[r], y[r], yaw[r]});
+    for (size_t r = 0; r < f.rows(); ++r) {
+      walk::Footprint p;
+      p.side = foot >= 0 && f.text(r, foot) == "left" ? model::kLeft : model::kRight;
+      p.x = x[r];
+      p.y = y[r];
+      p.yaw = yaw[r];
+      w.footprints.push_back(p);
+    }
   }
   return w;
 }
@@ -135,11 +137,9 @@ std::unique_ptr<QChart> topViewChart(const WalkSeries& w) {
   chart->setTitle("Top view: CoM and waist over the footprints");
   for (const auto& f : w.footprints) {
     auto* s = new QLineSeries;
-    s->setColor(f.left ? QColor(38, 166, 51) : QColor(179, 51, 179));
-    const double c = std::cos(f.yaw), sn = std::sin(f.yaw);
-    const double hx = 0.5 * w.sole_length, hy = 0.5 * w.sole_width;
-    for (const auto& [u, v] : {std::pair{-hx, -hy}, {hx, -hy}, {hx, hy}, {-hx, hy}, {-hx, -hy}})
-      s->append(f.x + c * u - sn * v, f.y + sn * u + c * v);
+    s->setColor(f.side == model::kLeft ? QColor(38, 166, 51) : QColor(179, 51, 179));
+    const auto corners = f.corners(w.sole);
+    for (int k = 0; k <= 4; ++k) s->append(corners[k % 4].x(), corners[k % 4].y());
     chart->addSeries(s);
   }
   for (auto* m : chart->legend()->markers()) m->setVisible(false);  // footprints: no legend

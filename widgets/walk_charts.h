@@ -13,12 +13,8 @@ namespace glissade::widgets {
 /// A walk as plotted: read from walk.csv and footsteps.csv by column name, no robot needed.
 struct WalkSeries {
   std::vector<double> t, com_x, com_y, ref_x, ref_y, cart_x, cart_y, zmp_x, zmp_y, waist_x, waist_y;
-  struct Print {
-    bool left = true;
-    double x = 0, y = 0, yaw = 0;
-  };
-  std::vector<Print> footprints;
-  double sole_length = 0.24, sole_width = 0.14;
+  std::vector<walk::Footprint> footprints;
+  Eigen::Vector2d sole = Eigen::Vector2d(0.24, 0.14);  ///< sole rectangle (length, width)
 };
 
 /// A walk in memory as plotted.
