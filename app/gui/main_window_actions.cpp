@@ -26,13 +26,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// A path as the scene file should hold it: relative to the scene's folder where possible.
-std::string relativeToScene(const scene::Scene& s, const QString& file) {
-  const fs::path dir = fs::absolute(fs::path(s.path).parent_path());
-  const fs::path rel = fs::absolute(file.toStdString()).lexically_relative(dir);
-  return rel.empty() ? fs::absolute(file.toStdString()).string() : rel.generic_string();
-}
-
 std::string uniqueName(const scene::Scene& s, const std::string& base) {
   for (int k = 1;; ++k) {
     const std::string name = base + std::to_string(k);
@@ -84,7 +77,8 @@ bool MainWindow::openRobotProfile(const QString& path) {
     reportError(QString::fromStdString(e.what()));
     return false;
   }
-  s.robot_profile = relativeToScene(doc_.scene(), path);
+  s.robot_profile =
+      scene::relativePath(path.toStdString(), fs::path(doc_.scene().path).parent_path().string());
   if (s.goal.kind == scene::Goal::Kind::kHand && s.robot->handIndex(s.goal.hand) < 0) {
     if (s.robot->hands.empty()) {
       reportError(path + ": the robot has no hands; the goal needs hand '" +
@@ -129,7 +123,8 @@ bool MainWindow::addMesh(const QString& path) {
   SceneState s = doc_.state();
   scene::ObjectSpec o;
   o.geometry.shape = model::Geometry::Shape::Mesh;
-  o.geometry.uri = relativeToScene(doc_.scene(), path);
+  o.geometry.uri =
+      scene::relativePath(path.toStdString(), fs::path(doc_.scene().path).parent_path().string());
   o.name = uniqueName(doc_.scene(), QFileInfo(path).baseName().toStdString());
   const Eigen::Vector3d at = viewport_->camera().target;
   o.pose.translation() = Eigen::Vector3d(at.x(), at.y(), 0);

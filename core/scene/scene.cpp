@@ -91,6 +91,12 @@ std::string sceneRelative(const Scene& s, const std::string& p) {
   return fs::path(p).is_absolute() ? p : (dir / p).lexically_normal().string();
 }
 
+std::string relativePath(const std::string& file, const std::string& dir) {
+  const fs::path abs = fs::absolute(file).lexically_normal();
+  const fs::path rel = abs.lexically_relative(fs::absolute(dir).lexically_normal());
+  return rel.empty() ? abs.string() : rel.generic_string();
+}
+
 void rebuildEnvironment(Scene& s) {
   s.visuals.clear();
   s.obstacles.clear();

@@ -93,6 +93,10 @@ void updateStart(Scene& s);
 /// A path as written in the scene (relative to its folder) made usable from here.
 std::string sceneRelative(const Scene& s, const std::string& p);
 
+/// A file (absolute, or relative to the working folder) relative to `dir` where it can be,
+/// else absolute: how scene files refer to what they use.
+std::string relativePath(const std::string& file, const std::string& dir);
+
 /// A full configuration from a map of column names (root_x.. and joint names) over half-sitting.
 Eigen::VectorXd configurationFromColumns(const model::RobotModel& robot,
                                          const std::map<std::string, double>& columns,

@@ -53,11 +53,10 @@ std::string quoted(const std::string& s) {
   return out + "\"";
 }
 
+// A path relative to folder `from` rewritten relative to folder `to`; absolute ones stay.
 std::string rebase(const std::string& p, const fs::path& from, const fs::path& to) {
   if (p.empty() || fs::path(p).is_absolute()) return p;
-  const fs::path abs = fs::absolute(from / p).lexically_normal();
-  const fs::path rel = abs.lexically_relative(fs::absolute(to).lexically_normal());
-  return rel.empty() ? abs.string() : rel.generic_string();
+  return relativePath((from / p).string(), to.string());
 }
 
 std::string pose(const Eigen::Isometry3d& m) {
