@@ -2,6 +2,7 @@
 
 #include <QUndoCommand>
 #include <filesystem>
+#include <optional>
 
 #include "core/scene/scene_writer.h"
 
@@ -23,14 +24,24 @@ void applyTo(scene::Scene& s, const SceneState& st) {
 
 class EditCommand : public QUndoCommand {
  public:
-  EditCommand(SceneDocument& doc, SceneState before, SceneState after, const QString& text, int id)
+  EditCommand(SceneDocument& doc, SceneState before, SceneState after, scene::Scene built,
+              const QString& text, int id)
       : QUndoCommand(text),
         doc_(doc),
         before_(std::move(before)),
         after_(std::move(after)),
+        built_(std::move(built)),
         id_(id) {}
   void undo() override { doc_.setState(before_); }
-  void redo() override { doc_.setState(after_); }
+  void redo() override {
+    // The first redo (the push) takes the scene edit() already built; later ones rebuild.
+    if (built_) {
+      doc_.setScene(std::move(*built_));
+      built_.reset();
+    } else {
+      doc_.setState(after_);
+    }
+  }
   int id() const override { return id_; }
   bool mergeWith(const QUndoCommand* other) override {
     if (other->id() != id_) return false;
@@ -41,6 +52,7 @@ class EditCommand : public QUndoCommand {
  private:
   SceneDocument& doc_;
   SceneState before_, after_;
+  std::optional<scene::Scene> built_;
   int id_;
 };
 
@@ -79,13 +91,18 @@ void SceneDocument::save(const QString& path) {
 }
 
 void SceneDocument::edit(const SceneState& after, const QString& text, int merge_id) {
-  scene::Scene trial = scene_;
-  applyTo(trial, after);  // throws before anything is pushed
-  undo_.push(new EditCommand(*this, state(), after, text, merge_id));
+  scene::Scene built = scene_;
+  applyTo(built, after);  // throws before anything is pushed
+  undo_.push(new EditCommand(*this, state(), after, std::move(built), text, merge_id));
 }
 
 void SceneDocument::setState(const SceneState& s) {
   applyTo(scene_, s);
+  emit changed();
+}
+
+void SceneDocument::setScene(scene::Scene s) {
+  scene_ = std::move(s);
   emit changed();
 }
 

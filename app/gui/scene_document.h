@@ -44,8 +44,10 @@ class SceneDocument : public QObject {
   /// A merge id no edit has used yet: one per drag.
   int newMergeId() { return ++merge_serial_; }
 
-  /// Sets the state without history (the undo command's use).
+  /// Sets the state, or a scene already built from one, without history (the undo command's
+  /// use).
   void setState(const SceneState& s);
+  void setScene(scene::Scene s);
 
  signals:
   /// The scene changed (edit, undo, redo or load).
