@@ -109,7 +109,7 @@ void Viewport::paintGL() {
   // llvmpipe takes twice as long for a multisampled frame: only still views get one.
   if (smooth_next_) {
     smooth_next_ = false;
-    renderer_->drawMultisampled(list_, camera_, w, h, samples_);
+    renderer_->drawMultisampled(list_, camera_, w, h, 4);
     last_paint_ns_ = -1;
     return;  // not a frame of a motion: kept out of the frame times
   }

@@ -57,10 +57,9 @@ class Viewport : public QOpenGLWidget {
   /// Pixel where a world point appears (logical pixels, as mouse positions).
   QPointF project(const Eigen::Vector3d& p) const;
 
-  /// Frames drawn while the view keeps changing (playback, drags) skip multisampling; a
-  /// multisampled frame follows once it has been still for a moment.
-  void setSamples(int samples) { samples_ = samples; }
-  /// The next frame is multisampled (before grabbing a screenshot).
+  /// Frames drawn while the view keeps changing (playback, drags) skip multisampling; a 4x
+  /// multisampled frame follows once it has been still for a moment. This makes the next frame
+  /// multisampled (before grabbing a screenshot).
   void smoothNextFrame() { smooth_next_ = true; }
   FrameStats frameStats() const;
   void resetFrameStats();
@@ -90,7 +89,6 @@ class Viewport : public QOpenGLWidget {
   QElapsedTimer clock_;
   QTimer* still_;  // fires when no frame was asked for a while: time for a smooth one
   bool smooth_next_ = false;
-  int samples_ = 4;
   qint64 last_paint_ns_ = -1;
   std::vector<double> intervals_ms_, paints_ms_;  // ring buffers of the last frames
   size_t next_ = 0;
