@@ -1,6 +1,7 @@
 #include "core/io/csv.h"
 
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -44,6 +45,7 @@ CsvTable CsvTable::read(const std::string& path) {
                       std::to_string(t.header_.size()) + " cells, got " +
                       std::to_string(row.size()));
     t.cells_.push_back(std::move(row));
+    t.lines_.push_back(n);
   }
   return t;
 }
@@ -58,9 +60,10 @@ double CsvTable::number(size_t row, int col) const {
   const std::string& s = cells_[row][col];
   double v = 0;
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || end != s.data() + s.size())
-    throw LoadError(path_ + ":" + std::to_string(row + 2) + ": column '" + header_[col] +
-                    "': expected a number, got '" + s + "'");
+  // from_chars reads "nan" and "inf": no column of ours can hold either.
+  if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(v))
+    throw LoadError(path_ + ":" + std::to_string(lines_[row]) + ": column '" + header_[col] +
+                    "': expected a finite number, got '" + s + "'");
   return v;
 }
 

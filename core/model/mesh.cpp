@@ -5,11 +5,14 @@
 #include <assimp/scene.h>
 
 #include <assimp/Importer.hpp>
+#include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <mutex>
 
 #include "core/model/errors.h"
+#include "core/model/ply_header.h"
 
 namespace glissade::model {
 
@@ -26,6 +29,8 @@ Eigen::Vector3f Mesh::upper() const {
 }
 
 namespace {
+
+constexpr float kMaxCoordinate = 1e6f;  ///< m
 
 void appendNode(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent,
                 const std::filesystem::path& dir, Mesh& out) {
@@ -58,11 +63,18 @@ void appendNode(const aiScene* scene, const aiNode* node, const aiMatrix4x4& par
     for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
       const aiVector3D p = world * mesh->mVertices[v];
       out.positions.emplace_back(p.x, p.y, p.z);
+      // Collision bounds and GJK square coordinates: keep them far from float overflow.
+      if (!(out.positions.back().cwiseAbs().maxCoeff() <= kMaxCoordinate))
+        throw LoadError(out.path + ": vertex " + std::to_string(out.positions.size() - 1) + " (" +
+                        std::to_string(p.x) + ", " + std::to_string(p.y) + ", " +
+                        std::to_string(p.z) + "): expected finite coordinates within 1e6 m");
       Eigen::Vector3f n(0, 0, 1);
       if (mesh->HasNormals()) {
         aiVector3D nn = normal_matrix * mesh->mNormals[v];
         nn.Normalize();
-        n = Eigen::Vector3f(nn.x, nn.y, nn.z);
+        // Degenerate faces get no normal from assimp: any unit vector will do for them.
+        if (std::isfinite(nn.x) && std::isfinite(nn.y) && std::isfinite(nn.z))
+          n = Eigen::Vector3f(nn.x, nn.y, nn.z);
       }
       out.normals.push_back(n);
       if (textured)
@@ -79,6 +91,11 @@ void appendNode(const aiScene* scene, const aiNode* node, const aiMatrix4x4& par
     for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
       const aiFace& face = mesh->mFaces[f];
       if (face.mNumIndices != 3) continue;
+      for (unsigned k = 0; k < 3; ++k)
+        if (face.mIndices[k] >= mesh->mNumVertices)
+          throw LoadError(out.path + ": face " + std::to_string(f) + " names vertex " +
+                          std::to_string(face.mIndices[k]) + ", expected one of " +
+                          std::to_string(mesh->mNumVertices));
       out.triangles.emplace_back(base + face.mIndices[0], base + face.mIndices[1],
                                  base + face.mIndices[2]);
     }
@@ -91,6 +108,11 @@ void appendNode(const aiScene* scene, const aiNode* node, const aiMatrix4x4& par
 
 std::shared_ptr<const Mesh> loadMesh(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) throw LoadError(path + ": mesh file not found");
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".ply")
+    if (const std::string e = plyHeaderError(path); !e.empty())
+      throw LoadError(path + ":" + e + " (not a valid PLY header)");
   Assimp::Importer importer;
   // URDF meshes are authored in the link frame: keep COLLADA's Z_UP instead of turning it to Y_UP.
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);

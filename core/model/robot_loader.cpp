@@ -79,7 +79,7 @@ RobotModelPtr loadRobot(const std::string& profile_path) {
   if (auto p = r.optional(y, "packages")) {
     if (!p.IsMap()) r.fail(p, "packages", "a map from package name to folder");
     for (const auto& kv : p)
-      packages[kv.first.as<std::string>()] = rel(kv.second.as<std::string>());
+      packages[r.scalar(kv.first, "packages key")] = rel(r.scalar(kv.second, "packages value"));
   }
   const std::string urdf_path = rel(r.string(y, "urdf"));
   if (!fs::is_regular_file(urdf_path))
@@ -97,8 +97,9 @@ RobotModelPtr loadRobot(const std::string& profile_path) {
     r.onlyKeys(f, "feet." + key, {"link", "sole_center", "sole_size"});
     Foot& foot = m->feet[side];
     foot.link = linkOrFail(*m, r, f, "link");
-    foot.sole_center = r.vector(f, "sole_center", 3);
-    foot.sole_size = r.vector(f, "sole_size", 2);
+    foot.sole_center =
+        r.vector(f, "sole_center", 3, -10, 10, "a point in the link frame, within 10 m");
+    foot.sole_size = r.vector(f, "sole_size", 2, 0, 2, "[length, width] in metres, at most 2");
     if (foot.sole_size.minCoeff() <= 0) r.fail(f["sole_size"], "sole_size", "two positive numbers");
     Eigen::Isometry3d placement = Eigen::Isometry3d::Identity();
     placement.translation() = foot.sole_center;
@@ -109,11 +110,13 @@ RobotModelPtr loadRobot(const std::string& profile_path) {
     if (!hands.IsMap()) r.fail(hands, "hands", "a map from hand name to {link, point}");
     for (const auto& kv : hands) {
       Hand h;
-      h.name = kv.first.as<std::string>();
+      h.name = r.scalar(kv.first, "hands key");
       r.onlyKeys(kv.second, "hands." + h.name, {"link", "point"});
       h.link = linkOrFail(*m, r, kv.second, "link");
-      h.point = r.optional(kv.second, "point") ? Eigen::Vector3d(r.vector(kv.second, "point", 3))
-                                               : Eigen::Vector3d::Zero();
+      h.point = r.optional(kv.second, "point")
+                    ? Eigen::Vector3d(r.vector(kv.second, "point", 3, -10, 10,
+                                               "a point in the link frame, within 10 m"))
+                    : Eigen::Vector3d::Zero();
       Eigen::Isometry3d placement = Eigen::Isometry3d::Identity();
       placement.translation() = h.point;
       h.frame = static_cast<int>(m->frames.size());
@@ -152,22 +155,23 @@ RobotModelPtr loadRobot(const std::string& profile_path) {
   if (auto hs = r.optional(y, "half_sitting")) {
     if (!hs.IsMap()) r.fail(hs, "half_sitting", "a map from joint name to value");
     for (const auto& kv : hs) {
-      const std::string joint = kv.first.as<std::string>();
+      const std::string joint = r.scalar(kv.first, "half_sitting key");
       setJoint(hs, "half_sitting." + joint, joint, r.number(hs, joint));
     }
   }
   if (auto lj = r.optional(y, "locked_joints")) {
     if (!lj.IsSequence()) r.fail(lj, "locked_joints", "a list of joint names");
     for (const auto& j : lj)
-      m->locked_joints.push_back(jointOrFail(*m, r, j, "locked_joints", j.as<std::string>()));
+      m->locked_joints.push_back(
+          jointOrFail(*m, r, j, "locked_joints", r.scalar(j, "locked_joints")));
   }
   if (auto dc = r.optional(y, "disable_collisions")) {
     if (!dc.IsSequence()) r.fail(dc, "disable_collisions", "a list of [LINK_A, LINK_B] pairs");
     for (const auto& pair : dc) {
       if (!pair.IsSequence() || pair.size() != 2)
         r.fail(pair, "disable_collisions", "a pair [LINK_A, LINK_B]");
-      const int ia = m->linkIndex(pair[0].as<std::string>());
-      const int ib = m->linkIndex(pair[1].as<std::string>());
+      const int ia = m->linkIndex(r.scalar(pair[0], "disable_collisions"));
+      const int ib = m->linkIndex(r.scalar(pair[1], "disable_collisions"));
       if (ia < 0 || ib < 0) r.fail(pair, "disable_collisions", "two links of the URDF");
       addPair(*m, ia, ib);
     }

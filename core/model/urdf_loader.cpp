@@ -3,6 +3,8 @@
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <Eigen/Eigenvalues>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -26,6 +28,25 @@ class CollectingHandler : public console_bridge::OutputHandler {
   std::string text_;
 };
 
+// Largest joint limit taken (rad or m): beyond it the sampler's ranges overflow.
+constexpr double kLimitBound = 1e6;
+
+template <typename Derived>
+void requireFinite(const Eigen::MatrixBase<Derived>& v, const std::string& where,
+                   const std::string& what) {
+  if (!v.allFinite()) throw LoadError(where + ": " + what + ": expected finite numbers");
+}
+
+// Principal moments of inertia are non-negative: a body cannot have less than none.
+void checkInertia(const Eigen::Matrix3d& I, const std::string& where) {
+  requireFinite(I, where, "<inertia>");
+  const Eigen::Vector3d moments = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I).eigenvalues();
+  if (moments.minCoeff() < -1e-9 * std::max(1.0, I.trace()))
+    throw LoadError(where + ": <inertia>: expected a positive semi-definite matrix (its principal "
+                    "moments are " + std::to_string(moments[0]) + ", " +
+                    std::to_string(moments[1]) + ", " + std::to_string(moments[2]) + ")");
+}
+
 Eigen::Isometry3d toIsometry(const urdf::Pose& p) {
   Eigen::Isometry3d m = Eigen::Isometry3d::Identity();
   m.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
@@ -40,6 +61,7 @@ Geometry toGeometry(const urdf::GeometrySharedPtr& g, const urdf::Pose& origin,
   if (!g) throw LoadError(where + ": expected a <geometry> element");
   Geometry out;
   out.origin = toIsometry(origin);
+  requireFinite(out.origin.matrix(), where, "<origin>");
   switch (g->type) {
     case urdf::Geometry::BOX: {
       const auto& b = static_cast<const urdf::Box&>(*g);
@@ -63,6 +85,9 @@ Geometry toGeometry(const urdf::GeometrySharedPtr& g, const urdf::Pose& origin,
       out.shape = Geometry::Shape::Mesh;
       out.uri = m.filename;
       out.scale = Eigen::Vector3d(m.scale.x, m.scale.y, m.scale.z);
+      requireFinite(out.scale, where, "<mesh scale>");
+      if (out.scale.cwiseAbs().minCoeff() == 0)
+        throw LoadError(where + ": <mesh scale>: expected non-zero factors");
       try {
         out.mesh = loadMeshCached(locator.resolve(m.filename));
       } catch (const LoadError& e) {
@@ -71,6 +96,12 @@ Geometry toGeometry(const urdf::GeometrySharedPtr& g, const urdf::Pose& origin,
       break;
     }
   }
+  const int dims = out.shape == Geometry::Shape::Box        ? 3
+                   : out.shape == Geometry::Shape::Cylinder ? 2
+                   : out.shape == Geometry::Shape::Sphere   ? 1
+                                                            : 0;
+  if (dims && !(out.size.head(dims).allFinite() && out.size.head(dims).minCoeff() > 0))
+    throw LoadError(where + ": <geometry>: expected positive, finite dimensions");
   return out;
 }
 
@@ -165,6 +196,8 @@ RobotModel parseUrdf(const std::string& xml, const std::string& source,
           l.placement = toIsometry(uj->parent_to_joint_origin_transform);
           l.axis = Eigen::Vector3d(uj->axis.x, uj->axis.y, uj->axis.z);
           const std::string jwhere = source + ": joint '" + uj->name + "'";
+          requireFinite(l.placement.matrix(), jwhere, "<origin>");
+          requireFinite(l.axis, jwhere, "<axis>");
           if (uj->mimic) throw LoadError(jwhere + ": mimic joints are not supported");
           switch (uj->type) {
             case urdf::Joint::REVOLUTE:
@@ -189,11 +222,14 @@ RobotModel parseUrdf(const std::string& xml, const std::string& source,
         }
         if (const auto& in = ul->inertial) {
           l.mass = in->mass;
-          if (!(l.mass >= 0)) throw LoadError(where + ": <mass> must be >= 0");
+          if (!(l.mass >= 0 && std::isfinite(l.mass)))
+            throw LoadError(where + ": <mass>: expected a finite value >= 0");
           const Eigen::Isometry3d o = toIsometry(in->origin);
+          requireFinite(o.matrix(), where, "<inertial> <origin>");
           l.com = o.translation();
           Eigen::Matrix3d I;
           I << in->ixx, in->ixy, in->ixz, in->ixy, in->iyy, in->iyz, in->ixz, in->iyz, in->izz;
+          checkInertia(I, where);
           l.inertia = o.linear() * I * o.linear().transpose();
         }
         for (size_t k = 0; k < ul->collision_array.size(); ++k) {
@@ -208,6 +244,9 @@ RobotModel parseUrdf(const std::string& xml, const std::string& source,
           if (v->material) {
             const auto& c = v->material->color;
             g.color = Eigen::Vector4f(c.r, c.g, c.b, c.a);
+            if (!(g.color.allFinite() && g.color.minCoeff() >= 0 && g.color.maxCoeff() <= 1))
+              throw LoadError(where + " <visual> " + std::to_string(k) +
+                              ": <color rgba>: expected four values in [0, 1]");
           }
           l.visuals.push_back(std::move(g));
         }
@@ -228,10 +267,14 @@ RobotModel parseUrdf(const std::string& xml, const std::string& source,
     const std::string jwhere = source + ": joint '" + l.joint_name + "'";
     double lo = -std::numeric_limits<double>::infinity(), hi = -lo, vel = hi;
     if (uj->limits) {
+      if (std::isnan(uj->limits->velocity))
+        throw LoadError(jwhere + ": <limit velocity>: expected a number");
       vel = uj->limits->velocity > 0 ? uj->limits->velocity : hi;
       if (l.joint_type != JointType::Continuous) {
         lo = uj->limits->lower;
         hi = uj->limits->upper;
+        if (!(std::abs(lo) <= kLimitBound && std::abs(hi) <= kLimitBound))
+          throw LoadError(jwhere + ": <limit>: expected finite lower and upper within +-1e6");
         if (lo > hi) throw LoadError(jwhere + ": <limit> lower must not exceed upper");
       }
     } else if (l.joint_type != JointType::Continuous) {

@@ -1,8 +1,13 @@
 #include "core/model/yaml_util.h"
 
+#include <cmath>
 #include <filesystem>
 
+#include "core/io/format.h"
+
 namespace glissade::model {
+
+using io::fmt;
 
 YamlReader::YamlReader(std::string path) : path_(std::move(path)) {
   if (!std::filesystem::is_regular_file(path_)) throw LoadError(path_ + ": file not found");
@@ -42,28 +47,60 @@ std::string YamlReader::string(const YAML::Node& node, const std::string& key) c
   return n.as<std::string>();
 }
 
+std::string YamlReader::scalar(const YAML::Node& node, const std::string& where) const {
+  if (!node.IsScalar()) fail(node, where, "a name, not a list or map");
+  return node.Scalar();
+}
+
+namespace {
+
+// yaml-cpp reads ".nan" and ".inf" as numbers: no length, angle or duration is either.
+bool finiteNumber(const YAML::Node& n, double& v) {
+  try {
+    if (!n.IsScalar()) return false;
+    v = n.as<double>();
+    return std::isfinite(v);
+  } catch (const YAML::Exception&) {
+    return false;
+  }
+}
+
+std::string shown(const YAML::Node& n) {
+  return n.IsScalar() ? "'" + n.Scalar() + "'" : std::string("a list or map");
+}
+
+}  // namespace
+
 double YamlReader::number(const YAML::Node& node, const std::string& key) const {
   YAML::Node n = required(node, key);
-  try {
-    if (n.IsScalar()) return n.as<double>();
-  } catch (const YAML::Exception&) {
-  }
-  fail(n, key,
-       "a number, got '" + (n.IsScalar() ? n.Scalar() : std::string("a list or map")) + "'");
+  double v = 0;
+  if (!finiteNumber(n, v)) fail(n, key, "a finite number, got " + shown(n));
+  return v;
+}
+
+double YamlReader::number(const YAML::Node& node, const std::string& key, double lo, double hi,
+                          const std::string& expected) const {
+  const double v = number(node, key);
+  if (!(v >= lo && v <= hi)) fail(required(node, key), key, expected + ", got " + fmt(v, 6));
+  return v;
 }
 
 Eigen::VectorXd YamlReader::vector(const YAML::Node& node, const std::string& key, int n) const {
   YAML::Node seq = required(node, key);
-  if (!seq.IsSequence() || static_cast<int>(seq.size()) != n)
-    fail(seq, key, "a list of " + std::to_string(n) + " numbers");
+  const std::string what = "a list of " + std::to_string(n) + " finite numbers";
+  if (!seq.IsSequence() || static_cast<int>(seq.size()) != n) fail(seq, key, what);
   Eigen::VectorXd v(n);
-  for (int i = 0; i < n; ++i) {
-    try {
-      v[i] = seq[i].as<double>();
-    } catch (const YAML::Exception&) {
-      fail(seq[i], key, "a list of " + std::to_string(n) + " numbers");
-    }
-  }
+  for (int i = 0; i < n; ++i)
+    if (!finiteNumber(seq[i], v[i])) fail(seq[i], key, what + ", got " + shown(seq[i]));
+  return v;
+}
+
+Eigen::VectorXd YamlReader::vector(const YAML::Node& node, const std::string& key, int n,
+                                   double lo, double hi, const std::string& expected) const {
+  const Eigen::VectorXd v = vector(node, key, n);
+  for (int i = 0; i < n; ++i)
+    if (!(v[i] >= lo && v[i] <= hi))
+      fail(required(node, key), key, expected + ", got " + fmt(v[i], 6));
   return v;
 }
 
@@ -71,7 +108,7 @@ void YamlReader::onlyKeys(const YAML::Node& node, const std::string& where,
                           std::initializer_list<const char*> keys) const {
   if (!node.IsMap()) fail(node, where, "a map");
   for (const auto& kv : node) {
-    const std::string k = kv.first.as<std::string>();
+    const std::string k = scalar(kv.first, where.empty() ? "key" : where + " key");
     bool ok = false;
     std::string list;
     for (const char* allowed : keys) {

@@ -23,9 +23,18 @@ class YamlReader {
   /// node[key], failing when missing.
   YAML::Node required(const YAML::Node& node, const std::string& key) const;
   std::string string(const YAML::Node& node, const std::string& key) const;
+  /// A scalar node's text (a map key, a list item), failing on a list or map.
+  std::string scalar(const YAML::Node& node, const std::string& where) const;
+  /// A finite number: NaN and infinities fail, naming the key.
   double number(const YAML::Node& node, const std::string& key) const;
-  /// A sequence of exactly n numbers.
+  /// A finite number in [lo, hi]; `expected` says what it is ("a duration in seconds").
+  double number(const YAML::Node& node, const std::string& key, double lo, double hi,
+                const std::string& expected) const;
+  /// A sequence of exactly n finite numbers.
   Eigen::VectorXd vector(const YAML::Node& node, const std::string& key, int n) const;
+  /// Same, each in [lo, hi].
+  Eigen::VectorXd vector(const YAML::Node& node, const std::string& key, int n, double lo,
+                         double hi, const std::string& expected) const;
   /// Checks that a map has only the given keys (catches typos).
   void onlyKeys(const YAML::Node& node, const std::string& where,
                 std::initializer_list<const char*> keys) const;

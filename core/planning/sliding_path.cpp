@@ -1,6 +1,7 @@
 #include "core/planning/sliding_path.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/io/csv.h"
 #include "core/model/configuration.h"
@@ -51,11 +52,17 @@ std::vector<Eigen::VectorXd> configurationsFromCsv(const model::RobotModel& m,
   qs.reserve(t.rows());
   for (size_t r = 0; r < t.rows(); ++r) {
     Eigen::VectorXd q(m.nq);
-    for (int i = 0; i < m.nq; ++i) q[i] = t.number(r, cols[i]);
+    for (int i = 0; i < m.nq; ++i) {
+      q[i] = t.number(r, cols[i]);
+      // Positions within 1 km and angles within 1000 rad: path lengths stay finite.
+      if (std::abs(q[i]) > 1e3)
+        throw LoadError(file + ":" + std::to_string(t.line(r)) + ": column '" + m.q_names[i] +
+                        "': expected a value within +-1000, got " + std::to_string(q[i]));
+    }
     if (m.free_flyer) {
       const double n = q.segment<4>(3).norm();
       if (!(n > 0.5 && n < 1.5))
-        throw LoadError(file + ":" + std::to_string(r + 2) + ": base quaternion has norm " +
+        throw LoadError(file + ":" + std::to_string(t.line(r)) + ": base quaternion has norm " +
                         std::to_string(n) + ", expected 1");
       q.segment<4>(3) /= n;
     }

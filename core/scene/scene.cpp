@@ -1,7 +1,9 @@
 #include "core/scene/scene.h"
 
+#include <cmath>
 #include <filesystem>
 
+#include "core/io/format.h"
 #include "core/model/configuration.h"
 #include "core/model/kinematics.h"
 #include "core/model/lie.h"
@@ -18,12 +20,24 @@ using model::YamlReader;
 
 namespace {
 
+// Beyond these no scene is meant: bounds that keep every later sum and product finite.
+constexpr double kFar = 1e3;  ///< m, from the origin
+const std::string kPosition = "a position within 1000 m of the origin";
+
+// A positive number no larger than `hi`.
+double positive(const YamlReader& r, const YAML::Node& n, const std::string& key, double hi,
+                const std::string& expected) {
+  const double v = r.number(n, key);
+  if (!(v > 0 && v <= hi)) r.fail(n[key], key, expected + ", got " + io::fmt(v, 6));
+  return v;
+}
+
 Eigen::Isometry3d readPose(const YamlReader& r, const YAML::Node& n, const std::string& key) {
   Eigen::Isometry3d m = Eigen::Isometry3d::Identity();
   const YAML::Node p = r.optional(n, key);
   if (!p.IsDefined()) return m;
   r.onlyKeys(p, key, {"xyz", "rpy"});
-  if (r.optional(p, "xyz")) m.translation() = r.vector(p, "xyz", 3);
+  if (r.optional(p, "xyz")) m.translation() = r.vector(p, "xyz", 3, -kFar, kFar, kPosition);
   if (r.optional(p, "rpy")) {
     const Eigen::Vector3d rpy = r.vector(p, "rpy", 3);
     m.linear() = model::fromRpy(rpy);
@@ -33,6 +47,8 @@ Eigen::Isometry3d readPose(const YamlReader& r, const YAML::Node& n, const std::
 
 BasePose readBase(const YamlReader& r, const YAML::Node& n) {
   const Eigen::VectorXd b = r.vector(n, "base", 3);
+  if (b.head<2>().cwiseAbs().maxCoeff() > kFar)
+    r.fail(n["base"], "base", "[x, y, yaw] with x and y within 1000 m of the origin");
   return {b[0], b[1], b[2]};
 }
 
@@ -41,8 +57,10 @@ std::map<std::string, double> readColumns(const YamlReader& r, const YAML::Node&
   const YAML::Node c = r.required(n, key);
   if (!c.IsMap()) r.fail(c, key, "a map from column name (root_x.., joint names) to value");
   std::map<std::string, double> out;
-  for (const auto& kv : c)
-    out[kv.first.as<std::string>()] = r.number(c, kv.first.as<std::string>());
+  for (const auto& kv : c) {
+    const std::string name = r.scalar(kv.first, key + " key");
+    out[name] = r.number(c, name);
+  }
   return out;
 }
 
@@ -56,7 +74,13 @@ void addUrdfObjects(const std::string& file, const ObjectSpec& spec, int index, 
     if (li < 0 || env.links[li].idx_q < 0)
       throw glissade::LoadError(s.path + ": object '" + spec.name + "': joint '" + joint +
                                 "' is not a movable joint of " + file);
-    q[env.links[li].idx_q] = value;
+    const int iq = env.links[li].idx_q;
+    if (!(value >= env.lower[iq] && value <= env.upper[iq]))
+      throw glissade::LoadError(s.path + ": object '" + spec.name + "': joint '" + joint +
+                                "' = " + io::fmt(value, 6) + ": expected a value within its limits [" +
+                                io::fmt(env.lower[iq], 6) + ", " + io::fmt(env.upper[iq], 6) +
+                                "] in " + file);
+    q[iq] = value;
   }
   model::RobotData d(env);
   model::forwardKinematics(env, d, q);
@@ -82,7 +106,13 @@ Eigen::VectorXd configurationFromColumns(const model::RobotModel& robot,
                                 "' is not a configuration column of robot '" + robot.name + "'");
     q[it - robot.q_names.begin()] = value;
   }
-  if (robot.free_flyer) q.segment<4>(3).normalize();
+  if (robot.free_flyer) {
+    if (!(q.segment<4>(3).norm() > 1e-6))
+      throw glissade::LoadError(where +
+                                ": root_qx, root_qy, root_qz, root_qw: expected a rotation "
+                                "quaternion, got one of zero length");
+    q.segment<4>(3).normalize();
+  }
   return q;
 }
 
@@ -166,24 +196,30 @@ Scene loadScene(const std::string& path) {
         if (r.optional(o, "joints")) spec.joints = readColumns(r, o, "joints");
       } else if (r.optional(o, "box")) {
         g.shape = Geometry::Shape::Box;
-        g.size = r.vector(o, "box", 3);
+        g.size = r.vector(o, "box", 3, 0, kFar, "three positive side lengths in metres");
       } else if (auto c = r.optional(o, "cylinder")) {
         g.shape = Geometry::Shape::Cylinder;
-        g.size = Eigen::Vector3d(r.number(c, "radius"), r.number(c, "length"), 0);
+        g.size = Eigen::Vector3d(positive(r, c, "radius", kFar, "a radius in metres"),
+                                 positive(r, c, "length", kFar, "a length in metres"), 0);
       } else if (r.optional(o, "sphere")) {
         g.shape = Geometry::Shape::Sphere;
-        g.size = Eigen::Vector3d(r.number(o, "sphere"), 0, 0);
+        g.size = Eigen::Vector3d(positive(r, o, "sphere", kFar, "a radius in metres"), 0, 0);
       } else if (r.optional(o, "mesh")) {
         g.shape = Geometry::Shape::Mesh;
         g.uri = r.string(o, "mesh");
-        if (r.optional(o, "scale")) g.scale = r.vector(o, "scale", 3);
+        if (r.optional(o, "scale")) {
+          g.scale = r.vector(o, "scale", 3, -kFar, kFar, "three scale factors");
+          if (g.scale.cwiseAbs().minCoeff() == 0)
+            r.fail(o["scale"], key + ".scale", "three non-zero scale factors");
+        }
       } else {
         r.fail(o, key, "one of urdf, box, cylinder, sphere or mesh");
       }
       if (spec.urdf.empty() && g.shape != Geometry::Shape::Mesh &&
           g.size.head(g.shape == Geometry::Shape::Box ? 3 : 1).minCoeff() <= 0)
         r.fail(o, key, "positive dimensions");
-      if (r.optional(o, "color")) g.color = r.vector(o, "color", 4).cast<float>();
+      if (r.optional(o, "color"))
+        g.color = r.vector(o, "color", 4, 0, 1, "RGBA components in [0, 1]").cast<float>();
       s.objects.push_back(spec);
     }
   }
@@ -209,7 +245,7 @@ Scene loadScene(const std::string& path) {
     s.goal.hand = r.string(goal, "hand");
     if (s.robot->handIndex(s.goal.hand) < 0)
       r.fail(goal["hand"], "goal.hand", "a hand of the robot profile, got '" + s.goal.hand + "'");
-    s.goal.position = r.vector(goal, "position", 3);
+    s.goal.position = r.vector(goal, "position", 3, -kFar, kFar, kPosition);
     if (r.optional(goal, "orientation"))
       s.goal.rpy = Eigen::Vector3d(r.vector(goal, "orientation", 3));
   } else if (r.optional(goal, "configuration")) {
@@ -223,12 +259,21 @@ Scene loadScene(const std::string& path) {
 
   if (auto p = r.optional(y, "planner")) {
     r.onlyKeys(p, "planner", {"seed", "timeout", "margin", "clearance", "bounds", "yaw"});
-    if (r.optional(p, "seed")) s.planner.seed = static_cast<unsigned>(r.number(p, "seed"));
-    if (r.optional(p, "timeout")) s.planner.timeout = r.number(p, "timeout");
-    if (r.optional(p, "margin")) s.planner.margin = r.number(p, "margin");
-    if (r.optional(p, "clearance")) s.planner.clearance = r.number(p, "clearance");
+    if (r.optional(p, "seed")) {
+      const double seed = r.number(p, "seed", 0, 4294967295.0, "a whole number in [0, 2^32)");
+      if (seed != std::floor(seed)) r.fail(p["seed"], "planner.seed", "a whole number");
+      s.planner.seed = static_cast<unsigned>(seed);
+    }
+    if (r.optional(p, "timeout"))
+      s.planner.timeout = positive(r, p, "timeout", 1e6, "a positive number of seconds");
+    if (r.optional(p, "margin"))
+      s.planner.margin = positive(r, p, "margin", 0.1, "a clearance in metres in (0, 0.1]");
+    if (r.optional(p, "clearance"))
+      s.planner.clearance = r.number(p, "clearance", 0, 1, "a clearance in metres in [0, 1]");
     if (auto b = r.optional(p, "bounds")) {
-      const Eigen::VectorXd v = r.vector(p, "bounds", 4);
+      const Eigen::VectorXd v = r.vector(p, "bounds", 4, -kFar, kFar, kPosition);
+      if (!(v[0] < v[2] && v[1] < v[3]))
+        r.fail(b, "planner.bounds", "[xmin, ymin, xmax, ymax] with xmin < xmax and ymin < ymax");
       s.planner.bounds_lo = v.head<2>();
       s.planner.bounds_hi = v.tail<2>();
     }
@@ -244,11 +289,20 @@ Scene loadScene(const std::string& path) {
   }
   if (auto w = r.optional(y, "walk")) {
     r.onlyKeys(w, "walk", {"single_support", "double_support", "step_height", "dt", "preview"});
-    if (r.optional(w, "single_support")) s.walk.single_support = r.number(w, "single_support");
-    if (r.optional(w, "double_support")) s.walk.double_support = r.number(w, "double_support");
-    if (r.optional(w, "step_height")) s.walk.step_height = r.number(w, "step_height");
-    if (r.optional(w, "dt")) s.walk.dt = r.number(w, "dt");
-    if (r.optional(w, "preview")) s.walk.preview = r.number(w, "preview");
+    const std::string seconds = "a positive number of seconds, at most 10";
+    WalkParameters& wp = s.walk;
+    if (r.optional(w, "single_support"))
+      wp.single_support = positive(r, w, "single_support", 10, seconds);
+    if (r.optional(w, "double_support"))
+      wp.double_support = positive(r, w, "double_support", 10, seconds);
+    if (r.optional(w, "step_height"))
+      wp.step_height = positive(r, w, "step_height", 0.5, "a height in metres in (0, 0.5]");
+    if (r.optional(w, "dt")) wp.dt = positive(r, w, "dt", 0.1, "a period in seconds in (0, 0.1]");
+    if (r.optional(w, "preview")) wp.preview = positive(r, w, "preview", 10, seconds);
+    // The preview controller samples both phases and its window at dt.
+    if (!(wp.dt <= 0.25 * std::min(wp.single_support, wp.double_support) && wp.dt <= wp.preview))
+      r.fail(w, "walk.dt", "a period at most a quarter of each support phase and the preview "
+                           "window, got dt " + io::fmt(wp.dt, 6));
   }
   return s;
 }

@@ -73,13 +73,15 @@ WalkTrajectory readWalkCsv(const model::RobotModel& m, const std::string& file) 
     else if (sup == "right")
       s.support = Support::kRight;
     else
-      throw LoadError(file + ":" + std::to_string(r + 2) + ": column 'support': '" + sup +
+      throw LoadError(file + ":" + std::to_string(t.line(r)) + ": column 'support': '" + sup +
                       "', expected double, left or right");
   }
   traj.dt = traj.samples[1].t - traj.samples[0].t;
-  if (!(traj.dt > 0))
-    throw LoadError(file + ":3: column 't': times must increase, got dt " +
-                    std::to_string(traj.dt));
+  for (size_t r = 1; r < qs.size(); ++r)
+    if (!(traj.samples[r].t > traj.samples[r - 1].t))
+      throw LoadError(file + ":" + std::to_string(t.line(r)) + ": column 't': times must " +
+                      "increase, got " + std::to_string(traj.samples[r].t) + " after " +
+                      std::to_string(traj.samples[r - 1].t));
   return traj;
 }
 

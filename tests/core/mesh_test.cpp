@@ -59,6 +59,43 @@ TEST(Mesh, GarbageAndMissingFilesGiveClearErrors) {
   EXPECT_THROW(loadMesh(dir + "/absent.stl"), LoadError);
 }
 
+std::string meshError(const std::string& path) {
+  try {
+    loadMesh(path);
+  } catch (const LoadError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+// A vertex that is not a point (NaN, or beyond any room) is named with its file and index.
+TEST(Mesh, NonFiniteVerticesAreRefused) {
+  const std::string dir = test::tempDir("mesh_nan");
+  const std::string e =
+      meshError(test::writeFile(dir + "/nan.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n"));
+  EXPECT_NE(e.find("nan.obj: vertex 1"), std::string::npos) << e;
+  EXPECT_NE(e.find("expected finite coordinates"), std::string::npos) << e;
+  EXPECT_NE(meshError(test::writeFile(dir + "/far.obj", "v 0 0 0\nv 1e30 0 0\nv 0 1 0\nf 1 2 3\n"))
+                .find("within 1e6 m"),
+            std::string::npos);
+}
+
+// assimp's PLY reader loops forever on some broken headers: they are refused before it runs.
+TEST(Mesh, MalformedPlyHeaderIsRefusedNotHung) {
+  const std::string dir = test::tempDir("mesh_ply");
+  const std::string body = "3 0 1 2\n";
+  const std::string good =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+      "0 0 0\n1 0 0\n0 1 0\n" + body;
+  EXPECT_EQ(meshError(test::writeFile(dir + "/good.ply", good)), "no error");
+  std::string bad = good;
+  bad.replace(bad.find("property float z"), 16, "property flato z");
+  const std::string e = meshError(test::writeFile(dir + "/bad.ply", bad));
+  EXPECT_NE(e.find("bad.ply:6:"), std::string::npos) << e;
+  EXPECT_NE(e.find("not a valid PLY header"), std::string::npos) << e;
+}
+
 TEST(Mesh, CacheSharesOneInstance) {
   const std::string dir = test::tempDir("mesh_cache");
   const std::string p = test::writeFile(dir + "/t.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");

@@ -178,6 +178,17 @@ TEST(SlidingPath, CsvRoundTrip) {
   for (size_t i = 0; i < 2; ++i)
     EXPECT_LT((back.configurations[i] - path.configurations[i]).cwiseAbs().maxCoeff(), 1e-10);
   EXPECT_NEAR(back.length(), path.length(), 1e-10);
+  std::string text = slidingPathCsv(m, path);
+  text.insert(text.find(',', text.rfind("\n", text.size() - 2)) + 1, "nan");  // last root_x
+  const std::string nan = test::writeFile(test::tempDir("csv") + "/nan.csv", text);
+  try {
+    readSlidingPathCsv(m, nan);
+    ADD_FAILURE() << "a NaN cell was accepted";
+  } catch (const LoadError& e) {
+    EXPECT_NE(std::string(e.what()).find("nan.csv:3: column 'root_x': expected a finite number"),
+              std::string::npos)
+        << e.what();
+  }
   const std::string bad = test::writeFile(test::tempDir("csv") + "/bad.csv", "s,root_x\n0,1\n");
   EXPECT_THROW(
       {

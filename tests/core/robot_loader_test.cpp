@@ -144,13 +144,49 @@ TEST_F(BadProfile, UnknownFootLinkIsNamed) {
 
 TEST_F(BadProfile, WrongShapesAndKeysAreExplained) {
   EXPECT_THAT(loadError(profile("ok.urdf", "half_sitting: {jl: abc}\n")),
-              HasSubstr("expected a number"));
+              HasSubstr("expected a finite number"));
   EXPECT_THAT(loadError(profile("ok.urdf", "half_sitting: {nojoint: 0.1}\n")),
               HasSubstr("nojoint"));
   EXPECT_THAT(loadError(profile("ok.urdf", "hand: {}\n")), HasSubstr("one of the keys"));
   EXPECT_THAT(loadError(profile("ok.urdf", "half_sitting: {jl: 5}\n")),
               HasSubstr("outside its limits"));
   EXPECT_THAT(loadError(profile("missing.urdf")), HasSubstr("missing.urdf"));
+  EXPECT_THAT(loadError(profile("ok.urdf", "half_sitting: {jl: .nan}\n")), HasSubstr("finite"));
+  EXPECT_THAT(loadError(profile("ok.urdf", "locked_joints: [[jl]]\n")),
+              HasSubstr("a name, not a list or map"));
+}
+
+// A URDF's numbers must describe a possible robot: finite poses, masses that are not negative,
+// inertias with non-negative principal moments, positive shapes, finite limits.
+TEST_F(BadProfile, ImpossibleUrdfNumbersAreNamed) {
+  auto urdf = [&](const std::string& base_link, const std::string& joint) {
+    test::writeFile(dir_ + "/bad_numbers.urdf", "<robot name=\"r\">" + base_link +
+                                                    R"(<link name="foot_l"/><link name="foot_r"/>
+      <joint name="jl" type="fixed"><parent link="base"/><child link="foot_l"/></joint>
+      <joint name="jr" type="revolute"><parent link="base"/><child link="foot_r"/>)" +
+                                                    joint + "</joint></robot>");
+    return loadError(profile("bad_numbers.urdf"));
+  };
+  const std::string limit = R"(<limit lower="-1" upper="1" effort="1" velocity="1"/>)";
+  const std::string inertia = R"(<inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/>)";
+  EXPECT_THAT(urdf(R"(<link name="base"><inertial><mass value="-2"/>)" + inertia +
+                       "</inertial></link>",
+                   limit),
+              HasSubstr("<mass>"));
+  EXPECT_THAT(urdf(R"(<link name="base"><inertial><mass value="2"/>)"
+                   R"(<inertia ixx="1" iyy="-1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial></link>)",
+                   limit),
+              HasSubstr("positive semi-definite"));
+  EXPECT_THAT(urdf(R"(<link name="base"><collision><geometry><box size="1 0 1"/></geometry>)"
+                   "</collision></link>",
+                   limit),
+              HasSubstr("positive, finite dimensions"));
+  EXPECT_THAT(urdf(R"(<link name="base"/>)",
+                   R"(<limit lower="-1e300" upper="1" effort="1" velocity="1"/>)"),
+              HasSubstr("within +-1e6"));
+  const std::string e = urdf(R"(<link name="base"/>)", R"(<origin xyz="0 nan 0"/>)" + limit);
+  EXPECT_THAT(e, HasSubstr("joint [jr]"));  // urdfdom itself refuses it, naming the joint
+  EXPECT_THAT(e, HasSubstr("[nan]"));
 }
 
 }  // namespace

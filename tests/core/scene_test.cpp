@@ -77,7 +77,7 @@ TEST_F(BadScene, ErrorsNameTheKeyAndWhatWasExpected) {
   EXPECT_EQ(error(ok_), "no error");
   EXPECT_THAT(error(ok_ + "planer: {}\n"), HasSubstr("one of the keys"));
   EXPECT_THAT(error("start: {base: [0, 0]}\ngoal: {base: [1, 0, 0]}\n"),
-              HasSubstr("list of 3 numbers"));
+              HasSubstr("list of 3 finite numbers"));
   EXPECT_THAT(error(ok_ + "environment:\n  - {name: x, mesh: nowhere.obj}\n"),
               HasSubstr("nowhere.obj"));
   EXPECT_THAT(error(ok_ + "environment:\n  - {name: x, box: [1, -1, 1]}\n"), HasSubstr("positive"));
@@ -90,6 +90,41 @@ TEST_F(BadScene, ErrorsNameTheKeyAndWhatWasExpected) {
                     test::sourcePath("scenes/chairs/chairs.urdf") + ", joints: {door: 1}}\n"),
               HasSubstr("door"));
   EXPECT_THAT(error("goal: {base: [1, 0, 0]}\n"), HasSubstr("'start'"));
+}
+
+// Impossible numbers are refused at load, naming the key and what was expected.
+TEST_F(BadScene, ImpossibleNumbersAreRefused) {
+  const std::string box = "environment:\n  - {name: x, box: [1, 1, 1], ";
+  EXPECT_THAT(error(ok_ + box + "pose: {xyz: [.nan, 0, 0]}}\n"),
+              HasSubstr("'xyz': expected a list of 3 finite numbers, got '.nan'"));
+  EXPECT_THAT(error(ok_ + box + "pose: {xyz: [1e308, 0, 0]}}\n"), HasSubstr("within 1000 m"));
+  EXPECT_THAT(error(ok_ + box + "pose: {rpy: [0, .inf, 0]}}\n"), HasSubstr("finite"));
+  EXPECT_THAT(error(ok_ + box + "color: [2, 0, 0, 1]}\n"), HasSubstr("[0, 1]"));
+  EXPECT_THAT(error(ok_ + "environment:\n  - {name: x, sphere: 0}\n"), HasSubstr("radius"));
+  EXPECT_THAT(error(ok_ + "environment:\n  - {name: x, mesh: m.obj, scale: [1, 0, 1]}\n"),
+              HasSubstr("non-zero"));
+  EXPECT_THAT(error(ok_ + "planner: {timeout: -1}\n"),
+              HasSubstr("'timeout': expected a positive number of seconds, got -1"));
+  EXPECT_THAT(error(ok_ + "planner: {timeout: .inf}\n"), HasSubstr("'timeout'"));
+  EXPECT_THAT(error(ok_ + "planner: {seed: -3}\n"), HasSubstr("'seed'"));
+  EXPECT_THAT(error(ok_ + "planner: {seed: 1.5}\n"), HasSubstr("whole number"));
+  EXPECT_THAT(error(ok_ + "planner: {margin: 0}\n"), HasSubstr("'margin'"));
+  EXPECT_THAT(error(ok_ + "planner: {clearance: -0.1}\n"), HasSubstr("'clearance'"));
+  EXPECT_THAT(error(ok_ + "planner: {bounds: [1, 0, -1, 2]}\n"), HasSubstr("xmin < xmax"));
+  EXPECT_THAT(error(ok_ + "walk: {dt: 0}\n"), HasSubstr("'dt'"));
+  EXPECT_THAT(error(ok_ + "walk: {single_support: .nan}\n"), HasSubstr("'single_support'"));
+  EXPECT_THAT(error(ok_ + "walk: {dt: 0.05}\n"), HasSubstr("quarter of each support phase"));
+  EXPECT_THAT(error("start: {base: [.nan, 0, 0]}\ngoal: {base: [1, 0, 0]}\n"),
+              HasSubstr("finite"));
+  EXPECT_THAT(error("start: {base: [0, 0, 0]}\ngoal: {hand: right, position: [1, .nan, 1]}\n"),
+              HasSubstr("finite"));
+  EXPECT_THAT(error("start: {configuration: {root_qx: 0, root_qy: 0, root_qz: 0, root_qw: 0}}\n"
+                    "goal: {base: [1, 0, 0]}\n"),
+              HasSubstr("zero length"));
+  EXPECT_THAT(error(ok_ + "environment:\n  - {name: c, urdf: " +
+                    test::sourcePath("scenes/chairs/chairs.urdf") + ", joints: {door: 1}}\n"),
+              HasSubstr("door"));
+  EXPECT_THAT(error(ok_ + "planner: {[a, b]: 1}\n"), HasSubstr("a name, not a list or map"));
 }
 
 TEST(Scene, EnvironmentUrdfJointsMoveTheirLinks) {
@@ -107,6 +142,7 @@ TEST(Scene, EnvironmentUrdfJointsMoveTheirLinks) {
             "}\nstart: {base: [0, 0, 0]}\ngoal: {base: [1, 0, 0]}\n"));
   };
   const Scene closed = load("");
+  EXPECT_THROW(load(", joints: {slide: 0.5}"), LoadError);  // past its upper limit, 0.4
   const Scene open = load(", joints: {slide: 0.3}");
   ASSERT_EQ(closed.obstacles.size(), 1u);
   EXPECT_EQ(closed.obstacles[0].name, "cab/drawer");
