@@ -12,6 +12,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(GLISSADE_BUILD_TESTS "Build tests" ON)
 option(GLISSADE_BUILD_BENCHMARKS "Build benchmarks" ON)
 option(GLISSADE_BUILD_GUI "Build the Qt desktop app and widgets" ON)
+option(GLISSADE_FUZZ "Build the libFuzzer targets (clang; see scripts/fuzz.sh)" OFF)
 
 # Our warnings only: third-party headers are included as SYSTEM.
 add_library(glissade_warnings INTERFACE)
@@ -34,7 +35,9 @@ add_subdirectory(render)
 add_subdirectory(widgets)
 add_subdirectory(app)
 
-if(GLISSADE_BUILD_TESTS OR GLISSADE_BUILD_BENCHMARKS)
+if(GLISSADE_FUZZ)
+  add_subdirectory(tests/fuzz)
+elseif(GLISSADE_BUILD_TESTS OR GLISSADE_BUILD_BENCHMARKS)
   enable_testing()
   add_subdirectory(tests)
 endif()

@@ -29,6 +29,7 @@ if(GLISSADE_BUILD_TESTS)
   target_link_libraries(render_tests PRIVATE glissade_offscreen)
   glissade_test(scene_tests core/scene_test.cpp app/cli_test.cpp)
   add_dependencies(scene_tests glissade-cli)
+  add_subdirectory(fuzz)
 endif()
 
 if(GLISSADE_BUILD_BENCHMARKS)

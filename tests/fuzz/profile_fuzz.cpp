@@ -1,0 +1,12 @@
+// Robot profile YAML through loadRobot, beside the shipped robot's URDF, SRDF and meshes.
+#include "core/model/robot_loader.h"
+#include "fuzz_checks.h"
+
+using namespace glissade;
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  static const model::RobotModelPtr shipped = fuzz::shippedRobot();  // its meshes stay cached
+  const std::string path = fuzz::writeInput(data, size, "robot/fuzz_input.yaml");
+  fuzz::expectLoadOrLoadError([&] { fuzz::checkModel(*model::loadRobot(path)); });
+  return 0;
+}
