@@ -16,6 +16,7 @@
 #include "core/model/configuration.h"
 #include "core/planning/goals.h"
 #include "core/planning/ompl_space.h"
+#include "core/planning/reach.h"
 #include "core/planning/shortcut.h"
 
 namespace glissade::planning {
@@ -124,7 +125,10 @@ SlidingResult planSliding(const scene::Scene& sc, const collision::CollisionMode
     return res;
   };
   std::string why;
+  if (why = startOutsideRegion(sc, res.start); !why.empty())
+    return finish(Status::kInvalidStart, why);
   if (!checkStart(mf, res.start, why)) return finish(Status::kInvalidStart, why);
+  if (why = goalOutsideRegion(sc); !why.empty()) return finish(Status::kInvalidGoal, why);
 
   std::mt19937_64 rng(sc.planner.seed);
   GoalSet goals = makeGoals(sc, res.start, mf, options.hand_goals, options.hand_goal_attempts,
@@ -168,9 +172,13 @@ SlidingResult planSliding(const scene::Scene& sc, const collision::CollisionMode
   rrt->setNearestNeighbors<ompl::NearestNeighborsLinear>();
   rrt->setProblemDefinition(pdef);
   rrt->setup();
+  const long budget = sc.planner.max_samples;
+  bool spent = false;
   const ob::PlannerStatus ps = rrt->solve(ob::PlannerTerminationCondition([&] {
-    if (Progress* p = stop.progress()) p->samples = mf.stats().samples;
-    return stop();
+    const long samples = mf.stats().samples;
+    if (Progress* p = stop.progress()) p->samples = samples;
+    spent = spent || (budget > 0 && samples >= budget);
+    return spent || stop();
   }));
   res.stats.rrt_seconds = since(t0);
   ob::PlannerData data(si);
@@ -179,9 +187,10 @@ SlidingResult planSliding(const scene::Scene& sc, const collision::CollisionMode
     (data.getVertex(i).getTag() == 1 ? res.stats.start_tree : res.stats.goal_tree)++;
   if (ps != ob::PlannerStatus::EXACT_SOLUTION) {
     if (stop.cancelled()) return finish(Status::kCancelled, "cancelled during the RRT search");
-    return finish(stop.timedOut() ? Status::kTimeout : Status::kFailed,
+    return finish(stop.timedOut() || spent ? Status::kTimeout : Status::kFailed,
                   "no sliding path found (" + std::to_string(data.numVertices()) + " tree nodes, " +
-                      std::to_string(mf.stats().samples) + " samples)");
+                      std::to_string(mf.stats().samples) + " samples" +
+                      (spent ? ": planner.max_samples reached)" : ")"));
   }
   auto& sol = *pdef->getSolutionPath()->as<og::PathGeometric>();
   std::vector<Eigen::VectorXd> waypoints;

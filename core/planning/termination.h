@@ -18,12 +18,10 @@ class Termination {
  public:
   using Clock = std::chrono::steady_clock;
   Termination() = default;
+  /// timeout_seconds may be infinite (no deadline).
   Termination(double timeout_seconds, const std::atomic<bool>* cancel = nullptr,
               Progress* progress = nullptr)
-      : deadline_(Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                     std::chrono::duration<double>(timeout_seconds))),
-        cancel_(cancel),
-        progress_(progress) {}
+      : deadline_(deadlineAfter(timeout_seconds)), cancel_(cancel), progress_(progress) {}
   bool cancelled() const { return cancel_ && cancel_->load(std::memory_order_relaxed); }
   bool timedOut() const { return Clock::now() >= deadline_; }
   bool operator()() const { return cancelled() || timedOut(); }
@@ -31,6 +29,12 @@ class Termination {
   Progress* progress() const { return progress_; }
 
  private:
+  // Past a century the clock's range would overflow into the past: no deadline instead.
+  static Clock::time_point deadlineAfter(double seconds) {
+    if (!(seconds < 3e9)) return Clock::time_point::max();
+    return Clock::now() +
+           std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+  }
   Clock::time_point deadline_ = Clock::time_point::max();
   const std::atomic<bool>* cancel_ = nullptr;
   Progress* progress_ = nullptr;

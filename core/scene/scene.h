@@ -53,6 +53,9 @@ struct PlannerParameters {
   Eigen::Vector2d bounds_hi = Eigen::Vector2d(5, 5);
   /// Base yaw the sliding path keeps to (rad): a robot that must walk forward, not sideways.
   double yaw_lo = -M_PI, yaw_hi = M_PI;
+  /// Stage 1 stops after this many sampled configurations (0: no limit): a limit on work, so a
+  /// seed gives the same verdict on any machine, however fast, which a timeout does not.
+  long max_samples = 0;
 };
 
 struct WalkParameters {

@@ -146,7 +146,9 @@ std::string sceneYaml(const Scene& s, const std::string& target) {
   y << "planner: { seed: " << p.seed << ", timeout: " << num(p.timeout)
     << ", margin: " << num(p.margin) << ", clearance: " << num(p.clearance)
     << ", bounds: " << list({p.bounds_lo.x(), p.bounds_lo.y(), p.bounds_hi.x(), p.bounds_hi.y()})
-    << ", yaw: " << list({p.yaw_lo, p.yaw_hi}) << " }\n";
+    << ", yaw: " << list({p.yaw_lo, p.yaw_hi});
+  if (p.max_samples > 0) y << ", max_samples: " << p.max_samples;
+  y << " }\n";
   const WalkParameters& w = s.walk;
   y << "walk: { single_support: " << num(w.single_support)
     << ", double_support: " << num(w.double_support) << ", step_height: " << num(w.step_height)

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <limits>
 
 #include "core/collision/queries.h"
 #include "core/constraints/projector.h"
@@ -15,12 +16,18 @@
 namespace glissade::planning {
 namespace {
 
+// The shipped scenes need at most a few thousand samples; tests bound the search by work, not
+// by a deadline, so their verdict is the same on a slow (sanitized) build as on a fast one.
+constexpr long kTestSampleBudget = 50000;
+
 struct Problem {
   explicit Problem(const std::string& name)
       : scene(scene::loadScene(test::sourcePath("scenes/" + name + ".yaml"))),
-        cm(std::make_unique<collision::CollisionModel>(scene.robot, scene.obstacles)) {}
-  SlidingResult plan(double timeout = 60, const std::atomic<bool>* cancel = nullptr) const {
-    return planSliding(scene, *cm, {}, Termination(timeout, cancel));
+        cm(std::make_unique<collision::CollisionModel>(scene.robot, scene.obstacles)) {
+    scene.planner.max_samples = kTestSampleBudget;
+  }
+  SlidingResult plan(const std::atomic<bool>* cancel = nullptr) const {
+    return planSliding(scene, *cm, {}, Termination(std::numeric_limits<double>::infinity(), cancel));
   }
   scene::Scene scene;
   std::unique_ptr<collision::CollisionModel> cm;
@@ -69,6 +76,7 @@ TEST(SlidingPlanner, SameSeedSamePathOtherSeedOtherPath) {
 
 TEST(SlidingPlanner, GoalInCollisionNamesThePair) {
   Problem p("chairs");
+  p.scene.planner.bounds_hi.y() = 1.0;   // the chair stands outside the scene's bounds
   p.scene.goal.base = {0.0, 0.55, 0.0};  // inside the left chair
   const SlidingResult r = p.plan();
   EXPECT_EQ(r.status, Status::kInvalidGoal);
@@ -114,27 +122,62 @@ TEST(SlidingPlanner, UnstableStartNamesTheConstraint) {
 
 TEST(SlidingPlanner, UnreachableHandTargetReportsTheBestResidual) {
   Problem p("apartment");
-  p.scene.goal.position = {1.45, 0.6, 2.5};  // 2.5 m up
+  p.scene.goal.position = {1.45, 0.6, 0.05};  // on the floor: the CoM height forbids it
   const SlidingResult r = p.plan();
   EXPECT_EQ(r.status, Status::kInvalidGoal);
   EXPECT_NE(r.message.find("out of reach"), std::string::npos) << r.message;
   EXPECT_NE(r.message.find("best residual"), std::string::npos) << r.message;
 }
 
+// What no state of the search can reach is refused before it starts, saying why.
+TEST(SlidingPlanner, StartAndGoalOutsideTheRegionAreRefusedAtOnce) {
+  Problem p("apartment");
+  p.scene.goal.position = {100, 0.6, 0.9};
+  const SlidingResult far = p.plan();
+  EXPECT_EQ(far.status, Status::kInvalidGoal);
+  EXPECT_NE(far.message.find("m beyond the reach of hand 'right'"), std::string::npos)
+      << far.message;
+  EXPECT_EQ(far.stats.work.samples, 0);
+  Problem c("chairs");
+  c.scene.start_configuration = c.scene.robot->halfSittingAt(-50, 0, 0);
+  const SlidingResult start = c.plan();
+  EXPECT_EQ(start.status, Status::kInvalidStart);
+  EXPECT_NE(start.message.find("start base (-50, 0) is outside planner.bounds"), std::string::npos)
+      << start.message;
+  c.scene.start_configuration = c.scene.robot->halfSittingAt(-1.2, 0, 1.0);
+  EXPECT_NE(c.plan().message.find("start base yaw 1 rad is outside planner.yaw"),
+            std::string::npos);
+  Problem g("chairs");
+  g.scene.goal.base = {3.5, 0, 0};
+  const SlidingResult goal = g.plan();
+  EXPECT_EQ(goal.status, Status::kInvalidGoal);
+  EXPECT_NE(goal.message.find("goal base (3.5, 0) is outside"), std::string::npos) << goal.message;
+}
+
 TEST(SlidingPlanner, TimeoutAndCancelStopTheSearch) {
   Problem p("cluttered");
-  const SlidingResult t = p.plan(0.05);
+  const SlidingResult t = planSliding(p.scene, *p.cm, {}, Termination(0.05));
   EXPECT_EQ(t.status, Status::kTimeout) << t.message;
   EXPECT_GT(t.stats.work.samples + t.stats.work.projections, 0);
   std::atomic<bool> cancel{true};
-  const SlidingResult c = p.plan(60, &cancel);
+  const SlidingResult c = p.plan(&cancel);
   EXPECT_EQ(c.status, Status::kCancelled) << c.message;
   // The progress counters follow the search (the GUI's progress bar reads them).
   Progress progress;
-  const SlidingResult r = planSliding(p.scene, *p.cm, {}, Termination(0.3, nullptr, &progress));
+  p.scene.planner.max_samples = 20;
+  const SlidingResult r = planSliding(p.scene, *p.cm, {}, Termination(1e9, nullptr, &progress));
   EXPECT_EQ(progress.stage, 1);
   EXPECT_GT(progress.samples, 0);
   EXPECT_LE(progress.samples, r.stats.work.samples);
+  // A sample budget stops the search after that much work (checked between RRT iterations),
+  // at the same point on every run and every machine.
+  EXPECT_EQ(r.status, Status::kTimeout) << r.message;
+  EXPECT_NE(r.message.find("planner.max_samples reached"), std::string::npos) << r.message;
+  EXPECT_GE(r.stats.work.samples, 20);
+  const SlidingResult again = planSliding(p.scene, *p.cm, {}, Termination(1e9));
+  EXPECT_EQ(again.stats.work.samples, r.stats.work.samples);
+  EXPECT_EQ(again.stats.start_tree + again.stats.goal_tree,
+            r.stats.start_tree + r.stats.goal_tree);
 }
 
 TEST(PathCheck, FindsCollisionsAndConstraintViolations) {

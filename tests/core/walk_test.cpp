@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
+#include <random>
+#include <thread>
 
 #include "core/constraints/projector.h"
 #include "core/constraints/stability.h"
@@ -15,6 +18,8 @@
 #include "core/walk/walk_csv.h"
 #include "core/walk/walk_generator.h"
 #include "core/walk/walk_in_place.h"
+#include "core/planning/sliding_planner.h"
+#include "core/scene/scene.h"
 #include "core/walk/walk_planner.h"
 #include "walk_fixtures.h"
 
@@ -289,7 +294,7 @@ TEST(WalkPlanner, ReportsProgressAndTheSmallestZmpMargin) {
   ASSERT_TRUE(sp.ok);
   const collision::CollisionModel cm(sp.m, {});
   planning::Progress progress;
-  const planning::Termination stop(60, nullptr, &progress);
+  const planning::Termination stop(INFINITY, nullptr, &progress);
   const WalkPlan w = planWalk(cm, sp.path, sp.path.configurations.front(), {}, {}, stop);
   ASSERT_TRUE(w.ok) << w.message;
   EXPECT_EQ(progress.stage, 2);
@@ -301,6 +306,59 @@ TEST(WalkPlanner, ReportsProgressAndTheSmallestZmpMargin) {
     smallest = std::min(smallest, polygonMargin(supportPolygon(s, sp.m->feet[0].sole_size), s.zmp));
   EXPECT_NEAR(w.min_zmp_margin, smallest, 1e-12);
   EXPECT_GT(w.min_zmp_margin, 0);
+}
+
+}  // namespace
+}  // namespace glissade::walk
+
+namespace glissade::walk {
+namespace {
+
+// Cancel pressed from another thread (the app's GUI thread) at random moments of a plan: both
+// stages stop as cancelled, or the plan had already finished; never another status, never a
+// half-made walk. The moments are seeded, so the run is repeatable; under a sanitizer, fewer.
+TEST(WalkPlanner, CancelFromAnotherThreadStopsEitherStage) {
+  scene::Scene sc = scene::loadScene(test::sourcePath("scenes/apartment.yaml"));
+  sc.planner.max_samples = 50000;
+  const collision::CollisionModel cm(sc.robot, sc.obstacles);
+#ifdef GLISSADE_SANITIZED
+  const int trials = 4;
+#else
+  const int trials = 12;
+#endif
+  std::mt19937_64 rng(7);
+  std::uniform_int_distribution<int> moment_ms(0, 1500);
+  int stopped = 0;
+  for (int k = 0; k < trials; ++k) {
+    std::atomic<bool> cancel{k == 0};  // the first before it starts: stopped on any machine
+    planning::Progress progress;
+    planning::SlidingResult r;
+    std::optional<WalkPlan> w;
+    std::thread worker([&] {
+      const planning::Termination stop(INFINITY, &cancel, &progress);
+      r = planning::planSliding(sc, cm, {}, stop);
+      if (r.status == planning::Status::kSolved) w = planWalk(cm, r.path, r.start, sc.walk, {}, stop);
+    });
+    std::this_thread::sleep_for(std::chrono::milliseconds(moment_ms(rng)));
+    const int stage_seen = progress.stage;  // read while it runs, as the progress bar does
+    cancel = true;
+    worker.join();
+    EXPECT_TRUE(stage_seen >= 0 && stage_seen <= 2);
+    if (r.status == planning::Status::kCancelled) {
+      ++stopped;
+      EXPECT_FALSE(w.has_value());
+      continue;
+    }
+    ASSERT_EQ(r.status, planning::Status::kSolved) << r.message;
+    ASSERT_TRUE(w.has_value());
+    if (w->status == planning::Status::kCancelled) {
+      ++stopped;
+      EXPECT_FALSE(w->ok);
+    } else {
+      EXPECT_TRUE(w->ok) << w->message;
+    }
+  }
+  EXPECT_GT(stopped, 0);
 }
 
 }  // namespace
