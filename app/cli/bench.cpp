@@ -18,6 +18,7 @@ struct BenchArgs {
   std::string stage = "all";
   int trials = 10;
   std::optional<double> timeout;
+  std::optional<long> max_samples;
   bool json = false;
 };
 
@@ -40,6 +41,7 @@ Stats stats(std::vector<double> v) {
 
 int run(const BenchArgs& a) {
   const bool walk = a.stage == "all";
+  const std::atomic<bool>* interrupted = catchInterrupts();
   nlohmann::json out = nlohmann::json::array();
   if (!a.json) {
     std::printf("%-10s %9s %9s %9s %9s", "scene", "solved", "s1 med s", "s1 max s", "length");
@@ -50,13 +52,18 @@ int run(const BenchArgs& a) {
   for (const auto& path : a.scenes) {
     scene::Scene s = scene::loadScene(path);
     if (a.timeout) s.planner.timeout = *a.timeout;
+    if (a.max_samples) s.planner.max_samples = *a.max_samples;
     const collision::CollisionModel cm(s.robot, s.obstacles);
     std::vector<double> t1, lengths, t2, durations, rtf;
     int solved = 0, sliding = 0;
     for (int seed = 1; seed <= a.trials; ++seed) {
       s.planner.seed = static_cast<unsigned>(seed);
-      const planning::Termination stop(s.planner.timeout);
+      const planning::Termination stop(s.planner.timeout, interrupted);
       const auto r = planning::planSliding(s, cm, {}, stop);
+      if (stop.cancelled()) {
+        std::cerr << "glissade-cli: bench interrupted at " << s.name << " seed " << seed << "\n";
+        return interruptedExitCode();
+      }
       t1.push_back(r.seconds);
       auto failed = [&](planning::Status st, const std::string& why) {
         std::cerr << s.name << " seed " << seed << ": " << planning::statusName(st) << ": " << why
@@ -125,6 +132,9 @@ Command addBench(CLI::App& app) {
   sub->add_option("--trials", a->trials, "Seeds 1..N (default 10)")->check(CLI::PositiveNumber);
   sub->add_option("--timeout", a->timeout, "Seconds per trial (default: the scene's)")
       ->check(CLI::PositiveNumber);
+  sub->add_option("--max-samples", a->max_samples,
+                  "Stop stage 1 after this many samples (default: the scene's; 0: no limit)")
+      ->check(CLI::NonNegativeNumber);
   sub->add_flag("--json", a->json, "Print JSON");
   return {sub, [=] { return run(*a); }};
 }

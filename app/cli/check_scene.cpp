@@ -116,7 +116,8 @@ Command addCheckScene(CLI::App& app) {
   auto out = std::make_shared<std::string>();
   sub->add_option("scene", *path, "Scene file (YAML)")->required()->check(CLI::ExistingFile);
   sub->add_flag("--json", *json, "Print JSON");
-  sub->add_option("--out", *out, "Also write the JSON report to this file (atomically)");
+  sub->add_option("--out", *out, "Also write the JSON report to this file (atomically)")
+      ->check(outputFile());
   return {sub, [=] { return run(*path, *json, *out); }};
 }
 

@@ -1,6 +1,8 @@
 #include "app/cli/cli_util.h"
 
 #include <chrono>
+#include <csignal>
+#include <filesystem>
 #include <iostream>
 
 namespace glissade::cli {
@@ -11,6 +13,64 @@ void printJson(const nlohmann::json& j) {
 
 double now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+namespace fs = std::filesystem;
+
+CLI::Validator outputFolder() {
+  return CLI::Validator(
+      [](std::string& p) -> std::string {
+        std::error_code ec;
+        if (fs::exists(p, ec) && !fs::is_directory(p, ec))
+          return "'" + p + "' is an existing file; expected a folder (it is created if missing)";
+        return "";
+      },
+      "FOLDER");
+}
+
+CLI::Validator outputFile() {
+  return CLI::Validator(
+      [](std::string& p) -> std::string {
+        std::error_code ec;
+        if (fs::is_directory(p, ec))
+          return "'" + p + "' is a folder; expected a file name";
+        for (fs::path d = fs::path(p).parent_path(); !d.empty(); d = d.parent_path()) {
+          if (fs::exists(d, ec)) {
+            if (!fs::is_directory(d, ec))
+              return "'" + d.string() + "' is a file; expected a folder to write '" + p + "' in";
+            break;
+          }
+          if (d == d.parent_path()) break;
+        }
+        return "";
+      },
+      "FILE");
+}
+
+namespace {
+
+std::atomic<bool> interrupted{false};
+std::atomic<int> signal_number{0};
+
+extern "C" void onInterrupt(int sig) {
+  if (interrupted.exchange(true)) {  // the second one: the user means it
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+    return;
+  }
+  signal_number = sig;
+}
+
+}  // namespace
+
+const std::atomic<bool>* catchInterrupts() {
+  std::signal(SIGINT, onInterrupt);
+  std::signal(SIGTERM, onInterrupt);
+  return &interrupted;
+}
+
+int interruptedExitCode() {
+  return 128 + signal_number.load();
 }
 
 }  // namespace glissade::cli

@@ -1,4 +1,6 @@
 #pragma once
+#include <CLI/CLI.hpp>
+#include <atomic>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -13,5 +15,16 @@ void printJson(const nlohmann::json& j);
 
 /// Seconds since an arbitrary origin (steady clock).
 double now();
+
+/// --out FOLDER: refused at once when the path is an existing file (it is created if missing).
+CLI::Validator outputFolder();
+/// --out FILE: refused at once when the path is an existing folder or its parent is a file.
+CLI::Validator outputFile();
+
+/// Set by SIGINT or SIGTERM once catchInterrupts() has run: planning stops as on Cancel and the
+/// command writes nothing. A second signal ends the process at once.
+const std::atomic<bool>* catchInterrupts();
+/// The exit code for a run the signal stopped: 128 + the signal, as shells report it.
+int interruptedExitCode();
 
 }  // namespace glissade::cli

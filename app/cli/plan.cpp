@@ -20,6 +20,7 @@ struct PlanArgs {
   std::string scene, stage = "all", out = "out/plan";
   std::optional<unsigned> seed;
   std::optional<double> timeout;
+  std::optional<long> max_samples;
   std::string screenshot;
   bool plots = false;
   bool json = false;
@@ -37,11 +38,13 @@ void writeOrRemove(const std::string& dir, const std::string& name, bool write,
 }
 
 int run(const PlanArgs& a) {
+  const std::atomic<bool>* interrupted = catchInterrupts();  // before loading, which takes time
   scene::Scene s = scene::loadScene(a.scene);
   if (a.seed) s.planner.seed = *a.seed;
   if (a.timeout) s.planner.timeout = *a.timeout;
+  if (a.max_samples) s.planner.max_samples = *a.max_samples;
   const collision::CollisionModel cm(s.robot, s.obstacles);
-  const planning::Termination stop(s.planner.timeout);
+  const planning::Termination stop(s.planner.timeout, interrupted);
   const planning::SlidingResult r = planning::planSliding(s, cm, {}, stop);
   const bool sliding_ok = r.status == planning::Status::kSolved;
   nlohmann::json report = planning::slidingReport(r, s.planner.seed);
@@ -51,6 +54,11 @@ int run(const PlanArgs& a) {
     walk::addWalkReport(report, *w);
   }
   const bool walk_ok = w && w->ok;
+  if (stop.cancelled()) {  // interrupted: what an earlier run wrote stays as it was
+    std::cerr << "glissade-cli: " << a.scene << ": interrupted; " << a.out
+              << " left as it was\n";
+    return interruptedExitCode();
+  }
   std::filesystem::create_directories(a.out);
   writeFileAtomic(a.out + "/report.json", report.dump(2) + "\n");
   writeOrRemove(a.out, "sliding_path.csv", sliding_ok,
@@ -111,8 +119,12 @@ Command addPlan(CLI::App& app) {
   sub->add_option("--timeout", a->timeout,
                   "Seconds before giving up, both stages (default: the scene's)")
       ->check(CLI::PositiveNumber);
-  sub->add_option("--out", a->out, "Output folder (default out/plan)");
-  sub->add_option("--screenshot", a->screenshot, "Also render a still of the result (PNG)");
+  sub->add_option("--max-samples", a->max_samples,
+                  "Stop stage 1 after this many samples (default: the scene's; 0: no limit)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--out", a->out, "Output folder (default out/plan)")->check(outputFolder());
+  sub->add_option("--screenshot", a->screenshot, "Also render a still of the result (PNG)")
+      ->check(outputFile());
   sub->add_flag("--plots", a->plots, "Also plot CoM and ZMP into OUT/plots (PNG and SVG)");
   sub->add_flag("--json", a->json, "Print the report as JSON");
   return {sub, [=] { return run(*a); }};

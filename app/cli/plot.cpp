@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "app/cli/cli_util.h"
 #include "app/cli/commands.h"
 #include "app/cli/plots.h"
 #include "widgets/walk_charts.h"
@@ -53,7 +54,7 @@ Command addPlot(CLI::App& app) {
   sub->add_option("dir", a->dir, "Folder holding walk.csv (and footsteps.csv)")
       ->required()
       ->check(CLI::ExistingDirectory);
-  sub->add_option("--out", a->out, "Output folder (default DIR/plots)");
+  sub->add_option("--out", a->out, "Output folder (default DIR/plots)")->check(outputFolder());
   return {sub, [=] { return run(*a); }};
 }
 

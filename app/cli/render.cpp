@@ -3,6 +3,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "app/cli/cli_util.h"
 #include "app/cli/commands.h"
 #include "app/cli/snapshot.h"
 #include "core/io/csv.h"
@@ -99,7 +100,7 @@ Command addRender(CLI::App& app) {
   sub->add_option("--size", a->size, "Image size WxH (default 1280x720)");
   sub->add_option("--overlays", a->overlays,
                   "Comma-separated: com, zmp, footprints, support, path, ghosts, goal, none");
-  sub->add_option("--out", a->out, "PNG file")->required();
+  sub->add_option("--out", a->out, "PNG file")->required()->check(outputFile());
   return {sub, [=] { return run(*a); }};
 }
 

@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "app/cli/cli_util.h"
 #include "app/cli/commands.h"
 #include "core/scene/scene.h"
 #include "core/walk/walk_csv.h"
@@ -40,7 +41,7 @@ Command addVideo(CLI::App& app) {
   auto a = std::make_shared<VideoArgs>();
   sub->add_option("scene", a->scene, "Scene file (YAML)")->required()->check(CLI::ExistingFile);
   sub->add_option("walk", a->walk, "walk.csv from plan")->required()->check(CLI::ExistingFile);
-  sub->add_option("--out", a->out, "MP4 file")->required();
+  sub->add_option("--out", a->out, "MP4 file")->required()->check(outputFile());
   sub->add_option("--fps", a->fps, "Frames per second (default 30)")->check(CLI::Range(1.0, 120.0));
   sub->add_option("--size", a->size, "Frame size WxH (default 1280x720)");
   return {sub, [=] { return run(*a); }};

@@ -62,7 +62,8 @@ Command addWalkInPlace(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   sub->add_option("--foot-width", p->foot_width, "Sole width (m)")->check(CLI::PositiveNumber);
   sub->add_option("--zc", p->zc, "CoM height (m)")->check(CLI::PositiveNumber);
-  sub->add_option("--out", *out, "Output folder (default out/walk_in_place)");
+  sub->add_option("--out", *out, "Output folder (default out/walk_in_place)")
+      ->check(outputFolder());
   sub->add_flag("--json", *json, "Print JSON");
   return {sub, [=] { return run(*p, *out, *json); }};
 }

@@ -1,6 +1,8 @@
 // Runs the real glissade-cli binary and checks what it prints.
 #include <gtest/gtest.h>
 
+#include <signal.h>
+#include <sys/wait.h>
 #include <unistd.h>
 #include <algorithm>
 #include <array>
@@ -8,6 +10,7 @@
 #include <cstdio>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -20,6 +23,10 @@ struct CliRun {
   std::string out;
   std::string err;
 };
+
+// Plans in tests stop after a number of samples, not seconds, so that their verdict is the same
+// on a sanitized build ten times slower.
+const std::string kByWork = " --timeout 1000000 --max-samples 50000";
 
 CliRun run(const std::string& args, const std::string& env = "") {
   // ctest runs tests in parallel processes: one stderr file per process and call.
@@ -100,7 +107,7 @@ TEST(Cli, BadInputExitsOneWithOneLine) {
 TEST(Cli, PlanThenVerifyASlidingPath) {
   const std::string dir = glissade::test::tempDir("cli_plan");
   const std::string scene = glissade::test::sourcePath("scenes/chairs.yaml");
-  const CliRun r = run("plan " + scene + " --stage sliding --seed 3 --json --out " + dir);
+  const CliRun r = run("plan " + scene + " --stage sliding --seed 3 --json --out " + dir + kByWork);
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["status"], "solved");
@@ -160,7 +167,8 @@ TEST(Cli, PlanReportsAnInvalidGoalAndWritesTheReport) {
 
 TEST(Cli, BenchPrintsOneRowPerScene) {
   const CliRun r =
-      run("bench " + glissade::test::sourcePath("scenes/chairs.yaml") + " --trials 2 --json");
+      run("bench " + glissade::test::sourcePath("scenes/chairs.yaml") + " --trials 2 --json" +
+          kByWork);
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j.size(), 1u);
@@ -201,7 +209,8 @@ TEST(Cli, PlanThenVerifyAWalk) {
   const std::string dir = glissade::test::tempDir("cli_walk");
   const std::string scene = glissade::test::sourcePath("scenes/chairs.yaml");
   const CliRun r =
-      run("plan " + scene + " --seed 1 --json --out " + dir + " --screenshot " + dir + "/s.png");
+      run("plan " + scene + " --seed 1 --json --out " + dir + " --screenshot " + dir + "/s.png" +
+          kByWork);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(pngSize(dir + "/s.png"), std::make_pair(1280, 720));
   const auto j = nlohmann::json::parse(r.out);
@@ -340,6 +349,105 @@ TEST(Cli, HelpOnEveryCommand) {
     const CliRun r = run(std::string(c) + "--help");
     EXPECT_EQ(r.code, 0) << c;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << c;
+  }
+}
+
+}  // namespace
+
+namespace {
+
+// The four impossible inputs: each is exit 1 at once, naming what was wrong.
+TEST(Cli, ImpossibleInputsAreRefusedNamingWhatWasExpected) {
+  const std::string dir = glissade::test::tempDir("cli_impossible");
+  const std::string robot = "robot: " + glissade::test::robotProfile() + "\n";
+  const std::string file = glissade::test::writeFile(dir + "/a_file", "x");
+  const std::string chairs = glissade::test::sourcePath("scenes/chairs.yaml");
+  const CliRun out = run("plan " + chairs + " --out " + file);
+  EXPECT_EQ(out.code, 1);
+  EXPECT_NE(out.err.find("--out"), std::string::npos) << out.err;
+  EXPECT_NE(out.err.find("is an existing file; expected a folder"), std::string::npos) << out.err;
+
+  const std::string timeout = glissade::test::writeFile(
+      dir + "/timeout.yaml", robot + "start: {base: [0, 0, 0]}\ngoal: {base: [1, 0, 0]}\n"
+                                     "planner: {timeout: -1}\n");
+  const CliRun t = run("plan " + timeout + " --out " + dir + "/t");
+  EXPECT_EQ(t.code, 1);
+  EXPECT_NE(t.err.find("timeout.yaml:4: 'timeout': expected a positive number of seconds"),
+            std::string::npos)
+      << t.err;
+
+  glissade::test::writeFile(dir + "/nan.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n");
+  const std::string nan = glissade::test::writeFile(
+      dir + "/nan.yaml", robot + "environment:\n  - {name: shard, mesh: nan.obj, pose: {xyz: [2, 2, 0]}}\n"
+                                 "start: {base: [0, 0, 0]}\ngoal: {base: [1, 0, 0]}\n");
+  const CliRun n = run("check-scene " + nan);
+  EXPECT_EQ(n.code, 1);
+  EXPECT_NE(n.err.find("'shard'"), std::string::npos) << n.err;
+  EXPECT_NE(n.err.find("nan.obj: vertex 1"), std::string::npos) << n.err;
+
+  const std::string far = glissade::test::writeFile(
+      dir + "/far.yaml", robot + "start: {base: [50, 0, 0]}\ngoal: {base: [1, 0, 0]}\n");
+  const CliRun f = run("plan " + far + " --out " + dir + "/f" + kByWork);
+  EXPECT_EQ(f.code, 1);
+  EXPECT_NE(f.err.find("invalid_start: start base (50, 0) is outside planner.bounds"),
+            std::string::npos)
+      << f.err;
+  const std::string hand = glissade::test::writeFile(
+      dir + "/hand.yaml",
+      robot + "start: {base: [0, 0, 0]}\ngoal: {hand: right, position: [100, 0.6, 0.9]}\n");
+  const CliRun h = run("plan " + hand + " --out " + dir + "/h" + kByWork);
+  EXPECT_EQ(h.code, 1);
+  EXPECT_NE(h.err.find("invalid_goal: hand target (100, 0.6, 0.9) is"), std::string::npos) << h.err;
+  EXPECT_NE(h.err.find("beyond the reach of hand 'right'"), std::string::npos) << h.err;
+}
+
+std::map<std::string, std::string> filesIn(const std::string& dir) {
+  std::map<std::string, std::string> out;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    std::ifstream in(e.path(), std::ios::binary);
+    out[e.path().filename().string()] = std::string(std::istreambuf_iterator<char>(in), {});
+  }
+  return out;
+}
+
+// A plan stopped by SIGINT or SIGTERM midway leaves what an earlier run wrote as it was: the
+// signal cancels planning like the app's Cancel, and nothing is written.
+TEST(Cli, InterruptedPlanLeavesThePreviousOutputs) {
+  const std::string dir = glissade::test::tempDir("cli_interrupt");
+  // A goal walled in on every side: the search can never finish on its own.
+  const std::string pen = glissade::test::writeFile(
+      dir + "/pen.yaml",
+      "robot: " + glissade::test::robotProfile() +
+          "\nenvironment:\n"
+          "  - {name: n, box: [1.2, 0.1, 2], pose: {xyz: [2, 0.6, 1]}}\n"
+          "  - {name: s, box: [1.2, 0.1, 2], pose: {xyz: [2, -0.6, 1]}}\n"
+          "  - {name: e, box: [0.1, 1.2, 2], pose: {xyz: [2.6, 0, 1]}}\n"
+          "  - {name: w, box: [0.1, 1.2, 2], pose: {xyz: [1.4, 0, 1]}}\n"
+          "start: {base: [0, 0, 0]}\ngoal: {base: [2, 0, 0]}\nplanner: {timeout: 1000000}\n");
+  const std::string out = dir + "/out";
+  ASSERT_EQ(run("plan " + glissade::test::sourcePath("scenes/apartment.yaml") + " --out " + out +
+                kByWork)
+                .code,
+            0);
+  const auto before = filesIn(out);
+  ASSERT_TRUE(before.count("walk.csv"));
+  for (int sig : {SIGINT, SIGTERM}) {
+    const pid_t pid = fork();
+    if (pid == 0) {
+      execl(GLISSADE_CLI, GLISSADE_CLI, "plan", pen.c_str(), "--out", out.c_str(), nullptr);
+      _exit(127);
+    }
+    ASSERT_GT(pid, 0);
+    usleep(1500 * 1000);  // loading, then searching: it cannot finish, however fast
+    kill(pid, sig);
+    int status = 0;
+    ASSERT_EQ(waitpid(pid, &status, 0), pid);
+    // Stopped by its handler (128 + signal), or by the signal itself if it came before.
+    if (WIFEXITED(status))
+      EXPECT_EQ(WEXITSTATUS(status), 128 + sig);
+    else
+      EXPECT_EQ(WTERMSIG(status), sig);
+    EXPECT_EQ(filesIn(out), before) << "signal " << sig;
   }
 }
 

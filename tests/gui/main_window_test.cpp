@@ -62,6 +62,13 @@ class MainWindowTest : public QObject {
 
   void open(const char* name) {
     QVERIFY(w_->openScene(scenePath(name)));
+    // Plans here are bounded by work, not by the scene's timeout, so that a sanitized build,
+    // ten times slower, reaches the same verdicts; set as a user would, then taken as saved.
+    glissade::gui::SceneState st = w_->document().state();
+    st.planner.timeout = 1e6;
+    st.planner.max_samples = 50000;
+    w_->document().edit(st, "test: plan by work");
+    w_->document().undoStack()->setClean();
     QCoreApplication::processEvents();
   }
   // Drags with the left button from a to b in the viewport.
@@ -307,6 +314,7 @@ class MainWindowTest : public QObject {
     open("chairs");
     scene::Scene s = w_->document().scene();
     glissade::gui::SceneState st = w_->document().state();
+    st.planner.bounds_hi.y() = 1.0;   // the chair stands outside the scene's bounds
     st.goal.base = {0.0, 0.55, 0.0};  // inside the left chair
     w_->document().edit(st, "goal in a chair");
     QVERIFY(!planAndWait());
