@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Sanitized builds and test runs (CMake presets asan and tsan, build-asan/ and build-tsan/).
+#
+#   scripts/sanitize.sh asan   AddressSanitizer + UndefinedBehaviorSanitizer, the whole test
+#                              suite, the fuzz regression inputs among it (.ci/run runs this)
+#   scripts/sanitize.sh tsan   ThreadSanitizer, the tests that run threads: the app's planning
+#                              worker and video export, cancel from another thread
+#
+# The first report stops the test that made it (halt_on_error), so a clean run means none.
+# Suppressions, each with its reason: tests/sanitizers/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+kind=${1:-}
+case "$kind" in
+  asan) tests=() ;;
+  tsan) tests=(-R "gui_tests|CancelFromAnotherThread") ;;
+  *)
+    echo "usage: scripts/sanitize.sh asan|tsan" >&2
+    exit 2
+    ;;
+esac
+
+bash scripts/setup.sh
+cmake --preset "$kind" >/dev/null
+cmake --build "build-$kind" --parallel "$(nproc)"
+
+supp="$PWD/tests/sanitizers"
+export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1"
+export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
+export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
+export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$supp/tsan.supp"
+ctest --test-dir "build-$kind" --output-on-failure --parallel "$(nproc)" --no-tests=error \
+  --timeout 1500 "${tests[@]}"
