@@ -4,6 +4,7 @@
 #include <iostream>
 #include <numeric>
 
+#include "app/cli/cancel_latency.h"
 #include "app/cli/cli_util.h"
 #include "app/cli/commands.h"
 #include "core/planning/sliding_planner.h"
@@ -19,6 +20,7 @@ struct BenchArgs {
   int trials = 10;
   std::optional<double> timeout;
   std::optional<long> max_samples;
+  int cancels = 0;
   bool json = false;
 };
 
@@ -39,7 +41,27 @@ Stats stats(std::vector<double> v) {
   return {std::accumulate(v.begin(), v.end(), 0.0) / v.size(), median(v), *mn, *mx};
 }
 
+// bench --cancels: how long a plan takes to stop after Cancel.
+int runCancels(const BenchArgs& a) {
+  nlohmann::json out = nlohmann::json::array();
+  if (!a.json)
+    std::printf("%-10s %8s %8s %8s %8s %12s %12s\n", "scene", "cancels", "stage 1", "stage 2",
+                "finished", "stop med ms", "stop max ms");
+  for (const auto& path : a.scenes) {
+    const nlohmann::json j = cancelLatency(path, a.cancels);
+    out.push_back(j);
+    if (!a.json)
+      std::printf("%-10s %8d %8d %8d %8d %12.2f %12.2f\n", j["scene"].get<std::string>().c_str(),
+                  a.cancels, j["stopped_stage1"].get<int>(), j["stopped_stage2"].get<int>(),
+                  j["finished_first"].get<int>(), 1e3 * j["median_stop_seconds"].get<double>(),
+                  1e3 * j["max_stop_seconds"].get<double>());
+  }
+  if (a.json) printJson(out);
+  return 0;
+}
+
 int run(const BenchArgs& a) {
+  if (a.cancels > 0) return runCancels(a);
   const bool walk = a.stage == "all";
   const std::atomic<bool>* interrupted = catchInterrupts();
   nlohmann::json out = nlohmann::json::array();
@@ -135,6 +157,9 @@ Command addBench(CLI::App& app) {
   sub->add_option("--max-samples", a->max_samples,
                   "Stop stage 1 after this many samples (default: the scene's; 0: no limit)")
       ->check(CLI::NonNegativeNumber);
+  sub->add_option("--cancels", a->cancels,
+                  "Instead: press Cancel at N random moments of a plan, report the stop times")
+      ->check(CLI::PositiveNumber);
   sub->add_flag("--json", a->json, "Print JSON");
   return {sub, [=] { return run(*a); }};
 }

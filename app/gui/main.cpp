@@ -1,6 +1,6 @@
 // glissade: the desktop app. `glissade [SCENE.yaml]`; `--screenshot FILE.png [--plan]` grabs the
 // window once loaded (and planned) and exits; `--play SECONDS` plays the walk and logs frame
-// times.
+// times; `--soak N` plans and plays N times and reports resident memory.
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QSaveFile>
@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "app/gui/main_window.h"
+#include "app/gui/soak.h"
 #include "widgets/timeline.h"
 #include "widgets/viewport.h"
 
@@ -41,11 +42,13 @@ int main(int argc, char** argv) {
                                 "SECONDS");
   const QCommandLineOption size("size", "Window size WxH (default 1280x800).", "WxH", "1280x800");
   const QCommandLineOption frame_log("frame-log", "Log frame times while playing.");
-  p.addOptions({screenshot, plan, play, size, frame_log});
+  const QCommandLineOption soak("soak", "Plan and play N times in a row, report memory, exit.",
+                                "N");
+  p.addOptions({screenshot, plan, play, size, frame_log, soak});
   p.process(app);
 
   glissade::gui::MainWindow w;
-  const bool batch = p.isSet(screenshot) || p.isSet(play);
+  const bool batch = p.isSet(screenshot) || p.isSet(play) || p.isSet(soak);
   const QStringList wh = p.value(size).split('x');
   if (p.isSet(size) || batch) {
     // Batch runs keep the default layout, so their screenshots and timings compare.
@@ -64,6 +67,22 @@ int main(int argc, char** argv) {
   }
 
   int code = 0;
+  if (p.isSet(soak)) {
+    const int runs = p.value(soak).toInt();
+    if (runs < 1) {
+      std::cerr << "glissade: --soak: expected a positive number of runs, got '"
+                << p.value(soak).toStdString() << "'\n";
+      return 1;
+    }
+    QTimer::singleShot(0, &w, [&] {
+      glissade::gui::startSoak(w, runs, [&](bool ok) {
+        code = ok ? 0 : 1;
+        app.quit();
+      });
+    });
+    app.exec();
+    return code;
+  }
   auto finish = [&] {
     if (p.isSet(screenshot)) {
       if (grabWindow(w, p.value(screenshot))) {

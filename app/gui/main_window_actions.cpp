@@ -159,6 +159,13 @@ void MainWindow::deleteSelected() {
 void MainWindow::plan() {
   if (!doc_.isOpen() || runner_.running()) return;
   timeline_->pause();
+  // The new plan replaces the old whatever its outcome: let the old go now, not at the peak of
+  // the new one (a walk and its plot series are some 10 MB).
+  if (outcome_) {
+    outcome_.reset();
+    for (auto* p : plots_) p->clear();
+    setSource(Source::kStart);
+  }
   runner_.start(doc_.scene());
   plan_action_->setEnabled(false);
   cancel_action_->setEnabled(true);
