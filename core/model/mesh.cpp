@@ -107,7 +107,9 @@ void appendNode(const aiScene* scene, const aiNode* node, const aiMatrix4x4& par
 }  // namespace
 
 std::shared_ptr<const Mesh> loadMesh(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) throw LoadError(path + ": mesh file not found");
+  // The error_code overloads: a path the OS refuses (a name too long) is not found, not thrown.
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw LoadError(path + ": mesh file not found");
   std::string ext = std::filesystem::path(path).extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (ext == ".ply")
@@ -139,7 +141,9 @@ std::shared_ptr<const Mesh> loadMesh(const std::string& path) {
 std::shared_ptr<const Mesh> loadMeshCached(const std::string& path) {
   static std::mutex mutex;
   static std::map<std::string, std::weak_ptr<const Mesh>> cache;
-  const std::string key = std::filesystem::weakly_canonical(path).string();
+  std::error_code ec;
+  std::string key = std::filesystem::weakly_canonical(path, ec).string();
+  if (ec) key = path;
   {
     std::lock_guard<std::mutex> lock(mutex);
     if (auto hit = cache[key].lock()) return hit;

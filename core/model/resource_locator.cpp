@@ -25,7 +25,7 @@ std::string ResourceLocator::resolve(const std::string& uri) const {
   const std::string file_prefix = "file://";
   if (uri.rfind(file_prefix, 0) == 0) {
     const std::string path = uri.substr(file_prefix.size());
-    if (!fs::exists(path)) throw LoadError("'" + uri + "': file " + path + " does not exist");
+    if (std::error_code ec; !fs::exists(path, ec)) throw LoadError("'" + uri + "': file " + path + " does not exist");
     return path;
   }
   if (uri.rfind(pkg_prefix, 0) == 0) {
@@ -41,7 +41,7 @@ std::string ResourceLocator::resolve(const std::string& uri) const {
     }
     for (const auto& root : roots) {
       const fs::path candidate = fs::path(root) / rel;
-      if (fs::exists(candidate)) return candidate.lexically_normal().string();
+      if (std::error_code ec; fs::exists(candidate, ec)) return candidate.lexically_normal().string();
     }
     std::string searched;
     for (const auto& r : roots) searched += (searched.empty() ? "" : ", ") + r;
@@ -53,7 +53,7 @@ std::string ResourceLocator::resolve(const std::string& uri) const {
   }
   fs::path path(uri);
   if (path.is_relative()) path = fs::path(base_dir_) / path;
-  if (!fs::exists(path))
+  if (std::error_code ec; !fs::exists(path, ec))
     throw LoadError("'" + uri + "': file " + path.lexically_normal().string() + " does not exist");
   return path.lexically_normal().string();
 }

@@ -82,7 +82,7 @@ RobotModelPtr loadRobot(const std::string& profile_path) {
       packages[r.scalar(kv.first, "packages key")] = rel(r.scalar(kv.second, "packages value"));
   }
   const std::string urdf_path = rel(r.string(y, "urdf"));
-  if (!fs::is_regular_file(urdf_path))
+  if (std::error_code ec; !fs::is_regular_file(urdf_path, ec))
     r.fail(y["urdf"], "urdf", "an existing file, got " + urdf_path);
   const ResourceLocator locator(fs::path(urdf_path).parent_path().string(), packages);
   auto m = std::make_shared<RobotModel>(loadUrdf(urdf_path, locator, /*free_flyer=*/true));

@@ -10,7 +10,8 @@ namespace glissade::model {
 using io::fmt;
 
 YamlReader::YamlReader(std::string path) : path_(std::move(path)) {
-  if (!std::filesystem::is_regular_file(path_)) throw LoadError(path_ + ": file not found");
+  if (std::error_code ec; !std::filesystem::is_regular_file(path_, ec))
+    throw LoadError(path_ + ": file not found");
   try {
     root_ = YAML::LoadFile(path_);
   } catch (const YAML::Exception& e) {
