@@ -107,11 +107,11 @@ TEST(Cli, BadInputExitsOneWithOneLine) {
 TEST(Cli, PlanThenVerifyASlidingPath) {
   const std::string dir = glissade::test::tempDir("cli_plan");
   const std::string scene = glissade::test::sourcePath("scenes/chairs.yaml");
-  const CliRun r = run("plan " + scene + " --stage sliding --seed 3 --json --out " + dir + kByWork);
+  const CliRun r = run("plan " + scene + " --stage sliding --seed 2 --json --out " + dir + kByWork);
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["status"], "solved");
-  EXPECT_EQ(j["seed"], 3);
+  EXPECT_EQ(j["seed"], 2);
   for (const char* k :
        {"message", "stage1_seconds", "path_length", "max_residual", "min_clearance", "stats"})
     EXPECT_TRUE(j.contains(k)) << k;
@@ -167,14 +167,14 @@ TEST(Cli, PlanReportsAnInvalidGoalAndWritesTheReport) {
 
 TEST(Cli, BenchPrintsOneRowPerScene) {
   const CliRun r =
-      run("bench " + glissade::test::sourcePath("scenes/chairs.yaml") + " --trials 2 --json" +
+      run("bench " + glissade::test::sourcePath("scenes/apartment.yaml") + " --trials 2 --json" +
           kByWork);
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j.size(), 1u);
-  EXPECT_EQ(j[0]["scene"], "chairs");
+  EXPECT_EQ(j[0]["scene"], "apartment");
   EXPECT_EQ(j[0]["successes"], 2);
-  EXPECT_GT(j[0]["median_path_length"].get<double>(), 2.4);  // at least the 2.4 m walked
+  EXPECT_GT(j[0]["median_path_length"].get<double>(), 2.9);  // at least the 3 m walked
   EXPECT_LE(j[0]["min_stage1_seconds"].get<double>(), j[0]["median_stage1_seconds"].get<double>());
   EXPECT_GT(j[0]["median_walk_duration"].get<double>(), 10);
   EXPECT_GT(j[0]["median_real_time_factor"].get<double>(), 1);
@@ -209,7 +209,7 @@ TEST(Cli, PlanThenVerifyAWalk) {
   const std::string dir = glissade::test::tempDir("cli_walk");
   const std::string scene = glissade::test::sourcePath("scenes/chairs.yaml");
   const CliRun r =
-      run("plan " + scene + " --seed 1 --json --out " + dir + " --screenshot " + dir + "/s.png" +
+      run("plan " + scene + " --seed 2 --json --out " + dir + " --screenshot " + dir + "/s.png" +
           kByWork);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(pngSize(dir + "/s.png"), std::make_pair(1280, 720));

@@ -67,6 +67,7 @@ class MainWindowTest : public QObject {
     glissade::gui::SceneState st = w_->document().state();
     st.planner.timeout = 1e6;
     st.planner.max_samples = 50000;
+    st.planner.seed = 2;  // a quick seed on every shipped scene
     w_->document().edit(st, "test: plan by work");
     w_->document().undoStack()->setClean();
     QCoreApplication::processEvents();
