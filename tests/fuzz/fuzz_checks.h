@@ -66,10 +66,20 @@ inline void checkModel(const model::RobotModel& m) {
   for (const auto& h : m.hands) requireFinite(h.point, "hand point");
 }
 
-/// The shipped robot, loaded once: holding it keeps its meshes in loadMeshCached's cache, so
-/// inputs that name them do not read them again.
-inline model::RobotModelPtr shippedRobot() {
-  return model::loadRobot((sourceDir() / "resources/robots/hrp2c/hrp2c.yaml").string());
+/// The shipped robot, loaded once before fuzzing starts (FUZZ_KEEP_SHIPPED_ROBOT_LOADED):
+/// holding it keeps its meshes in loadMeshCached's cache, so inputs that name them do not read
+/// them again, and the load is not charged to the first input's time.
+inline model::RobotModelPtr& keptRobot() {
+  static model::RobotModelPtr robot;
+  return robot;
 }
+
+#define FUZZ_KEEP_SHIPPED_ROBOT_LOADED                                                       \
+  extern "C" int LLVMFuzzerInitialize(int*, char***) {                                      \
+    glissade::fuzz::keptRobot() = glissade::model::loadRobot(                               \
+        (glissade::fuzz::sourceDir() / "resources/robots/hrp2c/hrp2c.yaml").string());      \
+    glissade::fuzz::scratch();                                                              \
+    return 0;                                                                               \
+  }
 
 }  // namespace glissade::fuzz

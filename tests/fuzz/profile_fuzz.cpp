@@ -4,8 +4,9 @@
 
 using namespace glissade;
 
+FUZZ_KEEP_SHIPPED_ROBOT_LOADED
+
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  static const model::RobotModelPtr shipped = fuzz::shippedRobot();  // its meshes stay cached
   const std::string path = fuzz::writeInput(data, size, "robot/fuzz_input.yaml");
   fuzz::expectLoadOrLoadError([&] { fuzz::checkModel(*model::loadRobot(path)); });
   return 0;

@@ -6,14 +6,17 @@
 
 using namespace glissade;
 
+// Held for the process, as an app holds what it loaded: meshes are read once, not per input.
+// Loaded before fuzzing starts, so that the time is not charged to the first input.
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  static std::vector<scene::Scene> shipped;
+  for (const char* n : {"chairs", "cluttered", "apartment"})
+    shipped.push_back(scene::loadScene((fuzz::sourceDir() / "scenes" / n).string() + ".yaml"));
+  fuzz::scratch();
+  return 0;
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  // Held for the process, as an app holds what it loaded: meshes are read once, not per input.
-  static const std::vector<scene::Scene> shipped = [] {
-    std::vector<scene::Scene> v;
-    for (const char* n : {"chairs", "cluttered", "apartment"})
-      v.push_back(scene::loadScene((fuzz::sourceDir() / "scenes" / n).string() + ".yaml"));
-    return v;
-  }();
   const std::string path = fuzz::writeInput(data, size, "scenes/fuzz_input.yaml");
   fuzz::expectLoadOrLoadError([&] {
     const scene::Scene s = scene::loadScene(path);

@@ -8,8 +8,9 @@
 
 using namespace glissade;
 
+FUZZ_KEEP_SHIPPED_ROBOT_LOADED
+
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  static const model::RobotModelPtr shipped = fuzz::shippedRobot();  // its meshes stay cached
   static const std::string profile = [] {
     std::string text = fuzz::readSource("resources/robots/hrp2c/hrp2c.yaml");
     text.replace(text.find("srdf/hrp2c.srdf"), 15, "fuzz_input.srdf");

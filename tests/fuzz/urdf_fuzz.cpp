@@ -10,8 +10,9 @@
 
 using namespace glissade;
 
+FUZZ_KEEP_SHIPPED_ROBOT_LOADED
+
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  static const model::RobotModelPtr shipped = fuzz::shippedRobot();  // its meshes stay cached
   const std::string xml(reinterpret_cast<const char*>(data), size);
   const std::string dir = (fuzz::scratch() / "robot/urdf").string();
   const model::ResourceLocator locator(dir, {{"hrp2c", (fuzz::scratch() / "robot").string()}});

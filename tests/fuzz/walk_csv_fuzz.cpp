@@ -4,8 +4,10 @@
 
 using namespace glissade;
 
+FUZZ_KEEP_SHIPPED_ROBOT_LOADED
+
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  static const model::RobotModelPtr robot = fuzz::shippedRobot();
+  const model::RobotModelPtr& robot = fuzz::keptRobot();
   const std::string path = fuzz::writeInput(data, size, "walk.csv");
   fuzz::expectLoadOrLoadError([&] {
     const walk::WalkTrajectory w = walk::readWalkCsv(*robot, path);
