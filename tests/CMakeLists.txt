@@ -56,5 +56,7 @@ if(GLISSADE_BUILD_TESTS AND GLISSADE_BUILD_GUI)
   else()
     add_test(NAME gui_tests COMMAND gui_tests)
   endif()
-  set_tests_properties(gui_tests PROPERTIES TIMEOUT 900)
+  # Qt Test's own watchdog (5 min a function) would judge a sanitized build by its speed.
+  set_tests_properties(gui_tests PROPERTIES TIMEOUT 2400
+    ENVIRONMENT "QTEST_FUNCTION_TIMEOUT=1800000")
 endif()
