@@ -3,8 +3,11 @@
 #
 #   scripts/sanitize.sh asan   AddressSanitizer + UndefinedBehaviorSanitizer, the whole test
 #                              suite, the fuzz regression inputs among it (.ci/run runs this)
-#   scripts/sanitize.sh tsan   ThreadSanitizer, the tests that run threads: the app's planning
-#                              worker and video export, cancel from another thread
+#   scripts/sanitize.sh tsan   ThreadSanitizer, the tests that run planning on one thread and
+#                              cancel it from another (Termination, Progress). The app's Qt suite
+#                              is left out: Debian's Qt, glib and Mesa are not instrumented, and
+#                              TSan reports their internal threads' handovers (tsan.supp lists
+#                              those seen).
 #
 # The first report stops the test that made it (halt_on_error), so a clean run means none.
 # Suppressions, each with its reason: tests/sanitizers/.
@@ -14,7 +17,7 @@ cd "$(dirname "$0")/.."
 kind=${1:-}
 case "$kind" in
   asan) tests=() ;;
-  tsan) tests=(-R "gui_tests|CancelFromAnotherThread") ;;
+  tsan) tests=(-R "CancelFromAnotherThread|TimeoutAndCancel") ;;
   *)
     echo "usage: scripts/sanitize.sh asan|tsan" >&2
     exit 2

@@ -27,6 +27,7 @@ void startSoak(MainWindow& w, int runs, std::function<void(bool)> done) {
   auto st = std::make_shared<State>();
   st->connection = QObject::connect(&w, &MainWindow::planFinished, &w, [&w, runs, st, done](bool ok) {
     if (!ok) {
+      std::cout << "soak run " << st->run + 1 << "/" << runs << ": the plan failed (see the log)\n";
       QObject::disconnect(st->connection);
       done(false);
       return;
