@@ -32,6 +32,14 @@ double positive(const YamlReader& r, const YAML::Node& n, const std::string& key
   return v;
 }
 
+// A whole number in [0, hi] (a seed, a count), under planner.
+double whole(const YamlReader& r, const YAML::Node& n, const std::string& key, double hi,
+             const std::string& expected) {
+  const double v = r.number(n, key, 0, hi, expected);
+  if (v != std::floor(v)) r.fail(n[key], "planner." + key, "a whole number");
+  return v;
+}
+
 Eigen::Isometry3d readPose(const YamlReader& r, const YAML::Node& n, const std::string& key) {
   Eigen::Isometry3d m = Eigen::Isometry3d::Identity();
   const YAML::Node p = r.optional(n, key);
@@ -260,16 +268,12 @@ Scene loadScene(const std::string& path) {
   if (auto p = r.optional(y, "planner")) {
     r.onlyKeys(p, "planner",
                {"seed", "timeout", "margin", "clearance", "bounds", "yaw", "max_samples"});
-    if (r.optional(p, "seed")) {
-      const double seed = r.number(p, "seed", 0, 4294967295.0, "a whole number in [0, 2^32)");
-      if (seed != std::floor(seed)) r.fail(p["seed"], "planner.seed", "a whole number");
-      s.planner.seed = static_cast<unsigned>(seed);
-    }
-    if (r.optional(p, "max_samples")) {
-      const double n = r.number(p, "max_samples", 0, 1e12, "a whole number of samples >= 0");
-      if (n != std::floor(n)) r.fail(p["max_samples"], "planner.max_samples", "a whole number");
-      s.planner.max_samples = static_cast<long>(n);
-    }
+    if (r.optional(p, "seed"))
+      s.planner.seed = static_cast<unsigned>(
+          whole(r, p, "seed", 4294967295.0, "a whole number in [0, 2^32)"));
+    if (r.optional(p, "max_samples"))
+      s.planner.max_samples =
+          static_cast<long>(whole(r, p, "max_samples", 1e12, "a whole number of samples >= 0"));
     if (r.optional(p, "timeout"))
       s.planner.timeout = positive(r, p, "timeout", 1e6, "a positive number of seconds");
     if (r.optional(p, "margin"))
