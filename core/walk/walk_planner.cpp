@@ -32,6 +32,7 @@ WalkPlan planWalk(const collision::CollisionModel& cm, const planning::SlidingPa
     const auto [margin, k] = minZmpMargin(cm.robot(), p.trajectory);
     p.min_zmp_margin = margin;
     p.min_zmp_margin_t = p.trajectory.samples[k].t;
+    p.quality = measureQuality(cm.robot(), path, p.trajectory, wp);
   }
   p.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return p;

@@ -3,6 +3,7 @@
 
 #include "core/planning/sliding_planner.h"
 #include "core/walk/algorithm1.h"
+#include "core/walk/walk_quality.h"
 
 namespace glissade::walk {
 
@@ -23,6 +24,7 @@ struct WalkPlan {
   double min_zmp_margin = 0;    ///< multibody ZMP to the support polygon's edge (m, > 0 inside)
   double min_zmp_margin_t = 0;  ///< where it is smallest (s)
   collision::Contact min_clearance;  ///< smallest distance measured while certifying the walk
+  WalkQuality quality;               ///< pace, stops, upper-body motion (ok only)
 };
 
 /// Runs Algorithm 1 on a sliding path and measures the multibody ZMP's support-polygon margins.

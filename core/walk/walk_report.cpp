@@ -24,6 +24,12 @@ void addWalkReport(nlohmann::json& j, const WalkPlan& p) {
   j["min_clearance"] = orNull(p.min_clearance.distance);
   j["min_clearance_pair"] =
       p.ok ? nlohmann::json({p.min_clearance.first, p.min_clearance.second}) : nlohmann::json();
+  const WalkQuality& wq = p.quality;
+  j["straight_distance"] = orNull(wq.straight_distance);
+  j["base_path_length"] = orNull(wq.base_path_length);
+  j["walk_speed"] = orNull(wq.walk_speed);
+  j["stops"] = p.ok ? nlohmann::json(wq.stops) : nlohmann::json();
+  j["upper_body_motion"] = orNull(wq.upper_body_motion);
   j["real_time_factor"] = orNull(p.seconds > 0 ? tr.duration() / p.seconds : 0.0);
 }
 

@@ -1,0 +1,73 @@
+#include "core/walk/walk_quality.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/walk/walk_planner.h"
+#include "walk_fixtures.h"
+
+namespace glissade::walk {
+namespace {
+
+struct StraightWalk : ::testing::Test {
+  void SetUp() override {
+    ASSERT_TRUE(sp.ok);
+    const collision::CollisionModel cm(sp.m, {});
+    plan = planWalk(cm, sp.path, sp.path.configurations.front(), wp, {},
+                    planning::Termination(INFINITY));
+    ASSERT_TRUE(plan.ok) << plan.message;
+  }
+  test::StraightPath sp{16};  // 0.8 m along x
+  scene::WalkParameters wp;
+  WalkPlan plan;
+};
+
+TEST_F(StraightWalk, WalksItsDistanceWithoutStopping) {
+  const WalkQuality& q = plan.quality;
+  EXPECT_NEAR(q.straight_distance, 0.8, 1e-3);
+  EXPECT_NEAR(q.base_path_length, q.straight_distance, 1e-3);
+  EXPECT_DOUBLE_EQ(q.walk_speed, q.straight_distance / plan.trajectory.duration());
+  EXPECT_EQ(q.stops, 0);
+  EXPECT_GE(q.upper_body_motion, 0);
+}
+
+// A hold of two step periods mid-walk is a stop; one at either end is standing, not stopping.
+TEST_F(StraightWalk, AHoldMidWalkIsOneStop) {
+  WalkTrajectory w = plan.trajectory;
+  auto& s = w.samples;
+  size_t mid = s.size() / 2;
+  while (s[mid].support != Support::kDouble) ++mid;
+  const int hold = static_cast<int>(std::ceil(2 * (wp.single_support + wp.double_support) / w.dt));
+  s.insert(s.begin() + static_cast<long>(mid), hold, s[mid]);
+  for (size_t k = 1; k < s.size(); ++k) s[k].t = s[0].t + w.dt * static_cast<double>(k);
+  EXPECT_EQ(measureQuality(*sp.m, sp.path, w, wp).stops, 1);
+  s.insert(s.begin(), hold, s.front());
+  for (size_t k = 1; k < s.size(); ++k) s[k].t = s[0].t + w.dt * static_cast<double>(k);
+  EXPECT_EQ(measureQuality(*sp.m, sp.path, w, wp).stops, 1);
+}
+
+// A leg joint's motion is the gait's; an arm's, the chest's or the head's is upper-body motion.
+TEST_F(StraightWalk, UpperBodyMotionCountsJointsOffTheLegs) {
+  const model::RobotModel& m = *sp.m;
+  const std::vector<int> legs = legJoints(m);
+  ASSERT_EQ(legs.size(), 12u);  // hrp2c: six a leg
+  const double before = plan.quality.upper_body_motion;
+  const size_t k = plan.trajectory.samples.size() / 2;
+  for (size_t l = 0; l < m.links.size(); ++l) {
+    const model::Link& link = m.links[l];
+    if (link.idx_q < 0 || link.joint_type == model::JointType::FreeFlyer) continue;
+    WalkTrajectory w = plan.trajectory;
+    w.samples[k].q[link.idx_q] += 0.1;  // out and back: 0.2 rad more travel at most
+    const double after = measureQuality(m, sp.path, w, wp).upper_body_motion;
+    const bool leg = std::find(legs.begin(), legs.end(), static_cast<int>(l)) != legs.end();
+    if (leg)
+      EXPECT_DOUBLE_EQ(after, before) << link.name;
+    else
+      EXPECT_GT(after, before + 0.1) << link.name;
+  }
+}
+
+}  // namespace
+}  // namespace glissade::walk
