@@ -36,6 +36,24 @@ GoalSet single(Manifold& mf, Eigen::VectorXd q, const std::string& what) {
   return out;
 }
 
+// The required levels with the reference posture (every one-dof joint at half-sitting) as a
+// soft level below them: a goal reached from a random posture relaxes toward the reference in
+// the null space of stability and the hand task.
+constraints::Projector naturalPosture(const model::RobotModelPtr& robot,
+                                      const constraints::Projector& p) {
+  const model::RobotModel& m = *robot;
+  std::vector<int> joints;
+  for (size_t l = 0; l < m.links.size(); ++l)
+    if (m.links[l].idx_q >= 0 && m.links[l].joint_type != model::JointType::FreeFlyer)
+      joints.push_back(static_cast<int>(l));
+  std::vector<constraints::Level> levels = p.levels();
+  levels.push_back({{constraints::lockedJoints(m, joints, m.half_sitting, "posture")}, false});
+  constraints::ProjectorOptions o = p.options();
+  o.soft_iterations = 30;
+  o.max_iterations = std::max(o.max_iterations, 2 * o.soft_iterations + 20);
+  return constraints::Projector(robot, std::move(levels), o);
+}
+
 GoalSet handGoals(const scene::Scene& sc, const Eigen::VectorXd& start, Manifold& mf, int count,
                   int attempts, double spread, std::mt19937_64& rng, const Termination& stop) {
   const model::RobotModel& m = mf.robot();
@@ -51,6 +69,7 @@ GoalSet handGoals(const scene::Scene& sc, const Eigen::VectorXd& start, Manifold
   std::vector<constraints::Level> levels = mf.projector().levels();
   levels.push_back({constraints::handTask(m, hand, g.position, rot), true});
   Manifold reach(mf.collisionModel(), levels, mf.options());
+  constraints::Projector natural = naturalPosture(sc.robot, reach.projector());
   std::uniform_real_distribution<double> u(-1, 1);
   const Eigen::VectorXd spreads = Eigen::VectorXd::Constant(m.nq, spread);
   double best = std::numeric_limits<double>::infinity();
@@ -70,15 +89,23 @@ GoalSet handGoals(const scene::Scene& sc, const Eigen::VectorXd& start, Manifold
     }
     if (!res.success) continue;
     ++reached;
-    if (const auto c = reach.contacts(q); !c.empty()) {
-      last_contact = describeContacts(c);
+    // Collision-free and not too close (every certified motion out of it would fail at once).
+    auto valid = [&](const Eigen::VectorXd& c) {
+      if (const auto cs = reach.contacts(c); !cs.empty()) {
+        last_contact = describeContacts(cs);
+        return false;
+      }
+      std::string why;
+      if (!reach.roomy(c, why)) last_contact = why;
+      return why.empty();
+    };
+    // The random posture only seeds the search; what the hand task leaves free goes back to the
+    // reference wherever that stays valid.
+    Eigen::VectorXd settled = q;
+    if (natural.project(settled).success && valid(settled))
+      q = settled;
+    else if (!valid(q))
       continue;
-    }
-    // Too close, every certified motion out of it would fail at once.
-    if (std::string why; !reach.roomy(q, why)) {
-      last_contact = why;
-      continue;
-    }
     bool diverse = true;
     for (const auto& o : out.configurations) diverse = diverse && model::distance(m, o, q) > 0.3;
     if (diverse) out.configurations.push_back(q);

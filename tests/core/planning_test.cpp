@@ -61,6 +61,21 @@ TEST(SlidingPlanner, HandTargetPathEndsWithTheHandOnTarget) {
   EXPECT_GE(r.stats.goals, 1);
   const PathCheck c = checkSlidingPath(p.scene, *p.cm, r.path);
   EXPECT_TRUE(c.ok) << c.violation;
+  const model::RobotModel& m = *p.scene.robot;
+  model::RobotData d(m);
+  const Eigen::VectorXd& end = r.path.configurations.back();
+  model::forwardKinematics(m, d, end);
+  const model::Hand& hand = m.hands[m.handIndex(p.scene.goal.hand)];
+  EXPECT_LE((d.oMf[hand.frame].translation() - p.scene.goal.position).norm(), 1e-5);
+  // A natural goal posture (issue #13): the arm the task does not use hangs as in half-sitting.
+  const std::string other = p.scene.goal.hand == "right" ? "LARM" : "RARM";
+  int checked = 0;
+  for (const model::Link& l : m.links)
+    if (l.idx_q >= 0 && l.joint_name.rfind(other, 0) == 0) {
+      EXPECT_NEAR(end[l.idx_q], m.half_sitting[l.idx_q], 0.2) << l.joint_name;
+      ++checked;
+    }
+  EXPECT_EQ(checked, 7);
 }
 
 TEST(SlidingPlanner, SameSeedSamePathOtherSeedOtherPath) {
