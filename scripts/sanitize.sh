@@ -4,10 +4,11 @@
 #   scripts/sanitize.sh asan   AddressSanitizer + UndefinedBehaviorSanitizer, the whole test
 #                              suite, the fuzz regression inputs among it (.ci/run runs this)
 #   scripts/sanitize.sh tsan   ThreadSanitizer, the tests that run planning on one thread and
-#                              cancel it from another (Termination, Progress). The app's Qt suite
-#                              is left out: Debian's Qt, glib and Mesa are not instrumented, and
-#                              TSan reports their internal threads' handovers (tsan.supp lists
-#                              those seen).
+#                              cancel it from another (Termination, Progress), then the app's
+#                              functions that start our threads: the planning worker with its
+#                              progress and Cancel, and the video writer. The rest of the Qt
+#                              suite is left out: Debian's Qt, glib and Mesa are not
+#                              instrumented (tsan.supp names the handovers inside them).
 #
 # The first report stops the test that made it (halt_on_error), so a clean run means none.
 # Suppressions, each with its reason: tests/sanitizers/.
@@ -35,3 +36,7 @@ export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
 export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$supp/tsan.supp"
 ctest --test-dir "build-$kind" --output-on-failure --parallel "$(nproc)" --no-tests=error \
   --timeout 1500 "${tests[@]}"
+if [ "$kind" = tsan ]; then
+  QTEST_FUNCTION_TIMEOUT=1800000 xvfb-run -a -s "-screen 0 1920x1080x24" \
+    build-tsan/tests/gui_tests plansScrubsAndTheRobotMoves goalInCollisionNamesThePairAndCancelStops
+fi
