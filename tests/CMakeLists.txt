@@ -32,6 +32,12 @@ if(GLISSADE_BUILD_TESTS)
   add_subdirectory(fuzz)
 endif()
 
+# The charts and the plot widget, on Qt's offscreen platform (no display needed).
+if(GLISSADE_BUILD_TESTS AND GLISSADE_BUILD_GUI)
+  glissade_test(widgets_tests widgets/walk_charts_test.cpp)
+  target_link_libraries(widgets_tests PRIVATE glissade_widgets)
+endif()
+
 if(GLISSADE_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(glissade_bench bench/kinematics_bench.cpp bench/collision_bench.cpp

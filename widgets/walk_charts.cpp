@@ -1,6 +1,7 @@
 #include "widgets/walk_charts.h"
 
 #include <QFile>
+#include <QGraphicsLayout>
 #include <QGraphicsScene>
 #include <QImage>
 #include <QPainter>
@@ -37,6 +38,51 @@ QLineSeries* series(const QString& name, const std::vector<double>& x, const std
   return s;
 }
 
+}  // namespace
+
+double niceTickStep(double span, int target) {
+  if (!(span > 0) || target < 2) return 1;
+  const double raw = span / (target - 1);
+  const double p = std::pow(10.0, std::floor(std::log10(raw)));
+  double best = p;  // the 1-2-5 step nearest the raw one, on a log scale
+  for (double m : {2.0, 5.0, 10.0})
+    if (std::abs(std::log(m * p / raw)) < std::abs(std::log(best / raw))) best = m * p;
+  return best;
+}
+
+void setNiceRange(QValueAxis& axis, double lo, double hi, int target_ticks) {
+  axis.setRange(lo, hi);
+  const double step = niceTickStep(hi - lo, target_ticks);
+  // Ticks at whole multiples of a 1-2-5 step, whatever the ends of the range.
+  axis.setTickType(QValueAxis::TicksDynamic);
+  axis.setTickAnchor(0);
+  axis.setTickInterval(step);
+  const int decimals = std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));
+  axis.setLabelFormat(QString("%.%1f").arg(decimals));
+}
+
+void equalizeScales(QChart& chart) {
+  auto* ax = qobject_cast<QValueAxis*>(chart.axes(Qt::Horizontal).value(0));
+  auto* ay = qobject_cast<QValueAxis*>(chart.axes(Qt::Vertical).value(0));
+  if (!ax || !ay) return;
+  // Ranges grow (about their centres) until a metre is as long on both axes; the labels'
+  // widths move the plot area a little, so twice.
+  const QRectF data(QPointF(ax->min(), ay->min()), QPointF(ax->max(), ay->max()));
+  for (int pass = 0; pass < 2; ++pass) {
+    if (chart.layout()) chart.layout()->activate();
+    const QRectF area = chart.plotArea();
+    if (area.width() <= 0 || area.height() <= 0) return;
+    const double scale = std::max(data.width() / area.width(), data.height() / area.height());
+    const QPointF c = data.center();
+    setNiceRange(*ax, c.x() - 0.5 * scale * area.width(), c.x() + 0.5 * scale * area.width(),
+                 std::max(3, static_cast<int>(area.width() / 90)));
+    setNiceRange(*ay, c.y() - 0.5 * scale * area.height(), c.y() + 0.5 * scale * area.height(),
+                 std::max(3, static_cast<int>(area.height() / 60)));
+  }
+}
+
+namespace {
+
 void addAxes(QChart& chart, const QString& x, const QString& y) {
   auto* ax = new QValueAxis;
   auto* ay = new QValueAxis;
@@ -58,12 +104,13 @@ void addAxes(QChart& chart, const QString& x, const QString& y) {
   }
   if (!(x1 >= x0 && y1 >= y0)) return;
   const double px = 0.03 * (x1 - x0) + 1e-6, py = 0.05 * (y1 - y0) + 1e-6;
-  ax->setRange(x0 - px, x1 + px);
-  ay->setRange(y0 - py, y1 + py);
+  setNiceRange(*ax, x0 - px, x1 + px, 8);
+  setNiceRange(*ay, y0 - py, y1 + py, 6);
 }
 
 // Colours of render/'s overlays, so figures and 3D views agree.
 const QColor kCom(217, 26, 26), kRef(26, 89, 230), kCart(26, 179, 230), kZmp(242, 153, 13);
+const QColor kEpsilon(120, 60, 200);  // the walk-in-place band: a colour no curve has
 
 }  // namespace
 
@@ -146,6 +193,7 @@ std::unique_ptr<QChart> topViewChart(const WalkSeries& w) {
   chart->addSeries(series("CoM", w.com_x, w.com_y, kCom));
   chart->addSeries(series("waist", w.waist_x, w.waist_y, QColor(60, 60, 60)));
   addAxes(*chart, "x (m)", "y (m)");
+  chart->setProperty(kEqualScales, true);
   return chart;
 }
 
@@ -163,8 +211,8 @@ std::unique_ptr<QChart> walkInPlaceChart(const std::vector<double>& t,
   };
   chart->addSeries(series("CoM y", t, com_y, kCom, 1));
   chart->addSeries(series("ZMP y", t, zmp_y, kZmp, 1));
-  chart->addSeries(level("+epsilon", epsilon, kCom));
-  chart->addSeries(level("-epsilon", -epsilon, kCom));
+  chart->addSeries(level("+epsilon", epsilon, kEpsilon));
+  chart->addSeries(level("-epsilon", -epsilon, kEpsilon));
   chart->addSeries(level("feet centres", half_width, QColor(90, 90, 90)));
   chart->addSeries(level("", -half_width, QColor(90, 90, 90)));
   for (auto* m : chart->legend()->markers())
@@ -178,6 +226,7 @@ void writeChart(QChart& chart, const QString& png, const QString& svg, int width
   scene.addItem(&chart);
   chart.resize(width, height);
   scene.setSceneRect(0, 0, width, height);
+  if (chart.property(kEqualScales).toBool()) equalizeScales(chart);
   auto commit = [](const QString& tmp, const QString& file) {
     QFile::remove(file);
     if (!QFile::rename(tmp, file)) throw std::runtime_error(file.toStdString() + ": cannot write");

@@ -1,6 +1,7 @@
 #pragma once
 #include <QString>
 #include <QtCharts/QChart>
+#include <QtCharts/QValueAxis>
 #include <memory>
 #include <string>
 #include <vector>
@@ -35,6 +36,16 @@ std::unique_ptr<QChart> walkInPlaceChart(const std::vector<double>& t,
                                          const std::vector<double>& com_y,
                                          const std::vector<double>& zmp_y, double epsilon,
                                          double half_width);
+
+/// The step of 1, 2 or 5 times a power of ten nearest to giving `target` ticks over `span`.
+double niceTickStep(double span, int target);
+/// The axis over [lo, hi] with ticks and labels at whole multiples of niceTickStep.
+void setNiceRange(QValueAxis& axis, double lo, double hi, int target_ticks);
+/// Widens the x or y range so that a unit is as long on both axes in the chart's plot area
+/// (the top view: a map, not a graph). Needs the chart at its final size.
+void equalizeScales(QChart& chart);
+/// Charts made with this property true get equalizeScales in writeChart.
+inline constexpr const char* kEqualScales = "glissadeEqualScales";
 
 /// Writes the chart as PNG and SVG (temporary names, then renamed) at width x height pixels.
 void writeChart(QChart& chart, const QString& png, const QString& svg, int width, int height);

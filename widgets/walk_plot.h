@@ -3,10 +3,23 @@
 #include <QPixmap>
 #include <QWidget>
 #include <memory>
+#include <vector>
 
 #include "widgets/walk_charts.h"
 
 namespace glissade::widgets {
+
+/// A legend entry: the curve's colour and its whole name, where the plot draws them.
+struct LegendItem {
+  QString name;
+  QColor color;
+  QRect rect;  ///< swatch and name
+};
+
+/// Entries flowed left to right in rows `width` wide, never elided (Qt's own legend elides
+/// names to "multibo..." in a narrow dock).
+std::vector<LegendItem> layoutLegend(std::vector<LegendItem> items, const QFontMetrics& fm,
+                                     int width);
 
 /// CoM and ZMP against time for one axis (comZmpChart) with a vertical cursor at the current
 /// time. The chart is drawn once into a pixmap; moving the cursor only draws a line over it
@@ -20,6 +33,8 @@ class WalkPlot : public QWidget {
   void setCursor(double t);
   double cursorTime() const { return cursor_t_; }
   bool hasSeries() const { return has_series_; }
+  /// The legend as drawn at the widget's current width.
+  std::vector<LegendItem> legend() const;
 
  protected:
   void paintEvent(QPaintEvent* e) override;
@@ -30,6 +45,7 @@ class WalkPlot : public QWidget {
   int axis_;
   QGraphicsScene scene_;  // owns the chart
   QChart* chart_ = nullptr;
+  std::vector<LegendItem> entries_;
   QPixmap cache_;
   bool has_series_ = false;
   double cursor_t_ = 0;

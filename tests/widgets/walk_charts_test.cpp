@@ -1,0 +1,119 @@
+#include "widgets/walk_charts.h"
+
+#include <gtest/gtest.h>
+
+#include <QApplication>
+#include <QTemporaryDir>
+#include <QtCharts/QLineSeries>
+#include <cmath>
+#include <random>
+
+#include "widgets/walk_plot.h"
+
+namespace glissade::widgets {
+namespace {
+
+void ensureApp() {
+  static int argc = 1;
+  static char name[] = "widgets_tests";
+  static char* argv[] = {name, nullptr};
+  if (QApplication::instance()) return;
+  qputenv("QT_QPA_PLATFORM", "offscreen");
+  static QApplication app(argc, argv);
+}
+
+// A walk-like series: 140 s, the CoM drifting 2.4 m in x and swaying in y.
+WalkSeries sampleSeries() {
+  WalkSeries w;
+  for (int i = 0; i <= 28000; ++i) {
+    const double t = 0.005 * i, x = -1.2 + 2.4 * t / 140, y = 0.05 * std::sin(t);
+    w.t.push_back(t);
+    for (auto* v : {&w.com_x, &w.ref_x, &w.cart_x, &w.zmp_x, &w.waist_x}) v->push_back(x);
+    for (auto* v : {&w.com_y, &w.ref_y, &w.cart_y, &w.zmp_y, &w.waist_y}) v->push_back(y);
+  }
+  return w;
+}
+
+bool isOneTwoFive(double step) {
+  const double m = step / std::pow(10.0, std::floor(std::log10(step) + 1e-9));
+  return std::abs(m - 1) < 1e-9 || std::abs(m - 2) < 1e-9 || std::abs(m - 5) < 1e-9;
+}
+
+TEST(Ticks, AreOneTwoFiveStepsNearTheirTarget) {
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> e(-4, 4);
+  for (int i = 0; i < 1000; ++i) {
+    const double span = std::pow(10.0, e(rng));
+    const int target = 3 + i % 8;
+    const double step = niceTickStep(span, target);
+    EXPECT_TRUE(isOneTwoFive(step)) << span << " " << step;
+    const double ticks = span / step + 1;  // within a factor of about 1.6 of the target
+    EXPECT_GE(ticks, 1 + (target - 1) / 1.6 - 1e-9) << span << " " << target;
+    EXPECT_LE(ticks, 1 + (target - 1) * 1.6 + 1e-9) << span << " " << target;
+  }
+}
+
+// The charts' axes label whole multiples of a round step, with as many decimals as it needs.
+TEST(Charts, AxesTickAtRoundValues) {
+  ensureApp();
+  for (int axis : {0, 1}) {
+    auto chart = comZmpChart(sampleSeries(), axis);
+    for (QAbstractAxis* a : chart->axes()) {
+      auto* v = qobject_cast<QValueAxis*>(a);
+      ASSERT_NE(v, nullptr);
+      EXPECT_EQ(v->tickType(), QValueAxis::TicksDynamic);
+      EXPECT_EQ(v->tickAnchor(), 0);
+      EXPECT_TRUE(isOneTwoFive(v->tickInterval())) << v->tickInterval();
+      const int decimals = std::max(0, static_cast<int>(-std::floor(std::log10(v->tickInterval()))));
+      EXPECT_EQ(v->labelFormat(), QString("%.%1f").arg(decimals));
+      const double ticks = (v->max() - v->min()) / v->tickInterval();
+      EXPECT_GE(ticks, 3);
+      EXPECT_LE(ticks, 12);
+    }
+  }
+}
+
+// The top view is a map: a metre is as long across as up, in the written image.
+TEST(Charts, TopViewHasEqualScales) {
+  ensureApp();
+  QTemporaryDir dir;
+  auto chart = topViewChart(sampleSeries());
+  writeChart(*chart, dir.filePath("top.png"), dir.filePath("top.svg"), 1200, 600);
+  auto* ax = qobject_cast<QValueAxis*>(chart->axes(Qt::Horizontal).value(0));
+  auto* ay = qobject_cast<QValueAxis*>(chart->axes(Qt::Vertical).value(0));
+  ASSERT_TRUE(ax && ay);
+  const QRectF area = chart->plotArea();
+  const double sx = (ax->max() - ax->min()) / area.width();
+  const double sy = (ay->max() - ay->min()) / area.height();
+  EXPECT_NEAR(sx / sy, 1.0, 0.01);
+  EXPECT_LE(ax->min(), -1.2);  // and the data still fits
+  EXPECT_GE(ax->max(), 1.2);
+  EXPECT_LE(ay->min(), -0.05);
+  EXPECT_GE(ay->max(), 0.05);
+}
+
+TEST(Legend, FlowsIntoRowsAndNeverCutsANameShort) {
+  ensureApp();
+  WalkPlot plot(1);
+  plot.resize(260, 300);  // a narrow dock
+  plot.setSeries(sampleSeries());
+  const std::vector<LegendItem> items = plot.legend();
+  ASSERT_EQ(items.size(), 4u);
+  const QStringList names = {"multibody ZMP", "cart-table ZMP", "ZMP reference", "CoM"};
+  int rows = 0;
+  for (size_t i = 0; i < items.size(); ++i) {
+    EXPECT_EQ(items[i].name, names[static_cast<int>(i)]);
+    EXPECT_GE(items[i].rect.left(), 0);
+    EXPECT_LE(items[i].rect.right(), 260);
+    EXPECT_GE(items[i].rect.width(), plot.fontMetrics().horizontalAdvance(items[i].name));
+    for (size_t j = 0; j < i; ++j) EXPECT_FALSE(items[i].rect.intersects(items[j].rect));
+    if (i == 0 || items[i].rect.top() != items[i - 1].rect.top()) ++rows;
+  }
+  EXPECT_GE(rows, 2);
+  plot.resize(1200, 300);  // wide: one row
+  const std::vector<LegendItem> wide = plot.legend();
+  EXPECT_EQ(wide.front().rect.top(), wide.back().rect.top());
+}
+
+}  // namespace
+}  // namespace glissade::widgets
