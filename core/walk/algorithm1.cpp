@@ -22,6 +22,10 @@ struct Recursion {
   model::RobotData rd;
   collision::CollisionData cd;
   WalkResult& out;
+  struct Span {
+    double a, b, scale;
+  };
+  std::vector<Span> spans;  // the pieces animated, in order, with their stride scales
 
   // Animates [a, b] from q (the end of the walk so far) and appends it; false on failure.
   bool run(double a, double b, const Eigen::VectorXd& q, double scale) {
@@ -31,6 +35,27 @@ struct Recursion {
     }
     AnimationOptions ao = o.animation;
     ao.step_scale = scale;
+    return animate(a, b, q, ao, scale);
+  }
+
+  // Pieces k0..k1 walked as one from q, else each half (a new start at rest between them).
+  bool join(const std::vector<Span>& spans, size_t k0, size_t k1, const Eigen::VectorXd& q) {
+    AnimationOptions ao = o.animation;
+    for (size_t k = k0; k <= k1; ++k) {
+      ao.strides.s.push_back(spans[k].a);
+      ao.strides.scale.push_back(spans[k].scale);
+    }
+    if (animate(spans[k0].a, spans[k1].b, q, ao, 0)) return true;
+    if (k0 == k1 || stop()) return false;
+    const size_t mid = (k0 + k1) / 2;
+    return join(spans, k0, mid, q) && join(spans, mid + 1, k1, out.trajectory.samples.back().q);
+  }
+
+  // One piece [a, b] with the given options, certified as it is made, appended when good (as
+  // the recursion's piece of scale `scale`); otherwise cut or shortened as Algorithm 1 says,
+  // when scale > 0, or reported as failed.
+  bool animate(double a, double b, const Eigen::VectorXd& q, const AnimationOptions& ao,
+               double scale) {
     // Certify each new stretch of the walk as it is made (joined to the walk so far), so a
     // colliding piece stops where it collides. Each stretch is measured afresh: carried over
     // a swaying walk, the pairs' approach bounds add up its back-and-forth motion and would ask
@@ -66,9 +91,14 @@ struct Recursion {
       out.trajectory.append(piece.trajectory);
       out.min_clearance = closest;
       ++out.pieces;
+      spans.push_back({a, b, scale});
       return true;
     }
     const std::string& why = piece.message;
+    if (scale <= 0) {
+      out.message = why;
+      return false;
+    }
     // Path parameter where it failed: the strides are halved on that side of the cut only.
     const double where = piece.trajectory.samples.empty() ? a : piece.trajectory.samples.back().s;
     const bool can_cut = b - a >= 2 * o.min_piece, can_shorten = scale > o.min_step_scale;
@@ -109,9 +139,26 @@ WalkResult animateSlidingPath(const collision::CollisionModel& cm,
               computePreviewGains(pp),
               model::RobotData(m),
               collision::CollisionData(cm),
-              out};
+              out,
+              {}};
   out.trajectory.dt = wp.dt;
   out.ok = r.run(0, path.length(), start, o.animation.step_scale);
+  if (out.ok && out.pieces > 1 && !stop()) {
+    // The recursion stops on both feet at every cut. Consecutive pieces walked again as one,
+    // each with its own strides, keep walking through; where such a walk is not certified, its
+    // halves are tried, down to single pieces. Should a single piece then fail from its new
+    // start, the recursion's walk stands.
+    WalkResult pieces = std::move(out);
+    const std::vector<Recursion::Span> spans = std::move(r.spans);
+    out = WalkResult{};
+    out.trajectory.dt = wp.dt;
+    if (r.join(spans, 0, spans.size() - 1, start)) {
+      out.ok = true;
+      out.cuts = pieces.cuts;
+    } else {
+      out = std::move(pieces);
+    }
+  }
   if (out.ok)
     out.message = "walk of " + fmt(out.trajectory.duration()) + " s, " +
                   std::to_string(out.trajectory.steps.size()) + " steps, " +

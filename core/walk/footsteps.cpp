@@ -66,6 +66,34 @@ bool FootstepLimits::allows(const Footprint& stance, const Footprint& next) cons
          ryaw <= yaw_max;
 }
 
+namespace {
+// A foot that stops this close short of where strides change (bisection stops short of a limit
+// that falls exactly there) is past it, so it does not stall there.
+constexpr double kBoundary = 1e-9;
+}  // namespace
+
+double StrideProfile::at(double param) const {
+  double v = 1;
+  for (size_t i = 0; i < s.size() && s[i] <= param + kBoundary; ++i) v = scale[i];
+  return v;
+}
+
+double StrideProfile::nextDrop(double param) const {
+  const double here = at(param);
+  for (size_t i = 0; i < s.size(); ++i)
+    if (s[i] > param + kBoundary && scale[i] < here) return s[i];
+  return std::numeric_limits<double>::infinity();
+}
+
+FootstepLimits scaledLimits(const FootstepLimits& nominal, double scale) {
+  FootstepLimits l = nominal;
+  if (scale < 1) {
+    l.max_stride = scale * nominal.x_max;
+    l.max_turn = scale * M_PI / 4;
+  }
+  return l;
+}
+
 std::array<Footprint, 2> footprintsAt(const model::RobotModel& m, const planning::SlidingPath& path,
                                       double s) {
   model::RobotData d(m);
@@ -114,8 +142,10 @@ double farthestAllowed(const model::RobotModel& m, const planning::SlidingPath& 
 }  // namespace
 
 std::vector<Footprint> placeFootsteps(const model::RobotModel& m, const planning::SlidingPath& path,
-                                      double s_begin, double s_end, FootstepLimits lim) {
-  lim.sole = m.feet[model::kLeft].sole_size;
+                                      double s_begin, double s_end, FootstepLimits nominal,
+                                      const StrideProfile& profile) {
+  nominal.sole = m.feet[model::kLeft].sole_size;
+  FootstepLimits lim = scaledLimits(nominal, profile.at(s_begin));
   std::array<Footprint, 2> feet = footprintsAt(m, path, s_begin);
   std::vector<Footprint> out;
   if (s_end <= s_begin) return out;
@@ -129,13 +159,19 @@ std::vector<Footprint> placeFootsteps(const model::RobotModel& m, const planning
   int stalled = 0;
   for (int guard = 0; guard < 10000; ++guard) {
     const model::Side stance = moving == model::kLeft ? model::kRight : model::kLeft;
-    double s = farthestAllowed(m, path, lim, feet[stance], moving, feet[moving].s, s_end);
+    // The stride where the moving foot stands; it stops where shorter strides begin.
+    lim = scaledLimits(nominal, profile.at(feet[moving].s));
+    const double to = std::min(s_end, profile.nextDrop(feet[moving].s));
+    double s = farthestAllowed(m, path, lim, feet[stance], moving, feet[moving].s, to);
     // Greedy steps can corner the other foot where the path turns: shorten this one until the
     // other foot can still advance from it.
+    // (The other foot steps with the stride where it stands.)
+    const FootstepLimits other = scaledLimits(nominal, profile.at(feet[stance].s));
+    const double other_to = std::min(s_end, profile.nextDrop(feet[stance].s));
     auto otherCanAdvance = [&](double at) {
       if (at >= s_end || feet[stance].s >= s_end) return true;  // the other foot is done
       const Footprint f = footprintsAt(m, path, at)[moving];
-      return farthestAllowed(m, path, lim, f, stance, feet[stance].s, s_end) >
+      return farthestAllowed(m, path, other, f, stance, feet[stance].s, other_to) >
              feet[stance].s + min_progress;
     };
     if (!otherCanAdvance(s)) {
@@ -145,6 +181,12 @@ std::vector<Footprint> placeFootsteps(const model::RobotModel& m, const planning
         (otherCanAdvance(mid) ? lo : hi) = mid;
       }
       s = lo;
+    }
+    // Cornered behind the other foot (the path turns under greedy steps): come alongside it, to
+    // the path's own stance there, as a piece's start does, and walk on from both feet.
+    if (s - feet[moving].s < min_progress && feet[moving].s < feet[stance].s) {
+      const Footprint alongside = footprintsAt(m, path, feet[stance].s)[moving];
+      if (lim.allows(feet[stance], alongside)) s = feet[stance].s;
     }
     // A step in place is allowed once; two in a row means neither foot can advance (reaching
     // the end, however little, is progress).

@@ -38,6 +38,19 @@ struct FootstepLimits {
   bool allows(const Footprint& stance, const Footprint& next) const;
 };
 
+/// Stride scales along the sliding path: scale[i] from s[i] (ascending, s[0] = 0) to the next.
+/// Algorithm 1 finds where steps must be short; one walk then takes them there and nominal
+/// steps elsewhere. Empty: 1 everywhere.
+struct StrideProfile {
+  std::vector<double> s, scale;
+  double at(double param) const;
+  /// The first parameter after `param` where the scale falls below at(param); infinity if none.
+  double nextDrop(double param) const;
+};
+
+/// The limits with their stride and turn cut to `scale` of the nominal (1: unchanged).
+FootstepLimits scaledLimits(const FootstepLimits& nominal, double scale);
+
 /// Sole footprints of the sliding path's configuration at parameter s.
 std::array<Footprint, 2> footprintsAt(const model::RobotModel& m, const planning::SlidingPath& path,
                                       double s);
@@ -48,7 +61,10 @@ std::array<Footprint, 2> footprintsAt(const model::RobotModel& m, const planning
 /// lie on the path, so they are collision-free where the path is, and keep the soles apart (the
 /// limits' sole size is taken from the model). The first to move is the foot that goes
 /// farther. Empty when no step makes progress.
+/// With a stride profile, each step takes the scale where its moving foot stands, and lands
+/// no farther than where a shorter scale begins.
 std::vector<Footprint> placeFootsteps(const model::RobotModel& m, const planning::SlidingPath& path,
-                                      double s_begin, double s_end, FootstepLimits limits = {});
+                                      double s_begin, double s_end, FootstepLimits limits = {},
+                                      const StrideProfile& profile = {});
 
 }  // namespace glissade::walk

@@ -328,12 +328,9 @@ PieceResult animatePiece(const model::RobotModelPtr& mp, const planning::Sliding
   PieceResult res;
   WalkTrajectory& traj = res.trajectory;
   traj.dt = gains.params.dt;
-  FootstepLimits scaled = o.limits;
-  if (o.step_scale < 1) {
-    scaled.max_stride = o.step_scale * o.limits.x_max;
-    scaled.max_turn = o.step_scale * M_PI / 4;
-  }
-  const std::vector<Footprint> prints = placeFootsteps(m, path, s_a, s_b, scaled);
+  StrideProfile strides = o.strides;
+  if (strides.s.empty()) strides = {{0.0}, {o.step_scale}};
+  const std::vector<Footprint> prints = placeFootsteps(m, path, s_a, s_b, o.limits, strides);
   if (prints.empty() && s_b > s_a) {
     res.message = "no footstep makes progress along the sliding path at s = " + fmt(s_a);
     return res;

@@ -13,6 +13,7 @@ struct AnimationOptions {
   FootstepLimits limits;   ///< nominal footstep limits
   double step_scale = 1;   ///< scales the limits' forward and yaw ranges: Algorithm 1 halves it
                            ///< where a walk collides, for shorter, faster, lower steps
+  StrideProfile strides;   ///< when not empty, the scale along the path (step_scale unused)
   double min_ratio = 0.1;  ///< shortest steps keep this share of the nominal time and height
   double min_double_ratio = 0.25;  ///< and double support at least this share of its own
   double zmp_edge = 0.02;   ///< short steps move the ZMP up to this far from the sole's inner edge

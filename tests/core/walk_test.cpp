@@ -17,6 +17,7 @@
 #include "core/walk/swing_foot.h"
 #include "core/walk/walk_csv.h"
 #include "core/walk/walk_generator.h"
+#include "core/walk/walk_check.h"
 #include "core/walk/walk_in_place.h"
 #include "core/planning/sliding_planner.h"
 #include "core/scene/scene.h"
@@ -92,6 +93,36 @@ TEST(Footsteps, AlternateWithinTheLimitsAndEndSideBySide) {
   EXPECT_DOUBLE_EQ(feet[0].s, sp.path.length());
   EXPECT_DOUBLE_EQ(feet[1].s, sp.path.length());
   EXPECT_NEAR(feet[0].x, feet[1].x, 1e-9);
+}
+
+// A stride profile: nominal, a quarter from s = 0.4, nominal again from 0.8. Each stride takes
+// the scale where its foot stood and never lands past the start of shorter strides.
+TEST(Footsteps, FollowAStrideProfile) {
+  StraightPath sp;
+  ASSERT_TRUE(sp.ok);
+  const FootstepLimits lim;
+  const StrideProfile profile{{0.0, 0.4, 0.8}, {1.0, 0.25, 1.0}};
+  const auto steps = placeFootsteps(*sp.m, sp.path, 0, sp.path.length(), lim, profile);
+  ASSERT_FALSE(steps.empty());
+  auto feet = footprintsAt(*sp.m, sp.path, 0);
+  int short_steps = 0;
+  for (const Footprint& p : steps) {
+    const Footprint& from = feet[p.side];
+    const double scale = profile.at(from.s);
+    EXPECT_TRUE(scaledLimits(lim, scale).allows(feet[1 - p.side], p));
+    if (scale < 1) {  // nominal strides are bounded by the stance foot alone
+      EXPECT_LE(std::hypot(p.x - from.x, p.y - from.y), scale * lim.x_max + 1e-9) << from.s;
+    }
+    EXPECT_LE(p.s, profile.nextDrop(from.s) + 1e-12) << from.s;
+    short_steps += scale < 1;
+    feet[p.side] = p;
+  }
+  EXPECT_GE(short_steps, 6);  // 0.4 m of strides of at most 5 cm, two feet
+  EXPECT_DOUBLE_EQ(feet[0].s, sp.path.length());
+  EXPECT_DOUBLE_EQ(feet[1].s, sp.path.length());
+  EXPECT_DOUBLE_EQ(profile.at(0.5), 0.25);
+  EXPECT_DOUBLE_EQ(profile.nextDrop(0.1), 0.4);
+  EXPECT_TRUE(std::isinf(profile.nextDrop(0.5)));
 }
 
 TEST(WalkGenerator, StraightWalkMeetsItsTasksAndTracksTheZmp) {
@@ -289,6 +320,26 @@ namespace {
 
 // planWalk in free space: the walk ends where the path does, its ZMP margin is its samples'
 // smallest, and the progress counters follow the run (the GUI's progress bar reads them).
+// Between the chairs Algorithm 1 cuts the path (seed 2: seven times), and each piece would
+// start and end standing; walked again as one with each piece's strides, the robot keeps
+// walking, and the walk is as sound as the pieces were.
+TEST(WalkPlanner, CutPiecesJoinIntoOneWalkWithoutStops) {
+  scene::Scene sc = scene::loadScene(test::sourcePath("scenes/chairs.yaml"));
+  sc.planner.seed = 2;
+  sc.planner.max_samples = 50000;
+  const collision::CollisionModel cm(sc.robot, sc.obstacles);
+  const planning::Termination stop(INFINITY);
+  const planning::SlidingResult r = planning::planSliding(sc, cm, {}, stop);
+  ASSERT_EQ(r.status, planning::Status::kSolved) << r.message;
+  const WalkPlan w = planWalk(cm, r.path, r.start, sc.walk, {}, stop);
+  ASSERT_TRUE(w.ok) << w.message;
+  EXPECT_GT(w.cuts, 0);
+  EXPECT_EQ(w.pieces, 1);
+  EXPECT_EQ(w.quality.stops, 0);
+  const WalkCheck c = checkWalk(sc, cm, w.trajectory);
+  EXPECT_TRUE(c.ok) << c.violation;
+}
+
 TEST(WalkPlanner, ReportsProgressAndTheSmallestZmpMargin) {
   test::StraightPath sp(16);
   ASSERT_TRUE(sp.ok);
