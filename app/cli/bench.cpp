@@ -68,8 +68,8 @@ int run(const BenchArgs& a) {
   if (!a.json) {
     std::printf("%-10s %9s %9s %9s %9s", "scene", "solved", "s1 med s", "s1 max s", "length");
     if (walk)
-      std::printf(" %9s %9s %9s %9s %9s %9s %9s %9s", "s2 med s", "s2 max s", "walk s", "RTF med",
-                  "RTF min", "m/s", "path/str", "stops");
+      std::printf(" %9s %9s %9s %9s %9s %9s %9s %9s %9s", "s2 med s", "s2 max s", "walk s",
+                  "RTF med", "RTF min", "m/s", "path/str", "cuts", "stops");
     std::printf("\n");
   }
   for (const auto& path : a.scenes) {
@@ -78,7 +78,7 @@ int run(const BenchArgs& a) {
     if (a.max_samples) s.planner.max_samples = *a.max_samples;
     const collision::CollisionModel cm(s.robot, s.obstacles);
     std::vector<double> t1, lengths, t2, durations, rtf;
-    std::vector<double> straight, base_path, speed, stops, upper;
+    std::vector<double> straight, base_path, speed, stops, upper, cuts;
     int solved = 0, sliding = 0;
     for (int seed = 1; seed <= a.trials; ++seed) {
       s.planner.seed = static_cast<unsigned>(seed);
@@ -117,6 +117,7 @@ int run(const BenchArgs& a) {
       speed.push_back(w.quality.walk_speed);
       stops.push_back(w.quality.stops);
       upper.push_back(w.quality.upper_body_motion);
+      cuts.push_back(w.cuts);
     }
     const Stats s1 = stats(t1), s2 = stats(t2), rt = stats(rtf);
     nlohmann::json j{{"scene", s.name},
@@ -140,15 +141,17 @@ int run(const BenchArgs& a) {
       j["median_walk_speed"] = median(speed);
       j["median_stops"] = median(stops);
       j["median_upper_body_motion"] = median(upper);
+      j["median_cuts"] = median(cuts);
     }
     out.push_back(j);
     if (!a.json) {
       std::printf("%-10s %4d/%-4d %9.3f %9.3f %9.3f", s.name.c_str(), solved, a.trials, s1.median,
                   s1.max, median(lengths));
       if (walk)
-        std::printf(" %9.3f %9.3f %9.1f %9.1f %9.1f %9.3f %9.2f %9.1f", s2.median, s2.max,
+        std::printf(" %9.3f %9.3f %9.1f %9.1f %9.1f %9.3f %9.2f %9.1f %9.1f", s2.median, s2.max,
                     median(durations), rt.median, rt.min, median(speed),
-                    median(base_path) / std::max(1e-9, median(straight)), median(stops));
+                    median(base_path) / std::max(1e-9, median(straight)), median(cuts),
+                    median(stops));
       std::printf("\n");
     }
   }
