@@ -17,7 +17,9 @@ std::vector<int> legJoints(const model::RobotModel& m) {
 
 namespace {
 
-Eigen::Vector2d baseXy(const Eigen::VectorXd& q) { return q.head<2>(); }
+Eigen::Vector2d baseXy(const Eigen::VectorXd& q) {
+  return q.head<2>();
+}
 
 // Interior double-support intervals longer than one step period: the feet stand still for
 // longer than the gait ever keeps them, so the robot has stopped.
@@ -48,7 +50,8 @@ WalkQuality measureQuality(const model::RobotModel& m, const planning::SlidingPa
   if (!m.free_flyer || path.configurations.empty()) return q;
   const auto& c = path.configurations;
   q.straight_distance = (baseXy(c.back()) - baseXy(c.front())).norm();
-  for (size_t i = 1; i < c.size(); ++i) q.base_path_length += (baseXy(c[i]) - baseXy(c[i - 1])).norm();
+  for (size_t i = 1; i < c.size(); ++i)
+    q.base_path_length += (baseXy(c[i]) - baseXy(c[i - 1])).norm();
   const double duration = walk.duration();
   q.walk_speed = duration > 0 ? q.straight_distance / duration : 0;
   q.stops = countStops(walk, wp);
@@ -59,7 +62,8 @@ WalkQuality measureQuality(const model::RobotModel& m, const planning::SlidingPa
         std::binary_search(legs.begin(), legs.end(), static_cast<int>(l)))
       continue;
     for (size_t k = 1; k < walk.samples.size(); ++k)
-      q.upper_body_motion += std::abs(walk.samples[k].q[link.idx_q] - walk.samples[k - 1].q[link.idx_q]);
+      q.upper_body_motion +=
+          std::abs(walk.samples[k].q[link.idx_q] - walk.samples[k - 1].q[link.idx_q]);
   }
   return q;
 }

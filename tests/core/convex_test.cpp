@@ -57,7 +57,9 @@ TEST(Convex, LowerBoundsFclOnTheRobotsMeshes) {
   std::mt19937_64 rng(5);
   int compared = 0;
   for (int trial = 0; trial < 5; ++trial) {
-    model::forwardKinematics(*robot, rd, model::randomConfiguration(*robot, rng, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()));
+    model::forwardKinematics(
+        *robot, rd,
+        model::randomConfiguration(*robot, rng, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()));
     updatePlacements(cm, rd, cd);
     for (const auto& [a, b] : cm.selfPairs()) {
       ASSERT_TRUE(cm.geometries()[a].convex);

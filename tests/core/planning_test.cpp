@@ -31,7 +31,8 @@ struct Problem {
     scene.planner.seed = 2;
   }
   SlidingResult plan(const std::atomic<bool>* cancel = nullptr) const {
-    return planSliding(scene, *cm, {}, Termination(std::numeric_limits<double>::infinity(), cancel));
+    return planSliding(scene, *cm, {},
+                       Termination(std::numeric_limits<double>::infinity(), cancel));
   }
   scene::Scene scene;
   std::unique_ptr<collision::CollisionModel> cm;
@@ -194,8 +195,7 @@ TEST(SlidingPlanner, TimeoutAndCancelStopTheSearch) {
   EXPECT_GE(r.stats.work.samples, 20);
   const SlidingResult again = planSliding(p.scene, *p.cm, {}, Termination(1e9));
   EXPECT_EQ(again.stats.work.samples, r.stats.work.samples);
-  EXPECT_EQ(again.stats.start_tree + again.stats.goal_tree,
-            r.stats.start_tree + r.stats.goal_tree);
+  EXPECT_EQ(again.stats.start_tree + again.stats.goal_tree, r.stats.start_tree + r.stats.goal_tree);
 }
 
 TEST(PathCheck, FindsCollisionsAndConstraintViolations) {

@@ -84,8 +84,10 @@ TEST(SegmentCheck, CertifiedSegmentsAreFreeAtEveryDenseSample) {
   CollisionData cd(cm);
   int certified = 0, refused_with_dense_hit = 0;
   for (int trial = 0; trial < 200; ++trial) {
-    const Eigen::VectorXd q0 = model::randomConfiguration(*arm, rng, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
-    const Eigen::VectorXd q1 = model::randomConfiguration(*arm, rng, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+    const Eigen::VectorXd q0 =
+        model::randomConfiguration(*arm, rng, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+    const Eigen::VectorXd q1 =
+        model::randomConfiguration(*arm, rng, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
     if (collidesAt(cm, rd, cd, q0) || collidesAt(cm, rd, cd, q1)) continue;
     bool dense_hit = false;
     for (int k = 0; k <= 2000 && !dense_hit; ++k)

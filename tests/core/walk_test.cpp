@@ -11,16 +11,16 @@
 #include "core/model/errors.h"
 #include "core/model/kinematics.h"
 #include "core/model/robot_loader.h"
+#include "core/planning/sliding_planner.h"
+#include "core/scene/scene.h"
 #include "core/walk/footsteps.h"
 #include "core/walk/multibody_zmp.h"
 #include "core/walk/preview_control.h"
 #include "core/walk/swing_foot.h"
+#include "core/walk/walk_check.h"
 #include "core/walk/walk_csv.h"
 #include "core/walk/walk_generator.h"
-#include "core/walk/walk_check.h"
 #include "core/walk/walk_in_place.h"
-#include "core/planning/sliding_planner.h"
-#include "core/scene/scene.h"
 #include "core/walk/walk_planner.h"
 #include "walk_fixtures.h"
 
@@ -388,7 +388,8 @@ TEST(WalkPlanner, CancelFromAnotherThreadStopsEitherStage) {
     std::thread worker([&] {
       const planning::Termination stop(INFINITY, &cancel, &progress);
       r = planning::planSliding(sc, cm, {}, stop);
-      if (r.status == planning::Status::kSolved) w = planWalk(cm, r.path, r.start, sc.walk, {}, stop);
+      if (r.status == planning::Status::kSolved)
+        w = planWalk(cm, r.path, r.start, sc.walk, {}, stop);
     });
     std::this_thread::sleep_for(std::chrono::milliseconds(moment_ms(rng)));
     const int stage_seen = progress.stage;  // read while it runs, as the progress bar does

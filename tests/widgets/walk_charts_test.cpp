@@ -64,7 +64,8 @@ TEST(Charts, AxesTickAtRoundValues) {
       EXPECT_EQ(v->tickType(), QValueAxis::TicksDynamic);
       EXPECT_EQ(v->tickAnchor(), 0);
       EXPECT_TRUE(isOneTwoFive(v->tickInterval())) << v->tickInterval();
-      const int decimals = std::max(0, static_cast<int>(-std::floor(std::log10(v->tickInterval()))));
+      const int decimals =
+          std::max(0, static_cast<int>(-std::floor(std::log10(v->tickInterval()))));
       EXPECT_EQ(v->labelFormat(), QString("%.%1f").arg(decimals));
       const double ticks = (v->max() - v->min()) / v->tickInterval();
       EXPECT_GE(ticks, 3);
