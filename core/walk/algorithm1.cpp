@@ -26,6 +26,7 @@ struct Recursion {
     double a, b, scale;
   };
   std::vector<Span> spans;  // the pieces animated, in order, with their stride scales
+  long samples_before = 0;  // made by an earlier pass (progress counts work, so it only grows)
 
   // Animates [a, b] from q (the end of the walk so far) and appends it; false on failure.
   bool run(double a, double b, const Eigen::VectorXd& q, double scale) {
@@ -63,7 +64,7 @@ struct Recursion {
     collision::Contact closest = out.min_clearance;
     auto certify = [&](const WalkTrajectory& t, size_t begin, size_t end, std::string& why) {
       if (planning::Progress* p = stop.progress())
-        p->samples = static_cast<long>(out.trajectory.samples.size() + end);
+        p->samples = samples_before + static_cast<long>(out.trajectory.samples.size() + end);
       if (stop()) {  // the recursion reports it
         why = "stopped";
         return static_cast<long>(end) - 1;
@@ -140,7 +141,8 @@ WalkResult animateSlidingPath(const collision::CollisionModel& cm,
               model::RobotData(m),
               collision::CollisionData(cm),
               out,
-              {}};
+              {},
+              0};
   out.trajectory.dt = wp.dt;
   out.ok = r.run(0, path.length(), start, o.animation.step_scale);
   if (out.ok && out.pieces > 1 && !stop()) {
@@ -150,6 +152,7 @@ WalkResult animateSlidingPath(const collision::CollisionModel& cm,
     // start, the recursion's walk stands.
     WalkResult pieces = std::move(out);
     const std::vector<Recursion::Span> spans = std::move(r.spans);
+    r.samples_before = static_cast<long>(pieces.trajectory.samples.size());
     out = WalkResult{};
     out.trajectory.dt = wp.dt;
     if (r.join(spans, 0, spans.size() - 1, start)) {

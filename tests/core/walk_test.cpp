@@ -328,13 +328,16 @@ TEST(WalkPlanner, CutPiecesJoinIntoOneWalkWithoutStops) {
   sc.planner.seed = 2;
   sc.planner.max_samples = 50000;
   const collision::CollisionModel cm(sc.robot, sc.obstacles);
-  const planning::Termination stop(INFINITY);
+  planning::Progress progress;
+  const planning::Termination stop(INFINITY, nullptr, &progress);
   const planning::SlidingResult r = planning::planSliding(sc, cm, {}, stop);
   ASSERT_EQ(r.status, planning::Status::kSolved) << r.message;
   const WalkPlan w = planWalk(cm, r.path, r.start, sc.walk, {}, stop);
   ASSERT_TRUE(w.ok) << w.message;
   EXPECT_GT(w.cuts, 0);
   EXPECT_EQ(w.pieces, 1);
+  // Progress counts the pieces' samples and then the joined walk's: it never goes back.
+  EXPECT_GT(progress.samples, static_cast<long>(w.trajectory.samples.size()));
   EXPECT_EQ(w.quality.stops, 0);
   const WalkCheck c = checkWalk(sc, cm, w.trajectory);
   EXPECT_TRUE(c.ok) << c.violation;
