@@ -66,6 +66,13 @@ double RobotModel::totalMass() const {
   return m;
 }
 
+std::vector<bool> RobotModel::onFootChains() const {
+  std::vector<bool> on(links.size(), false);
+  for (const Foot& foot : feet)
+    for (int l = foot.link; l >= 0; l = links[l].parent) on[l] = true;
+  return on;
+}
+
 int RobotModel::actuatedJoints() const {
   int n = 0;
   for (const auto& l : links)

@@ -103,6 +103,8 @@ struct RobotModel {
   int handIndex(const std::string& hand_name) const;    ///< -1 if absent
   double totalMass() const;
   int actuatedJoints() const;  ///< joints with a dof, free-flyer excluded
+  /// Per link: on the chain from the root to either foot (the legs, the root included).
+  std::vector<bool> onFootChains() const;
   /// Throws std::invalid_argument("expected nq=36, got 35") when the size is wrong.
   void checkConfiguration(const Eigen::VectorXd& q) const;
   /// The half-sitting configuration moved to base pose (x, y, yaw) on the floor.

@@ -101,10 +101,10 @@ ManifoldSampler::ManifoldSampler(const ConfigurationSpace* space)
   const model::RobotModel& m = space->manifold().robot();
   const SamplingRegion& r = space->region();
   spread_ = Eigen::VectorXd::Constant(m.nq, r.joint_spread);
-  for (const auto& foot : m.feet)
-    for (int k = foot.link; k >= 0; k = m.links[k].parent)
-      if (m.links[k].idx_q >= 0 && m.links[k].joint_type != model::JointType::FreeFlyer)
-        spread_[m.links[k].idx_q] = r.leg_spread;
+  const std::vector<bool> leg = m.onFootChains();
+  for (size_t k = 0; k < m.links.size(); ++k)
+    if (leg[k] && m.links[k].idx_q >= 0 && m.links[k].joint_type != model::JointType::FreeFlyer)
+      spread_[m.links[k].idx_q] = r.leg_spread;
 }
 
 void ManifoldSampler::sampleUniform(ob::State* state) {

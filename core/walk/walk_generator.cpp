@@ -131,10 +131,8 @@ std::vector<Phase> buildTimeline(const model::RobotModel& m, std::array<Footprin
 // Links whose one-dof joint is on no chain from the base to a foot, locked ones excepted (the
 // first level holds those).
 std::vector<int> upperBodyJoints(const model::RobotModel& m) {
-  std::vector<bool> leg(m.links.size(), false);
+  std::vector<bool> leg = m.onFootChains();
   for (int l : m.locked_joints) leg[l] = true;
-  for (const auto& foot : m.feet)
-    for (int l = foot.link; l >= 0; l = m.links[l].parent) leg[l] = true;
   std::vector<int> out;
   for (size_t l = 0; l < m.links.size(); ++l)
     if (!leg[l] && m.links[l].nv() == 1) out.push_back(static_cast<int>(l));

@@ -1,19 +1,8 @@
 #include "core/walk/walk_quality.h"
 
-#include <algorithm>
+#include <cmath>
 
 namespace glissade::walk {
-
-std::vector<int> legJoints(const model::RobotModel& m) {
-  std::vector<int> legs;
-  for (const auto& foot : m.feet)
-    if (foot.link >= 0)
-      for (int l : m.supports[foot.link])
-        if (m.links[l].joint_type != model::JointType::FreeFlyer) legs.push_back(l);
-  std::sort(legs.begin(), legs.end());
-  legs.erase(std::unique(legs.begin(), legs.end()), legs.end());
-  return legs;
-}
 
 namespace {
 
@@ -55,12 +44,10 @@ WalkQuality measureQuality(const model::RobotModel& m, const planning::SlidingPa
   const double duration = walk.duration();
   q.walk_speed = duration > 0 ? q.straight_distance / duration : 0;
   q.stops = countStops(walk, wp);
-  const std::vector<int> legs = legJoints(m);
+  const std::vector<bool> leg = m.onFootChains();
   for (size_t l = 0; l < m.links.size(); ++l) {
     const auto& link = m.links[l];
-    if (link.idx_q < 0 || link.joint_type == model::JointType::FreeFlyer ||
-        std::binary_search(legs.begin(), legs.end(), static_cast<int>(l)))
-      continue;
+    if (link.idx_q < 0 || link.joint_type == model::JointType::FreeFlyer || leg[l]) continue;
     for (size_t k = 1; k < walk.samples.size(); ++k)
       q.upper_body_motion +=
           std::abs(walk.samples[k].q[link.idx_q] - walk.samples[k - 1].q[link.idx_q]);

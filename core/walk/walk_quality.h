@@ -15,9 +15,6 @@ struct WalkQuality {
   double upper_body_motion = 0;  ///< summed joint travel of every joint not on a leg (rad)
 };
 
-/// Joints (link indices) on the chains from the root to either foot.
-std::vector<int> legJoints(const model::RobotModel& m);
-
 WalkQuality measureQuality(const model::RobotModel& m, const planning::SlidingPath& path,
                            const WalkTrajectory& walk, const scene::WalkParameters& wp);
 

@@ -51,7 +51,11 @@ TEST_F(StraightWalk, AHoldMidWalkIsOneStop) {
 // A leg joint's motion is the gait's; an arm's, the chest's or the head's is upper-body motion.
 TEST_F(StraightWalk, UpperBodyMotionCountsJointsOffTheLegs) {
   const model::RobotModel& m = *sp.m;
-  const std::vector<int> legs = legJoints(m);
+  const std::vector<bool> on_legs = m.onFootChains();
+  std::vector<int> legs;  // links with a joint dof on the legs
+  for (size_t l = 0; l < m.links.size(); ++l)
+    if (on_legs[l] && m.links[l].idx_q >= 0 && m.links[l].joint_type != model::JointType::FreeFlyer)
+      legs.push_back(static_cast<int>(l));
   ASSERT_EQ(legs.size(), 12u);  // hrp2c: six a leg
   const double before = plan.quality.upper_body_motion;
   const size_t k = plan.trajectory.samples.size() / 2;
