@@ -5,6 +5,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "core/model/resource_locator.h"
 #include "core/model/urdf_loader.h"
@@ -35,12 +36,14 @@ inline std::string writeFile(const std::string& path, const std::string& text) {
 }
 
 /// A random kinematic tree as URDF: revolute, prismatic, continuous and fixed joints with
-/// random origins, axes, masses and inertias; each link hangs on a random earlier one.
-inline std::string randomTreeUrdf(std::mt19937_64& rng, int nlinks) {
+/// random origins, axes, masses and inertias; each link hangs on a random earlier one. With
+/// `mimics`, about a third of the movable joints mimic an earlier independent one.
+inline std::string randomTreeUrdf(std::mt19937_64& rng, int nlinks, bool mimics = false) {
   std::uniform_real_distribution<double> u(-1, 1);
   std::ostringstream x;
   x << "<robot name=\"tree\">\n";
   const char* types[] = {"revolute", "revolute", "prismatic", "continuous", "fixed"};
+  std::vector<int> masters;
   for (int i = 0; i < nlinks; ++i) {
     x << "<link name=\"l" << i << "\"><inertial><origin xyz=\"" << u(rng) * 0.2 << " "
       << u(rng) * 0.2 << " " << u(rng) * 0.2 << "\" rpy=\"" << u(rng) << " " << u(rng) << " "
@@ -54,15 +57,26 @@ inline std::string randomTreeUrdf(std::mt19937_64& rng, int nlinks) {
       << "\"/><child link=\"l" << i << "\"/><origin xyz=\"" << u(rng) * 0.5 << " " << u(rng) * 0.5
       << " " << u(rng) * 0.5 << "\" rpy=\"" << u(rng) << " " << u(rng) << " " << u(rng)
       << "\"/><axis xyz=\"" << u(rng) << " " << u(rng) << " " << u(rng) + 1.5 << "\"/>"
-      << "<limit lower=\"-2\" upper=\"2\" effort=\"1\" velocity=\"1\"/></joint>\n";
+      << "<limit lower=\"-2\" upper=\"2\" effort=\"1\" velocity=\"1\"/>";
+    if (mimics && type != std::string("fixed")) {
+      if (!masters.empty() && u(rng) < -0.33) {
+        const int m = masters[std::uniform_int_distribution<size_t>(0, masters.size() - 1)(rng)];
+        x << "<mimic joint=\"j" << m << "\" multiplier=\"" << 1.5 * u(rng) << "\" offset=\""
+          << 0.2 * u(rng) << "\"/>";
+      } else {
+        masters.push_back(i);
+      }
+    }
+    x << "</joint>\n";
   }
   x << "</robot>\n";
   return x.str();
 }
 
-inline model::RobotModel randomTree(std::mt19937_64& rng, int nlinks, bool free_flyer) {
-  return model::parseUrdf(randomTreeUrdf(rng, nlinks), "random.urdf", model::ResourceLocator("."),
-                          free_flyer);
+inline model::RobotModel randomTree(std::mt19937_64& rng, int nlinks, bool free_flyer,
+                                    bool mimics = false) {
+  return model::parseUrdf(randomTreeUrdf(rng, nlinks, mimics), "random.urdf",
+                          model::ResourceLocator("."), free_flyer);
 }
 
 }  // namespace glissade::test

@@ -97,13 +97,17 @@ CollisionModel::CollisionModel(model::RobotModelPtr robot, std::vector<Obstacle>
         const model::Link& lk = m.links[k];
         if (lk.joint_type == model::JointType::FreeFlyer) {
           rg.base_lever = chain + reach;
-        } else if (lk.idx_v >= 0) {
+        } else if (const auto [iv, ds] = m.jointDriver(k); iv >= 0) {
+          // A mimic joint turns ds times as fast as the master velocity that drives it.
           rg.levers.emplace_back(
-              lk.idx_v, lk.joint_type == model::JointType::Prismatic ? 1.0 : chain + reach);
+              iv,
+              std::abs(ds) * (lk.joint_type == model::JointType::Prismatic ? 1.0 : chain + reach));
         }
         chain += lk.placement.translation().norm();
-        if (lk.joint_type == model::JointType::Prismatic)
-          chain += std::max(std::abs(m.lower[lk.idx_q]), std::abs(m.upper[lk.idx_q]));
+        if (lk.joint_type == model::JointType::Prismatic) {
+          const auto [lo, hi] = m.jointRange(k);
+          chain += std::max(std::abs(lo), std::abs(hi));
+        }
       }
       geometries_.push_back(std::move(rg));
     }

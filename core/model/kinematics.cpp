@@ -30,10 +30,12 @@ void forwardKinematics(const RobotModel& model, RobotData& data, const Eigen::Ve
       }
       case JointType::Revolute:
       case JointType::Continuous:
-        m.linear() = m.linear() * Eigen::AngleAxisd(q[l.idx_q], l.axis).toRotationMatrix();
+        m.linear() =
+            m.linear() *
+            Eigen::AngleAxisd(model.jointValue(static_cast<int>(i), q), l.axis).toRotationMatrix();
         break;
       case JointType::Prismatic:
-        m.translation() += m.linear() * (l.axis * q[l.idx_q]);
+        m.translation() += m.linear() * (l.axis * model.jointValue(static_cast<int>(i), q));
         break;
       case JointType::Fixed:
         break;
@@ -47,33 +49,29 @@ void forwardKinematics(const RobotModel& model, RobotData& data, const Eigen::Ve
 
 namespace {
 
-// Linear and angular columns of joint `j` for a world point p.
-template <typename Lin, typename Ang>
-void jointColumns(const RobotModel& model, const RobotData& data, int j, const Eigen::Vector3d& p,
-                  Lin&& lin, Ang&& ang) {
+using Cols = Eigen::Ref<Eigen::Matrix3Xd, 0, Eigen::OuterStride<>>;
+
+// Adds s times joint j's linear (and, given, angular) columns for a world point p to the columns
+// of the velocity that drives it: a mimic joint's motion lands in its master's column.
+void addJointColumns(const RobotModel& model, const RobotData& data, int j,
+                     const Eigen::Vector3d& p, double s, Cols lin, Cols* ang) {
   const Link& l = model.links[j];
   const Eigen::Vector3d o = data.oMl[j].translation();
-  switch (l.joint_type) {
-    case JointType::FreeFlyer: {
-      const Eigen::Matrix3d& r = data.oMl[j].linear();
-      lin.template leftCols<3>() = r;
-      lin.template rightCols<3>() = -skew(p - o) * r;
-      ang.template leftCols<3>().setZero();
-      ang.template rightCols<3>() = r;
-      break;
-    }
-    case JointType::Revolute:
-    case JointType::Continuous:
-      lin.col(0) = data.axis[j].cross(p - o);
-      ang.col(0) = data.axis[j];
-      break;
-    case JointType::Prismatic:
-      lin.col(0) = data.axis[j];
-      ang.col(0).setZero();
-      break;
-    case JointType::Fixed:
-      break;
+  if (l.joint_type == JointType::FreeFlyer) {
+    const Eigen::Matrix3d& r = data.oMl[j].linear();
+    lin.middleCols<3>(l.idx_v) += s * r;
+    lin.middleCols<3>(l.idx_v + 3) -= s * skew(p - o) * r;
+    if (ang) ang->middleCols<3>(l.idx_v + 3) += s * r;
+    return;
   }
+  const auto [iv, ds] = model.jointDriver(j);
+  if (iv < 0) return;
+  if (l.joint_type == JointType::Prismatic) {
+    lin.col(iv) += s * ds * data.axis[j];
+    return;
+  }
+  lin.col(iv) += s * ds * data.axis[j].cross(p - o);
+  if (ang) ang->col(iv) += s * ds * data.axis[j];
 }
 
 }  // namespace
@@ -83,11 +81,8 @@ void frameJacobian(const RobotModel& model, const RobotData& data, int frame, Re
   J.setZero(6, model.nv);
   const int link = model.frames[frame].link;
   const Eigen::Vector3d p = data.oMf[frame].translation();
-  for (int j : model.supports[link]) {
-    const int nv = model.links[j].nv();
-    const int iv = model.links[j].idx_v;
-    jointColumns(model, data, j, p, J.block(0, iv, 3, nv), J.block(3, iv, 3, nv));
-  }
+  Cols ang = J.bottomRows<3>();
+  for (int j : model.supports[link]) addJointColumns(model, data, j, p, 1.0, J.topRows<3>(), &ang);
   if (rf == ReferenceFrame::kLocal) {
     const Eigen::Matrix3d rt = data.oMf[frame].linear().transpose();
     J.topRows<3>() = rt * J.topRows<3>();
@@ -98,12 +93,7 @@ void frameJacobian(const RobotModel& model, const RobotData& data, int frame, Re
 void pointJacobian(const RobotModel& model, const RobotData& data, int link,
                    const Eigen::Vector3d& point, Eigen::Matrix3Xd& J) {
   J.setZero(3, model.nv);
-  Eigen::Matrix<double, 3, 6> unused;
-  for (int j : model.supports[link]) {
-    const int nv = model.links[j].nv();
-    jointColumns(model, data, j, point, J.block(0, model.links[j].idx_v, 3, nv),
-                 unused.leftCols(nv));
-  }
+  for (int j : model.supports[link]) addJointColumns(model, data, j, point, 1.0, J, nullptr);
 }
 
 const Eigen::Vector3d& centerOfMass(const RobotModel& model, RobotData& data) {
@@ -133,16 +123,12 @@ const Eigen::Vector3d& centerOfMass(const RobotModel& model, RobotData& data) {
 void comJacobian(const RobotModel& model, const RobotData& data, Eigen::Matrix3Xd& J) {
   J.setZero(3, model.nv);
   if (data.mass <= 0) return;
-  Eigen::Matrix<double, 3, 6> unused;
   for (size_t j = 0; j < model.links.size(); ++j) {
-    const Link& l = model.links[j];
-    if (l.idx_v < 0 || data.subtree_mass[j] <= 0) continue;
+    if (data.subtree_mass[j] <= 0) continue;
     // A joint moves its subtree rigidly: the subtree com moves like a point of link j.
     const double w = data.subtree_mass[j] / data.mass;
     const Eigen::Vector3d c = data.subtree_mc[j] / data.subtree_mass[j];
-    auto lin = J.block(0, l.idx_v, 3, l.nv());
-    jointColumns(model, data, static_cast<int>(j), c, lin, unused.leftCols(l.nv()));
-    lin *= w;
+    addJointColumns(model, data, static_cast<int>(j), c, w, J, nullptr);
   }
 }
 

@@ -30,6 +30,10 @@ int linkOrFail(const RobotModel& m, const YamlReader& r, const YAML::Node& n,
 int jointOrFail(const RobotModel& m, const YamlReader& r, const YAML::Node& n,
                 const std::string& key, const std::string& name) {
   const int i = m.jointLink(name);
+  if (i >= 0 && m.links[i].mimic >= 0)
+    r.fail(n, key,
+           "an independent joint, got '" + name + "', which mimics '" +
+               m.links[m.links[i].mimic].joint_name + "' (set that one: its mimics follow)");
   if (i < 0 || m.links[i].idx_q < 0 || m.links[i].joint_type == JointType::FreeFlyer)
     r.fail(n, key, "a movable joint of the URDF, got '" + name + "'");
   return i;
@@ -138,6 +142,7 @@ RobotModelPtr loadRobot(const std::string& profile_path) {
     if (auto it = srdf.group_states.find("half_sitting"); it != srdf.group_states.end()) {
       for (const auto& [joint, value] : it->second) {
         const int li = m->jointLink(joint);
+        if (li >= 0 && m->links[li].mimic >= 0) continue;  // it follows its master
         if (li < 0 || m->links[li].idx_q < 0)
           throw LoadError(srdf_path + ": group_state 'half_sitting': joint '" + joint +
                           "' is not a movable joint of " + urdf_path);

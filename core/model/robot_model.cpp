@@ -80,6 +80,29 @@ int RobotModel::actuatedJoints() const {
   return n;
 }
 
+double RobotModel::jointValue(int l, const Eigen::VectorXd& q) const {
+  const Link& link = links[l];
+  if (link.mimic >= 0) return link.multiplier * q[links[link.mimic].idx_q] + link.offset;
+  return link.idx_q >= 0 ? q[link.idx_q] : 0.0;
+}
+
+std::pair<double, double> RobotModel::jointRange(int l) const {
+  const Link& link = links[l];
+  if (link.mimic < 0)
+    return link.idx_q >= 0 ? std::pair{lower[link.idx_q], upper[link.idx_q]} : std::pair{0.0, 0.0};
+  if (link.multiplier == 0) return {link.offset, link.offset};
+  const int iq = links[link.mimic].idx_q;
+  const double a = link.multiplier * lower[iq] + link.offset;
+  const double b = link.multiplier * upper[iq] + link.offset;
+  return {std::min(a, b), std::max(a, b)};
+}
+
+std::pair<int, double> RobotModel::jointDriver(int l) const {
+  const Link& link = links[l];
+  if (link.mimic >= 0) return {links[link.mimic].idx_v, link.multiplier};
+  return {link.idx_v, link.idx_v >= 0 ? 1.0 : 0.0};
+}
+
 void RobotModel::checkConfiguration(const Eigen::VectorXd& q) const {
   if (q.size() != nq)
     throw std::invalid_argument("expected nq=" + std::to_string(nq) + ", got " +

@@ -40,6 +40,11 @@ struct Link {
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();              ///< unit axis, joint frame
   int idx_q = -1;  ///< first position index, -1 if the joint has no dof
   int idx_v = -1;  ///< first velocity index, -1 if the joint has no dof
+  /// URDF <mimic>: the link whose joint this one follows (value = multiplier * master + offset),
+  /// -1 if independent. A mimic joint has no dof of its own (idx_q = idx_v = -1).
+  int mimic = -1;
+  double multiplier = 1;
+  double offset = 0;
   double mass = 0;
   Eigen::Vector3d com = Eigen::Vector3d::Zero();      ///< centre of mass, link frame
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  ///< about the com, link axes
@@ -83,12 +88,13 @@ struct RobotModel {
   int nq = 0;
   int nv = 0;
   bool free_flyer = false;
-  Eigen::VectorXd lower;                   ///< position limits (nq); free-flyer position -inf..inf
-  Eigen::VectorXd upper;                   ///< (nq)
-  Eigen::VectorXd velocity_limit;          ///< (nv)
-  std::vector<std::string> q_names;        ///< configuration column names (nq)
-  std::vector<std::vector<int>> supports;  ///< per link: links root..itself whose joint has a dof
-  std::vector<std::vector<int>> subtree;   ///< per link: itself and all its descendants
+  Eigen::VectorXd lower;             ///< position limits (nq); free-flyer position -inf..inf
+  Eigen::VectorXd upper;             ///< (nq)
+  Eigen::VectorXd velocity_limit;    ///< (nv)
+  std::vector<std::string> q_names;  ///< configuration column names (nq)
+  /// Per link: links root..itself whose joint moves (has a dof or mimics one).
+  std::vector<std::vector<int>> supports;
+  std::vector<std::vector<int>> subtree;  ///< per link: itself and all its descendants
 
   // Humanoid profile (empty for environment models).
   std::array<Foot, 2> feet;  ///< kLeft, kRight
@@ -103,6 +109,12 @@ struct RobotModel {
   int handIndex(const std::string& hand_name) const;    ///< -1 if absent
   double totalMass() const;
   int actuatedJoints() const;  ///< joints with a dof, free-flyer excluded
+  /// Value of link l's joint (its master's through the mimic relation), 0 when fixed.
+  double jointValue(int l, const Eigen::VectorXd& q) const;
+  /// Range of link l's own joint value (a mimic's is its master's range mapped).
+  std::pair<double, double> jointRange(int l) const;
+  /// Velocity index driving link l's joint and d(value)/d(that velocity); (-1, 0) when fixed.
+  std::pair<int, double> jointDriver(int l) const;
   /// Per link: on the chain from the root to either foot (the legs, the root included).
   std::vector<bool> onFootChains() const;
   /// Throws std::invalid_argument("expected nq=36, got 35") when the size is wrong.

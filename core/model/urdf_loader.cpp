@@ -42,9 +42,11 @@ void checkInertia(const Eigen::Matrix3d& I, const std::string& where) {
   requireFinite(I, where, "<inertia>");
   const Eigen::Vector3d moments = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I).eigenvalues();
   if (moments.minCoeff() < -1e-9 * std::max(1.0, I.trace()))
-    throw LoadError(where + ": <inertia>: expected a positive semi-definite matrix (its principal "
-                    "moments are " + std::to_string(moments[0]) + ", " +
-                    std::to_string(moments[1]) + ", " + std::to_string(moments[2]) + ")");
+    throw LoadError(where +
+                    ": <inertia>: expected a positive semi-definite matrix (its principal "
+                    "moments are " +
+                    std::to_string(moments[0]) + ", " + std::to_string(moments[1]) + ", " +
+                    std::to_string(moments[2]) + ")");
 }
 
 Eigen::Isometry3d toIsometry(const urdf::Pose& p) {
@@ -105,6 +107,58 @@ Geometry toGeometry(const urdf::GeometrySharedPtr& g, const urdf::Pose& origin,
   return out;
 }
 
+struct Limits {
+  double lower = -std::numeric_limits<double>::infinity();
+  double upper = std::numeric_limits<double>::infinity();
+  double velocity = std::numeric_limits<double>::infinity();
+};
+
+Limits readLimits(const urdf::Joint& uj, const Link& l, const std::string& source) {
+  const std::string jwhere = source + ": joint '" + l.joint_name + "'";
+  Limits out;
+  if (uj.limits) {
+    if (std::isnan(uj.limits->velocity))
+      throw LoadError(jwhere + ": <limit velocity>: expected a number");
+    if (uj.limits->velocity > 0) out.velocity = uj.limits->velocity;
+    if (l.joint_type != JointType::Continuous) {
+      out.lower = uj.limits->lower;
+      out.upper = uj.limits->upper;
+      if (!(std::abs(out.lower) <= kLimitBound && std::abs(out.upper) <= kLimitBound))
+        throw LoadError(jwhere + ": <limit>: expected finite lower and upper within +-1e6");
+      if (out.lower > out.upper) throw LoadError(jwhere + ": <limit> lower must not exceed upper");
+    }
+  } else if (l.joint_type != JointType::Continuous) {
+    throw LoadError(jwhere + ": expected a <limit> element");
+  }
+  return out;
+}
+
+// Links each <mimic> joint to its master: an independent, movable joint of the same model.
+void resolveMimics(RobotModel& model,
+                   const std::vector<std::pair<int, urdf::JointMimicSharedPtr>>& mimics,
+                   const std::string& source) {
+  for (const auto& [index, mimic] : mimics) {
+    Link& l = model.links[index];
+    const std::string jwhere =
+        source + ": joint '" + l.joint_name + "': <mimic joint=\"" + mimic->joint_name + "\">";
+    if (l.joint_type == JointType::Fixed) throw LoadError(jwhere + ": a fixed joint cannot mimic");
+    const int master = model.jointLink(mimic->joint_name);
+    if (master < 0) throw LoadError(jwhere + ": expected the name of a joint of the URDF");
+    if (master == index) throw LoadError(jwhere + ": a joint cannot mimic itself");
+    if (model.links[master].joint_type == JointType::Fixed)
+      throw LoadError(jwhere + ": expected a movable joint, '" + mimic->joint_name + "' is fixed");
+    if (!(std::isfinite(mimic->multiplier) && std::isfinite(mimic->offset)))
+      throw LoadError(jwhere + ": expected finite multiplier and offset");
+    l.mimic = master;
+    l.multiplier = mimic->multiplier;
+    l.offset = mimic->offset;
+  }
+  for (const auto& [index, mimic] : mimics)
+    if (model.links[model.links[index].mimic].mimic >= 0)
+      throw LoadError(source + ": joint '" + model.links[index].joint_name + "': mimics '" +
+                      mimic->joint_name + "', itself a mimic: expected an independent joint");
+}
+
 }  // namespace
 
 void finalizeModel(RobotModel& model) {
@@ -127,7 +181,7 @@ void finalizeModel(RobotModel& model) {
       lo.insert(lo.end(), {-inf, -inf, -inf, -1, -1, -1, -1});
       hi.insert(hi.end(), {inf, inf, inf, 1, 1, 1, 1});
       vel.insert(vel.end(), 6, inf);
-    } else if (l.joint_type != JointType::Fixed) {
+    } else if (l.joint_type != JointType::Fixed && l.mimic < 0) {
       l.idx_q = model.nq++;
       l.idx_v = model.nv++;
       model.q_names.push_back(l.joint_name);
@@ -146,7 +200,7 @@ void finalizeModel(RobotModel& model) {
   for (int i = 0; i < n; ++i) {
     const int p = model.links[i].parent;
     if (p >= 0) model.supports[i] = model.supports[p];
-    if (model.links[i].idx_v >= 0) model.supports[i].push_back(i);
+    if (model.links[i].idx_v >= 0 || model.links[i].mimic >= 0) model.supports[i].push_back(i);
     for (int a = i; a >= 0; a = model.links[a].parent) model.subtree[a].push_back(i);
   }
   if (model.frames.size() < model.links.size()) {
@@ -181,6 +235,7 @@ RobotModel parseUrdf(const std::string& xml, const std::string& source,
   const urdf::LinkConstSharedPtr root = urdf->getRoot();
   if (!root) throw LoadError(source + ": URDF has no root link");
 
+  std::vector<std::pair<int, urdf::JointMimicSharedPtr>> mimics;  // link, its <mimic>
   // Depth-first from the root, so parents precede children.
   std::function<void(const urdf::LinkConstSharedPtr&, int, const urdf::JointConstSharedPtr&)> add =
       [&](const urdf::LinkConstSharedPtr& ul, int parent, const urdf::JointConstSharedPtr& uj) {
@@ -198,7 +253,6 @@ RobotModel parseUrdf(const std::string& xml, const std::string& source,
           const std::string jwhere = source + ": joint '" + uj->name + "'";
           requireFinite(l.placement.matrix(), jwhere, "<origin>");
           requireFinite(l.axis, jwhere, "<axis>");
-          if (uj->mimic) throw LoadError(jwhere + ": mimic joints are not supported");
           switch (uj->type) {
             case urdf::Joint::REVOLUTE:
               l.joint_type = JointType::Revolute;
@@ -251,6 +305,7 @@ RobotModel parseUrdf(const std::string& xml, const std::string& source,
           l.visuals.push_back(std::move(g));
         }
         const int index = static_cast<int>(model.links.size());
+        if (uj && uj->mimic) mimics.emplace_back(index, uj->mimic);
         model.links.push_back(std::move(l));
         for (const auto& cj : ul->child_joints) {
           auto child = urdf->getLink(cj->child_link_name);
@@ -259,30 +314,38 @@ RobotModel parseUrdf(const std::string& xml, const std::string& source,
       };
   add(root, -1, nullptr);
 
+  resolveMimics(model, mimics, source);
   finalizeModel(model);
   // Joint limits come from the URDF joints, in the order finalizeModel assigned.
   for (const auto& l : model.links) {
     if (l.idx_q < 0 || l.joint_type == JointType::FreeFlyer) continue;
-    const auto uj = urdf->getJoint(l.joint_name);
-    const std::string jwhere = source + ": joint '" + l.joint_name + "'";
-    double lo = -std::numeric_limits<double>::infinity(), hi = -lo, vel = hi;
-    if (uj->limits) {
-      if (std::isnan(uj->limits->velocity))
-        throw LoadError(jwhere + ": <limit velocity>: expected a number");
-      vel = uj->limits->velocity > 0 ? uj->limits->velocity : hi;
-      if (l.joint_type != JointType::Continuous) {
-        lo = uj->limits->lower;
-        hi = uj->limits->upper;
-        if (!(std::abs(lo) <= kLimitBound && std::abs(hi) <= kLimitBound))
-          throw LoadError(jwhere + ": <limit>: expected finite lower and upper within +-1e6");
-        if (lo > hi) throw LoadError(jwhere + ": <limit> lower must not exceed upper");
-      }
-    } else if (l.joint_type != JointType::Continuous) {
-      throw LoadError(jwhere + ": expected a <limit> element");
+    const Limits j = readLimits(*urdf->getJoint(l.joint_name), l, source);
+    model.lower[l.idx_q] = j.lower;
+    model.upper[l.idx_q] = j.upper;
+    model.velocity_limit[l.idx_v] = j.velocity;
+  }
+  // A master's range and speed are cut so that each of its mimics stays within its own.
+  for (const auto& [index, mimic] : mimics) {
+    const Link& l = model.links[index];
+    const Link& master = model.links[l.mimic];
+    const Limits j = readLimits(*urdf->getJoint(l.joint_name), l, source);
+    double& lo = model.lower[master.idx_q];
+    double& hi = model.upper[master.idx_q];
+    if (l.multiplier == 0) {
+      if (l.offset < j.lower || l.offset > j.upper)
+        throw LoadError(source + ": joint '" + l.joint_name + "': <mimic offset> " +
+                        std::to_string(l.offset) + " is outside its <limit>");
+      continue;
     }
-    model.lower[l.idx_q] = lo;
-    model.upper[l.idx_q] = hi;
-    model.velocity_limit[l.idx_v] = vel;
+    double a = (j.lower - l.offset) / l.multiplier, b = (j.upper - l.offset) / l.multiplier;
+    if (a > b) std::swap(a, b);
+    lo = std::max(lo, a);
+    hi = std::min(hi, b);
+    if (lo > hi)
+      throw LoadError(source + ": joint '" + l.joint_name + "': no value of its master '" +
+                      master.joint_name + "' keeps it within its <limit>");
+    double& vel = model.velocity_limit[master.idx_v];
+    vel = std::min(vel, j.velocity / std::abs(l.multiplier));
   }
   return model;
 }

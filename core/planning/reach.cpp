@@ -18,8 +18,8 @@ std::string basePoseOutside(const scene::PlannerParameters& p, double x, double 
   if (x < p.bounds_lo.x() - tol || x > p.bounds_hi.x() + tol || y < p.bounds_lo.y() - tol ||
       y > p.bounds_hi.y() + tol)
     return what + " base (" + fmt(x) + ", " + fmt(y) + ") is outside planner.bounds [" +
-           fmt(p.bounds_lo.x()) + ", " + fmt(p.bounds_lo.y()) + ", " + fmt(p.bounds_hi.x()) +
-           ", " + fmt(p.bounds_hi.y()) + "]";
+           fmt(p.bounds_lo.x()) + ", " + fmt(p.bounds_lo.y()) + ", " + fmt(p.bounds_hi.x()) + ", " +
+           fmt(p.bounds_hi.y()) + "]";
   const double a = std::remainder(yaw, 2 * M_PI);
   if (a < p.yaw_lo - tol || a > p.yaw_hi + tol)
     return what + " base yaw " + fmt(a) + " rad is outside planner.yaw [" + fmt(p.yaw_lo) + ", " +
@@ -34,8 +34,10 @@ double chainReach(const model::RobotModel& m, int frame) {
   for (int l = m.frames[frame].link; l >= 0 && m.links[l].parent >= 0; l = m.links[l].parent) {
     const model::Link& link = m.links[l];
     r += link.placement.translation().norm();
-    if (link.joint_type == model::JointType::Prismatic)
-      r += std::max(std::abs(m.lower[link.idx_q]), std::abs(m.upper[link.idx_q]));
+    if (link.joint_type == model::JointType::Prismatic) {
+      const auto [lo, hi] = m.jointRange(l);
+      r += std::max(std::abs(lo), std::abs(hi));
+    }
   }
   return r;
 }

@@ -79,15 +79,20 @@ void addUrdfObjects(const std::string& file, const ObjectSpec& spec, int index, 
   Eigen::VectorXd q = model::neutral(env);
   for (const auto& [joint, value] : spec.joints) {
     const int li = env.jointLink(joint);
+    if (li >= 0 && env.links[li].mimic >= 0)
+      throw glissade::LoadError(s.path + ": object '" + spec.name + "': joint '" + joint +
+                                "' mimics '" + env.links[env.links[li].mimic].joint_name + "' in " +
+                                file + ": set '" + env.links[env.links[li].mimic].joint_name +
+                                "' instead (its mimics follow)");
     if (li < 0 || env.links[li].idx_q < 0)
       throw glissade::LoadError(s.path + ": object '" + spec.name + "': joint '" + joint +
                                 "' is not a movable joint of " + file);
     const int iq = env.links[li].idx_q;
     if (!(value >= env.lower[iq] && value <= env.upper[iq]))
-      throw glissade::LoadError(s.path + ": object '" + spec.name + "': joint '" + joint +
-                                "' = " + io::fmt(value, 6) + ": expected a value within its limits [" +
-                                io::fmt(env.lower[iq], 6) + ", " + io::fmt(env.upper[iq], 6) +
-                                "] in " + file);
+      throw glissade::LoadError(
+          s.path + ": object '" + spec.name + "': joint '" + joint + "' = " + io::fmt(value, 6) +
+          ": expected a value within its limits [" + io::fmt(env.lower[iq], 6) + ", " +
+          io::fmt(env.upper[iq], 6) + "] in " + file);
     q[iq] = value;
   }
   model::RobotData d(env);
@@ -269,8 +274,8 @@ Scene loadScene(const std::string& path) {
     r.onlyKeys(p, "planner",
                {"seed", "timeout", "margin", "clearance", "bounds", "yaw", "max_samples"});
     if (r.optional(p, "seed"))
-      s.planner.seed = static_cast<unsigned>(
-          whole(r, p, "seed", 4294967295.0, "a whole number in [0, 2^32)"));
+      s.planner.seed =
+          static_cast<unsigned>(whole(r, p, "seed", 4294967295.0, "a whole number in [0, 2^32)"));
     if (r.optional(p, "max_samples"))
       s.planner.max_samples =
           static_cast<long>(whole(r, p, "max_samples", 1e12, "a whole number of samples >= 0"));
@@ -311,8 +316,10 @@ Scene loadScene(const std::string& path) {
     if (r.optional(w, "preview")) wp.preview = positive(r, w, "preview", 10, seconds);
     // The preview controller samples both phases and its window at dt.
     if (!(wp.dt <= 0.25 * std::min(wp.single_support, wp.double_support) && wp.dt <= wp.preview))
-      r.fail(w, "walk.dt", "a period at most a quarter of each support phase and the preview "
-                           "window, got dt " + io::fmt(wp.dt, 6));
+      r.fail(w, "walk.dt",
+             "a period at most a quarter of each support phase and the preview "
+             "window, got dt " +
+                 io::fmt(wp.dt, 6));
   }
   return s;
 }
