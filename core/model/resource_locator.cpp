@@ -25,7 +25,8 @@ std::string ResourceLocator::resolve(const std::string& uri) const {
   const std::string file_prefix = "file://";
   if (uri.rfind(file_prefix, 0) == 0) {
     const std::string path = uri.substr(file_prefix.size());
-    if (std::error_code ec; !fs::exists(path, ec)) throw LoadError("'" + uri + "': file " + path + " does not exist");
+    if (std::error_code ec; !fs::exists(path, ec))
+      throw LoadError("'" + uri + "': file " + path + " does not exist");
     return path;
   }
   if (uri.rfind(pkg_prefix, 0) == 0) {
@@ -39,9 +40,19 @@ std::string ResourceLocator::resolve(const std::string& uri) const {
       roots.push_back((fs::path(p) / pkg).string());
       if (fs::path(p).filename() == pkg) roots.push_back(p);
     }
+    std::vector<std::string> found;  // package folders that exist but lack the file
     for (const auto& root : roots) {
       const fs::path candidate = fs::path(root) / rel;
-      if (std::error_code ec; fs::exists(candidate, ec)) return candidate.lexically_normal().string();
+      if (std::error_code ec; fs::exists(candidate, ec))
+        return candidate.lexically_normal().string();
+      if (std::error_code ec; fs::is_directory(root, ec))
+        found.push_back(candidate.lexically_normal().string());
+    }
+    if (!found.empty()) {
+      std::string files;
+      for (const auto& f : found) files += (files.empty() ? "" : ", ") + f;
+      throw LoadError("'" + uri + "': package '" + pkg + "' has no file '" + rel + "' (expected " +
+                      files + ")");
     }
     std::string searched;
     for (const auto& r : roots) searched += (searched.empty() ? "" : ", ") + r;

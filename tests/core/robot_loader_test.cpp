@@ -121,6 +121,12 @@ TEST_F(BadProfile, MissingMeshNamesTheUriAndTheRootsSearched) {
   EXPECT_THAT(e, HasSubstr("package://nowhere/meshes/foot.stl"));
   EXPECT_THAT(e, HasSubstr("pkgroot"));
   EXPECT_THAT(e, HasSubstr("link 'base'"));
+  EXPECT_THAT(e, HasSubstr("not found"));
+  // The package exists but lacks the file: the file is named, not the package.
+  std::filesystem::create_directories(dir_ + "/pkgroot/meshes");
+  const std::string f = loadError(profile("mesh.urdf", "packages: {nowhere: ./pkgroot}\n"));
+  EXPECT_THAT(f, HasSubstr("package 'nowhere' has no file 'meshes/foot.stl'"));
+  EXPECT_THAT(f, HasSubstr("pkgroot/meshes/foot.stl"));
 }
 
 TEST_F(BadProfile, YamlSyntaxErrorNamesTheLine) {
@@ -169,14 +175,15 @@ TEST_F(BadProfile, ImpossibleUrdfNumbersAreNamed) {
   };
   const std::string limit = R"(<limit lower="-1" upper="1" effort="1" velocity="1"/>)";
   const std::string inertia = R"(<inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/>)";
-  EXPECT_THAT(urdf(R"(<link name="base"><inertial><mass value="-2"/>)" + inertia +
-                       "</inertial></link>",
-                   limit),
-              HasSubstr("<mass>"));
-  EXPECT_THAT(urdf(R"(<link name="base"><inertial><mass value="2"/>)"
-                   R"(<inertia ixx="1" iyy="-1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial></link>)",
-                   limit),
-              HasSubstr("positive semi-definite"));
+  EXPECT_THAT(
+      urdf(R"(<link name="base"><inertial><mass value="-2"/>)" + inertia + "</inertial></link>",
+           limit),
+      HasSubstr("<mass>"));
+  EXPECT_THAT(
+      urdf(R"(<link name="base"><inertial><mass value="2"/>)"
+           R"(<inertia ixx="1" iyy="-1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial></link>)",
+           limit),
+      HasSubstr("positive semi-definite"));
   EXPECT_THAT(urdf(R"(<link name="base"><collision><geometry><box size="1 0 1"/></geometry>)"
                    "</collision></link>",
                    limit),
