@@ -1,10 +1,12 @@
-# render/: draw lists (plain C++), PNG files and the OpenGL 3.3 renderer; no Qt.
+# render/: draw lists (plain C++), images (stb_image reads, libpng writes) and the OpenGL 3.3
+# renderer; no Qt.
 # glissade_offscreen adds the OSMesa context for the headless commands.
 find_package(PNG REQUIRED)
-add_library(glissade_render camera.cpp draw_list.cpp gizmo.cpp gl_renderer.cpp picking.cpp
-  png_file.cpp scene_draw.cpp)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET GLOBAL stb)
+add_library(glissade_render camera.cpp draw_list.cpp gizmo.cpp gl_renderer.cpp image.cpp
+  picking.cpp png_file.cpp scene_draw.cpp)
 target_include_directories(glissade_render PUBLIC ${GLISSADE_SOURCE_DIR})
-target_link_libraries(glissade_render PUBLIC glissade_walk Eigen3::Eigen PRIVATE PNG::PNG
+target_link_libraries(glissade_render PUBLIC glissade_walk Eigen3::Eigen PRIVATE PNG::PNG PkgConfig::STB
   glissade_warnings)
 
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)

@@ -141,7 +141,7 @@ void addGeometry(DrawList& list, const model::Geometry& g, const Eigen::Isometry
       if (!g.mesh) return;
       d.mesh = g.mesh;
       d.model = toMatrix(pose, g.scale);
-      if (!g.mesh->texture.empty()) d.texture = readPngCached(g.mesh->texture);
+      d.texture = meshTexture(*g.mesh);
       break;
     case Shape::Box:
       d.mesh = unitBox();

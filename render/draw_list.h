@@ -9,7 +9,7 @@
 #include "core/planning/sliding_path.h"
 #include "core/scene/scene.h"
 #include "core/walk/walk_trajectory.h"
-#include "render/png_file.h"
+#include "render/image.h"
 
 namespace glissade::render {
 
@@ -66,8 +66,8 @@ std::shared_ptr<const model::Mesh> unitBox();
 std::shared_ptr<const model::Mesh> unitCylinder();
 std::shared_ptr<const model::Mesh> unitSphere();
 
-/// Adds a geometry at a world pose (primitives scaled from the unit meshes); loads its mesh's
-/// texture (PNG; throws std::runtime_error naming the file otherwise).
+/// Adds a geometry at a world pose (primitives scaled from the unit meshes), with its mesh's
+/// texture (meshTexture: one that cannot be read is a warning, and the material colour shows).
 void addGeometry(DrawList& list, const model::Geometry& g, const Eigen::Isometry3d& pose,
                  const Eigen::Vector4f* color = nullptr);
 /// The robot's visual geometry at the configuration forward kinematics put in data.

@@ -4,39 +4,9 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <map>
-#include <mutex>
 #include <stdexcept>
 
 namespace glissade::render {
-
-Image readPng(const std::string& path) {
-  png_image img{};
-  img.version = PNG_IMAGE_VERSION;
-  if (!png_image_begin_read_from_file(&img, path.c_str()))
-    throw std::runtime_error(path + ": cannot read as PNG (" + img.message +
-                             "); textures must be PNG files");
-  img.format = PNG_FORMAT_RGBA;
-  Image out;
-  out.width = static_cast<int>(img.width);
-  out.height = static_cast<int>(img.height);
-  out.rgba.resize(PNG_IMAGE_SIZE(img));
-  if (!png_image_finish_read(&img, nullptr, out.rgba.data(), 0, nullptr)) {
-    const std::string why = img.message;
-    png_image_free(&img);
-    throw std::runtime_error(path + ": cannot read as PNG (" + why + ")");
-  }
-  return out;
-}
-
-std::shared_ptr<const Image> readPngCached(const std::string& path) {
-  static std::mutex mutex;
-  static std::map<std::string, std::shared_ptr<const Image>> cache;
-  std::lock_guard<std::mutex> lock(mutex);
-  auto& slot = cache[path];
-  if (!slot) slot = std::make_shared<const Image>(readPng(path));
-  return slot;
-}
 
 void writePng(const std::string& path, int width, int height,
               const std::vector<std::uint8_t>& rgba) {

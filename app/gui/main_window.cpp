@@ -3,6 +3,7 @@
 #include "app/gui/main_window.h"
 
 #include <QActionGroup>
+#include <QApplication>
 #include <QCloseEvent>
 #include <QComboBox>
 #include <QDateTime>
@@ -15,6 +16,7 @@
 #include <QMenuBar>
 #include <QMimeData>
 #include <QPlainTextEdit>
+#include <QPointer>
 #include <QProgressBar>
 #include <QSettings>
 #include <QStatusBar>
@@ -24,6 +26,7 @@
 #include <iostream>
 
 #include "app/gui/scene_panel.h"
+#include "render/image.h"
 #include "render/picking.h"
 #include "render/scene_draw.h"
 #include "widgets/timeline.h"
@@ -103,11 +106,24 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   fps_timer->start(1000);
   resize(1280, 800);
   setAcceptDrops(true);
+  // render/ warns (a texture it cannot read) from whichever thread builds a draw list.
+  QPointer<MainWindow> self(this);
+  render::setWarningHandler([self](const std::string& m) {
+    const QString line = "warning: " + QString::fromStdString(m);
+    QMetaObject::invokeMethod(
+        qApp,
+        [self, line] {
+          if (self) self->log(line);
+        },
+        Qt::QueuedConnection);
+  });
   updateTitle();
   refreshView();
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() {
+  render::setWarningHandler(nullptr);
+}
 
 void MainWindow::buildDocks() {
   auto dock = [this](const QString& title, QWidget* w, Qt::DockWidgetArea area) {

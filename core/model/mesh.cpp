@@ -32,6 +32,21 @@ namespace {
 
 constexpr float kMaxCoordinate = 1e6f;  ///< m
 
+std::shared_ptr<const EmbeddedTexture> embeddedTexture(const aiTexture& t) {
+  auto out = std::make_shared<EmbeddedTexture>();
+  if (t.mHeight == 0) {  // a compressed file of mWidth bytes
+    const auto* bytes = reinterpret_cast<const std::uint8_t*>(t.pcData);
+    out->data.assign(bytes, bytes + t.mWidth);
+    return out;
+  }
+  out->width = static_cast<int>(t.mWidth);
+  out->height = static_cast<int>(t.mHeight);
+  out->data.reserve(static_cast<size_t>(t.mWidth) * t.mHeight * 4);
+  for (unsigned i = 0; i < t.mWidth * t.mHeight; ++i)
+    out->data.insert(out->data.end(), {t.pcData[i].r, t.pcData[i].g, t.pcData[i].b, t.pcData[i].a});
+  return out;
+}
+
 void appendNode(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent,
                 const std::filesystem::path& dir, Mesh& out) {
   const aiMatrix4x4 world = parent * node->mTransformation;
@@ -54,8 +69,13 @@ void appendNode(const aiScene* scene, const aiNode* node, const aiMatrix4x4& par
       aiString file;
       if (material->GetTexture(aiTextureType_DIFFUSE, 0, &file) == AI_SUCCESS &&
           mesh->HasTextureCoords(0)) {
-        const std::string t = (dir / file.C_Str()).lexically_normal().string();
-        if (out.texture.empty()) out.texture = t;
+        const aiTexture* embedded = scene->GetEmbeddedTexture(file.C_Str());
+        const std::string t = embedded ? out.path + "#" + file.C_Str()
+                                       : (dir / file.C_Str()).lexically_normal().string();
+        if (out.texture.empty()) {
+          out.texture = t;
+          if (embedded) out.embedded_texture = embeddedTexture(*embedded);
+        }
         textured = t == out.texture;
       }
     }

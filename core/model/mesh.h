@@ -1,10 +1,18 @@
 #pragma once
 #include <Eigen/Core>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
 
 namespace glissade::model {
+
+/// A texture stored inside the mesh file (glTF, FBX...): the image file's bytes (JPEG, PNG...),
+/// or raw RGBA texels, rows from the top, when width and height are set.
+struct EmbeddedTexture {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> data;
+};
 
 /// A triangle mesh in its file's frame, in metres (assimp honours the file's unit).
 struct Mesh {
@@ -13,10 +21,11 @@ struct Mesh {
   std::vector<Eigen::Vector4f>
       colors;  ///< per-vertex RGBA from the file's materials (nvertices or empty)
   std::vector<Eigen::Vector3i> triangles;  ///< vertex indices (ntriangles)
-  /// Diffuse texture: the image file (resolved; empty if none) and per-vertex coordinates
-  /// (empty if no texture; (-1, -1) on vertices of parts without it). One texture per file: the
-  /// first a material names.
+  /// Diffuse texture: the image file (resolved; empty if none; "MESH#*N" for an embedded one)
+  /// and per-vertex coordinates (empty if no texture; (-1, -1) on vertices of parts without it).
+  /// One texture per file: the first a material names.
   std::string texture;
+  std::shared_ptr<const EmbeddedTexture> embedded_texture;  ///< when the file holds the image
   std::vector<Eigen::Vector2f> uvs;
   std::string path;               ///< resolved file it came from
   Eigen::Vector3f lower() const;  ///< bounding box corner

@@ -47,6 +47,14 @@ CliRun run(const std::string& args, const std::string& env = "") {
   return {WEXITSTATUS(status), out, err};
 }
 
+// The shipped robot from the origin to (goal_x, 0) past one environment object.
+std::string sceneWithObject(const std::string& path, const std::string& object, double goal_x) {
+  return glissade::test::writeFile(
+      path, "robot: " + glissade::test::robotProfile() + "\nenvironment:\n  - " + object +
+                "\nstart: {base: [0, 0, 0]}\ngoal: {base: [" + std::to_string(goal_x) +
+                ", 0, 0]}\n");
+}
+
 TEST(Cli, CheckRobotReportsTheShippedHumanoid) {
   const CliRun r = run("check-robot --json " + glissade::test::robotProfile());
   ASSERT_EQ(r.code, 0) << r.err;
@@ -151,11 +159,8 @@ TEST(Cli, PlanThenVerifyASlidingPath) {
 
 TEST(Cli, PlanReportsAnInvalidGoalAndWritesTheReport) {
   const std::string dir = glissade::test::tempDir("cli_goal");
-  const std::string scene = glissade::test::writeFile(
-      dir + "/hit.yaml",
-      "robot: " + glissade::test::robotProfile() +
-          "\nenvironment:\n  - {name: pillar, box: [0.3, 0.3, 2], pose: {xyz: [2, 0, 1]}}\n"
-          "start: {base: [0, 0, 0]}\ngoal: {base: [2, 0, 0]}\n");
+  const std::string scene = sceneWithObject(
+      dir + "/hit.yaml", "{name: pillar, box: [0.3, 0.3, 2], pose: {xyz: [2, 0, 1]}}", 2);
   const CliRun r = run("plan " + scene + " --out " + dir + "/out");
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("invalid_goal"), std::string::npos) << r.err;
@@ -166,9 +171,8 @@ TEST(Cli, PlanReportsAnInvalidGoalAndWritesTheReport) {
 }
 
 TEST(Cli, BenchPrintsOneRowPerScene) {
-  const CliRun r =
-      run("bench " + glissade::test::sourcePath("scenes/apartment.yaml") + " --trials 2 --json" +
-          kByWork);
+  const CliRun r = run("bench " + glissade::test::sourcePath("scenes/apartment.yaml") +
+                       " --trials 2 --json" + kByWork);
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j.size(), 1u);
@@ -208,9 +212,8 @@ std::string editCells(const std::string& line,
 TEST(Cli, PlanThenVerifyAWalk) {
   const std::string dir = glissade::test::tempDir("cli_walk");
   const std::string scene = glissade::test::sourcePath("scenes/chairs.yaml");
-  const CliRun r =
-      run("plan " + scene + " --seed 2 --json --out " + dir + " --screenshot " + dir + "/s.png" +
-          kByWork);
+  const CliRun r = run("plan " + scene + " --seed 2 --json --out " + dir + " --screenshot " + dir +
+                       "/s.png" + kByWork);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(pngSize(dir + "/s.png"), std::make_pair(1280, 720));
   const auto j = nlohmann::json::parse(r.out);
@@ -343,6 +346,23 @@ TEST(Cli, RenderWritesAPngWithoutADisplay) {
   EXPECT_NE(overlay.err.find("'feet'"), std::string::npos) << overlay.err;
 }
 
+TEST(Cli, RenderWarnsOfAnUnreadableTextureAndStillDraws) {
+  const std::string dir = glissade::test::tempDir("cli_render_texture");
+  glissade::test::writeFile(dir + "/box.mtl", "newmtl m\nKd 0.2 0.7 0.2\nmap_Kd wood.jpg\n");
+  glissade::test::writeFile(dir + "/wood.jpg", "not a JPEG");
+  glissade::test::writeFile(
+      dir + "/box.obj",
+      "mtllib box.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 0 1\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
+      "usemtl m\nf 1/1 2/2 3/3\nf 1/1 2/2 4/4\nf 1/1 3/3 4/4\nf 2/2 3/3 4/4\n");
+  const std::string scene =
+      sceneWithObject(dir + "/s.yaml", "{name: crate, mesh: box.obj, pose: {xyz: [2, 0, 0]}}", 1);
+  const CliRun r = run("render " + scene + " --size 160x100 --out " + dir + "/still.png");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(pngSize(dir + "/still.png"), std::make_pair(160, 100));
+  EXPECT_NE(r.err.find("warning: " + dir + "/wood.jpg: cannot read as an image"), std::string::npos)
+      << r.err;
+}
+
 TEST(Cli, HelpOnEveryCommand) {
   for (const char* c : {"", "check-robot ", "check-scene ", "plan ", "verify ", "bench ",
                         "preview-gains ", "render "}) {
@@ -368,8 +388,9 @@ TEST(Cli, ImpossibleInputsAreRefusedNamingWhatWasExpected) {
   EXPECT_NE(out.err.find("is an existing file; expected a folder"), std::string::npos) << out.err;
 
   const std::string timeout = glissade::test::writeFile(
-      dir + "/timeout.yaml", robot + "start: {base: [0, 0, 0]}\ngoal: {base: [1, 0, 0]}\n"
-                                     "planner: {timeout: -1}\n");
+      dir + "/timeout.yaml", robot +
+                                 "start: {base: [0, 0, 0]}\ngoal: {base: [1, 0, 0]}\n"
+                                 "planner: {timeout: -1}\n");
   const CliRun t = run("plan " + timeout + " --out " + dir + "/t");
   EXPECT_EQ(t.code, 1);
   EXPECT_NE(t.err.find("timeout.yaml:4: 'timeout': expected a positive number of seconds"),
@@ -378,8 +399,10 @@ TEST(Cli, ImpossibleInputsAreRefusedNamingWhatWasExpected) {
 
   glissade::test::writeFile(dir + "/nan.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n");
   const std::string nan = glissade::test::writeFile(
-      dir + "/nan.yaml", robot + "environment:\n  - {name: shard, mesh: nan.obj, pose: {xyz: [2, 2, 0]}}\n"
-                                 "start: {base: [0, 0, 0]}\ngoal: {base: [1, 0, 0]}\n");
+      dir + "/nan.yaml",
+      robot +
+          "environment:\n  - {name: shard, mesh: nan.obj, pose: {xyz: [2, 2, 0]}}\n"
+          "start: {base: [0, 0, 0]}\ngoal: {base: [1, 0, 0]}\n");
   const CliRun n = run("check-scene " + nan);
   EXPECT_EQ(n.code, 1);
   EXPECT_NE(n.err.find("'shard'"), std::string::npos) << n.err;
@@ -425,10 +448,10 @@ TEST(Cli, InterruptedPlanLeavesThePreviousOutputs) {
           "  - {name: w, box: [0.1, 1.2, 2], pose: {xyz: [1.4, 0, 1]}}\n"
           "start: {base: [0, 0, 0]}\ngoal: {base: [2, 0, 0]}\nplanner: {timeout: 1000000}\n");
   const std::string out = dir + "/out";
-  ASSERT_EQ(run("plan " + glissade::test::sourcePath("scenes/apartment.yaml") + " --out " + out +
-                kByWork)
-                .code,
-            0);
+  ASSERT_EQ(
+      run("plan " + glissade::test::sourcePath("scenes/apartment.yaml") + " --out " + out + kByWork)
+          .code,
+      0);
   const auto before = filesIn(out);
   ASSERT_TRUE(before.count("walk.csv"));
   for (int sig : {SIGINT, SIGTERM}) {

@@ -154,6 +154,35 @@ class MainWindowTest : public QObject {
     QVERIFY(!w_->document().modified());
   }
 
+  void unreadableTextureIsLoggedAndItsMeshDrawn() {
+    QTemporaryDir dir;
+    auto write = [&](const QString& name, const QByteArray& text) {
+      QFile f(dir.filePath(name));
+      QVERIFY(f.open(QIODevice::WriteOnly));
+      f.write(text);
+    };
+    write("crate.mtl", "newmtl m\nKd 0.1 0.6 0.1\nmap_Kd crate_texture.jpg\n");
+    write("crate_texture.jpg", "not a JPEG");
+    write("crate.obj",
+          "mtllib crate.mtl\nv -0.4 -0.4 0\nv 0.4 -0.4 0\nv 0.4 0.4 0\nv -0.4 0.4 0\n"
+          "v -0.4 -0.4 0.8\nv 0.4 -0.4 0.8\nv 0.4 0.4 0.8\nv -0.4 0.4 0.8\nvt 0 0\nvt 1 1\n"
+          "usemtl m\nf 1/1 3/2 2/1\nf 1/1 4/2 3/2\nf 5/1 6/2 7/1\nf 5/1 7/1 8/2\nf 1/1 2/2 6/1\n"
+          "f 1/1 6/1 5/2\nf 2/1 3/2 7/1\nf 2/1 7/1 6/2\nf 3/1 4/2 8/1\nf 3/1 8/1 7/2\n"
+          "f 4/1 1/2 5/1\nf 4/1 5/1 8/2\n");
+    write("s.yaml", QByteArray("robot: ") + GLISSADE_SOURCE_DIR +
+                        "/resources/robots/hrp2c/hrp2c.yaml\nenvironment:\n  - {name: crate, "
+                        "mesh: crate.obj, pose: {xyz: [1.5, 0, 0]}}\nstart: {base: [0, 0, 0]}\n"
+                        "goal: {base: [0.5, 0, 0]}\n");
+    QVERIFY(w_->openScene(dir.filePath("s.yaml")));
+    QTRY_VERIFY(w_->logText().contains("warning: " + dir.filePath("crate_texture.jpg") +
+                                       ": cannot read as an image"));
+    // The crate is drawn in its material's green where the camera projects it.
+    const QImage im = w_->viewport().grabFramebuffer();
+    const QColor c = im.pixelColor(pixelOf(*w_, {1.5, -0.2, 0.4}));
+    QVERIFY2(c.green() > c.red() + 40 && c.green() > c.blue() + 40,
+             qPrintable(QString("crate pixel %1").arg(c.name())));
+  }
+
   void goalIsSetByDraggingOnTheFloor() {
     open("cluttered");
     w_->setTool(MainWindow::Tool::kGoal);

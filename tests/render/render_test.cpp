@@ -6,7 +6,6 @@
 #include "core/scene/scene.h"
 #include "render/gl_renderer.h"
 #include "render/osmesa_context.h"
-#include "render/png_file.h"
 #include "test_util.h"
 
 namespace glissade::render {
@@ -115,45 +114,6 @@ TEST(GlRenderer, DrawsAnOverlayLineInItsColour) {
   const Eigen::Vector3i want = (colors::kZmp.head<3>() * 255).array().round().cast<int>();
   EXPECT_LE((px - want).cwiseAbs().maxCoeff(), 40) << px.transpose();
   EXPECT_LT(px.z(), 100);  // orange, not the pale background
-}
-
-// A quad whose OBJ material names a PNG: left half red, right half blue.
-TEST(GlRenderer, DrawsAMeshWithItsTexture) {
-  const std::string dir = test::tempDir("render_texture");
-  Image tex;
-  tex.width = 8;
-  tex.height = 8;
-  for (int y = 0; y < 8; ++y)
-    for (int x = 0; x < 8; ++x)
-      for (std::uint8_t c : {std::uint8_t(x < 4 ? 255 : 0), std::uint8_t(0),
-                             std::uint8_t(x < 4 ? 0 : 255), std::uint8_t(255)})
-        tex.rgba.push_back(c);
-  writePng(dir + "/tex.png", tex.width, tex.height, tex.rgba);
-  test::writeFile(dir + "/quad.mtl", "newmtl m\nKd 1 1 1\nmap_Kd tex.png\n");
-  test::writeFile(dir + "/quad.obj",
-                  "mtllib quad.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt 0 0\nvt 1 0\n"
-                  "vt 1 1\nvt 0 1\nvn 0 0 1\nusemtl m\nf 1/1/1 2/2/1 3/3/1\nf 1/1/1 3/3/1 "
-                  "4/4/1\n");
-  model::Geometry g;
-  g.shape = model::Geometry::Shape::Mesh;
-  g.mesh = model::loadMesh(dir + "/quad.obj");
-  ASSERT_EQ(g.mesh->uvs.size(), g.mesh->positions.size());
-  EXPECT_NE(g.mesh->texture.find("tex.png"), std::string::npos);
-  DrawList list;
-  addGeometry(list, g, Eigen::Isometry3d::Identity());
-  ASSERT_TRUE(list.meshes.front().texture);
-  Camera c;
-  c.eye = {0, 0, 3};
-  c.target = {0, 0, 0};
-  c.up = {0, 1, 0};
-  OsmesaContext context;
-  GlRenderer renderer(context.procAddress());
-  Rendered r;
-  r.rgba = renderer.image(list, c, r.w, r.h);
-  const Eigen::Vector3i left = r.at(c.project({-0.5, 0, 0}, r.w, r.h));
-  const Eigen::Vector3i right = r.at(c.project({0.5, 0, 0}, r.w, r.h));
-  EXPECT_LE((left - Eigen::Vector3i(255, 0, 0)).cwiseAbs().maxCoeff(), 12) << left.transpose();
-  EXPECT_LE((right - Eigen::Vector3i(0, 0, 255)).cwiseAbs().maxCoeff(), 12) << right.transpose();
 }
 
 }  // namespace

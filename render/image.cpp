@@ -1,0 +1,101 @@
+#include "render/image.h"
+
+#include <stb_image.h>
+
+#include <filesystem>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <mutex>
+#include <stdexcept>
+
+namespace glissade::render {
+
+namespace {
+
+std::mutex& warningMutex() {
+  static std::mutex m;
+  return m;
+}
+
+std::function<void(const std::string&)>& warningHandler() {
+  static std::function<void(const std::string&)> h;
+  return h;
+}
+
+Image fromStb(stbi_uc* pixels, int w, int h, const std::string& name) {
+  if (!pixels)
+    throw std::runtime_error(name + ": cannot read as an image (" + stbi_failure_reason() +
+                             "); expected JPEG, PNG, BMP, TGA, GIF, PSD or PNM");
+  Image out;
+  out.width = w;
+  out.height = h;
+  out.rgba.assign(pixels, pixels + static_cast<size_t>(w) * h * 4);
+  stbi_image_free(pixels);
+  return out;
+}
+
+// An embedded texture: the image file's bytes, or raw texels when its width and height are set.
+Image embeddedImage(const model::Mesh& mesh) {
+  const model::EmbeddedTexture& e = *mesh.embedded_texture;
+  if (e.width > 0 && e.height > 0) {
+    if (e.data.size() != static_cast<size_t>(e.width) * e.height * 4)
+      throw std::runtime_error(mesh.texture + ": embedded texels do not match " +
+                               std::to_string(e.width) + "x" + std::to_string(e.height));
+    return {e.width, e.height, e.data};
+  }
+  return decodeImage(e.data.data(), e.data.size(), mesh.texture);
+}
+
+}  // namespace
+
+Image readImage(const std::string& path) {
+  if (std::error_code ec; !std::filesystem::is_regular_file(path, ec))
+    throw std::runtime_error(path + ": texture file not found");
+  int w = 0, h = 0, n = 0;
+  stbi_uc* pixels = stbi_load(path.c_str(), &w, &h, &n, 4);
+  return fromStb(pixels, w, h, path);
+}
+
+Image decodeImage(const std::uint8_t* data, std::size_t size, const std::string& name) {
+  if (size > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+    throw std::runtime_error(name + ": image larger than 2 GB");
+  int w = 0, h = 0, n = 0;
+  stbi_uc* pixels = stbi_load_from_memory(data, static_cast<int>(size), &w, &h, &n, 4);
+  return fromStb(pixels, w, h, name);
+}
+
+std::shared_ptr<const Image> meshTexture(const model::Mesh& mesh) {
+  if (mesh.texture.empty()) return nullptr;
+  static std::mutex mutex;
+  // A failed texture is cached as nullptr: one warning per file, not one per frame.
+  static std::map<std::string, std::shared_ptr<const Image>> cache;
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (auto it = cache.find(mesh.texture); it != cache.end()) return it->second;
+  }
+  std::shared_ptr<const Image> image;
+  try {
+    image = std::make_shared<const Image>(mesh.embedded_texture ? embeddedImage(mesh)
+                                                                : readImage(mesh.texture));
+  } catch (const std::exception& e) {
+    warn(std::string(e.what()) + "; " + mesh.path + " is drawn in its material colour");
+  }
+  std::lock_guard<std::mutex> lock(mutex);
+  return cache.emplace(mesh.texture, image).first->second;
+}
+
+void setWarningHandler(std::function<void(const std::string&)> handler) {
+  std::lock_guard<std::mutex> lock(warningMutex());
+  warningHandler() = std::move(handler);
+}
+
+void warn(const std::string& message) {
+  std::lock_guard<std::mutex> lock(warningMutex());
+  if (warningHandler())
+    warningHandler()(message);
+  else
+    std::cerr << "warning: " << message << "\n";
+}
+
+}  // namespace glissade::render
