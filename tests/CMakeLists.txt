@@ -19,7 +19,8 @@ if(GLISSADE_BUILD_TESTS)
     core/kinematics_test.cpp core/configuration_test.cpp core/robot_loader_test.cpp
     core/mesh_test.cpp core/mimic_test.cpp)
   glissade_test(collision_tests core/collision_test.cpp core/convex_test.cpp core/segment_check_test.cpp)
-  glissade_test(constraint_tests core/constraint_test.cpp core/projector_test.cpp)
+  glissade_test(constraint_tests core/constraint_test.cpp core/projector_test.cpp
+    core/stance_test.cpp)
   target_link_libraries(constraint_tests PRIVATE glissade_constraints)
   glissade_test(planning_tests core/planning_test.cpp)
   target_link_libraries(planning_tests PRIVATE glissade_planning)

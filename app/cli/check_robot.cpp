@@ -5,8 +5,9 @@
 #include "app/cli/cli_util.h"
 #include "app/cli/commands.h"
 #include "core/collision/queries.h"
+#include "core/constraints/stance.h"
+#include "core/io/format.h"
 #include "core/model/kinematics.h"
-#include "core/model/robot_loader.h"
 
 namespace glissade::cli {
 
@@ -31,7 +32,8 @@ double lowestPoint(const model::RobotModel& robot, const model::RobotData& data,
 
 int run(const std::string& profile, bool json) {
   const double t0 = now();
-  const model::RobotModelPtr robot = model::loadRobot(profile);
+  constraints::StanceReport stance;
+  const model::RobotModelPtr robot = constraints::loadRobotOnStance(profile, &stance);
   const double load_seconds = now() - t0;
   model::RobotData data(*robot);
   model::forwardKinematics(*robot, data, robot->half_sitting);
@@ -64,6 +66,19 @@ int run(const std::string& profile, bool json) {
   for (const auto& c : contacts) j["self_collisions"].push_back({c.first, c.second});
   j["collision_pairs_checked"] = cmodel.selfPairs().size();
   j["load_seconds"] = load_seconds;
+  j["stance"] = {{"before",
+                  {{"sole_height", {stance.sole_height[0], stance.sole_height[1]}},
+                   {"sole_tilt", {stance.sole_tilt[0], stance.sole_tilt[1]}},
+                   {"com_offset", stance.com_offset},
+                   {"waist_tilt", stance.waist_tilt}}},
+                 {"projected", stance.projected},
+                 {"failed", stance.failed},
+                 {"sole_moved", stance.sole_moved},
+                 {"com_moved", stance.com_moved},
+                 {"point_moved", stance.point_moved},
+                 {"joint_change", stance.joint_change},
+                 {"joint", stance.joint}};
+  if (stance.failed) j["stance"]["failure"] = stance.failure;
   if (json) {
     printJson(j);
     return 0;
@@ -75,6 +90,23 @@ int run(const std::string& profile, bool json) {
             << " m, lowest foot points z = " << j["feet"]["left"]["lowest_z"] << " (left), "
             << j["feet"]["right"]["lowest_z"] << " (right)\n"
             << "self-collision pairs checked: " << cmodel.selfPairs().size() << "\n";
+  const auto mm = [](double m) { return io::fmt(m * 1000, 3) + " mm"; };
+  std::cout << "published half-sitting: soles at z = " << mm(stance.sole_height[0]) << ", "
+            << mm(stance.sole_height[1]) << ", tilted " << io::fmt(stance.sole_tilt[0], 3) << ", "
+            << io::fmt(stance.sole_tilt[1], 3) << " rad; CoM " << mm(stance.com_offset)
+            << " from the support centre; waist tilted " << io::fmt(stance.waist_tilt, 3)
+            << " rad\n";
+  if (stance.failed)
+    std::cout << "warning: no stable stance found near it (" << stance.failure
+              << "): plans from half-sitting will be refused\n";
+  else if (stance.projected)
+    std::cout << "projected onto the stance (soles flat on z = 0, CoM over their centre, waist "
+                 "vertical): soles moved "
+              << mm(stance.sole_moved) << ", CoM " << mm(stance.com_moved) << ", points at most "
+              << mm(stance.point_moved) << ", largest joint change "
+              << io::fmt(stance.joint_change, 3) << " rad (" << stance.joint << ")\n";
+  else
+    std::cout << "on the stance already: nothing projected\n";
   if (contacts.empty()) {
     std::cout << "no self-collision in half-sitting\n";
   } else {

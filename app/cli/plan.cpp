@@ -55,8 +55,7 @@ int run(const PlanArgs& a) {
   }
   const bool walk_ok = w && w->ok;
   if (stop.cancelled()) {  // interrupted: what an earlier run wrote stays as it was
-    std::cerr << "glissade-cli: " << a.scene << ": interrupted; " << a.out
-              << " left as it was\n";
+    std::cerr << "glissade-cli: " << a.scene << ": interrupted; " << a.out << " left as it was\n";
     return interruptedExitCode();
   }
   std::filesystem::create_directories(a.out);
@@ -82,6 +81,9 @@ int run(const PlanArgs& a) {
   if (a.json) {
     printJson(report);
   } else {
+    if (r.start_moved > 0)
+      std::cout << "start projected onto the stability manifold: the robot moved "
+                << r.start_moved * 1000 << " mm at most\n";
     std::cout << "stage 1 " << planning::statusName(r.status) << ": " << r.message << " in "
               << r.seconds << " s\n";
     if (sliding_ok)

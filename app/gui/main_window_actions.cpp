@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "app/gui/main_window.h"
+#include "core/constraints/stance.h"
 #include "core/io/atomic_file.h"
 #include "core/model/robot_loader.h"
 #include "core/walk/walk_csv.h"
@@ -72,7 +73,7 @@ bool MainWindow::openRobotProfile(const QString& path) {
   }
   SceneState s = doc_.state();
   try {
-    s.robot = model::loadRobot(path.toStdString());
+    s.robot = constraints::loadRobotOnStance(path.toStdString());
   } catch (const std::exception& e) {
     reportError(QString::fromStdString(e.what()));
     return false;

@@ -1,2 +1,2 @@
-add_library(glissade_constraints constraint.cpp projector.cpp stability.cpp)
+add_library(glissade_constraints constraint.cpp projector.cpp stability.cpp stance.cpp)
 target_link_libraries(glissade_constraints PUBLIC glissade_model PRIVATE glissade_warnings)

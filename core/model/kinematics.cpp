@@ -132,4 +132,25 @@ void comJacobian(const RobotModel& model, const RobotData& data, Eigen::Matrix3X
   }
 }
 
+double largestPointMove(const RobotModel& model, const Eigen::VectorXd& q0,
+                        const Eigen::VectorXd& q1) {
+  RobotData d0(model), d1(model);
+  forwardKinematics(model, d0, q0);
+  forwardKinematics(model, d1, q1);
+  double most = 0;
+  for (size_t l = 0; l < model.links.size(); ++l) {
+    const Eigen::Isometry3d delta = d1.oMl[l] * d0.oMl[l].inverse();  // world motion of link l
+    auto moved = [&](const Eigen::Vector3d& p) { return (delta * p - p).norm(); };
+    most = std::max(most, moved(d0.oMl[l].translation()));
+    for (const auto* shapes : {&model.links[l].collisions, &model.links[l].visuals})
+      for (const Geometry& g : *shapes) {
+        const Eigen::AlignedBox3d box = g.localBox();
+        for (int c = 0; c < 8; ++c)
+          most = std::max(most, moved(d0.oMl[l] * g.origin *
+                                      box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c))));
+      }
+  }
+  return most;
+}
+
 }  // namespace glissade::model

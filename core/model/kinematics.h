@@ -29,4 +29,10 @@ const Eigen::Vector3d& centerOfMass(const RobotModel& model, RobotData& data);
 /// 3 x nv CoM Jacobian, after centerOfMass.
 void comJacobian(const RobotModel& model, const RobotData& data, Eigen::Matrix3Xd& J);
 
+/// Largest distance any point of the robot moves between q0 and q1: over the corners of every
+/// collision and visual shape's box and every link origin (metres, a physical bound where a
+/// configuration-space distance adds metres and radians).
+double largestPointMove(const RobotModel& model, const Eigen::VectorXd& q0,
+                        const Eigen::VectorXd& q1);
+
 }  // namespace glissade::model

@@ -12,6 +12,7 @@ nlohmann::json slidingReport(const SlidingResult& r, unsigned seed) {
   j["path_length"] = r.path.length();
   j["path_configurations"] = r.path.size();
   j["max_residual"] = r.max_residual;
+  j["start_moved"] = r.start_moved;
   // JSON has no infinity: null when there is no path to measure.
   j["min_clearance"] = solved ? nlohmann::json(r.min_clearance.distance) : nlohmann::json();
   j["min_clearance_pair"] =

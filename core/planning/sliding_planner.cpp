@@ -1,5 +1,7 @@
 #include "core/planning/sliding_planner.h"
 
+#include "core/model/kinematics.h"
+
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/SpaceInformation.h>
@@ -14,6 +16,7 @@
 #include "core/constraints/stability.h"
 #include "core/io/format.h"
 #include "core/model/configuration.h"
+#include "core/model/kinematics.h"
 #include "core/planning/goals.h"
 #include "core/planning/ompl_space.h"
 #include "core/planning/reach.h"
@@ -59,8 +62,9 @@ double since(std::chrono::steady_clock::time_point t0) {
 }
 
 // The start must lie on the manifold it defines: soles flat, CoM over the support centre,
-// waist vertical. A start within 5 cm of it is projected; farther is an error.
-bool checkStart(Manifold& mf, Eigen::VectorXd& q, std::string& why) {
+// waist vertical. A start that projecting moves by at most kStartMove (no point of the robot
+// farther) is projected; farther is an error that says how far and which constraint.
+bool checkStart(Manifold& mf, Eigen::VectorXd& q, double& moved, std::string& why) {
   const model::RobotModel& m = mf.robot();
   if (const int j = model::jointOutsideLimits(m, q, 1e-6); j >= 0) {
     why = "start: joint " + m.q_names[j] + " = " + fmt(q[j]) + " outside its limits [" +
@@ -69,10 +73,19 @@ bool checkStart(Manifold& mf, Eigen::VectorXd& q, std::string& why) {
   }
   std::string worst;
   const double r = mf.projector().residual(q, &worst);
+  moved = 0;
   if (r > mf.options().tolerance) {
     Eigen::VectorXd p = q;
-    if (!mf.project(p) || model::distance(m, p, q) > 0.05) {
-      why = "start is not statically stable: " + worst + " residual " + fmt(r);
+    if (!mf.project(p)) {
+      why =
+          "start is not statically stable and no stable configuration was found near it: " + worst +
+          " residual " + fmt(r);
+      return false;
+    }
+    moved = model::largestPointMove(m, q, p);
+    if (moved > kStartMove) {
+      why = "start is not statically stable: making it so moves the robot " + fmt(moved) +
+            " m (more than " + fmt(kStartMove) + " m); " + worst + " residual " + fmt(r);
       return false;
     }
     q = p;
@@ -127,7 +140,7 @@ SlidingResult planSliding(const scene::Scene& sc, const collision::CollisionMode
   std::string why;
   if (why = startOutsideRegion(sc, res.start); !why.empty())
     return finish(Status::kInvalidStart, why);
-  if (!checkStart(mf, res.start, why)) return finish(Status::kInvalidStart, why);
+  if (!checkStart(mf, res.start, res.start_moved, why)) return finish(Status::kInvalidStart, why);
   if (why = goalOutsideRegion(sc); !why.empty()) return finish(Status::kInvalidGoal, why);
 
   std::mt19937_64 rng(sc.planner.seed);

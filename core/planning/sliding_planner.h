@@ -33,6 +33,10 @@ struct SlidingStats {
   double rrt_seconds = 0, shortcut_seconds = 0;
 };
 
+/// A start off the stability manifold is projected when that moves no point of the robot more
+/// than this (m): rounding in a hand-typed or published posture, not a different stance.
+constexpr double kStartMove = 0.05;
+
 struct SlidingResult {
   Status status = Status::kFailed;
   std::string message;
@@ -42,6 +46,7 @@ struct SlidingResult {
   double max_residual = 0;
   collision::Contact min_clearance;  ///< smallest distance over the path's configurations
   Eigen::VectorXd start;             ///< the start as planned (projected when it was close)
+  double start_moved = 0;            ///< how far projecting the start moved the robot (m)
   std::vector<Eigen::VectorXd> goals;
 };
 

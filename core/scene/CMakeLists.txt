@@ -1,2 +1,2 @@
 add_library(glissade_scene scene.cpp scene_writer.cpp)
-target_link_libraries(glissade_scene PUBLIC glissade_model glissade_collision PRIVATE glissade_io glissade_warnings)
+target_link_libraries(glissade_scene PUBLIC glissade_model glissade_collision glissade_constraints PRIVATE glissade_io glissade_warnings)

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "core/constraints/stance.h"
 #include "core/io/format.h"
 #include "core/model/configuration.h"
 #include "core/model/kinematics.h"
@@ -187,7 +188,7 @@ Scene loadScene(const std::string& path) {
   s.name = r.optional(y, "name") ? r.string(y, "name") : fs::path(path).stem().string();
   s.robot_profile = r.string(y, "robot");
   try {
-    s.robot = model::loadRobot(sceneRelative(s, s.robot_profile));
+    s.robot = constraints::loadRobotOnStance(sceneRelative(s, s.robot_profile));
   } catch (const LoadError& e) {
     throw glissade::LoadError(path + ": robot '" + s.robot_profile + "': " + e.what());
   }

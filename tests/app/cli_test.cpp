@@ -49,10 +49,10 @@ CliRun run(const std::string& args, const std::string& env = "") {
 
 // The shipped robot from the origin to (goal_x, 0) past one environment object.
 std::string sceneWithObject(const std::string& path, const std::string& object, double goal_x) {
-  return glissade::test::writeFile(
-      path, "robot: " + glissade::test::robotProfile() + "\nenvironment:\n  - " + object +
-                "\nstart: {base: [0, 0, 0]}\ngoal: {base: [" + std::to_string(goal_x) +
-                ", 0, 0]}\n");
+  return glissade::test::writeFile(path, "robot: " + glissade::test::robotProfile() +
+                                             "\nenvironment:\n  - " + object +
+                                             "\nstart: {base: [0, 0, 0]}\ngoal: {base: [" +
+                                             std::to_string(goal_x) + ", 0, 0]}\n");
 }
 
 TEST(Cli, CheckRobotReportsTheShippedHumanoid) {
@@ -67,6 +67,14 @@ TEST(Cli, CheckRobotReportsTheShippedHumanoid) {
   EXPECT_NEAR(j["feet"]["right"]["lowest_z"].get<double>(), 0, 1e-3);
   EXPECT_TRUE(j["self_collisions"].empty());
   EXPECT_GT(j["load_seconds"].get<double>(), 0);
+  // Its generated half-sitting has the CoM 9.5 mm off the support centre: projected, reported.
+  EXPECT_NEAR(j["stance"]["before"]["com_offset"].get<double>(), 0.0095, 1e-3);
+  EXPECT_TRUE(j["stance"]["projected"].get<bool>());
+  EXPECT_NEAR(j["stance"]["com_moved"].get<double>(), 0.0095, 1e-3);
+  EXPECT_LT(j["stance"]["point_moved"].get<double>(), 0.05);
+  EXPECT_LT(j["stance"]["sole_moved"].get<double>(), 1e-4);
+  const CliRun text = run("check-robot " + glissade::test::robotProfile());
+  EXPECT_NE(text.out.find("projected onto the stance"), std::string::npos) << text.out;
 }
 
 TEST(Cli, CheckSceneReportsValidStartsOnEveryScene) {

@@ -137,6 +137,27 @@ TEST(SlidingPlanner, UnstableStartNamesTheConstraint) {
   const SlidingResult r = p.plan();
   EXPECT_EQ(r.status, Status::kInvalidStart);
   EXPECT_NE(r.message.find("sole on floor"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("no stable configuration was found near it"), std::string::npos)
+      << r.message;
+  // Leaning 0.08 rad has a stable configuration near it, but the head travels 10 cm to get
+  // there: another stance, refused saying how far.
+  const Eigen::VectorXd upright = p.scene.robot->halfSittingAt(-1.2, 0, 0);
+  Eigen::VectorXd lean = upright;
+  lean.segment<4>(3) =
+      Eigen::Quaterniond(Eigen::AngleAxisd(0.08, Eigen::Vector3d::UnitY())).coeffs();
+  p.scene.start_configuration = lean;
+  const SlidingResult far = p.plan();
+  EXPECT_EQ(far.status, Status::kInvalidStart);
+  EXPECT_NE(far.message.find("m (more than 0.05 m)"), std::string::npos) << far.message;
+  EXPECT_NE(far.message.find("moves the robot"), std::string::npos) << far.message;
+  // 1 cm up is rounding, not another stance: projected, and the move reported.
+  p.scene.start_configuration = upright;
+  p.scene.start_configuration[2] += 0.01;
+  p.scene.planner.max_samples = 1;  // only the start matters here
+  const SlidingResult near = p.plan();
+  EXPECT_NE(near.status, Status::kInvalidStart) << near.message;
+  EXPECT_GT(near.start_moved, 0.009);
+  EXPECT_LT(near.start_moved, 0.05);
 }
 
 TEST(SlidingPlanner, UnreachableHandTargetReportsTheBestResidual) {
