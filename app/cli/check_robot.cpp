@@ -79,6 +79,15 @@ int run(const std::string& profile, bool json) {
                  {"joint_change", stance.joint_change},
                  {"joint", stance.joint}};
   if (stance.failed) j["stance"]["failure"] = stance.failure;
+  const model::Gait& g = robot->gait;
+  j["leg_length"] = model::legLength(*robot);
+  j["gait"] = {{"single_support", g.single_support},
+               {"double_support", g.double_support},
+               {"step_height", g.step_height},
+               {"step_x", {g.step_x[0], g.step_x[1]}},
+               {"step_y", {g.step_y[0], g.step_y[1]}},
+               {"step_yaw", {g.step_yaw[0], g.step_yaw[1]}},
+               {"zmp_edge", g.zmp_edge}};
   if (json) {
     printJson(j);
     return 0;
@@ -114,6 +123,13 @@ int run(const std::string& profile, bool json) {
                  "disable_collisions):\n";
     for (const auto& c : contacts) std::cout << "  [" << c.first << ", " << c.second << "]\n";
   }
+  std::cout << "gait (profile walk: keys over values from the leg length "
+            << io::fmt(model::legLength(*robot)) << " m): steps x [" << io::fmt(g.step_x[0]) << ", "
+            << io::fmt(g.step_x[1]) << "] m, y [" << io::fmt(g.step_y[0]) << ", "
+            << io::fmt(g.step_y[1]) << "] m, yaw [" << io::fmt(g.step_yaw[0]) << ", "
+            << io::fmt(g.step_yaw[1]) << "] rad, height " << io::fmt(g.step_height) << " m, "
+            << io::fmt(g.single_support) << " + " << io::fmt(g.double_support) << " s, ZMP "
+            << io::fmt(g.zmp_edge) << " m from the inner sole edge\n";
   std::cout << "loaded in " << load_seconds << " s\n";
   return 0;
 }

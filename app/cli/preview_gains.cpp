@@ -10,6 +10,7 @@ namespace glissade::cli {
 Command addPreviewGains(CLI::App& app) {
   auto* sub = app.add_subcommand("preview-gains", "Gains of Kajita's ZMP preview controller");
   auto p = std::make_shared<walk::PreviewParameters>();
+  p->zc = 0.814;  // jrl-walkgen's HRP-2 figure (../shared/FACTS.md), the paper's robot
   auto json = std::make_shared<bool>(false);
   sub->add_option("--zc", p->zc, "CoM height (m, default 0.814)")->check(CLI::PositiveNumber);
   sub->add_option("--dt", p->dt, "Control period (s, default 0.005)")->check(CLI::PositiveNumber);

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "core/model/configuration.h"
+#include "core/model/gait.h"
 #include "core/model/kinematics.h"
 #include "core/model/srdf.h"
 #include "core/model/urdf_loader.h"
@@ -73,7 +74,7 @@ RobotModelPtr loadRobot(const std::string& profile_path) {
   const YAML::Node& y = r.root();
   r.onlyKeys(y, "",
              {"name", "urdf", "srdf", "packages", "feet", "hands", "half_sitting", "locked_joints",
-              "disable_collisions"});
+              "disable_collisions", "walk"});
   const fs::path dir = fs::path(profile_path).parent_path();
   auto rel = [&](const std::string& p) {
     return fs::path(p).is_absolute() ? p : (dir / p).lexically_normal().string();
@@ -186,6 +187,15 @@ RobotModelPtr loadRobot(const std::string& profile_path) {
       throw LoadError(profile_path + ": half-sitting value of joint '" + m->q_names[i] +
                       "' is outside its limits");
   placeOnFloor(*m);
+  m->gait = derivedGait(*m);
+  if (auto w = r.optional(y, "walk")) {
+    r.onlyKeys(w, "walk",
+               {"single_support", "double_support", "step_height", "step_x", "step_y", "step_yaw",
+                "zmp_edge"});
+    readGait(r, w, m->gait);
+  }
+  if (m->gait.zmp_edge >= 0.5 * m->feet[kLeft].sole_size.y())
+    r.fail(y["walk"], "walk.zmp_edge", "less than half the sole width");
   return m;
 }
 

@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/model/gait.h"
 #include "core/model/mesh.h"
 
 namespace glissade::model {
@@ -102,6 +103,7 @@ struct RobotModel {
   Eigen::VectorXd half_sitting;    ///< (nq), base placed so that both soles rest on z = 0
   std::vector<int> locked_joints;  ///< links whose joint is held at its half-sitting value
   std::set<std::pair<int, int>> disabled_collisions;  ///< link pairs (a < b) never checked
+  Gait gait;  ///< the profile's walk: keys over derivedGait's
 
   int linkIndex(const std::string& link_name) const;    ///< -1 if absent
   int jointLink(const std::string& joint_name) const;   ///< link of the joint, -1 if absent

@@ -109,6 +109,12 @@ void addUrdfObjects(const std::string& file, const ObjectSpec& spec, int index, 
 
 }  // namespace
 
+WalkParameters walkParameters(const model::RobotModel& robot) {
+  WalkParameters wp;
+  static_cast<model::Gait&>(wp) = robot.gait;
+  return wp;
+}
+
 Eigen::VectorXd configurationFromColumns(const model::RobotModel& robot,
                                          const std::map<std::string, double>& columns,
                                          const std::string& where) {
@@ -303,16 +309,16 @@ Scene loadScene(const std::string& path) {
       s.planner.yaw_hi = v[1];
     }
   }
+  s.walk = walkParameters(*s.robot);
   if (auto w = r.optional(y, "walk")) {
-    r.onlyKeys(w, "walk", {"single_support", "double_support", "step_height", "dt", "preview"});
+    r.onlyKeys(w, "walk",
+               {"single_support", "double_support", "step_height", "step_x", "step_y", "step_yaw",
+                "zmp_edge", "dt", "preview"});
     const std::string seconds = "a positive number of seconds, at most 10";
     WalkParameters& wp = s.walk;
-    if (r.optional(w, "single_support"))
-      wp.single_support = positive(r, w, "single_support", 10, seconds);
-    if (r.optional(w, "double_support"))
-      wp.double_support = positive(r, w, "double_support", 10, seconds);
-    if (r.optional(w, "step_height"))
-      wp.step_height = positive(r, w, "step_height", 0.5, "a height in metres in (0, 0.5]");
+    model::readGait(r, w, wp);
+    if (wp.zmp_edge >= 0.5 * s.robot->feet[model::kLeft].sole_size.y())
+      r.fail(w, "walk.zmp_edge", "less than half the sole width");
     if (r.optional(w, "dt")) wp.dt = positive(r, w, "dt", 0.1, "a period in seconds in (0, 0.1]");
     if (r.optional(w, "preview")) wp.preview = positive(r, w, "preview", 10, seconds);
     // The preview controller samples both phases and its window at dt.

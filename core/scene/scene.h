@@ -58,13 +58,15 @@ struct PlannerParameters {
   long max_samples = 0;
 };
 
-struct WalkParameters {
-  double single_support = 0.75;  ///< s
-  double double_support = 0.1;   ///< s
-  double step_height = 0.05;     ///< m
-  double dt = 0.005;             ///< preview control period (s)
-  double preview = 1.6;          ///< preview window (s)
+/// The walk of a scene: the robot's gait (its profile's, or derived from its dimensions) with
+/// the scene's `walk:` keys over it, and the preview controller's period and window.
+struct WalkParameters : model::Gait {
+  double dt = 0.005;     ///< preview control period (s)
+  double preview = 1.6;  ///< preview window (s)
 };
+
+/// The robot's gait with the default period and window.
+WalkParameters walkParameters(const model::RobotModel& robot);
 
 /// A planning problem: robot, environment, start, goal and parameters.
 struct Scene {

@@ -152,6 +152,9 @@ std::string sceneYaml(const Scene& s, const std::string& target) {
   const WalkParameters& w = s.walk;
   y << "walk: { single_support: " << num(w.single_support)
     << ", double_support: " << num(w.double_support) << ", step_height: " << num(w.step_height)
+    << ", step_x: " << list({w.step_x[0], w.step_x[1]})
+    << ", step_y: " << list({w.step_y[0], w.step_y[1]})
+    << ", step_yaw: " << list({w.step_yaw[0], w.step_yaw[1]}) << ", zmp_edge: " << num(w.zmp_edge)
     << ", dt: " << num(w.dt) << ", preview: " << num(w.preview) << " }\n";
   return y.str();
 }

@@ -85,6 +85,18 @@ double StrideProfile::nextDrop(double param) const {
   return std::numeric_limits<double>::infinity();
 }
 
+FootstepLimits footstepLimits(const model::RobotModel& m, const model::Gait& g) {
+  FootstepLimits l;
+  l.x_min = g.step_x[0];
+  l.x_max = g.step_x[1];
+  l.y_min = g.step_y[0];
+  l.y_max = g.step_y[1];
+  l.yaw_min = g.step_yaw[0];
+  l.yaw_max = g.step_yaw[1];
+  l.sole = m.feet[model::kLeft].sole_size.cwiseMax(m.feet[model::kRight].sole_size);
+  return l;
+}
+
 FootstepLimits scaledLimits(const FootstepLimits& nominal, double scale) {
   FootstepLimits l = nominal;
   if (scale < 1) {

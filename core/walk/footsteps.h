@@ -21,13 +21,14 @@ struct Footprint {
   static Footprint fromSole(const Eigen::Isometry3d& sole, model::Side side, double s = 0);
 };
 
-/// Where the next right foot may land relative to the left one (HRP-2's sliding-path animator,
-/// ../shared/FACTS.md); mirrored for the left foot.
+/// Where the next right foot may land relative to the left one (the sliding-path animator of
+/// Dalibard et al. 2011, ../shared/FACTS.md); mirrored for the left foot. footstepLimits() fills
+/// it from the robot's gait and soles.
 struct FootstepLimits {
-  double x_min = -0.2, x_max = 0.2;
-  double y_min = -0.25, y_max = -0.13;
-  double yaw_min = -M_PI / 4, yaw_max = 0.1;
-  Eigen::Vector2d sole = Eigen::Vector2d(0.24, 0.14);  ///< sole rectangle (length, width)
+  double x_min = 0, x_max = 0;
+  double y_min = 0, y_max = 0;
+  double yaw_min = 0, yaw_max = 0;
+  Eigen::Vector2d sole = Eigen::Vector2d::Zero();  ///< sole rectangle (length, width)
   double clearance = 0.02;  ///< the two sole rectangles stay this far apart (m)
   /// How far the moving foot may go from where it stood (m, rad): Algorithm 1 shortens steps
   /// with these where a walk collides.
@@ -64,7 +65,10 @@ std::array<Footprint, 2> footprintsAt(const model::RobotModel& m, const planning
 /// With a stride profile, each step takes the scale where its moving foot stands, and lands
 /// no farther than where a shorter scale begins.
 std::vector<Footprint> placeFootsteps(const model::RobotModel& m, const planning::SlidingPath& path,
-                                      double s_begin, double s_end, FootstepLimits limits = {},
+                                      double s_begin, double s_end, FootstepLimits limits,
                                       const StrideProfile& profile = {});
+
+/// The limits of a gait's steps for the robot's soles (the larger of the two).
+FootstepLimits footstepLimits(const model::RobotModel& m, const model::Gait& gait);
 
 }  // namespace glissade::walk

@@ -5,7 +5,7 @@
 namespace glissade::walk {
 
 struct PreviewParameters {
-  double zc = 0.814;     ///< CoM height of the cart-table model (m)
+  double zc = 0;         ///< CoM height of the cart-table model (m): the robot's, to be set
   double dt = 0.005;     ///< control period (s)
   double preview = 1.6;  ///< preview window (s)
   double q = 1.0;        ///< weight of the ZMP tracking error

@@ -35,11 +35,12 @@ Support standingOn(model::Side side) {
 }
 
 // The paper's rule for short steps: time and height scale by sqrt(max(|dx|/maxX, |dyaw|/maxYaw)).
-double stepRatio(const Footprint& from, const Footprint& to, const AnimationOptions& o) {
+double stepRatio(const Footprint& from, const Footprint& to, const FootstepLimits& lim,
+                 const AnimationOptions& o) {
   const double dx = std::hypot(to.x - from.x, to.y - from.y);
   const double dyaw = std::abs(std::remainder(to.yaw - from.yaw, 2 * M_PI));
-  const double max_yaw = std::max(std::abs(o.limits.yaw_min), std::abs(o.limits.yaw_max));
-  const double r = std::sqrt(std::max(dx / o.limits.x_max, dyaw / max_yaw));
+  const double max_yaw = std::max(std::abs(lim.yaw_min), std::abs(lim.yaw_max));
+  const double r = std::sqrt(std::max(dx / lim.x_max, dyaw / max_yaw));
   return std::clamp(r, o.min_ratio, 1.0);
 }
 
@@ -63,7 +64,7 @@ std::vector<Phase> buildTimeline(const model::RobotModel& m, std::array<Footprin
   auto zmpOn = [&](model::Side stance, double r) {
     const Footprint& other = feet[1 - stance];
     const Eigen::Vector2d inward = (centre(other) - centre(feet[stance])).normalized();
-    const double room = std::max(0.0, 0.5 * m.feet[stance].sole_size.y() - o.zmp_edge);
+    const double room = std::max(0.0, 0.5 * m.feet[stance].sole_size.y() - wp.zmp_edge);
     return Eigen::Vector2d(centre(feet[stance]) + std::min(1.0, 2 * (1 - r)) * room * inward);
   };
   std::vector<double> ratio;
@@ -71,7 +72,7 @@ std::vector<Phase> buildTimeline(const model::RobotModel& m, std::array<Footprin
   {
     std::array<Footprint, 2> at = feet;
     for (const Footprint& p : prints) {
-      ratio.push_back(stepRatio(at[p.side], p, o));
+      ratio.push_back(stepRatio(at[p.side], p, footstepLimits(m, wp), o));
       r_max = std::max(r_max, ratio.back());
       at[p.side] = p;
     }
@@ -328,7 +329,8 @@ PieceResult animatePiece(const model::RobotModelPtr& mp, const planning::Sliding
   traj.dt = gains.params.dt;
   StrideProfile strides = o.strides;
   if (strides.s.empty()) strides = {{0.0}, {o.step_scale}};
-  const std::vector<Footprint> prints = placeFootsteps(m, path, s_a, s_b, o.limits, strides);
+  const std::vector<Footprint> prints =
+      placeFootsteps(m, path, s_a, s_b, footstepLimits(m, wp), strides);
   if (prints.empty() && s_b > s_a) {
     res.message = "no footstep makes progress along the sliding path at s = " + fmt(s_a);
     return res;

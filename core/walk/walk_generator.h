@@ -9,14 +9,14 @@
 
 namespace glissade::walk {
 
+/// How a piece is animated; the gait itself (footstep limits, timing, step height, the ZMP's
+/// inner edge) is the scene's WalkParameters.
 struct AnimationOptions {
-  FootstepLimits limits;   ///< nominal footstep limits
   double step_scale = 1;   ///< scales the limits' forward and yaw ranges: Algorithm 1 halves it
                            ///< where a walk collides, for shorter, faster, lower steps
   StrideProfile strides;   ///< when not empty, the scale along the path (step_scale unused)
   double min_ratio = 0.1;  ///< shortest steps keep this share of the nominal time and height
   double min_double_ratio = 0.25;  ///< and double support at least this share of its own
-  double zmp_edge = 0.02;   ///< short steps move the ZMP up to this far from the sole's inner edge
   double start_hold = 1.6;  ///< standing still first, as long as the preview window: less makes the
                             ///< preview's anticipation jerk the CoM at t = 0 (cm of ZMP error)
   double start_time = 0.4;  ///< first weight transfer of nominal steps (s)

@@ -114,8 +114,7 @@ TEST_F(BadScene, ImpossibleNumbersAreRefused) {
   EXPECT_THAT(error(ok_ + "walk: {dt: 0}\n"), HasSubstr("'dt'"));
   EXPECT_THAT(error(ok_ + "walk: {single_support: .nan}\n"), HasSubstr("'single_support'"));
   EXPECT_THAT(error(ok_ + "walk: {dt: 0.05}\n"), HasSubstr("quarter of each support phase"));
-  EXPECT_THAT(error("start: {base: [.nan, 0, 0]}\ngoal: {base: [1, 0, 0]}\n"),
-              HasSubstr("finite"));
+  EXPECT_THAT(error("start: {base: [.nan, 0, 0]}\ngoal: {base: [1, 0, 0]}\n"), HasSubstr("finite"));
   EXPECT_THAT(error("start: {base: [0, 0, 0]}\ngoal: {hand: right, position: [1, .nan, 1]}\n"),
               HasSubstr("finite"));
   EXPECT_THAT(error("start: {configuration: {root_qx: 0, root_qy: 0, root_qz: 0, root_qw: 0}}\n"
@@ -191,6 +190,10 @@ void expectSameScene(const Scene& a, const Scene& b) {
   EXPECT_EQ(a.planner.bounds_hi, b.planner.bounds_hi);
   EXPECT_EQ(a.planner.yaw_lo, b.planner.yaw_lo);
   EXPECT_EQ(a.walk.single_support, b.walk.single_support);
+  EXPECT_EQ(a.walk.step_x, b.walk.step_x);
+  EXPECT_EQ(a.walk.step_y, b.walk.step_y);
+  EXPECT_EQ(a.walk.step_yaw, b.walk.step_yaw);
+  EXPECT_EQ(a.walk.zmp_edge, b.walk.zmp_edge);
 }
 
 TEST_P(ShippedScene, SavesAndReloadsElsewhereUnchanged) {

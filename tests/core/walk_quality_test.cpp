@@ -20,7 +20,7 @@ struct StraightWalk : ::testing::Test {
     ASSERT_TRUE(plan.ok) << plan.message;
   }
   test::StraightPath sp{16};  // 0.8 m along x
-  scene::WalkParameters wp;
+  scene::WalkParameters wp = scene::walkParameters(*sp.m);
   WalkPlan plan;
 };
 

@@ -43,7 +43,7 @@ TEST(PreviewControl, RiccatiSolutionSatisfiesItsEquation) {
 }
 
 TEST(PreviewControl, TracksAZmpStepAndComesToRest) {
-  const PreviewGains g = computePreviewGains({});
+  const PreviewGains g = computePreviewGains({0.814});
   std::vector<double> ref(1200, 0.0);
   for (size_t k = 400; k < ref.size(); ++k) ref[k] = k < 420 ? 0.1 * (k - 400) / 20.0 : 0.1;
   const AxisTrajectory t = previewTrack(g, ref, 0);
@@ -77,8 +77,8 @@ using test::StraightPath;
 TEST(Footsteps, AlternateWithinTheLimitsAndEndSideBySide) {
   StraightPath sp;
   ASSERT_TRUE(sp.ok);
-  const FootstepLimits lim;
-  const auto steps = placeFootsteps(*sp.m, sp.path, 0, sp.path.length());
+  const FootstepLimits lim = footstepLimits(*sp.m, sp.m->gait);
+  const auto steps = placeFootsteps(*sp.m, sp.path, 0, sp.path.length(), lim);
   ASSERT_GE(steps.size(), 6u);  // 1.2 m in steps of at most 0.2 m past the other foot
   auto feet = footprintsAt(*sp.m, sp.path, 0);
   for (size_t i = 0; i < steps.size(); ++i) {
@@ -100,7 +100,7 @@ TEST(Footsteps, AlternateWithinTheLimitsAndEndSideBySide) {
 TEST(Footsteps, FollowAStrideProfile) {
   StraightPath sp;
   ASSERT_TRUE(sp.ok);
-  const FootstepLimits lim;
+  const FootstepLimits lim = footstepLimits(*sp.m, sp.m->gait);
   const StrideProfile profile{{0.0, 0.4, 0.8}, {1.0, 0.25, 1.0}};
   const auto steps = placeFootsteps(*sp.m, sp.path, 0, sp.path.length(), lim, profile);
   ASSERT_FALSE(steps.empty());
@@ -133,7 +133,7 @@ TEST(WalkGenerator, StraightWalkMeetsItsTasksAndTracksTheZmp) {
   PreviewParameters pp;
   pp.zc = model::centerOfMass(*sp.m, d).z();
   const PreviewGains gains = computePreviewGains(pp);
-  const scene::WalkParameters wp;
+  const scene::WalkParameters wp = scene::walkParameters(*sp.m);
   AnimationOptions plain;
   plain.zmp_correction_below = 0;  // one preview pass: the cart-table ZMP tracks the reference
   const PieceResult r = animatePiece(sp.m, sp.path, 0, sp.path.length(), q0, wp, gains, plain);
@@ -187,7 +187,7 @@ PieceResult animateStraight(const StraightPath& sp, double length, const Animati
   model::forwardKinematics(*sp.m, d, q0);
   PreviewParameters pp;
   pp.zc = model::centerOfMass(*sp.m, d).z();
-  return animatePiece(sp.m, sp.path, 0, length, q0, scene::WalkParameters{},
+  return animatePiece(sp.m, sp.path, 0, length, q0, scene::walkParameters(*sp.m),
                       computePreviewGains(pp), o);
 }
 
@@ -349,7 +349,8 @@ TEST(WalkPlanner, ReportsProgressAndTheSmallestZmpMargin) {
   const collision::CollisionModel cm(sp.m, {});
   planning::Progress progress;
   const planning::Termination stop(INFINITY, nullptr, &progress);
-  const WalkPlan w = planWalk(cm, sp.path, sp.path.configurations.front(), {}, {}, stop);
+  const WalkPlan w =
+      planWalk(cm, sp.path, sp.path.configurations.front(), scene::walkParameters(*sp.m), {}, stop);
   ASSERT_TRUE(w.ok) << w.message;
   EXPECT_EQ(progress.stage, 2);
   EXPECT_EQ(progress.samples, static_cast<long>(w.trajectory.samples.size()));

@@ -10,3 +10,14 @@ hands:
   right: { link: RARM_LINK5, point: [0.0, 0.0, -0.10] }
   left:  { link: LARM_LINK5, point: [0.0, 0.0, -0.10] }
 locked_joints: [RARM_JOINT6, LARM_JOINT6]
+# HRP-2's own gait (../shared/FACTS.md: the sliding-path animator's footprint limits, jrl-walkgen's
+# steps). A profile without these keys gets values scaled from its leg length, feet and CoM
+# height (`check-robot` prints them): here they would be x +-0.197 m, height 0.049 m, 0.747 + 0.101 s.
+walk:
+  step_x: [-0.2, 0.2]
+  step_y: [-0.25, -0.13]
+  step_yaw: [-0.785398, 0.1]
+  step_height: 0.05
+  single_support: 0.75
+  double_support: 0.1
+  zmp_edge: 0.02
