@@ -119,16 +119,17 @@ def wall_with_door(length, thickness, height, door_center, door_width, door_heig
     return o
 
 
-chair().write(os.path.join(ROOT, "chairs", "chair.obj"))
-table().write(os.path.join(ROOT, "apartment", "table.obj"))
-shelf().write(os.path.join(ROOT, "apartment", "shelf.obj"))
-Obj().cylinder((0, 0, 0.05), 0.04, 0.1).write(os.path.join(ROOT, "apartment", "cup.obj"))
-wall_with_door(4.0, 0.1, 2.2, 0.0, 0.9, 2.0).write(os.path.join(ROOT, "apartment", "inner_wall.obj"))
-Obj().box((-0.05, -2.0, 0), (0.05, 2.0, 2.2)).write(os.path.join(ROOT, "apartment", "wall4.obj"))
-Obj().box((-3.05, -0.05, 0), (3.05, 0.05, 2.2)).write(os.path.join(ROOT, "apartment", "wall6.obj"))
-Obj().box((-0.4, -0.9, 0), (0.4, 0.9, 0.45)).box((-0.4, -0.9, 0.45), (-0.25, 0.9, 0.85)) \
-    .write(os.path.join(ROOT, "apartment", "sofa.obj"))
-Obj().cylinder((0, 0, 0), 0.03, 1.6, "y").write(os.path.join(ROOT, "cluttered", "bar_across.obj"))
-Obj().cylinder((0, 0, 0), 0.04, 0.85, "y").write(os.path.join(ROOT, "cluttered", "bar_side.obj"))
-Obj().box((-0.15, -0.25, -0.125), (0.15, 0.25, 0.125)).write(os.path.join(ROOT, "cluttered", "box.obj"))
-Obj().box((-2.5, -0.05, 0), (2.5, 0.05, 2.0)).write(os.path.join(ROOT, "cluttered", "wall.obj"))
+if __name__ == "__main__":
+    chair().write(os.path.join(ROOT, "chairs", "chair.obj"))
+    table().write(os.path.join(ROOT, "apartment", "table.obj"))
+    shelf().write(os.path.join(ROOT, "apartment", "shelf.obj"))
+    Obj().cylinder((0, 0, 0.05), 0.04, 0.1).write(os.path.join(ROOT, "apartment", "cup.obj"))
+    wall_with_door(4.0, 0.1, 2.2, 0.0, 0.9, 2.0).write(os.path.join(ROOT, "apartment", "inner_wall.obj"))
+    Obj().box((-0.05, -2.0, 0), (0.05, 2.0, 2.2)).write(os.path.join(ROOT, "apartment", "wall4.obj"))
+    Obj().box((-3.05, -0.05, 0), (3.05, 0.05, 2.2)).write(os.path.join(ROOT, "apartment", "wall6.obj"))
+    Obj().box((-0.4, -0.9, 0), (0.4, 0.9, 0.45)).box((-0.4, -0.9, 0.45), (-0.25, 0.9, 0.85)) \
+        .write(os.path.join(ROOT, "apartment", "sofa.obj"))
+    Obj().cylinder((0, 0, 0), 0.03, 1.6, "y").write(os.path.join(ROOT, "cluttered", "bar_across.obj"))
+    Obj().cylinder((0, 0, 0), 0.04, 0.85, "y").write(os.path.join(ROOT, "cluttered", "bar_side.obj"))
+    Obj().box((-0.15, -0.25, -0.125), (0.15, 0.25, 0.125)).write(os.path.join(ROOT, "cluttered", "box.obj"))
+    Obj().box((-2.5, -0.05, 0), (2.5, 0.05, 2.0)).write(os.path.join(ROOT, "cluttered", "wall.obj"))

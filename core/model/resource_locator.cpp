@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "core/model/errors.h"
@@ -9,6 +10,18 @@
 namespace fs = std::filesystem;
 
 namespace glissade::model {
+
+namespace {
+
+bool packageXmlNames(const fs::path& file, const std::string& pkg) {
+  std::ifstream in(file);
+  if (!in) return false;
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str().find("<name>" + pkg + "</name>") != std::string::npos;
+}
+
+}  // namespace
 
 ResourceLocator::ResourceLocator(std::string base_dir, std::map<std::string, std::string> packages)
     : base_dir_(std::move(base_dir)), packages_(std::move(packages)) {
@@ -39,6 +52,14 @@ std::string ResourceLocator::resolve(const std::string& uri) const {
     for (const auto& p : ros_paths_) {
       roots.push_back((fs::path(p) / pkg).string());
       if (fs::path(p).filename() == pkg) roots.push_back(p);
+    }
+    // A package as published: the file sits somewhere inside it (urdf/, robots/), and the
+    // package's root is the folder of that name or whose package.xml names it.
+    std::error_code ec;
+    for (fs::path a = fs::absolute(base_dir_, ec); !ec && !a.empty(); a = a.parent_path()) {
+      if (a.filename() == pkg || packageXmlNames(a / "package.xml", pkg))
+        roots.push_back(a.string());
+      if (a == a.parent_path()) break;
     }
     std::vector<std::string> found;  // package folders that exist but lack the file
     for (const auto& root : roots) {

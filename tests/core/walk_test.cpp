@@ -343,6 +343,24 @@ TEST(WalkPlanner, CutPiecesJoinIntoOneWalkWithoutStops) {
   EXPECT_TRUE(c.ok) << c.violation;
 }
 
+// A user's own building: 122 links, doors opened through joints: (a double door's second
+// leaf following the first by <mimic>), the walk from one room through two doors to another.
+TEST(WalkPlanner, WalksThroughAGeneratedBuildingOfOverAHundredLinks) {
+  scene::Scene sc = scene::loadScene(test::sourcePath("scenes/building.yaml"));
+  ASSERT_GT(sc.obstacles.size(), 100u);
+  sc.planner.seed = 3;
+  sc.planner.max_samples = 50000;
+  const collision::CollisionModel cm(sc.robot, sc.obstacles);
+  const planning::Termination stop(INFINITY);
+  const planning::SlidingResult r = planning::planSliding(sc, cm, {}, stop);
+  ASSERT_EQ(r.status, planning::Status::kSolved) << r.message;
+  const WalkPlan w = planWalk(cm, r.path, r.start, sc.walk, {}, stop);
+  ASSERT_TRUE(w.ok) << w.message;
+  EXPECT_GT(w.quality.straight_distance, 5.5);  // (2, 2) to (6, 6)
+  const WalkCheck c = checkWalk(sc, cm, w.trajectory);
+  EXPECT_TRUE(c.ok) << c.violation;
+}
+
 TEST(WalkPlanner, ReportsProgressAndTheSmallestZmpMargin) {
   test::StraightPath sp(16);
   ASSERT_TRUE(sp.ok);

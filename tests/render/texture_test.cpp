@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "core/model/mesh.h"
+#include "core/scene/scene.h"
 #include "render/gl_renderer.h"
 #include "render/osmesa_context.h"
 #include "render/png_file.h"
@@ -60,6 +61,21 @@ std::string texturedQuad(const std::string& dir, const std::string& texture,
                          "4/4/1\n");
 }
 
+// The list drawn looking straight down at `target` from `height` above, y up the image.
+Image fromAbove(const DrawList& list, const Eigen::Vector3d& target, double height, int w, int h,
+                Camera& c) {
+  c.eye = target + Eigen::Vector3d(0, 0, height);
+  c.target = target;
+  c.up = {0, 1, 0};
+  OsmesaContext context;
+  GlRenderer renderer(context.procAddress());
+  Image im;
+  im.width = w;
+  im.height = h;
+  im.rgba = renderer.image(list, c, w, h);
+  return im;
+}
+
 // The mesh drawn from 3 m above; the pixels at x = -0.5 and 0.5 (or y = 0.5 and -0.5).
 struct Drawn {
   DrawList list;
@@ -73,15 +89,7 @@ Drawn draw(const std::string& mesh_file, bool top_bottom = false) {
   Drawn out;
   addGeometry(out.list, g, Eigen::Isometry3d::Identity());
   Camera c;
-  c.eye = {0, 0, 3};
-  c.target = {0, 0, 0};
-  c.up = {0, 1, 0};
-  OsmesaContext context;
-  GlRenderer renderer(context.procAddress());
-  Image im;
-  im.width = 320;
-  im.height = 240;
-  im.rgba = renderer.image(out.list, c, im.width, im.height);
+  const Image im = fromAbove(out.list, Eigen::Vector3d::Zero(), 3, 320, 240, c);
   auto at = [&](const Eigen::Vector3d& p) {
     const Eigen::Vector3d px = c.project(p, im.width, im.height);
     return pixel(im, static_cast<int>(px.x()), static_cast<int>(px.y()));
@@ -206,6 +214,36 @@ TEST(GlRenderer, DrawsATextureEmbeddedInTheMeshFile) {
   ASSERT_TRUE(d.list.meshes.front().texture);
   EXPECT_LE((d.first - kRed).cwiseAbs().maxCoeff(), 30) << d.first.transpose();
   EXPECT_LE((d.second - kBlue).cwiseAbs().maxCoeff(), 30) << d.second.transpose();
+}
+
+// The generated building's floor: a Y_UP-tagged COLLADA quad with a JPEG of alternating light
+// and dark tiles, four a metre. Seen from above, two points a quarter metre apart show the two
+// tiles the texture puts there; the lamps' missing texture is one warning, the lamps drawn.
+TEST(GlRenderer, DrawsTheBuildingsJpegFloorAndWarnsOfItsMissingTexture) {
+  WarningLog log;
+  const scene::Scene s = scene::loadScene(test::sourcePath("scenes/building.yaml"));
+  DrawList list;
+  addEnvironment(list, s);
+  EXPECT_GT(list.meshes.size(), 100u);
+  ASSERT_EQ(log.lines.size(), 1u);
+  EXPECT_NE(log.lines[0].find("lamp_shade.jpg: texture file not found"), std::string::npos);
+  Camera c;
+  const Image im = fromAbove(list, {2.7, 2.6, 0}, 6, 400, 400, c);
+  // Tile brightness at a floor point (u, v = world x, y in metres, one texture a metre; image
+  // rows from the top, v upward): light tiles where the 32-texel tile indices sum to odd.
+  auto light = [](double x, double y) {
+    const int tx = static_cast<int>((x - std::floor(x)) * 128) / 32;
+    const int ty = static_cast<int>((1 - (y - std::floor(y))) * 128) / 32;
+    return (tx + ty) % 2 == 1;
+  };
+  auto brightness = [&](double x, double y) {
+    const Eigen::Vector3d px = c.project({x, y, 0.001}, im.width, im.height);
+    return pixel(im, static_cast<int>(px.x()), static_cast<int>(px.y())).sum();
+  };
+  const Eigen::Vector2d a(2.6, 2.6), b(2.85, 2.6);  // tile centres of neighbouring tiles
+  ASSERT_NE(light(a.x(), a.y()), light(b.x(), b.y()));
+  const int da = brightness(a.x(), a.y()), db = brightness(b.x(), b.y());
+  EXPECT_GT(light(a.x(), a.y()) ? da - db : db - da, 30) << da << " " << db;
 }
 
 }  // namespace
