@@ -1,5 +1,7 @@
 #include "render/gl_renderer.h"
 
+#include "render/mesh_batch.h"
+
 #include <GL/glcorearb.h>
 
 #include <algorithm>
@@ -132,6 +134,7 @@ struct GpuMesh {
   GLuint vao = 0, buffers[5] = {0, 0, 0, 0, 0};
   GLsizei count = 0;
   bool colors = false;
+  Eigen::Vector3f lo = Eigen::Vector3f::Zero(), hi = Eigen::Vector3f::Zero();  ///< local bounds
 };
 
 }  // namespace
@@ -228,10 +231,36 @@ struct GlRenderer::Impl {
                   static_cast<GLsizeiptr>(mesh->triangles.size() * sizeof(Eigen::Vector3i)),
                   mesh->triangles.data(), GL_STATIC_DRAW);
     g.count = static_cast<GLsizei>(3 * mesh->triangles.size());
+    g.lo = mesh->lower();
+    g.hi = mesh->upper();
     gl.BindVertexArray(0);
     keep.push_back(mesh);
     return meshes.emplace(mesh.get(), g).first->second;
   }
+
+  void release(const model::Mesh* mesh) {
+    auto it = meshes.find(mesh);
+    if (it == meshes.end()) return;
+    gl.DeleteBuffers(5, it->second.buffers);
+    gl.DeleteVertexArrays(1, &it->second.vao);
+    meshes.erase(it);
+    keep.erase(
+        std::remove_if(keep.begin(), keep.end(), [&](const auto& k) { return k.get() == mesh; }),
+        keep.end());
+  }
+
+  // The environment's objects merged (batchMeshes), remade when any of them changes.
+  void updateBatches(const std::vector<const DrawMesh*>& statics) {
+    const std::uint64_t signature = batchSignature(statics);
+    if (signature == batch_signature) return;
+    for (const MeshBatch& b : batches) release(b.mesh.get());
+    batches = batchMeshes(statics);
+    batch_signature = signature;
+  }
+
+  std::vector<MeshBatch> batches;
+  std::uint64_t batch_signature = 0;
+  RenderStats stats;
 };
 
 GlRenderer::GlRenderer(const GetProcAddress& get) : impl_(std::make_unique<Impl>()) {
@@ -267,6 +296,10 @@ GlRenderer::~GlRenderer() {
   gl.DeleteProgram(impl_->line_program);
 }
 
+const RenderStats& GlRenderer::stats() const {
+  return impl_->stats;
+}
+
 void GlRenderer::draw(const DrawList& list, const Camera& camera, int width, int height) {
   Impl& im = *impl_;
   Gl& gl = im.gl;
@@ -297,18 +330,41 @@ void GlRenderer::draw(const DrawList& list, const Camera& camera, int width, int
   // Lines drawn after meshes with a small offset win depth ties on the floor.
   gl.Enable(GL_POLYGON_OFFSET_FILL);
   gl.PolygonOffset(1, 1);
-  for (const DrawMesh& d : list.meshes) {
-    const GpuMesh& g = im.upload(d.mesh);
-    const Eigen::Matrix4f mvp = vp * d.model;
+  im.stats = {};
+  auto drawMesh = [&](const std::shared_ptr<const model::Mesh>& mesh, const Eigen::Matrix4f& model,
+                      const Eigen::Vector4f& color, const std::shared_ptr<const Image>& texture) {
+    const GpuMesh& g = im.upload(mesh);
+    const Eigen::Matrix4f mvp = vp * model;
+    if (outsideView(vp, worldBounds(model, g.lo, g.hi))) {
+      ++im.stats.culled;
+      return;
+    }
     gl.UniformMatrix4fv(u_mvp, 1, GL_FALSE, mvp.data());
-    gl.UniformMatrix4fv(u_model, 1, GL_FALSE, d.model.data());
-    gl.Uniform4fv(u_tint, 1, d.color.data());
+    gl.UniformMatrix4fv(u_model, 1, GL_FALSE, model.data());
+    gl.Uniform4fv(u_tint, 1, color.data());
     gl.Uniform1i(u_vc, g.colors ? 1 : 0);
-    gl.Uniform1i(u_textured, d.texture ? 1 : 0);
-    if (d.texture) gl.BindTexture(GL_TEXTURE_2D, im.texture(d.texture));
+    gl.Uniform1i(u_textured, texture ? 1 : 0);
+    if (texture) gl.BindTexture(GL_TEXTURE_2D, im.texture(texture));
     gl.BindVertexArray(g.vao);
     gl.DrawElements(GL_TRIANGLES, g.count, GL_UNSIGNED_INT, nullptr);
-  }
+    ++im.stats.draws;
+    im.stats.triangles += g.count / 3;
+  };
+  // Scene objects change only when edited: merged, they take a few draw calls, not hundreds.
+  std::vector<const DrawMesh*> statics;
+  for (const DrawMesh& d : list.meshes)
+    if (d.pick >= 0) statics.push_back(&d);
+  im.updateBatches(statics);
+  // Nearest first: llvmpipe's early depth test then skips the shading of what is behind.
+  std::vector<std::pair<float, const MeshBatch*>> order;
+  const Eigen::Vector3f eye = camera.eye.cast<float>();
+  for (const MeshBatch& b : im.batches) order.emplace_back(b.bounds.exteriorDistance(eye), &b);
+  std::sort(order.begin(), order.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [distance, b] : order)
+    drawMesh(b->mesh, Eigen::Matrix4f::Identity(), Eigen::Vector4f::Ones(), b->texture);
+  for (const DrawMesh& d : list.meshes)
+    if (d.pick < 0) drawMesh(d.mesh, d.model, d.color, d.texture);
   gl.Disable(GL_POLYGON_OFFSET_FILL);
 
   gl.UseProgram(im.line_program);

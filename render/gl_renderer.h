@@ -9,6 +9,13 @@
 
 namespace glissade::render {
 
+/// What the last draw drew: mesh draw calls, triangles, meshes culled outside the view.
+struct RenderStats {
+  int draws = 0;
+  long triangles = 0;
+  int culled = 0;
+};
+
 /// Looks a GL function up by name (OSMesaGetProcAddress, QOpenGLContext::getProcAddress, ...).
 using GetProcAddress = std::function<void*(const char*)>;
 
@@ -23,7 +30,9 @@ class GlRenderer {
   GlRenderer(const GlRenderer&) = delete;
   GlRenderer& operator=(const GlRenderer&) = delete;
 
-  /// Draws into the bound framebuffer, viewport width x height.
+  /// Draws into the bound framebuffer, viewport width x height. The scene's objects (meshes
+  /// with a pick tag >= 0) are merged by texture and floor cell, once until one changes; every
+  /// mesh and merged batch outside the view is skipped.
   void draw(const DrawList& list, const Camera& camera, int width, int height);
   /// Draws multisampled into a framebuffer kept for the purpose, then resolves into the bound
   /// one (a window's framebuffer without samples of its own); plain draw where the context has
@@ -35,6 +44,7 @@ class GlRenderer {
   /// the top.
   std::vector<std::uint8_t> image(const DrawList& list, const Camera& camera, int width, int height,
                                   int samples = 4);
+  const RenderStats& stats() const;
 
  private:
   struct Impl;

@@ -72,7 +72,8 @@ QPointF Viewport::project(const Eigen::Vector3d& p) const {
 }
 
 FrameStats Viewport::frameStats() const {
-  return {static_cast<int>(intervals_ms_.size()), median(intervals_ms_), median(paints_ms_)};
+  return {static_cast<int>(intervals_ms_.size()), median(intervals_ms_), median(paints_ms_),
+          renderer_ ? renderer_->stats() : render::RenderStats{}};
 }
 
 void Viewport::resetFrameStats() {

@@ -8,11 +8,8 @@
 
 #include "render/camera.h"
 #include "render/draw_list.h"
+#include "render/gl_renderer.h"
 #include "render/picking.h"
-
-namespace glissade::render {
-class GlRenderer;
-}
 
 namespace glissade::widgets {
 
@@ -31,6 +28,7 @@ struct FrameStats {
   int frames = 0;
   double median_interval_ms = 0;  ///< between consecutive paints (what the eye sees)
   double median_paint_ms = 0;     ///< building and issuing the frame in paintGL
+  render::RenderStats last;       ///< what the last frame drew
   double fps() const { return median_interval_ms > 0 ? 1000 / median_interval_ms : 0; }
 };
 

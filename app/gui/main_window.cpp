@@ -96,12 +96,16 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
                       .arg(f.fps(), 0, 'f', 0)
                       .arg(f.median_interval_ms, 0, 'f', 1));
     if (frame_log_ && timeline_->playing())
-      log(QString("frames: %1 fps (median interval %2 ms, paint %3 ms) at %4x%5")
+      log(QString("frames: %1 fps (median interval %2 ms, paint %3 ms) at %4x%5, %6 draws, %7 "
+                  "triangles, %8 culled")
               .arg(f.fps(), 0, 'f', 1)
               .arg(f.median_interval_ms, 0, 'f', 1)
               .arg(f.median_paint_ms, 0, 'f', 1)
               .arg(viewport_->width())
-              .arg(viewport_->height()));
+              .arg(viewport_->height())
+              .arg(f.last.draws)
+              .arg(f.last.triangles)
+              .arg(f.last.culled));
   });
   fps_timer->start(1000);
   resize(1280, 800);

@@ -29,6 +29,9 @@ void BM_RenderFrame(benchmark::State& state, const char* scene_file) {
   render::GlRenderer renderer(context.procAddress());
   renderer.image(list, camera, 1280, 720);  // meshes uploaded once
   for (auto _ : state) benchmark::DoNotOptimize(renderer.image(list, camera, 1280, 720));
+  const render::RenderStats& st = renderer.stats();
+  state.counters["draws"] = st.draws;
+  state.counters["triangles"] = static_cast<double>(st.triangles);
   state.SetLabel("1280x720, 4x MSAA, read back");
 }
 
@@ -41,6 +44,20 @@ BENCHMARK_CAPTURE(BM_RenderFrame, cluttered, "scenes/cluttered.yaml")
 BENCHMARK_CAPTURE(BM_RenderFrame, apartment, "scenes/apartment.yaml")
     ->Unit(benchmark::kMillisecond)
     ->MinTime(1);
+BENCHMARK_CAPTURE(BM_RenderFrame, building, "scenes/building.yaml")
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(1);
+
+// The CPU side of a frame of a big scene: its draw list with the robot at the start.
+void BM_SceneDrawList(benchmark::State& state, const char* scene_file) {
+  using namespace glissade;
+  const scene::Scene s = scene::loadScene(test::sourcePath(scene_file));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(render::sceneDrawList(s, s.start_configuration, {}, {}));
+  state.SetLabel(std::to_string(s.visuals.size()) + " visuals");
+}
+BENCHMARK_CAPTURE(BM_SceneDrawList, building, "scenes/building.yaml")
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
