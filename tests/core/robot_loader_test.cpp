@@ -129,6 +129,19 @@ TEST_F(BadProfile, MissingMeshNamesTheUriAndTheRootsSearched) {
   EXPECT_THAT(f, HasSubstr("pkgroot/meshes/foot.stl"));
 }
 
+// A package as published: the URDF in its urdf/ folder names meshes by package://, and the
+// package is the folder above whose package.xml says so (its folder named otherwise).
+TEST(ResourceLocator, FindsThePackageAFileSitsIn) {
+  const std::string dir = test::tempDir("package_layout") + "/my_robot_description-1.2";
+  test::writeFile(dir + "/package.xml",
+                  "<package format=\"2\"><name>my_robot_description</name></package>\n");
+  test::writeFile(dir + "/meshes/foot.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  const ResourceLocator in_urdf(dir + "/urdf");
+  EXPECT_EQ(in_urdf.resolve("package://my_robot_description/meshes/foot.obj"),
+            dir + "/meshes/foot.obj");
+  EXPECT_THROW(in_urdf.resolve("package://other_description/meshes/foot.obj"), LoadError);
+}
+
 TEST_F(BadProfile, YamlSyntaxErrorNamesTheLine) {
   const std::string p =
       test::writeFile(dir_ + "/syntax.yaml", "name: r\nurdf: ok.urdf\nfeet: [unclosed\n");
