@@ -3,7 +3,9 @@
 #include <stb_image.h>
 
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <mutex>
@@ -50,17 +52,23 @@ Image embeddedImage(const model::Mesh& mesh) {
 }  // namespace
 
 Image readImage(const std::string& path) {
-  if (std::error_code ec; !std::filesystem::is_regular_file(path, ec))
+  std::ifstream in(path, std::ios::binary);
+  if (std::error_code ec; !std::filesystem::is_regular_file(path, ec) || !in)
     throw std::runtime_error(path + ": texture file not found");
-  int w = 0, h = 0, n = 0;
-  stbi_uc* pixels = stbi_load(path.c_str(), &w, &h, &n, 4);
-  return fromStb(pixels, w, h, path);
+  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), {});
+  return decodeImage(bytes.data(), bytes.size(), path);
 }
 
 Image decodeImage(const std::uint8_t* data, std::size_t size, const std::string& name) {
   if (size > static_cast<std::size_t>(std::numeric_limits<int>::max()))
     throw std::runtime_error(name + ": image larger than 2 GB");
   int w = 0, h = 0, n = 0;
+  // The header first: a file that claims a huge image is refused before it is allocated.
+  if (stbi_info_from_memory(data, static_cast<int>(size), &w, &h, &n) &&
+      (w > kMaxTextureSide || h > kMaxTextureSide))
+    throw std::runtime_error(name + ": a " + std::to_string(w) + "x" + std::to_string(h) +
+                             " image; expected at most " + std::to_string(kMaxTextureSide) +
+                             " pixels a side");
   stbi_uc* pixels = stbi_load_from_memory(data, static_cast<int>(size), &w, &h, &n, 4);
   return fromStb(pixels, w, h, name);
 }

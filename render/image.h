@@ -16,6 +16,9 @@ struct Image {
   std::vector<std::uint8_t> rgba;
 };
 
+/// Largest texture side taken (OpenGL 4.5 implementations guarantee 16384).
+constexpr int kMaxTextureSide = 16384;
+
 /// Reads an image file (JPEG, PNG, BMP, TGA, GIF, PSD, PNM: stb_image) as 8-bit RGBA. Throws
 /// std::runtime_error naming the file and what is wrong.
 Image readImage(const std::string& path);

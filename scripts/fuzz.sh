@@ -11,7 +11,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-TARGETS=(scene profile urdf srdf mesh sliding_path_csv walk_csv)
+TARGETS=(scene profile urdf srdf mesh sliding_path_csv walk_csv image)
 
 if [ "${1:-}" = "--list" ]; then
   for t in "${TARGETS[@]}"; do

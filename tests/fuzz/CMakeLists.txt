@@ -1,7 +1,7 @@
 # Fuzz targets, one per loader (see scripts/fuzz.sh). seeds/TARGET.txt lists each target's seed
 # corpus (files or folders, relative to the source tree); regressions/TARGET/ keeps every input a
 # fuzzer found a problem with. The normal build replays both through ctest, without libFuzzer.
-set(GLISSADE_FUZZ_TARGETS scene profile urdf srdf mesh sliding_path_csv walk_csv)
+set(GLISSADE_FUZZ_TARGETS scene profile urdf srdf mesh sliding_path_csv walk_csv image)
 
 foreach(t IN LISTS GLISSADE_FUZZ_TARGETS)
   file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/seeds/${t}.txt seeds)
@@ -17,5 +17,8 @@ foreach(t IN LISTS GLISSADE_FUZZ_TARGETS)
       ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${t})
   endif()
   target_link_libraries(${exe} PRIVATE glissade_walk glissade_warnings)
+  if(t STREQUAL "image")
+    target_link_libraries(${exe} PRIVATE glissade_render)
+  endif()
   target_compile_definitions(${exe} PRIVATE GLISSADE_SOURCE_DIR="${GLISSADE_SOURCE_DIR}")
 endforeach()

@@ -132,6 +132,22 @@ TEST(Images, AnUnreadableFileIsNamedWithWhatWasExpected) {
   EXPECT_THROW(readImage(dir + "/none.png"), std::runtime_error);
 }
 
+TEST(Images, AHeaderClaimingAHugeImageIsRefusedBeforeDecoding) {
+  // A PNG signature and IHDR chunk for a 17000 x 100 RGBA image, wider than any GL texture, no
+  // pixels (stb_image itself refuses above 2^30 bytes).
+  const std::vector<std::uint8_t> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0,    0, 0,
+                                         13,   'I', 'H', 'D', 'R',  0,    0,    0x42, 0x68, 0, 0,
+                                         0,    100, 8,   6,   0,    0,    0,    0,    0,    0, 0};
+  try {
+    decodeImage(png.data(), png.size(), "huge.png");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("huge.png: a 17000x100 image; expected at most 16384"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(GlRenderer, DrawsMeshesWithPngAndJpegTextures) {
   for (const std::string ext : {"png", "jpg"}) {
     const std::string dir = test::tempDir("render_texture_" + ext);
