@@ -4,7 +4,7 @@
 find_package(PNG REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET GLOBAL stb)
 add_library(glissade_render camera.cpp draw_list.cpp gizmo.cpp gl_renderer.cpp image.cpp
-  mesh_batch.cpp picking.cpp png_file.cpp scene_draw.cpp)
+  mesh_batch.cpp picking.cpp planar_simplify.cpp png_file.cpp scene_draw.cpp)
 target_include_directories(glissade_render PUBLIC ${GLISSADE_SOURCE_DIR})
 target_link_libraries(glissade_render PUBLIC glissade_walk Eigen3::Eigen PRIVATE PNG::PNG PkgConfig::STB
   glissade_warnings)

@@ -29,6 +29,11 @@ Image fromStb(stbi_uc* pixels, int w, int h, const std::string& name) {
   if (!pixels)
     throw std::runtime_error(name + ": cannot read as an image (" + stbi_failure_reason() +
                              "); expected JPEG, PNG, BMP, TGA, GIF, PSD or PNM");
+  if (w <= 0 || h <= 0) {  // stb_image hands a bare PNM header back as a 0 x 0 image
+    stbi_image_free(pixels);
+    throw std::runtime_error(name + ": the image has no pixels (" + std::to_string(w) + "x" +
+                             std::to_string(h) + ")");
+  }
   Image out;
   out.width = w;
   out.height = h;

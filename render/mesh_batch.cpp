@@ -1,5 +1,7 @@
 #include "render/mesh_batch.h"
 
+#include "render/planar_simplify.h"
+
 #include <cstring>
 #include <map>
 #include <tuple>
@@ -14,7 +16,8 @@ void mix(std::uint64_t& h, const void* data, size_t bytes) {
 }
 
 void append(model::Mesh& out, const DrawMesh& d) {
-  const model::Mesh& m = *d.mesh;
+  const std::shared_ptr<const model::Mesh> simple = simplifiedMesh(d.mesh);
+  const model::Mesh& m = *simple;
   const Eigen::Matrix3f r = d.model.topLeftCorner<3, 3>();
   const Eigen::Matrix3f normal = r.inverse().transpose();
   const int base = static_cast<int>(out.positions.size());

@@ -18,7 +18,8 @@ struct MeshBatch {
 };
 
 /// Merges the meshes (environment objects: they move only when edited) by texture and by
-/// `cell` x `cell` metre square of the floor that their centres fall in.
+/// `cell` x `cell` metre square of the floor that their centres fall in, each mesh with its
+/// flat patches re-triangulated (simplifiedMesh).
 std::vector<MeshBatch> batchMeshes(const std::vector<const DrawMesh*>& meshes, float cell = 4.f);
 
 /// A value that changes when any of the meshes, their placements, colours or textures do.

@@ -27,7 +27,7 @@ if(GLISSADE_BUILD_TESTS)
   glissade_test(walk_tests core/walk_test.cpp core/walk_quality_test.cpp)
   target_link_libraries(walk_tests PRIVATE glissade_walk)
   glissade_test(render_tests render/render_test.cpp render/picking_test.cpp
-    render/texture_test.cpp render/mesh_batch_test.cpp)
+    render/texture_test.cpp render/mesh_batch_test.cpp render/planar_simplify_test.cpp)
   target_link_libraries(render_tests PRIVATE glissade_offscreen PkgConfig::STB)
   glissade_test(scene_tests core/scene_test.cpp app/cli_test.cpp)
   add_dependencies(scene_tests glissade-cli)

@@ -7,6 +7,7 @@
 #include "core/scene/scene.h"
 #include "core/walk/walk_planner.h"
 #include "render/gl_renderer.h"
+#include "render/mesh_batch.h"
 #include "render/osmesa_context.h"
 #include "render/picking.h"
 #include "render/scene_draw.h"
@@ -58,6 +59,24 @@ void BM_SceneDrawList(benchmark::State& state, const char* scene_file) {
 }
 BENCHMARK_CAPTURE(BM_SceneDrawList, building, "scenes/building.yaml")
     ->Unit(benchmark::kMicrosecond);
+
+// Merging a big scene's objects for drawing (done again whenever an object is edited).
+void BM_BatchMeshes(benchmark::State& state, const char* scene_file) {
+  using namespace glissade;
+  const scene::Scene s = scene::loadScene(test::sourcePath(scene_file));
+  render::DrawList list;
+  render::addEnvironment(list, s);
+  std::vector<const render::DrawMesh*> meshes;
+  for (const auto& m : list.meshes) meshes.push_back(&m);
+  size_t triangles = 0;
+  for (auto _ : state) {
+    const std::vector<render::MeshBatch> b = render::batchMeshes(meshes);
+    triangles = 0;
+    for (const auto& x : b) triangles += x.mesh->triangles.size();
+  }
+  state.counters["triangles"] = static_cast<double>(triangles);
+}
+BENCHMARK_CAPTURE(BM_BatchMeshes, building, "scenes/building.yaml")->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
