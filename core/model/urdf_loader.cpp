@@ -143,7 +143,8 @@ void resolveMimics(RobotModel& model,
         source + ": joint '" + l.joint_name + "': <mimic joint=\"" + mimic->joint_name + "\">";
     if (l.joint_type == JointType::Fixed) throw LoadError(jwhere + ": a fixed joint cannot mimic");
     const int master = model.jointLink(mimic->joint_name);
-    if (master < 0) throw LoadError(jwhere + ": expected the name of a joint of the URDF");
+    // The root's free-flyer is Glissade's, not a URDF joint, whatever its name.
+    if (master <= 0) throw LoadError(jwhere + ": expected the name of a joint of the URDF");
     if (master == index) throw LoadError(jwhere + ": a joint cannot mimic itself");
     if (model.links[master].joint_type == JointType::Fixed)
       throw LoadError(jwhere + ": expected a movable joint, '" + mimic->joint_name + "' is fixed");
