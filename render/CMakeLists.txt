@@ -6,7 +6,8 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET GLOBAL stb)
 add_library(glissade_render camera.cpp draw_list.cpp gizmo.cpp gl_renderer.cpp image.cpp
   mesh_batch.cpp picking.cpp planar_simplify.cpp png_file.cpp scene_draw.cpp)
 target_include_directories(glissade_render PUBLIC ${GLISSADE_SOURCE_DIR})
-target_link_libraries(glissade_render PUBLIC glissade_walk Eigen3::Eigen PRIVATE PNG::PNG PkgConfig::STB
+target_include_directories(glissade_render SYSTEM PRIVATE ${STB_INCLUDE_DIRS})
+target_link_libraries(glissade_render PUBLIC glissade_walk Eigen3::Eigen PRIVATE PNG::PNG
   glissade_warnings)
 
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)

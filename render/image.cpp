@@ -1,5 +1,14 @@
 #include "render/image.h"
 
+// stb_image compiled here with internal linkage: libraries loaded beside ours (assimp's draco)
+// export older copies of its symbols, which would otherwise be the ones called. Only the formats
+// description packages use: its 16-bit PNM reader overflows its buffer (found by fuzzing).
+#define STB_IMAGE_STATIC
+#define STB_IMAGE_IMPLEMENTATION
+#define STBI_ONLY_JPEG
+#define STBI_ONLY_PNG
+#define STBI_ONLY_BMP
+#define STBI_ONLY_TGA
 #include <stb_image.h>
 
 #include <filesystem>
@@ -28,8 +37,8 @@ std::function<void(const std::string&)>& warningHandler() {
 Image fromStb(stbi_uc* pixels, int w, int h, const std::string& name) {
   if (!pixels)
     throw std::runtime_error(name + ": cannot read as an image (" + stbi_failure_reason() +
-                             "); expected JPEG, PNG, BMP, TGA, GIF, PSD or PNM");
-  if (w <= 0 || h <= 0) {  // stb_image hands a bare PNM header back as a 0 x 0 image
+                             "); expected JPEG, PNG, BMP or TGA");
+  if (w <= 0 || h <= 0) {  // stb_image gave a bare PNM header back as a 0 x 0 image
     stbi_image_free(pixels);
     throw std::runtime_error(name + ": the image has no pixels (" + std::to_string(w) + "x" +
                              std::to_string(h) + ")");

@@ -19,7 +19,7 @@ struct Image {
 /// Largest texture side taken (OpenGL 4.5 implementations guarantee 16384).
 constexpr int kMaxTextureSide = 16384;
 
-/// Reads an image file (JPEG, PNG, BMP, TGA, GIF, PSD, PNM: stb_image) as 8-bit RGBA. Throws
+/// Reads an image file (JPEG, PNG, BMP or TGA: stb_image) as 8-bit RGBA. Throws
 /// std::runtime_error naming the file and what is wrong.
 Image readImage(const std::string& path);
 /// The same from an image file's bytes; `name` is what an error calls it.

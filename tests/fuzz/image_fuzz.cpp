@@ -1,4 +1,4 @@
-// Texture files through stb_image (decodeImage: JPEG, PNG, BMP, TGA, GIF, PSD, PNM by content):
+// Texture files through stb_image (decodeImage: JPEG, PNG, BMP or TGA by content):
 // an image of the size it says, or an error naming it; never a crash or a huge allocation.
 #include <stdexcept>
 
