@@ -1,13 +1,14 @@
-# render/: draw lists (plain C++), images (stb_image reads, libpng writes) and the OpenGL 3.3
+# render/: draw lists (plain C++), images (libjpeg-turbo, libpng, stb_image) and the OpenGL 3.3
 # renderer; no Qt.
 # glissade_offscreen adds the OSMesa context for the headless commands.
 find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET GLOBAL stb)
 add_library(glissade_render camera.cpp draw_list.cpp gizmo.cpp gl_renderer.cpp image.cpp
-  mesh_batch.cpp picking.cpp planar_simplify.cpp png_file.cpp scene_draw.cpp)
+  image_codecs.cpp mesh_batch.cpp picking.cpp planar_simplify.cpp png_file.cpp scene_draw.cpp)
 target_include_directories(glissade_render PUBLIC ${GLISSADE_SOURCE_DIR})
 target_include_directories(glissade_render SYSTEM PRIVATE ${STB_INCLUDE_DIRS})
-target_link_libraries(glissade_render PUBLIC glissade_walk Eigen3::Eigen PRIVATE PNG::PNG
+target_link_libraries(glissade_render PUBLIC glissade_walk Eigen3::Eigen PRIVATE PNG::PNG JPEG::JPEG
   glissade_warnings)
 
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)

@@ -1,16 +1,17 @@
 #include "render/image.h"
 
-// stb_image compiled here with internal linkage: libraries loaded beside ours (assimp's draco)
-// export older copies of its symbols, which would otherwise be the ones called. Only the formats
-// description packages use: its 16-bit PNM reader overflows its buffer (found by fuzzing).
+#include "render/image_codecs.h"
+
+// JPEG and PNG go to libjpeg-turbo and libpng; stb_image, compiled here with internal linkage
+// (assimp's draco exports an older copy that would otherwise be called), reads BMP and TGA
+// only: its JPEG Huffman tables and 16-bit PNM overflow their buffers (found by fuzzing).
 #define STB_IMAGE_STATIC
 #define STB_IMAGE_IMPLEMENTATION
-#define STBI_ONLY_JPEG
-#define STBI_ONLY_PNG
 #define STBI_ONLY_BMP
 #define STBI_ONLY_TGA
 #include <stb_image.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -38,7 +39,7 @@ Image fromStb(stbi_uc* pixels, int w, int h, const std::string& name) {
   if (!pixels)
     throw std::runtime_error(name + ": cannot read as an image (" + stbi_failure_reason() +
                              "); expected JPEG, PNG, BMP or TGA");
-  if (w <= 0 || h <= 0) {  // stb_image gave a bare PNM header back as a 0 x 0 image
+  if (w <= 0 || h <= 0) {  // a header without pixels
     stbi_image_free(pixels);
     throw std::runtime_error(name + ": the image has no pixels (" + std::to_string(w) + "x" +
                              std::to_string(h) + ")");
@@ -76,6 +77,11 @@ Image readImage(const std::string& path) {
 Image decodeImage(const std::uint8_t* data, std::size_t size, const std::string& name) {
   if (size > static_cast<std::size_t>(std::numeric_limits<int>::max()))
     throw std::runtime_error(name + ": image larger than 2 GB");
+  if (size >= 3 && data[0] == 0xFF && data[1] == 0xD8 && data[2] == 0xFF)
+    return decodeJpeg(data, size, name, kMaxTextureSide);
+  static const std::uint8_t kPng[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (size >= 8 && std::equal(data, data + 8, kPng))
+    return decodePng(data, size, name, kMaxTextureSide);
   int w = 0, h = 0, n = 0;
   // The header first: a file that claims a huge image is refused before it is allocated.
   if (stbi_info_from_memory(data, static_cast<int>(size), &w, &h, &n) &&

@@ -133,11 +133,19 @@ TEST(Images, AnUnreadableFileIsNamedWithWhatWasExpected) {
 }
 
 TEST(Images, AHeaderClaimingAHugeImageIsRefusedBeforeDecoding) {
-  // A PNG signature and IHDR chunk for a 17000 x 100 RGBA image, wider than any GL texture, no
-  // pixels (stb_image itself refuses above 2^30 bytes).
-  const std::vector<std::uint8_t> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0,    0, 0,
-                                         13,   'I', 'H', 'D', 'R',  0,    0,    0x42, 0x68, 0, 0,
-                                         0,    100, 8,   6,   0,    0,    0,    0,    0,    0, 0};
+  // A PNG signature, an IHDR chunk for a 17000 x 100 RGBA image, wider than any GL texture, and
+  // an empty IDAT: no pixels.
+  std::vector<std::uint8_t> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0,    0,
+                                   0,    13,  'I', 'H', 'D',  'R',  0,    0,    0x42, 0x68,
+                                   0,    0,   0,   100, 8,    6,    0,    0,    0};
+  std::uint32_t crc = 0xFFFFFFFFu;  // PNG's CRC-32 over the chunk type and data
+  for (size_t i = 12; i < png.size(); ++i) {
+    crc ^= png[i];
+    for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+  }
+  crc ^= 0xFFFFFFFFu;
+  for (int k = 3; k >= 0; --k) png.push_back(static_cast<std::uint8_t>(crc >> (8 * k)));
+  png.insert(png.end(), {0, 0, 0, 0, 'I', 'D', 'A', 'T', 0x35, 0xAF, 0x06, 0x1E});  // empty IDAT
   try {
     decodeImage(png.data(), png.size(), "huge.png");
     FAIL();
