@@ -80,6 +80,8 @@ bool MainWindow::openRobotProfile(const QString& path) {
   }
   s.robot_profile =
       scene::relativePath(path.toStdString(), fs::path(doc_.scene().path).parent_path().string());
+  // Another robot walks with its own gait: the steps and timing of the previous one no longer fit.
+  static_cast<model::Gait&>(s.walk) = s.robot->gait;
   if (s.goal.kind == scene::Goal::Kind::kHand && s.robot->handIndex(s.goal.hand) < 0) {
     if (s.robot->hands.empty()) {
       reportError(path + ": the robot has no hands; the goal needs hand '" +

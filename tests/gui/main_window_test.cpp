@@ -440,11 +440,17 @@ class MainWindowTest : public QObject {
     QVERIFY(w_->logText().contains("apartment.yaml"));
     QVERIFY(!w_->document().modified());
     const QString profile = QString(GLISSADE_SOURCE_DIR) + "/resources/robots/hrp2c/hrp2c.yaml";
+    glissade::gui::SceneState st = w_->document().state();
+    st.walk.step_x = Eigen::Vector2d(-0.05, 0.05);  // the previous robot's short steps
+    w_->document().edit(st, "test: short steps");
     QVERIFY(w_->openRobotProfile(profile));
     QVERIFY(w_->document().modified());
+    // The new robot walks with its own gait.
+    QVERIFY(w_->document().state().walk.step_x == w_->document().scene().robot->gait.step_x);
     QCOMPARE(w_->document().scene().robot_profile,
              std::string("../resources/robots/hrp2c/hrp2c.yaml"));
     QVERIFY(w_->document().scene().robot != before);  // loaded afresh
+    w_->document().undoStack()->undo();
     w_->document().undoStack()->undo();
     QVERIFY(w_->document().scene().robot == before);
   }
