@@ -10,4 +10,4 @@ environment:
     joints: { door0_leaf0_joint: 1.5708, door5_leaf0_joint: 1.5708, room00_cabinet_drawer2_joint: 0.3 }
 start: { base: [2.0, 2.0, 0.0] }
 goal: { base: [6.0, 6.0, 1.5708] }
-planner: { seed: 1, clearance: 0.005, timeout: 60, bounds: [0.3, 0.3, 11.7, 7.7] }  # 5 mm: hrp2c sways 2-5 mm at its shortest steps, and the doors leave 0.2 m a side
+planner: { seed: 1, clearance: 0.003, timeout: 60, bounds: [0.3, 0.3, 11.7, 7.7] }
