@@ -86,9 +86,7 @@ Image decodeImage(const std::uint8_t* data, std::size_t size, const std::string&
   // The header first: a file that claims a huge image is refused before it is allocated.
   if (stbi_info_from_memory(data, static_cast<int>(size), &w, &h, &n) &&
       (w > kMaxTextureSide || h > kMaxTextureSide))
-    throw std::runtime_error(name + ": a " + std::to_string(w) + "x" + std::to_string(h) +
-                             " image; expected at most " + std::to_string(kMaxTextureSide) +
-                             " pixels a side");
+    throw std::runtime_error(tooLarge(name, w, h, kMaxTextureSide));
   stbi_uc* pixels = stbi_load_from_memory(data, static_cast<int>(size), &w, &h, &n, 4);
   return fromStb(pixels, w, h, name);
 }

@@ -25,11 +25,6 @@ struct JpegError {
   std::longjmp(e->jump, 1);
 }
 
-std::string tooLarge(const std::string& name, long w, long h, int max_side) {
-  return name + ": a " + std::to_string(w) + "x" + std::to_string(h) + " image; expected at most " +
-         std::to_string(max_side) + " pixels a side";
-}
-
 // libjpeg reports errors by longjmp: this frame holds no object with a destructor past setjmp.
 const char* readJpeg(const std::uint8_t* data, std::size_t size, int max_side, Image& out,
                      bool& too_large, JpegError& err) {
@@ -67,6 +62,11 @@ const char* readJpeg(const std::uint8_t* data, std::size_t size, int max_side, I
 }
 
 }  // namespace
+
+std::string tooLarge(const std::string& name, long w, long h, int max_side) {
+  return name + ": a " + std::to_string(w) + "x" + std::to_string(h) + " image; expected at most " +
+         std::to_string(max_side) + " pixels a side";
+}
 
 Image decodeJpeg(const std::uint8_t* data, std::size_t size, const std::string& name,
                  int max_side) {
