@@ -75,6 +75,25 @@ void boundingSphere(const Geometry& g, Eigen::Vector3d& center, double& radius) 
   radius = g.shape == Geometry::Shape::Sphere ? g.size[0] : 0.5 * box.diagonal().norm();
 }
 
+// Levers of a and b about the joints that move one relative to the other: those strictly
+// below the deepest link on both chains (a mimic driven by a shared master still counts: the
+// joint it turns is not shared).
+std::vector<std::pair<int, double>> pairLevers(const model::RobotModel& m, const RobotGeometry& a,
+                                               const RobotGeometry& b) {
+  int common = a.link;
+  auto isAncestorOf = [&](int anc, int l) {
+    for (int k = l; k >= 0; k = m.links[k].parent)
+      if (k == anc) return true;
+    return false;
+  };
+  while (!isAncestorOf(common, b.link)) common = m.links[common].parent;
+  std::vector<std::pair<int, double>> out;
+  for (const RobotGeometry* g : {&a, &b})
+    for (size_t i = 0; i < g->levers.size(); ++i)
+      if (!isAncestorOf(g->lever_links[i], common)) out.push_back(g->levers[i]);
+  return out;
+}
+
 }  // namespace
 
 CollisionModel::CollisionModel(model::RobotModelPtr robot, std::vector<Obstacle> obstacles)
@@ -102,6 +121,7 @@ CollisionModel::CollisionModel(model::RobotModelPtr robot, std::vector<Obstacle>
           rg.levers.emplace_back(
               iv,
               std::abs(ds) * (lk.joint_type == model::JointType::Prismatic ? 1.0 : chain + reach));
+          rg.lever_links.push_back(k);
         }
         chain += lk.placement.translation().norm();
         if (lk.joint_type == model::JointType::Prismatic) {
@@ -114,8 +134,10 @@ CollisionModel::CollisionModel(model::RobotModelPtr robot, std::vector<Obstacle>
   }
   for (size_t a = 0; a < geometries_.size(); ++a)
     for (size_t b = a + 1; b < geometries_.size(); ++b)
-      if (!model::collisionPairDisabled(m, geometries_[a].link, geometries_[b].link))
+      if (!model::collisionPairDisabled(m, geometries_[a].link, geometries_[b].link)) {
         self_pairs_.emplace_back(static_cast<int>(a), static_cast<int>(b));
+        self_levers_.push_back(pairLevers(m, geometries_[a], geometries_[b]));
+      }
 
   broadphase_ = std::make_unique<fcl::DynamicAABBTreeCollisionManagerd>();
   for (size_t i = 0; i < obstacles_.size(); ++i) {

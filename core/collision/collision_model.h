@@ -38,6 +38,7 @@ struct RobotGeometry {
   /// Displacement bound: any point of the shape moves at most sum |dq_v| * r over these
   /// (velocity index, lever arm) pairs, plus the free-flyer terms below (Schwarzer et al. 2005).
   std::vector<std::pair<int, double>> levers;
+  std::vector<int> lever_links;     ///< the link whose joint each lever turns about
   double base_lever = 0;            ///< lever arm about the free-flyer origin
   std::vector<ConvexPiece> pieces;  ///< convex pieces, geometry frame
   bool convex = true;               ///< every piece exact: distances by GJK, else by FCL's BVH
@@ -63,6 +64,12 @@ class CollisionModel {
   bool obstacleConvex(int k) const { return obstacle_convex_[k]; }
   /// Geometry index pairs checked for self-collision.
   const std::vector<std::pair<int, int>>& selfPairs() const { return self_pairs_; }
+  /// Per self pair: the levers of both shapes about the joints below their links' common
+  /// ancestor. The base and the shared joints move the two rigidly together, so only these
+  /// joints can bring them closer.
+  const std::vector<std::vector<std::pair<int, double>>>& selfPairLevers() const {
+    return self_levers_;
+  }
   const fcl::BroadPhaseCollisionManager<double>& broadphase() const { return *broadphase_; }
   /// Total triangles of the environment (primitives count 0).
   size_t obstacleTriangles() const;
@@ -76,6 +83,7 @@ class CollisionModel {
   std::vector<std::vector<ConvexPiece>> obstacle_pieces_;
   std::vector<bool> obstacle_convex_;
   std::vector<std::pair<int, int>> self_pairs_;
+  std::vector<std::vector<std::pair<int, double>>> self_levers_;
   std::unique_ptr<fcl::BroadPhaseCollisionManager<double>> broadphase_;
 };
 

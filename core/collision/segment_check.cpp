@@ -10,14 +10,12 @@ namespace glissade::collision {
 
 namespace {
 
-// Per-geometry displacement bound; `translation` false drops the base's linear part, which
-// moves every geometry alike and so cannot bring two robot shapes closer.
-std::vector<double> bounds(const CollisionModel& model, const Eigen::VectorXd& dv,
-                           bool translation) {
+// Per-geometry displacement bound.
+std::vector<double> bounds(const CollisionModel& model, const Eigen::VectorXd& dv) {
   std::vector<double> out;
   out.reserve(model.geometries().size());
   const bool ff = model.robot().free_flyer;
-  const double v = ff && translation ? dv.head<3>().norm() : 0.0;
+  const double v = ff ? dv.head<3>().norm() : 0.0;
   const double w = ff ? dv.segment<3>(3).norm() : 0.0;
   for (const auto& g : model.geometries()) {
     // Body twist (v, w): a point at lever r from the base moves at most |v| + |w| r.
@@ -32,6 +30,7 @@ std::vector<double> bounds(const CollisionModel& model, const Eigen::VectorXd& d
 struct Pair {
   int a, b;
   bool self;
+  int index;          // in selfPairs() when self
   double rate = 0;    // upper bound on how fast its distance can shrink, per unit parameter
   double slack = -1;  // distance it may still close from the segment start (m); < 0: measure
 };
@@ -39,7 +38,7 @@ struct Pair {
 }  // namespace
 
 std::vector<double> displacementBounds(const CollisionModel& model, const Eigen::VectorXd& dv) {
-  return bounds(model, dv, true);
+  return bounds(model, dv);
 }
 
 SegmentCheckResult checkTrajectory(const CollisionModel& model, model::RobotData& rdata,
@@ -50,9 +49,11 @@ SegmentCheckResult checkTrajectory(const CollisionModel& model, model::RobotData
   std::vector<Pair> pairs;
   for (size_t g = 0; g < gs.size(); ++g)
     for (size_t k = 0; k < model.obstacles().size(); ++k)
-      pairs.push_back({static_cast<int>(g), static_cast<int>(k), false});
+      pairs.push_back({static_cast<int>(g), static_cast<int>(k), false, -1});
   if (options.check_self)
-    for (const auto& [a, b] : model.selfPairs()) pairs.push_back({a, b, true});
+    for (size_t i = 0; i < model.selfPairs().size(); ++i)
+      pairs.push_back(
+          {model.selfPairs()[i].first, model.selfPairs()[i].second, true, static_cast<int>(i)});
   // Conservative advancement per pair (Schwarzer, Saha and Latombe 2005): a pair measured at
   // distance d keeps a slack d - margin/2 that its approach rate (per unit parameter of the
   // current segment) uses up; it is measured again only when the slack runs out, so pairs far
@@ -73,9 +74,16 @@ SegmentCheckResult checkTrajectory(const CollisionModel& model, model::RobotData
     const Eigen::VectorXd& q0 = qs[seg];
     const Eigen::VectorXd& q1 = qs[std::min(seg + 1, qs.size() - 1)];
     const Eigen::VectorXd dv = model::difference(robot, q0, q1);
-    const std::vector<double> rate = bounds(model, dv, true);
-    const std::vector<double> rate_self = bounds(model, dv, false);
-    for (Pair& p : pairs) p.rate = p.self ? rate_self[p.a] + rate_self[p.b] : rate[p.a];
+    const std::vector<double> rate = bounds(model, dv);
+    for (Pair& p : pairs) {
+      if (!p.self) {
+        p.rate = rate[p.a];
+        continue;
+      }
+      p.rate = 0;
+      for (const auto& [iv, lever] : model.selfPairLevers()[p.index])
+        p.rate += std::abs(dv[iv]) * lever;
+    }
     auto safeUntil = [](const Pair& p) {
       if (p.slack < 0) return -1.0;  // never measured: measure now
       return p.rate > 0 ? p.slack / p.rate : std::numeric_limits<double>::infinity();

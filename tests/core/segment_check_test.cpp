@@ -118,5 +118,89 @@ TEST(SegmentCheck, DisplacementBoundCoversActualMotion) {
   EXPECT_LE(((b.oMl[2] * tip) - (a.oMl[2] * tip)).norm(), bounds[1]);
 }
 
+// A free-flying body with an arm whose hand carries two fingers 4 mm apart, the second
+// mimicking the first: the whole robot turning and the arm swinging move them together, so their
+// pair is certified in a few measurements; only the finger joint can close the gap.
+model::RobotModelPtr twoFingerHand() {
+  auto box = [](double x) {
+    return "<collision><origin xyz=\"" + std::to_string(x) +
+           " 0 -0.05\"/><geometry><box size=\"0.02 0.02 0.1\"/></geometry></collision>";
+  };
+  const std::string urdf = R"(<robot name="hand"><link name="body"/>
+    <link name="arm"><collision><origin xyz="0 0 -0.3"/><geometry><box size="0.05 0.05 0.4"/>
+      </geometry></collision></link>
+    <joint name="shoulder" type="revolute"><parent link="body"/><child link="arm"/>
+      <origin xyz="0 0.3 0"/><axis xyz="0 1 0"/><limit lower="-3" upper="3" effort="1" velocity="1"/></joint>
+    <link name="f1">)" + box(0) +
+                           R"(</link><link name="f2">)" + box(0.024) + R"(</link>
+    <joint name="grip" type="revolute"><parent link="arm"/><child link="f1"/><origin xyz="0 0 -0.6"/>
+      <axis xyz="1 0 0"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+    <joint name="grip2" type="revolute"><parent link="arm"/><child link="f2"/><origin xyz="0 0 -0.6"/>
+      <axis xyz="0 1 0"/><limit lower="-1" upper="1" effort="1" velocity="1"/>
+      <mimic joint="grip" multiplier="1" offset="0"/></joint></robot>)";
+  return std::make_shared<model::RobotModel>(
+      model::parseUrdf(urdf, "hand.urdf", model::ResourceLocator("."), true));
+}
+
+TEST(SegmentCheck, SelfPairsMovingTogetherAreCertifiedQuickly) {
+  const auto hand = twoFingerHand();
+  CollisionModel cm(hand, {});
+  model::RobotData rd(*hand);
+  CollisionData cd(cm);
+  Eigen::VectorXd q0 = model::neutral(*hand), q1 = q0;
+  // Base turned half a turn and moved 2 m, the shoulder swung 2 rad; grip unchanged.
+  q1.head<3>() << 2, 0, 0;
+  q1.segment<4>(3) =
+      Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ())).coeffs();
+  q1[hand->links[hand->jointLink("shoulder")].idx_q] = 2.0;
+  SegmentCheckOptions self_only;
+  const SegmentCheckResult r = checkSegment(cm, rd, cd, q0, q1, self_only);
+  EXPECT_TRUE(r.free);
+  EXPECT_LE(r.steps, 3);
+  // Closing the grip turns f1 about x and f2 about y toward each other: caught.
+  Eigen::VectorXd q2 = q1;
+  q2[hand->links[hand->jointLink("grip")].idx_q] = 1.0;
+  EXPECT_FALSE(checkSegment(cm, rd, cd, q1, q2, self_only).free);
+}
+
+// Random trees with mimic joints, a free flyer and a box on every link: a certified segment is
+// free of self-collision at every dense sample.
+TEST(SegmentCheck, CertifiedSelfMotionOfRandomTreesIsFreeAtEveryDenseSample) {
+  std::mt19937_64 rng(5);
+  int certified = 0, refused = 0;
+  for (int tree = 0; tree < 6; ++tree) {
+    auto m = std::make_shared<model::RobotModel>(test::randomTree(rng, 9, true, true));
+    for (auto& l : m->links) {
+      model::Geometry g;
+      g.size = Eigen::Vector3d(0.12, 0.08, 0.1);
+      l.collisions.push_back(g);
+    }
+    const CollisionModel cm(m, {});
+    model::RobotData rd(*m);
+    CollisionData cd(cm);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (int trial = 0; trial < 60; ++trial) {
+      const Eigen::VectorXd q0 =
+          model::randomConfiguration(*m, rng, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+      Eigen::VectorXd v(m->nv);
+      for (int i = 0; i < m->nv; ++i) v[i] = u(rng);
+      Eigen::VectorXd q1 = model::integrate(*m, q0, v);
+      model::clampToLimits(*m, q1);
+      if (collidesAt(cm, rd, cd, q0) || collidesAt(cm, rd, cd, q1)) continue;
+      bool dense_hit = false;
+      for (int k = 0; k <= 500 && !dense_hit; ++k)
+        dense_hit = collidesAt(cm, rd, cd, model::interpolate(*m, q0, q1, k / 500.0));
+      if (checkSegment(cm, rd, cd, q0, q1).free) {
+        ++certified;
+        EXPECT_FALSE(dense_hit) << "tree " << tree << " trial " << trial;
+      } else {
+        ++refused;
+      }
+    }
+  }
+  EXPECT_GT(certified, 10);
+  EXPECT_GT(refused, 5);
+}
+
 }  // namespace
 }  // namespace glissade::collision
