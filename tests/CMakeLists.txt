@@ -22,6 +22,8 @@ if(GLISSADE_BUILD_TESTS)
   glissade_test(constraint_tests core/constraint_test.cpp core/projector_test.cpp
     core/stance_test.cpp)
   target_link_libraries(constraint_tests PRIVATE glissade_constraints)
+  glissade_test(setup_tests core/setup_test.cpp)
+  target_link_libraries(setup_tests PRIVATE glissade_setup glissade_constraints)
   glissade_test(planning_tests core/planning_test.cpp)
   target_link_libraries(planning_tests PRIVATE glissade_planning)
   glissade_test(walk_tests core/walk_test.cpp core/walk_quality_test.cpp)

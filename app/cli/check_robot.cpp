@@ -16,17 +16,8 @@ namespace {
 // Lowest world z of a link's collision shapes.
 double lowestPoint(const model::RobotModel& robot, const model::RobotData& data, int link) {
   double z = std::numeric_limits<double>::infinity();
-  for (const auto& g : robot.links[link].collisions) {
-    const Eigen::Isometry3d m = data.oMl[link] * g.origin;
-    if (g.shape == model::Geometry::Shape::Mesh) {
-      for (const auto& p : g.mesh->positions)
-        z = std::min(z, (m * p.cast<double>().cwiseProduct(g.scale)).z());
-    } else {
-      const Eigen::AlignedBox3d box = g.localBox();
-      for (int c = 0; c < 8; ++c)
-        z = std::min(z, (m * box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c))).z());
-    }
-  }
+  for (const auto& g : robot.links[link].collisions)
+    for (const Eigen::Vector3d& p : g.points()) z = std::min(z, (data.oMl[link] * p).z());
   return z;
 }
 

@@ -21,5 +21,6 @@ Command addWalkInPlace(CLI::App& app);
 Command addRender(CLI::App& app);
 Command addVideo(CLI::App& app);
 Command addPlot(CLI::App& app);
+Command addSetupRobot(CLI::App& app);
 
 }  // namespace glissade::cli

@@ -1,5 +1,6 @@
 #include "core/model/robot_model.h"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace glissade::model {
@@ -31,6 +32,32 @@ Eigen::AlignedBox3d Geometry::localBox() const {
     }
   }
   return {};
+}
+
+std::vector<Eigen::Vector3d> Geometry::points() const {
+  std::vector<Eigen::Vector3d> out;
+  switch (shape) {
+    case Shape::Mesh:
+      if (mesh)
+        for (const auto& p : mesh->positions) out.push_back(p.cast<double>().cwiseProduct(scale));
+      break;
+    case Shape::Box:
+      for (int c = 0; c < 8; ++c)
+        out.push_back(localBox().corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
+      break;
+    case Shape::Cylinder:
+    case Shape::Sphere: {
+      const double r = size[0], h = shape == Shape::Cylinder ? size[1] / 2 : 0;
+      for (int k = 0; k < 24; ++k) {
+        const double a = 2 * M_PI * k / 24;
+        for (double z : {-h, h}) out.emplace_back(r * std::cos(a), r * std::sin(a), z);
+      }
+      if (shape == Shape::Sphere) out.insert(out.end(), {{0, 0, -r}, {0, 0, r}});
+      break;
+    }
+  }
+  for (auto& p : out) p = origin * p;
+  return out;
 }
 
 namespace {

@@ -29,6 +29,9 @@ struct Geometry {
   double boundingRadius() const;
   /// Axis-aligned box of the shape in its own frame (scale applied).
   Eigen::AlignedBox3d localBox() const;
+  /// Points of the shape in the link frame (origin applied) whose convex hull is the shape:
+  /// mesh vertices, box corners, cylinder end circles as 24-gons, sphere poles and equator.
+  std::vector<Eigen::Vector3d> points() const;
 };
 
 /// A rigid body with the joint that joins it to its parent.

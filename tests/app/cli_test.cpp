@@ -371,9 +371,37 @@ TEST(Cli, RenderWarnsOfAnUnreadableTextureAndStillDraws) {
       << r.err;
 }
 
+// setup-robot on the second robot's URDF alone: a profile check-robot accepts as written (no
+// self-collision, soles on z = 0 within 1 mm), never overwritten without --force.
+TEST(Cli, SetupRobotWritesAProfileCheckRobotAccepts) {
+  const std::string urdf = glissade::test::sourcePath("resources/robots/kestrel/urdf/kestrel.urdf");
+  const std::string out = glissade::test::tempDir("setup_cli") + "/kestrel.yaml";
+  CliRun r = run("setup-robot " + urdf + " --out " + out + " --samples 300");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("left foot l_foot: sole 0.2 x 0.08 m"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("never in collision over 300 random configurations"), std::string::npos);
+  const CliRun check = run("check-robot --json " + out);
+  ASSERT_EQ(check.code, 0) << check.err;
+  const auto j = nlohmann::json::parse(check.out);
+  EXPECT_TRUE(j["self_collisions"].empty());
+  for (const char* side : {"left", "right"})
+    EXPECT_NEAR(j["feet"][side]["sole_center"][2].get<double>(), 0, 1e-3) << side;
+  EXPECT_FALSE(j["stance"]["failed"].get<bool>());
+  // A second run refuses to replace the file; --force replaces it.
+  std::ofstream(out, std::ios::app) << "# edited by hand\n";
+  r = run("setup-robot " + urdf + " --out " + out + " --samples 10");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find(out + " exists: pass --force"), std::string::npos) << r.err;
+  std::ifstream kept(out);
+  const std::string text((std::istreambuf_iterator<char>(kept)), {});
+  EXPECT_NE(text.find("# edited by hand"), std::string::npos);
+  r = run("setup-robot " + urdf + " --out " + out + " --samples 10 --force");
+  EXPECT_EQ(r.code, 0) << r.err;
+}
+
 TEST(Cli, HelpOnEveryCommand) {
   for (const char* c : {"", "check-robot ", "check-scene ", "plan ", "verify ", "bench ",
-                        "preview-gains ", "render "}) {
+                        "preview-gains ", "render ", "setup-robot "}) {
     const CliRun r = run(std::string(c) + "--help");
     EXPECT_EQ(r.code, 0) << c;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << c;

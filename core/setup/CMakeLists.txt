@@ -1,0 +1,3 @@
+add_library(glissade_setup robot_setup.cpp profile_yaml.cpp)
+target_link_libraries(glissade_setup PUBLIC glissade_model
+  PRIVATE glissade_constraints glissade_collision glissade_warnings)
