@@ -107,13 +107,32 @@ std::vector<ConvexPiece> convexPieces(const model::Geometry& g) {
     case model::Geometry::Shape::Mesh: {
       const auto& m = *g.mesh;
       const int nv = static_cast<int>(m.positions.size());
-      // Files repeat a position for each face that uses it (per-face normals): weld them so
-      // that faces connect and GJK's support scans each point once.
+      // Files repeat a position for each face that uses it (per-face normals, STL): weld them
+      // so that faces connect and GJK's support scans each point once. Exporters leave
+      // near-duplicates (a pole written as a ring of points 1e-7 m apart): points closer than
+      // 1e-5 of the mesh's size are one, looked up in the neighbouring grid cells.
+      Eigen::AlignedBox3f box;
+      for (const auto& x : m.positions) box.extend(x);
+      const double tol = std::max(1e-5 * static_cast<double>(box.diagonal().norm()), 1e-12);
       std::vector<int> weld(nv);
-      std::map<std::array<float, 3>, int> first;
+      std::map<std::array<long long, 3>, std::vector<int>> grid;
       for (int i = 0; i < nv; ++i) {
-        const auto& x = m.positions[i];
-        weld[i] = first.try_emplace({x.x(), x.y(), x.z()}, i).first->second;
+        const Eigen::Vector3d x = m.positions[i].cast<double>();
+        const std::array<long long, 3> c{std::llround(x.x() / tol), std::llround(x.y() / tol),
+                                         std::llround(x.z() / tol)};
+        weld[i] = i;
+        for (long long dx = -1; dx <= 1 && weld[i] == i; ++dx)
+          for (long long dy = -1; dy <= 1 && weld[i] == i; ++dy)
+            for (long long dz = -1; dz <= 1 && weld[i] == i; ++dz) {
+              auto it = grid.find({c[0] + dx, c[1] + dy, c[2] + dz});
+              if (it == grid.end()) continue;
+              for (int j : it->second)
+                if ((m.positions[j].cast<double>() - x).norm() <= tol) {
+                  weld[i] = j;
+                  break;
+                }
+            }
+        if (weld[i] == i) grid[c].push_back(i);
       }
       std::vector<Eigen::Vector3i> welded;
       for (const auto& t : m.triangles) welded.emplace_back(weld[t[0]], weld[t[1]], weld[t[2]]);

@@ -117,6 +117,33 @@ TEST(Convex, NonConvexComponentsSplitIntoTriangles) {
 }
 
 // A wall's face around a doorway is flat but not convex: its hull would close the doorway.
+// As STL files come: every triangle with its own three vertices, and the copies of a corner a
+// few 1e-8 m apart (float rounding in the exporter). They are welded: one exact convex piece.
+TEST(Convex, NearDuplicateVerticesOfASoupAreWelded) {
+  auto m = std::make_shared<model::Mesh>();
+  const int f[12][3] = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                        {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<float> jitter(-2e-8f, 2e-8f);
+  for (const auto& t : f) {
+    for (int k = 0; k < 3; ++k) {
+      const int c = t[k];
+      m->positions.emplace_back((c & 1 ? 0.1f : -0.1f) + jitter(rng),
+                                (c & 2 ? 0.1f : -0.1f) + jitter(rng),
+                                (c & 4 ? 0.1f : -0.1f) + jitter(rng));
+    }
+    const int base = static_cast<int>(m->positions.size()) - 3;
+    m->triangles.emplace_back(base, base + 1, base + 2);
+  }
+  model::Geometry g;
+  g.shape = model::Geometry::Shape::Mesh;
+  g.mesh = m;
+  const auto pieces = convexPieces(g);
+  ASSERT_EQ(pieces.size(), 1u);
+  EXPECT_TRUE(pieces[0].exact);
+  EXPECT_EQ(pieces[0].vertices.size(), 8u);
+}
+
 TEST(Convex, FlatFaceAroundADoorwayIsNotConvex) {
   model::Geometry g;
   g.shape = model::Geometry::Shape::Mesh;
