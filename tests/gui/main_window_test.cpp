@@ -99,7 +99,7 @@ class MainWindowTest : public QObject {
   void cleanup() { w_.reset(); }
 
   void opensEachSceneAndDrawsIt() {
-    for (const char* name : {"chairs", "cluttered", "apartment", "building"}) {
+    for (const char* name : {"chairs", "cluttered", "apartment", "building", "kestrel_apartment"}) {
       open(name);
       QCOMPARE(w_->document().scene().name, std::string(name));
       const QImage im = w_->viewport().grabFramebuffer();
