@@ -101,10 +101,16 @@ ManifoldSampler::ManifoldSampler(const ConfigurationSpace* space)
   const model::RobotModel& m = space->manifold().robot();
   const SamplingRegion& r = space->region();
   spread_ = Eigen::VectorXd::Constant(m.nq, r.joint_spread);
+  leg_spread_ = Eigen::VectorXd::Zero(m.nq);
   const std::vector<bool> leg = m.onFootChains();
-  for (size_t k = 0; k < m.links.size(); ++k)
-    if (leg[k] && m.links[k].idx_q >= 0 && m.links[k].joint_type != model::JointType::FreeFlyer)
-      spread_[m.links[k].idx_q] = r.leg_spread;
+  for (size_t k = 0; k < m.links.size(); ++k) {
+    const int i = m.links[k].idx_q;
+    if (i < 0 || m.links[k].joint_type == model::JointType::FreeFlyer) continue;
+    if (leg[k])
+      spread_[i] = leg_spread_[i] = r.leg_spread;
+    else if (std::isfinite(m.lower[i]) && std::isfinite(m.upper[i]))
+      upper_.push_back(i);
+  }
 }
 
 void ManifoldSampler::sampleUniform(ob::State* state) {
@@ -119,7 +125,12 @@ void ManifoldSampler::sampleUniform(ob::State* state) {
     // Any yaw in range, the reference's height and tilt (the projection settles them anyway).
     const double yaw = r.yaw_lo + (r.yaw_hi - r.yaw_lo) * 0.5 * (u(rng) + 1);
     Eigen::VectorXd q = model::withBasePose(r.reference, x, y, yaw);
-    model::perturbJoints(m, q, spread_, rng);
+    if (0.5 * (u(rng) + 1) < r.wide_share) {
+      for (int i : upper_) q[i] = m.lower[i] + (m.upper[i] - m.lower[i]) * 0.5 * (u(rng) + 1);
+      model::perturbJoints(m, q, leg_spread_, rng);
+    } else {
+      model::perturbJoints(m, q, spread_, rng);
+    }
     if (cs_->manifold().project(q)) {
       cs_->vec(state) = q;
       return;

@@ -20,6 +20,9 @@ struct SamplingRegion {
   Eigen::VectorXd reference;             ///< joints are drawn around it (nq)
   double joint_spread = 0.5;             ///< fraction of each joint's half-range (upper body)
   double leg_spread = 0.1;               ///< the legs follow the constraints anyway
+  /// Share of samples whose upper-body joints are drawn over their whole range instead: without
+  /// them, postures far from the reference (a torso pitched to its limit to duck) are never drawn.
+  double wide_share = 0.25;
 };
 
 /// Configurations stored as the nq-vector q. Interpolation walks on the manifold, so states made
@@ -69,7 +72,9 @@ class ManifoldSampler : public ompl::base::StateSampler {
 
  private:
   const ConfigurationSpace* cs_;
-  Eigen::VectorXd spread_;  ///< per configuration index: the region's leg or joint spread
+  Eigen::VectorXd spread_;      ///< per configuration index: the region's leg or joint spread
+  Eigen::VectorXd leg_spread_;  ///< the legs' spread only
+  std::vector<int> upper_;      ///< configuration indices of the upper body's bounded joints
 };
 
 class ValidityChecker : public ompl::base::StateValidityChecker {

@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <ompl/base/ScopedState.h>
 
 #include <atomic>
 #include <limits>
@@ -9,6 +10,7 @@
 #include "core/model/configuration.h"
 #include "core/model/errors.h"
 #include "core/model/kinematics.h"
+#include "core/planning/ompl_space.h"
 #include "core/planning/path_check.h"
 #include "core/planning/sliding_planner.h"
 #include "test_util.h"
@@ -53,6 +55,31 @@ TEST(SlidingPlanner, ChairsPathIsStableCollisionFreeAndReachesTheGoal) {
   // Consecutive configurations are close: no jumps between projections.
   for (size_t i = 1; i < r.path.size(); ++i)
     EXPECT_LE(r.path.s[i] - r.path.s[i - 1], 2 * ManifoldOptions{}.step + 1e-9);
+}
+
+// The sampler reaches postures far from the reference: a chest pitched beyond what drawing
+// around half-sitting gives (+-0.28 rad), as ducking under a bar needs; every sample is on the
+// manifold.
+TEST(ManifoldSampler, DrawsUpperBodyPosturesOverTheWholeRange) {
+  Problem p("cluttered");
+  const model::RobotModel& m = *p.scene.robot;
+  Manifold mf(*p.cm, {{constraints::staticStability(m, p.scene.start_configuration), true}});
+  SamplingRegion region;
+  region.lo = p.scene.planner.bounds_lo;
+  region.hi = p.scene.planner.bounds_hi;
+  region.reference = p.scene.start_configuration;
+  auto space = std::make_shared<ConfigurationSpace>(mf, region, 1);
+  const auto sampler = space->allocDefaultStateSampler();
+  ompl::base::ScopedState<> s(space);
+  const int chest = m.links[m.jointLink("CHEST_JOINT1")].idx_q;
+  double most = -1;
+  for (int i = 0; i < 200; ++i) {
+    sampler->sampleUniform(s.get());
+    const Eigen::VectorXd q = space->vec(s.get());
+    EXPECT_LE(mf.projector().residual(q), 1e-6);
+    most = std::max(most, q[chest]);
+  }
+  EXPECT_GT(most, region.reference[chest] + 0.5);
 }
 
 TEST(SlidingPlanner, HandTargetPathEndsWithTheHandOnTarget) {
