@@ -8,7 +8,7 @@
 #include "app/cli/cli_util.h"
 #include "app/cli/commands.h"
 #include "core/planning/sliding_planner.h"
-#include "core/walk/walk_planner.h"
+#include "core/walk/scene_planner.h"
 
 namespace glissade::cli {
 
@@ -83,12 +83,13 @@ int run(const BenchArgs& a) {
     for (int seed = 1; seed <= a.trials; ++seed) {
       s.planner.seed = static_cast<unsigned>(seed);
       const planning::Termination stop(s.planner.timeout, interrupted);
-      const auto r = planning::planSliding(s, cm, {}, stop);
+      const walk::ScenePlan plan = walk::planScene(s, cm, walk, stop);
+      const planning::SlidingResult& r = plan.sliding;
       if (stop.cancelled()) {
         std::cerr << "glissade-cli: bench interrupted at " << s.name << " seed " << seed << "\n";
         return interruptedExitCode();
       }
-      t1.push_back(r.seconds);
+      t1.push_back(plan.stage1_seconds);
       auto failed = [&](planning::Status st, const std::string& why) {
         std::cerr << s.name << " seed " << seed << ": " << planning::statusName(st) << ": " << why
                   << "\n";
@@ -103,15 +104,15 @@ int run(const BenchArgs& a) {
         ++solved;
         continue;
       }
-      const walk::WalkPlan w = walk::planWalk(cm, r.path, r.start, s.walk, {}, stop);
-      t2.push_back(w.seconds);
+      const walk::WalkPlan& w = *plan.walk;
+      t2.push_back(plan.stage2_seconds);
       if (!w.ok) {
         failed(w.status, "stage 2: " + w.message);
         continue;
       }
       ++solved;
       durations.push_back(w.trajectory.duration());
-      rtf.push_back(w.trajectory.duration() / w.seconds);
+      rtf.push_back(w.trajectory.duration() / plan.stage2_seconds);
       straight.push_back(w.quality.straight_distance);
       base_path.push_back(w.quality.base_path_length);
       speed.push_back(w.quality.walk_speed);

@@ -9,8 +9,8 @@
 #include "app/cli/snapshot.h"
 #include "core/planning/report.h"
 #include "core/planning/sliding_planner.h"
+#include "core/walk/scene_planner.h"
 #include "core/walk/walk_csv.h"
-#include "core/walk/walk_report.h"
 
 namespace glissade::cli {
 
@@ -45,14 +45,11 @@ int run(const PlanArgs& a) {
   if (a.max_samples) s.planner.max_samples = *a.max_samples;
   const collision::CollisionModel cm(s.robot, s.obstacles);
   const planning::Termination stop(s.planner.timeout, interrupted);
-  const planning::SlidingResult r = planning::planSliding(s, cm, {}, stop);
+  const walk::ScenePlan plan = walk::planScene(s, cm, a.stage == "all", stop);
+  const planning::SlidingResult& r = plan.sliding;
+  const std::optional<walk::WalkPlan>& w = plan.walk;
   const bool sliding_ok = r.status == planning::Status::kSolved;
-  nlohmann::json report = planning::slidingReport(r, s.planner.seed);
-  std::optional<walk::WalkPlan> w;
-  if (sliding_ok && a.stage == "all") {
-    w = walk::planWalk(cm, r.path, r.start, s.walk, {}, stop);
-    walk::addWalkReport(report, *w);
-  }
+  const nlohmann::json report = plan.report(s.planner.seed);
   const bool walk_ok = w && w->ok;
   if (stop.cancelled()) {  // interrupted: what an earlier run wrote stays as it was
     std::cerr << "glissade-cli: " << a.scene << ": interrupted; " << a.out << " left as it was\n";
@@ -84,6 +81,10 @@ int run(const PlanArgs& a) {
     if (r.start_moved > 0)
       std::cout << "start projected onto the stability manifold: the robot moved "
                 << r.start_moved * 1000 << " mm at most\n";
+    if (plan.replans > 0)
+      std::cout << "the walk needed more room: stage 1 planned again " << plan.replans
+                << (plan.replans > 1 ? " times" : " time") << ", keeping " << plan.clearance * 1000
+                << " mm from the environment\n";
     std::cout << "stage 1 " << planning::statusName(r.status) << ": " << r.message << " in "
               << r.seconds << " s\n";
     if (sliding_ok)

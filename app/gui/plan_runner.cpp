@@ -1,7 +1,7 @@
 #include "app/gui/plan_runner.h"
 
 #include "core/planning/report.h"
-#include "core/walk/walk_report.h"
+#include "core/walk/scene_planner.h"
 
 namespace glissade::gui {
 
@@ -53,12 +53,10 @@ bool PlanRunner::start(const scene::Scene& s) {
     try {
       const collision::CollisionModel cm(sc.robot, sc.obstacles);
       const planning::Termination stop(sc.planner.timeout, &cancel_, &counters_);
-      out->sliding = planning::planSliding(sc, cm, {}, stop);
-      out->report = planning::slidingReport(out->sliding, sc.planner.seed);
-      if (out->slidingOk()) {
-        out->walk = walk::planWalk(cm, out->sliding.path, out->sliding.start, sc.walk, {}, stop);
-        walk::addWalkReport(out->report, *out->walk);
-      }
+      walk::ScenePlan plan = walk::planScene(sc, cm, true, stop);
+      out->report = plan.report(sc.planner.seed);
+      out->sliding = std::move(plan.sliding);
+      out->walk = std::move(plan.walk);
     } catch (const std::exception& e) {  // reported like any failure, never past the thread
       out->sliding.status = planning::Status::kFailed;
       out->sliding.message = e.what();

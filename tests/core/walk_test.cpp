@@ -16,6 +16,7 @@
 #include "core/walk/footsteps.h"
 #include "core/walk/multibody_zmp.h"
 #include "core/walk/preview_control.h"
+#include "core/walk/scene_planner.h"
 #include "core/walk/swing_foot.h"
 #include "core/walk/walk_check.h"
 #include "core/walk/walk_csv.h"
@@ -325,7 +326,7 @@ namespace {
 // walking, and the walk is as sound as the pieces were.
 TEST(WalkPlanner, CutPiecesJoinIntoOneWalkWithoutStops) {
   scene::Scene sc = scene::loadScene(test::sourcePath("scenes/chairs.yaml"));
-  sc.planner.seed = 2;
+  sc.planner.seed = 4;  // a path with cuts (most seeds' walks have none since whole-range draws)
   sc.planner.max_samples = 50000;
   const collision::CollisionModel cm(sc.robot, sc.obstacles);
   planning::Progress progress;
@@ -359,6 +360,30 @@ TEST(WalkPlanner, WalksThroughAGeneratedBuildingOfOverAHundredLinks) {
   EXPECT_GT(w.quality.straight_distance, 5.5);  // (2, 2) to (6, 6)
   const WalkCheck c = checkWalk(sc, cm, w.trajectory);
   EXPECT_TRUE(c.ok) << c.violation;
+}
+
+// Apartment seed 9's first sliding path hugs the doorway's edge with the right arm: the walk's
+// sway meets the wall even at the shortest strides. Stage 1 is planned again keeping 6 mm
+// instead of 3, and that walk is sound. (Another seed may be needed here if the planner's
+// draws change.)
+TEST(ScenePlanner, PlansStageOneAgainWithMoreRoomWhenTheWalkCollides) {
+  scene::Scene sc = scene::loadScene(test::sourcePath("scenes/apartment.yaml"));
+  sc.planner.seed = 9;
+  sc.planner.max_samples = 50000;
+  const collision::CollisionModel cm(sc.robot, sc.obstacles);
+  const planning::Termination stop(INFINITY);
+  const planning::SlidingResult first = planning::planSliding(sc, cm, {}, stop);
+  ASSERT_EQ(first.status, planning::Status::kSolved) << first.message;
+  EXPECT_FALSE(planWalk(cm, first.path, first.start, sc.walk, {}, stop).ok);
+  const ScenePlan p = planScene(sc, cm, true, stop);
+  ASSERT_TRUE(p.ok(true)) << p.walk->message;
+  EXPECT_EQ(p.replans, 1);
+  EXPECT_DOUBLE_EQ(p.clearance, 0.006);
+  EXPECT_GE(p.sliding.min_clearance.distance, 0.006 - 1e-9);
+  EXPECT_GT(p.stage1_seconds, p.sliding.seconds);  // both attempts counted
+  const WalkCheck c = checkWalk(sc, cm, p.walk->trajectory);
+  EXPECT_TRUE(c.ok) << c.violation;
+  EXPECT_EQ(p.report(9)["replans"], 1);
 }
 
 TEST(WalkPlanner, ReportsProgressAndTheSmallestZmpMargin) {

@@ -1,0 +1,30 @@
+#pragma once
+#include <nlohmann/json.hpp>
+#include <optional>
+
+#include "core/walk/walk_planner.h"
+
+namespace glissade::walk {
+
+/// Both stages on a scene, as plan, bench and the app run them.
+struct ScenePlan {
+  planning::SlidingResult sliding;
+  std::optional<WalkPlan> walk;  ///< when stage 2 ran
+  /// Stage 1 planned again with more clearance after a walk that failed (0 or more), and the
+  /// clearance the returned sliding path keeps.
+  int replans = 0;
+  double clearance = 0;
+  double stage1_seconds = 0, stage2_seconds = 0;  ///< over every attempt
+  bool ok(bool walk_too) const;
+  nlohmann::json report(unsigned seed) const;
+};
+
+/// Stage 1, then stage 2 when `walk_too`. Stage 1's clearance is the room left for the walk's
+/// sway around the sliding path: when the walk fails (a piece collides even at its shortest
+/// strides), stage 1 is planned again keeping twice that room, up to kReplans times, within the
+/// same time budget. Without success the first attempt's outcome is returned.
+constexpr int kReplans = 2;
+ScenePlan planScene(const scene::Scene& scene, const collision::CollisionModel& cm, bool walk_too,
+                    const planning::Termination& stop);
+
+}  // namespace glissade::walk
