@@ -79,6 +79,7 @@ int run(const std::string& profile, bool json) {
                {"step_y", {g.step_y[0], g.step_y[1]}},
                {"step_yaw", {g.step_yaw[0], g.step_yaw[1]}},
                {"zmp_edge", g.zmp_edge}};
+  j["planner"] = {{"margin", robot->margin}, {"clearance", robot->clearance}};
   if (json) {
     printJson(j);
     return 0;
@@ -120,7 +121,10 @@ int run(const std::string& profile, bool json) {
             << io::fmt(g.step_y[1]) << "] m, yaw [" << io::fmt(g.step_yaw[0]) << ", "
             << io::fmt(g.step_yaw[1]) << "] rad, height " << io::fmt(g.step_height) << " m, "
             << io::fmt(g.single_support) << " + " << io::fmt(g.double_support) << " s, ZMP "
-            << io::fmt(g.zmp_edge) << " m from the inner sole edge\n";
+            << io::fmt(g.zmp_edge) << " m from the inner sole edge\n"
+            << "planner margins (scenes' planner: keys go over them): segments keep "
+            << io::fmt(robot->margin * 1000) << " mm, stage 1 keeps "
+            << io::fmt(robot->clearance * 1000) << " mm from the environment\n";
   std::cout << "loaded in " << load_seconds << " s\n";
   return 0;
 }

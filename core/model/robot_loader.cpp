@@ -191,8 +191,14 @@ RobotModelPtr loadRobot(const std::string& profile_path) {
   if (auto w = r.optional(y, "walk")) {
     r.onlyKeys(w, "walk",
                {"single_support", "double_support", "step_height", "step_x", "step_y", "step_yaw",
-                "zmp_edge"});
+                "zmp_edge", "margin", "clearance"});
     readGait(r, w, m->gait);
+    if (r.optional(w, "margin")) {
+      m->margin = r.number(w, "margin", 0, 0.1, "a clearance in metres in (0, 0.1]");
+      if (m->margin <= 0) r.fail(w["margin"], "walk.margin", "a clearance in metres in (0, 0.1]");
+    }
+    if (r.optional(w, "clearance"))
+      m->clearance = r.number(w, "clearance", 0, 1, "a clearance in metres in [0, 1]");
   }
   if (m->gait.zmp_edge >= 0.5 * m->feet[kLeft].sole_size.y())
     r.fail(y["walk"], "walk.zmp_edge", "less than half the sole width");

@@ -107,6 +107,10 @@ struct RobotModel {
   std::vector<int> locked_joints;  ///< links whose joint is held at its half-sitting value
   std::set<std::pair<int, int>> disabled_collisions;  ///< link pairs (a < b) never checked
   Gait gait;  ///< the profile's walk: keys over derivedGait's
+  /// Planner margins (profile walk: keys; a scene's planner: keys go over them): the clearance
+  /// every certified segment keeps, and the room stage 1 leaves the walk's sway (0: the margin).
+  double margin = 1e-3;
+  double clearance = 0;
 
   int linkIndex(const std::string& link_name) const;    ///< -1 if absent
   int jointLink(const std::string& joint_name) const;   ///< link of the joint, -1 if absent

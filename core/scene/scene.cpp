@@ -277,6 +277,8 @@ Scene loadScene(const std::string& path) {
     s.goal.base = readBase(r, goal);
   }
 
+  s.planner.margin = s.robot->margin;
+  s.planner.clearance = s.robot->clearance;
   if (auto p = r.optional(y, "planner")) {
     r.onlyKeys(p, "planner",
                {"seed", "timeout", "margin", "clearance", "bounds", "yaw", "max_samples"});

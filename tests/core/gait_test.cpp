@@ -72,5 +72,26 @@ TEST(Gait, ProfileAndSceneKeysOverrideAndBadOnesAreNamed) {
   EXPECT_EQ(s.walk.step_x, s.robot->gait.step_x);
 }
 
+// Planner margins: the profile's walk: keys are a scene's defaults; its planner: keys win.
+TEST(Gait, PlannerMarginsComeFromTheProfileUnlessTheSceneSetsThem) {
+  const std::string dir = test::tempDir("gait_margins");
+  const std::string profile = profileWithout(dir, "walk: {clearance: 0.008, margin: 0.002}\n");
+  const std::string task = "\nstart: {base: [0, 0, 0]}\ngoal: {base: [1, 0, 0]}\n";
+  const scene::Scene s =
+      scene::loadScene(test::writeFile(dir + "/s.yaml", "robot: " + profile + task));
+  EXPECT_EQ(s.planner.clearance, 0.008);
+  EXPECT_EQ(s.planner.margin, 0.002);
+  const scene::Scene t = scene::loadScene(test::writeFile(
+      dir + "/t.yaml", "robot: " + profile + task + "planner: {clearance: 0.003}\n"));
+  EXPECT_EQ(t.planner.clearance, 0.003);
+  EXPECT_EQ(t.planner.margin, 0.002);
+  try {
+    loadRobot(profileWithout(dir, "walk: {margin: 0}\n"));
+    FAIL() << "a zero margin was accepted";
+  } catch (const LoadError& e) {
+    EXPECT_NE(std::string(e.what()).find("walk.margin"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace glissade::model
