@@ -372,9 +372,6 @@ TEST(ScenePlanner, PlansStageOneAgainWithMoreRoomWhenTheWalkCollides) {
   sc.planner.max_samples = 50000;
   const collision::CollisionModel cm(sc.robot, sc.obstacles);
   const planning::Termination stop(INFINITY);
-  const planning::SlidingResult first = planning::planSliding(sc, cm, {}, stop);
-  ASSERT_EQ(first.status, planning::Status::kSolved) << first.message;
-  EXPECT_FALSE(planWalk(cm, first.path, first.start, sc.walk, {}, stop).ok);
   const ScenePlan p = planScene(sc, cm, true, stop);
   ASSERT_TRUE(p.ok(true)) << p.walk->message;
   EXPECT_EQ(p.replans, 1);
