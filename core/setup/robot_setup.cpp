@@ -125,21 +125,21 @@ int findWrist(const RobotModel& m, const model::RobotData& d, double side,
     if (joints > best) best = joints, shoulder = static_cast<int>(l);
   }
   if (shoulder < 0) return -1;
-  int link = shoulder, passed = movable(m, shoulder);
+  // Down the chain: the first link where movable branches fork (the fingers) is the wrist.
+  std::vector<int> chain{shoulder};
   for (;;) {
     std::vector<int> next;
-    for (int c : children(m, link))
+    for (int c : children(m, chain.back()))
       if (hasMovable(m, c)) next.push_back(c);
-    if (next.size() != 1) return link;  // the fingers fork here, or the chain ends
-    if (passed == kArmJoints && movable(m, next[0])) {
-      // Joints past six without a fork (a one-finger gripper): the wrist is here.
-      int more = 0;
-      for (int k : m.subtree[next[0]]) more += movable(m, k);
-      if (more > 0) return link;
-    }
-    link = next[0];
-    passed += movable(m, link);
+    if (next.size() > 1) return chain.back();
+    if (next.empty()) break;
+    chain.push_back(next[0]);
   }
+  // No fork (a one-finger gripper): the link after six joints, if more follow.
+  int passed = 0;
+  for (size_t i = 0; i + 1 < chain.size(); ++i)
+    if ((passed += movable(m, chain[i])) == kArmJoints) return chain[i];
+  return chain.back();
 }
 
 HandProposal hand(const RobotModel& m, const model::RobotData& d, int wrist,

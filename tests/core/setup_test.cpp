@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <sstream>
 
 #include "core/collision/queries.h"
 #include "core/constraints/stance.h"
@@ -104,6 +105,69 @@ TEST(SetupRobot, WrittenProfileLoadsOnTheStanceWithoutSelfCollision) {
               0.08 * model::legLength(*m), 1e-4);
   EXPECT_EQ(p.samples, 300);
   EXPECT_GT(p.never.size(), 0u);
+}
+
+// A box humanoid whose arms have `arm_joints` joints in a chain, then (when `fork`) two fingers
+// branching off the last link, else one finger joint.
+std::string boxHumanoid(const std::string& dir, int arm_joints, bool fork) {
+  std::ostringstream u;
+  auto link = [&](const std::string& name, const std::string& size, const std::string& at) {
+    u << "<link name=\"" << name << "\"><inertial><mass value=\"1\"/><inertia ixx=\"0.01\" "
+      << "iyy=\"0.01\" izz=\"0.01\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial><collision><origin "
+         "xyz=\""
+      << at << "\"/><geometry><box size=\"" << size << "\"/></geometry></collision></link>\n";
+  };
+  auto joint = [&](const std::string& name, const std::string& parent, const std::string& child,
+                   const std::string& xyz, const std::string& axis) {
+    u << "<joint name=\"" << name << "\" type=\"revolute\"><parent link=\"" << parent
+      << "\"/><child link=\"" << child << "\"/><origin xyz=\"" << xyz << "\"/><axis xyz=\"" << axis
+      << "\"/><limit lower=\"-1\" upper=\"1.5\" effort=\"1\" velocity=\"1\"/></joint>\n";
+  };
+  u << "<robot name=\"boxy\">\n";
+  link("body", "0.2 0.3 0.4", "0 0 0.2");
+  for (const auto& [side, y] : {std::pair{"l", 0.1}, std::pair{"r", -0.1}}) {
+    const std::string s = side, yy = std::to_string(y), ay = std::to_string(3 * y);
+    link(s + "_thigh", "0.08 0.08 0.3", "0 0 -0.15");
+    joint(s + "_hip", "body", s + "_thigh", "0 " + yy + " 0", "0 1 0");
+    link(s + "_shin", "0.07 0.07 0.3", "0 0 -0.15");
+    joint(s + "_knee", s + "_thigh", s + "_shin", "0 0 -0.32", "0 1 0");
+    link(s + "_foot", "0.18 0.09 0.04", "0.02 0 -0.04");
+    joint(s + "_ankle", s + "_shin", s + "_foot", "0 0 -0.32", "0 1 0");
+    std::string parent = "body";
+    for (int j = 0; j < arm_joints; ++j) {
+      const std::string name = s + "_arm" + std::to_string(j);
+      link(name, "0.05 0.05 0.05", "0 0 -0.03");
+      joint(name + "_joint", parent, name, j == 0 ? "0 " + ay + " 0.35" : "0 0 -0.06",
+            j % 2 ? "1 0 0" : "0 1 0");
+      parent = name;
+    }
+    for (int f = 0; f < (fork ? 2 : 1); ++f) {
+      const std::string name = s + "_finger" + std::to_string(f);
+      link(name, "0.01 0.01 0.04", "0 0 -0.02");
+      joint(name + "_joint", parent, name, "0." + std::to_string(f) + "2 0 -0.05", "1 0 0");
+    }
+  }
+  u << "</robot>\n";
+  return test::writeFile(dir + "/boxy.urdf", u.str());
+}
+
+// Wrists: where the fingers fork, however many joints come before; without a fork, the link
+// after six joints (the one-finger gripper of hrp2c).
+TEST(SetupRobot, WristIsWhereTheFingersForkElseAfterSixJoints) {
+  const std::string dir = test::tempDir("setup_wrist");
+  SetupOptions o;
+  o.samples = 50;
+  const RobotProposal seven = proposeProfile(boxHumanoid(dir, 7, true), "", o);
+  ASSERT_EQ(seven.hands.size(), 2u);
+  EXPECT_EQ(seven.hands[0].link, "l_arm6");
+  EXPECT_EQ(seven.feet[0].link, "l_foot");
+  EXPECT_NEAR(seven.feet[0].sole_size.x(), 0.18, 1e-6);
+  EXPECT_EQ(sorted(seven.locked_joints),
+            sorted({"l_finger0_joint", "l_finger1_joint", "r_finger0_joint", "r_finger1_joint"}));
+  const RobotProposal one = proposeProfile(boxHumanoid(dir, 6, false), "", o);
+  ASSERT_EQ(one.hands.size(), 2u);
+  EXPECT_EQ(one.hands[1].link, "r_arm5");
+  EXPECT_EQ(sorted(one.locked_joints), sorted({"l_finger0_joint", "r_finger0_joint"}));
 }
 
 TEST(SetupRobot, OneLeggedRobotIsRefusedNamingTheFile) {
