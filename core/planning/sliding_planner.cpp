@@ -1,7 +1,5 @@
 #include "core/planning/sliding_planner.h"
 
-#include "core/model/kinematics.h"
-
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/SpaceInformation.h>
@@ -18,7 +16,9 @@
 #include "core/model/configuration.h"
 #include "core/model/kinematics.h"
 #include "core/planning/goals.h"
+#include "core/planning/ompl_constrained.h"
 #include "core/planning/ompl_space.h"
+#include "core/planning/path_check.h"
 #include "core/planning/reach.h"
 #include "core/planning/shortcut.h"
 
@@ -117,7 +117,42 @@ bool densify(const ConfigurationSpace& cs, const std::vector<Eigen::VectorXd>& w
   return true;
 }
 
+// Residuals and clearance along the path.
+void measurePath(Manifold& mf, SlidingResult& res) {
+  res.min_clearance.distance = std::numeric_limits<double>::infinity();
+  for (const auto& q : res.path.configurations) {
+    res.path.residuals.push_back(mf.projector().residual(q));
+    res.max_residual = std::max(res.max_residual, res.path.residuals.back());
+    const auto c = mf.clearance(q);
+    if (c.distance < res.min_clearance.distance) res.min_clearance = c;
+  }
+}
+
 }  // namespace
+
+const char* searchName(Search s) {
+  switch (s) {
+    case Search::kGlissade:
+      return "glissade";
+    case Search::kOmplProjected:
+      return "ompl-projected";
+    case Search::kOmplAtlas:
+      return "ompl-atlas";
+    case Search::kOmplTangentBundle:
+      return "ompl-tangent";
+  }
+  return "";
+}
+
+bool searchFromName(const std::string& name, Search& out) {
+  for (Search s :
+       {Search::kGlissade, Search::kOmplProjected, Search::kOmplAtlas, Search::kOmplTangentBundle})
+    if (name == searchName(s)) {
+      out = s;
+      return true;
+    }
+  return false;
+}
 
 SlidingResult planSliding(const scene::Scene& sc, const collision::CollisionModel& cm,
                           const SlidingOptions& options, const Termination& stop) {
@@ -163,6 +198,34 @@ SlidingResult planSliding(const scene::Scene& sc, const collision::CollisionMode
   region.yaw_hi = sc.planner.yaw_hi;
   region.reference = res.start;
   region.joint_spread = options.joint_spread;
+  if (options.search != Search::kGlissade) {
+    const ConstrainedSpace kind =
+        options.search == Search::kOmplProjected ? ConstrainedSpace::kProjected
+        : options.search == Search::kOmplAtlas   ? ConstrainedSpace::kAtlas
+                                                 : ConstrainedSpace::kTangentBundle;
+    const long budget = sc.planner.max_samples;
+    ConstrainedSearch cs = searchConstrained(
+        kind, mf, region, res.start, res.goals, options.range, sc.planner.seed, [&] {
+          // OMPL's samplers do not count into ours: the budget is the tree's size.
+          return stop() || (budget > 0 && mf.stats().state_checks >= budget);
+        });
+    res.stats.rrt_seconds = since(t0);
+    res.stats.start_tree = cs.tree_nodes;
+    if (!cs.solved) {
+      if (stop.cancelled()) return finish(Status::kCancelled, "cancelled during the search");
+      return finish(stop.timedOut() ? Status::kTimeout : Status::kFailed, cs.message);
+    }
+    res.stats.waypoints = static_cast<int>(cs.path.size());
+    res.path.configurations = std::move(cs.path);
+    computeParameter(m, res.path);
+    const PathCheck check = checkSlidingPath(sc, cm, res.path);
+    if (!check.ok)
+      return finish(Status::kFailed, std::string(searchName(options.search)) +
+                                         "'s path fails the certified check: " + check.violation);
+    measurePath(mf, res);
+    return finish(Status::kSolved, "sliding path found: " + std::to_string(res.path.size()) +
+                                       " configurations, length " + fmt(res.path.length()));
+  }
   auto space = std::make_shared<ConfigurationSpace>(mf, region, sc.planner.seed);
   auto si = std::make_shared<ob::SpaceInformation>(space);
   si->setStateValidityChecker(std::make_shared<ValidityChecker>(si, mf));
@@ -219,13 +282,7 @@ SlidingResult planSliding(const scene::Scene& sc, const collision::CollisionMode
 
   res.path.configurations = std::move(dense);
   computeParameter(m, res.path);
-  res.min_clearance.distance = std::numeric_limits<double>::infinity();
-  for (const auto& q : res.path.configurations) {
-    res.path.residuals.push_back(mf.projector().residual(q));
-    res.max_residual = std::max(res.max_residual, res.path.residuals.back());
-    const auto c = mf.clearance(q);
-    if (c.distance < res.min_clearance.distance) res.min_clearance = c;
-  }
+  measurePath(mf, res);
   return finish(Status::kSolved, "sliding path found: " + std::to_string(res.path.size()) +
                                      " configurations, length " + fmt(res.path.length()));
 }

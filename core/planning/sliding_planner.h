@@ -14,7 +14,17 @@ enum class Status { kSolved, kTimeout, kCancelled, kInvalidStart, kInvalidGoal, 
 /// "solved", "timeout", "cancelled", "invalid_start", "invalid_goal", "failed".
 const char* statusName(Status s);
 
+/// Where stage 1 searches: Glissade's manifold (projecting sampler, walked and certified local
+/// paths, shortcuts) or one of OMPL's constrained spaces on the same constraints, as baselines
+/// (their paths are checked after the search; no shortcuts).
+enum class Search { kGlissade, kOmplProjected, kOmplAtlas, kOmplTangentBundle };
+/// "glissade", "ompl-projected", "ompl-atlas", "ompl-tangent".
+const char* searchName(Search s);
+/// The Search named so; false if none is.
+bool searchFromName(const std::string& name, Search& out);
+
 struct SlidingOptions {
+  Search search = Search::kGlissade;
   ManifoldOptions manifold;    ///< margins are taken from the scene's planner parameters
   double range = 0.6;          ///< RRTConnect's longest extension (configuration distance)
   int shortcut_attempts = 60;  ///< random shortcuts tried on the solution (a count, not a time,

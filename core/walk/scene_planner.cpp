@@ -15,6 +15,7 @@ nlohmann::json ScenePlan::report(unsigned seed) const {
   nlohmann::json j = planning::slidingReport(sliding, seed);
   if (walk) addWalkReport(j, *walk);
   j["replans"] = replans;
+  j["planner"] = planning::searchName(search);
   j["stage1_clearance"] = clearance;
   j["stage1_seconds_total"] = stage1_seconds;
   j["stage2_seconds_total"] = stage2_seconds;
@@ -22,14 +23,15 @@ nlohmann::json ScenePlan::report(unsigned seed) const {
 }
 
 ScenePlan planScene(const scene::Scene& scene, const collision::CollisionModel& cm, bool walk_too,
-                    const planning::Termination& stop) {
+                    const planning::Termination& stop, const planning::SlidingOptions& options) {
   scene::Scene sc = scene;
   ScenePlan first;
   for (int attempt = 0;; ++attempt) {
     ScenePlan p;
     p.replans = attempt;
+    p.search = options.search;
     p.clearance = sc.planner.clearance;
-    p.sliding = planning::planSliding(sc, cm, {}, stop);
+    p.sliding = planning::planSliding(sc, cm, options, stop);
     p.stage1_seconds = first.stage1_seconds + p.sliding.seconds;
     p.stage2_seconds = first.stage2_seconds;
     if (p.sliding.status == planning::Status::kSolved && walk_too) {

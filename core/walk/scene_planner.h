@@ -13,6 +13,7 @@ struct ScenePlan {
   /// Stage 1 planned again with more clearance after a walk that failed (0 or more), and the
   /// clearance the returned sliding path keeps.
   int replans = 0;
+  planning::Search search = planning::Search::kGlissade;
   double clearance = 0;
   double stage1_seconds = 0, stage2_seconds = 0;  ///< over every attempt
   bool ok(bool walk_too) const;
@@ -25,6 +26,7 @@ struct ScenePlan {
 /// same time budget. Without success the first attempt's outcome is returned.
 constexpr int kReplans = 2;
 ScenePlan planScene(const scene::Scene& scene, const collision::CollisionModel& cm, bool walk_too,
-                    const planning::Termination& stop);
+                    const planning::Termination& stop,
+                    const planning::SlidingOptions& options = {});
 
 }  // namespace glissade::walk

@@ -178,6 +178,29 @@ TEST(Cli, PlanReportsAnInvalidGoalAndWritesTheReport) {
   EXPECT_FALSE(std::filesystem::exists(dir + "/out/sliding_path.csv"));
 }
 
+// OMPL's atlas space as stage 1's search: its path is re-checked by the certified check, and a
+// path that fails it is a failure that says so; the report names the planner.
+TEST(Cli, PlanWithAnOmplConstrainedSpaceChecksItsPath) {
+  const std::string out = glissade::test::tempDir("cli_ompl");
+  const CliRun r = run("plan " + glissade::test::sourcePath("scenes/apartment.yaml") +
+                       " --planner ompl-atlas --stage sliding --out " + out + kByWork);
+  const auto j = nlohmann::json::parse(std::ifstream(out + "/report.json"));
+  EXPECT_EQ(j["planner"], "ompl-atlas");
+  if (r.code == 0) {
+    EXPECT_EQ(j["status"], "solved");
+    EXPECT_EQ(run("verify " + glissade::test::sourcePath("scenes/apartment.yaml") + " " + out +
+                  "/sliding_path.csv")
+                  .code,
+              0);
+  } else {
+    const std::string message = j["message"];
+    EXPECT_TRUE(message.find("fails the certified check") != std::string::npos ||
+                message.find("no sliding path") != std::string::npos)
+        << message;
+  }
+  EXPECT_EQ(run("plan --planner rrt x.yaml").code, 1);
+}
+
 TEST(Cli, BenchPrintsOneRowPerScene) {
   const CliRun r = run("bench " + glissade::test::sourcePath("scenes/apartment.yaml") +
                        " --trials 2 --json" + kByWork);

@@ -10,6 +10,7 @@
 #include "core/model/configuration.h"
 #include "core/model/errors.h"
 #include "core/model/kinematics.h"
+#include "core/planning/ompl_constrained.h"
 #include "core/planning/ompl_space.h"
 #include "core/planning/path_check.h"
 #include "core/planning/sliding_planner.h"
@@ -80,6 +81,58 @@ TEST(ManifoldSampler, DrawsUpperBodyPosturesOverTheWholeRange) {
     most = std::max(most, q[chest]);
   }
   EXPECT_GT(most, region.reference[chest] + 0.5);
+}
+
+// OMPL's view of the stability constraints: the ambient Jacobian (free flyer as position and
+// quaternion numbers) against central differences, at random configurations near the manifold.
+TEST(OmplConstrained, StabilityJacobianMatchesFiniteDifferences) {
+  Problem p("chairs");
+  const model::RobotModel& m = *p.scene.robot;
+  Manifold mf(*p.cm, {{constraints::staticStability(m, p.scene.start_configuration), true}});
+  const StabilityConstraint c(mf);
+  std::mt19937_64 rng(4);
+  std::normal_distribution<double> n(0, 0.1);
+  for (int trial = 0; trial < 5; ++trial) {
+    Eigen::VectorXd x = p.scene.start_configuration;
+    for (int i = 0; i < m.nq; ++i) x[i] += n(rng);
+    Eigen::MatrixXd J(c.getCoDimension(), m.nq);
+    c.jacobian(x, J);
+    Eigen::MatrixXd fd(c.getCoDimension(), m.nq);
+    Eigen::VectorXd ep(c.getCoDimension()), em(c.getCoDimension());
+    const double h = 1e-6;
+    for (int i = 0; i < m.nq; ++i) {
+      Eigen::VectorXd a = x, b = x;
+      a[i] += h;
+      b[i] -= h;
+      c.function(a, ep);
+      c.function(b, em);
+      fd.col(i) = (ep - em) / (2 * h);
+    }
+    EXPECT_LT((J - fd).cwiseAbs().maxCoeff(), 1e-5) << "trial " << trial;
+  }
+}
+
+// OMPL's ProjectedStateSpace under RRTConnect across an open floor: solved, and the path it
+// returns passes the certified check (else the planner reports it failed).
+TEST(OmplConstrained, ProjectedSpaceCrossesAnOpenFloor) {
+  const std::string dir = test::tempDir("ompl_open");
+  scene::Scene sc = scene::loadScene(test::writeFile(
+      dir + "/open.yaml", "robot: " + test::robotProfile() +
+                              "\nstart: {base: [0, 0, 0]}\ngoal: {base: [0.6, 0.1, 0]}\n"
+                              "planner: {bounds: [-0.5, -0.5, 1, 0.5]}\n"));
+  const collision::CollisionModel cm(sc.robot, sc.obstacles);
+  sc.planner.max_samples = 200000;  // state checks: a bound on work, not on time
+  SlidingOptions o;
+  o.search = Search::kOmplProjected;
+  const SlidingResult r = planSliding(sc, cm, o, Termination(INFINITY));
+  ASSERT_EQ(r.status, Status::kSolved) << r.message;
+  EXPECT_LE(r.max_residual, 1e-5);
+  EXPECT_NEAR(r.path.configurations.back()[0], 0.6, 1e-6);
+  EXPECT_TRUE(checkSlidingPath(sc, cm, r.path).ok);
+  Search s;
+  ASSERT_TRUE(searchFromName("ompl-atlas", s));
+  EXPECT_EQ(s, Search::kOmplAtlas);
+  EXPECT_FALSE(searchFromName("rrt", s));
 }
 
 TEST(SlidingPlanner, HandTargetPathEndsWithTheHandOnTarget) {
