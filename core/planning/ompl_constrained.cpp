@@ -61,10 +61,9 @@ class Validity : public ob::StateValidityChecker {
 
 }  // namespace
 
-int constraintRows(const Manifold& manifold) {
+int constraintRows(Manifold& manifold) {
   int rows = manifold.robot().free_flyer ? 1 : 0;  // the quaternion's norm
-  auto& p = const_cast<Manifold&>(manifold).projector();
-  for (const auto& level : p.levels())
+  for (const auto& level : manifold.projector().levels())
     if (level.required)
       for (const auto& c : level.constraints) rows += c->dim();
   return rows;

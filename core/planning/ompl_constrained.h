@@ -35,7 +35,8 @@ class StabilityConstraint : public ompl::base::Constraint {
   int rows_;
 };
 
-int constraintRows(const Manifold& manifold);
+/// Rows of StabilityConstraint: the manifold's required constraints and the quaternion norm.
+int constraintRows(Manifold& manifold);
 
 struct ConstrainedSearch {
   bool solved = false;
