@@ -42,6 +42,7 @@ ScenePlan planScene(const scene::Scene& scene, const collision::CollisionModel& 
     if (attempt == 0) {
       first = p;
     } else {
+      first.replans = attempt;  // the first outcome, with the attempts made after it
       first.stage1_seconds = p.stage1_seconds;
       first.stage2_seconds = p.stage2_seconds;
     }

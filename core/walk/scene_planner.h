@@ -11,7 +11,7 @@ struct ScenePlan {
   planning::SlidingResult sliding;
   std::optional<WalkPlan> walk;  ///< when stage 2 ran
   /// Stage 1 planned again with more clearance after a walk that failed (0 or more), and the
-  /// clearance the returned sliding path keeps.
+  /// clearance the returned sliding path keeps (the first attempt's, when none succeeded).
   int replans = 0;
   planning::Search search = planning::Search::kGlissade;
   double clearance = 0;
