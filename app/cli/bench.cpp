@@ -15,7 +15,7 @@ namespace glissade::cli {
 namespace {
 
 struct BenchArgs {
-  std::string planner = "glissade";
+  planning::SlidingOptions options;  // --planner
   std::vector<std::string> scenes;
   std::string stage = "all";
   int trials = 10;
@@ -64,8 +64,6 @@ int runCancels(const BenchArgs& a) {
 int run(const BenchArgs& a) {
   if (a.cancels > 0) return runCancels(a);
   const bool walk = a.stage == "all";
-  planning::SlidingOptions options;
-  planning::searchFromName(a.planner, options.search);
   const std::atomic<bool>* interrupted = catchInterrupts();
   nlohmann::json out = nlohmann::json::array();
   if (!a.json) {
@@ -86,7 +84,7 @@ int run(const BenchArgs& a) {
     for (int seed = 1; seed <= a.trials; ++seed) {
       s.planner.seed = static_cast<unsigned>(seed);
       const planning::Termination stop(s.planner.timeout, interrupted);
-      const walk::ScenePlan plan = walk::planScene(s, cm, walk, stop, options);
+      const walk::ScenePlan plan = walk::planScene(s, cm, walk, stop, a.options);
       const planning::SlidingResult& r = plan.sliding;
       if (stop.cancelled()) {
         std::cerr << "glissade-cli: bench interrupted at " << s.name << " seed " << seed << "\n";
@@ -126,7 +124,7 @@ int run(const BenchArgs& a) {
     const Stats s1 = stats(t1), s2 = stats(t2), rt = stats(rtf);
     nlohmann::json j{{"scene", s.name},
                      {"stage", a.stage},
-                     {"planner", a.planner},
+                     {"planner", planning::searchName(a.options.search)},
                      {"trials", a.trials},
                      {"successes", solved},
                      {"stage1_successes", sliding},
@@ -170,9 +168,7 @@ Command addBench(CLI::App& app) {
   auto* sub = app.add_subcommand("bench", "Plan each scene for seeds 1..N and print statistics");
   auto a = std::make_shared<BenchArgs>();
   sub->add_option("scenes", a->scenes, "Scene files (YAML)")->required()->check(CLI::ExistingFile);
-  sub->add_option("--planner", a->planner,
-                  "Stage 1's search: glissade (default), ompl-projected, ompl-atlas, ompl-tangent")
-      ->check(CLI::IsMember({"glissade", "ompl-projected", "ompl-atlas", "ompl-tangent"}));
+  addPlannerOption(sub, a->options.search);
   sub->add_option("--stage", a->stage, "Stages to run: all (default) or sliding")
       ->check(CLI::IsMember({"all", "sliding"}));
   sub->add_option("--trials", a->trials, "Seeds 1..N (default 10)")->check(CLI::PositiveNumber);

@@ -32,8 +32,7 @@ CLI::Validator outputFile() {
   return CLI::Validator(
       [](std::string& p) -> std::string {
         std::error_code ec;
-        if (fs::is_directory(p, ec))
-          return "'" + p + "' is a folder; expected a file name";
+        if (fs::is_directory(p, ec)) return "'" + p + "' is a folder; expected a file name";
         for (fs::path d = fs::path(p).parent_path(); !d.empty(); d = d.parent_path()) {
           if (fs::exists(d, ec)) {
             if (!fs::is_directory(d, ec))
@@ -71,6 +70,18 @@ const std::atomic<bool>* catchInterrupts() {
 
 int interruptedExitCode() {
   return 128 + signal_number.load();
+}
+
+void addPlannerOption(CLI::App* sub, planning::Search& search) {
+  std::vector<std::string> names;
+  for (planning::Search s : {planning::Search::kGlissade, planning::Search::kOmplProjected,
+                             planning::Search::kOmplAtlas, planning::Search::kOmplTangentBundle})
+    names.push_back(planning::searchName(s));
+  sub->add_option_function<std::string>(
+         "--planner",
+         [&search](const std::string& name) { planning::searchFromName(name, search); },
+         "Stage 1's search: glissade (default), ompl-projected, ompl-atlas, ompl-tangent")
+      ->check(CLI::IsMember(names));
 }
 
 }  // namespace glissade::cli

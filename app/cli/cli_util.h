@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/io/atomic_file.h"
+#include "core/planning/sliding_planner.h"
 
 namespace glissade::cli {
 
@@ -20,6 +21,9 @@ double now();
 CLI::Validator outputFolder();
 /// --out FILE: refused at once when the path is an existing folder or its parent is a file.
 CLI::Validator outputFile();
+
+/// --planner NAME: stage 1's search, one of planning::searchName's names (default glissade).
+void addPlannerOption(CLI::App* sub, planning::Search& search);
 
 /// Set by SIGINT or SIGTERM once catchInterrupts() has run: planning stops as on Cancel and the
 /// command writes nothing. A second signal ends the process at once.

@@ -17,7 +17,7 @@ namespace glissade::cli {
 namespace {
 
 struct PlanArgs {
-  std::string planner = "glissade";
+  planning::SlidingOptions options;  // --planner
   std::string scene, stage = "all", out = "out/plan";
   std::optional<unsigned> seed;
   std::optional<double> timeout;
@@ -46,9 +46,7 @@ int run(const PlanArgs& a) {
   if (a.max_samples) s.planner.max_samples = *a.max_samples;
   const collision::CollisionModel cm(s.robot, s.obstacles);
   const planning::Termination stop(s.planner.timeout, interrupted);
-  planning::SlidingOptions options;
-  planning::searchFromName(a.planner, options.search);
-  const walk::ScenePlan plan = walk::planScene(s, cm, a.stage == "all", stop, options);
+  const walk::ScenePlan plan = walk::planScene(s, cm, a.stage == "all", stop, a.options);
   const planning::SlidingResult& r = plan.sliding;
   const std::optional<walk::WalkPlan>& w = plan.walk;
   const bool sliding_ok = r.status == planning::Status::kSolved;
@@ -119,9 +117,7 @@ Command addPlan(CLI::App& app) {
   auto* sub = app.add_subcommand("plan", "Plan a sliding path (stage 1) and a walk (stage 2)");
   auto a = std::make_shared<PlanArgs>();
   sub->add_option("scene", a->scene, "Scene file (YAML)")->required()->check(CLI::ExistingFile);
-  sub->add_option("--planner", a->planner,
-                  "Stage 1's search: glissade (default), ompl-projected, ompl-atlas, ompl-tangent")
-      ->check(CLI::IsMember({"glissade", "ompl-projected", "ompl-atlas", "ompl-tangent"}));
+  addPlannerOption(sub, a->options.search);
   sub->add_option("--stage", a->stage, "Stages to run: all (default) or sliding")
       ->check(CLI::IsMember({"all", "sliding"}));
   sub->add_option("--seed", a->seed, "Random seed (default: the scene's)");

@@ -12,6 +12,7 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 
 #include <cmath>
+#include <stdexcept>
 
 #include "core/model/configuration.h"
 #include "core/model/kinematics.h"
@@ -128,8 +129,8 @@ void StabilityConstraint::jacobian(const Eigen::Ref<const Eigen::VectorXd>& x,
   out = J;
 }
 
-ConstrainedSearch searchConstrained(ConstrainedSpace kind, Manifold& mf,
-                                    const SamplingRegion& region, const Eigen::VectorXd& start,
+ConstrainedSearch searchConstrained(Search kind, Manifold& mf, const SamplingRegion& region,
+                                    const Eigen::VectorXd& start,
                                     const std::vector<Eigen::VectorXd>& goals, double range,
                                     unsigned seed, const std::function<bool()>& stop) {
   const model::RobotModel& m = mf.robot();
@@ -153,15 +154,17 @@ ConstrainedSearch searchConstrained(ConstrainedSpace kind, Manifold& mf,
   std::shared_ptr<ob::ConstrainedStateSpace> css;
   ob::SpaceInformationPtr si;
   switch (kind) {
-    case ConstrainedSpace::kProjected:
+    case Search::kGlissade:
+      throw std::invalid_argument("searchConstrained: glissade is not one of OMPL's spaces");
+    case Search::kOmplProjected:
       css = std::make_shared<ob::ProjectedStateSpace>(ambient, constraint);
       si = std::make_shared<ob::ConstrainedSpaceInformation>(css);
       break;
-    case ConstrainedSpace::kAtlas:
+    case Search::kOmplAtlas:
       css = std::make_shared<ob::AtlasStateSpace>(ambient, constraint);
       si = std::make_shared<ob::ConstrainedSpaceInformation>(css);
       break;
-    case ConstrainedSpace::kTangentBundle:
+    case Search::kOmplTangentBundle:
       css = std::make_shared<ob::TangentBundleStateSpace>(ambient, constraint);
       si = std::make_shared<ob::TangentBundleSpaceInformation>(css);
       break;
@@ -184,7 +187,7 @@ ConstrainedSearch searchConstrained(ConstrainedSpace kind, Manifold& mf,
     goal->addState(*kept.back());
   }
   pdef->setGoal(goal);
-  if (kind != ConstrainedSpace::kProjected) {
+  if (kind != Search::kOmplProjected) {
     auto* atlas = css->as<ob::AtlasStateSpace>();
     atlas->anchorChart(s.get());
     for (const auto& g : kept) atlas->anchorChart(g->get());

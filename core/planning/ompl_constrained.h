@@ -11,10 +11,9 @@
 
 #include "core/planning/manifold.h"
 #include "core/planning/ompl_space.h"
+#include "core/planning/sliding_planner.h"
 
 namespace glissade::planning {
-
-enum class ConstrainedSpace { kProjected, kAtlas, kTangentBundle };
 
 /// The manifold's required constraints as an ompl::base::Constraint over the configuration in
 /// ambient coordinates (nq: the free flyer's position and quaternion as numbers), plus the
@@ -45,11 +44,12 @@ struct ConstrainedSearch {
   int tree_nodes = 0;
 };
 
-/// RRTConnect in OMPL's constrained space from start to any of the goals. Projected is seeded
-/// (its ambient sampler draws from `seed`); the atlas spaces also draw from OMPL's process-wide
-/// generator, so only a process's first run of them repeats.
-ConstrainedSearch searchConstrained(ConstrainedSpace kind, Manifold& manifold,
-                                    const SamplingRegion& region, const Eigen::VectorXd& start,
+/// RRTConnect in OMPL's constrained space `kind` (one of the kOmpl* searches; kGlissade is
+/// std::invalid_argument) from start to any of the goals. Projected is seeded (its ambient
+/// sampler draws from `seed`); the atlas spaces also draw from OMPL's process-wide generator,
+/// so only a process's first run of them repeats.
+ConstrainedSearch searchConstrained(Search kind, Manifold& manifold, const SamplingRegion& region,
+                                    const Eigen::VectorXd& start,
                                     const std::vector<Eigen::VectorXd>& goals, double range,
                                     unsigned seed, const std::function<bool()>& stop);
 

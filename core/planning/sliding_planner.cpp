@@ -199,13 +199,9 @@ SlidingResult planSliding(const scene::Scene& sc, const collision::CollisionMode
   region.reference = res.start;
   region.joint_spread = options.joint_spread;
   if (options.search != Search::kGlissade) {
-    const ConstrainedSpace kind =
-        options.search == Search::kOmplProjected ? ConstrainedSpace::kProjected
-        : options.search == Search::kOmplAtlas   ? ConstrainedSpace::kAtlas
-                                                 : ConstrainedSpace::kTangentBundle;
     const long budget = sc.planner.max_samples;
     ConstrainedSearch cs = searchConstrained(
-        kind, mf, region, res.start, res.goals, options.range, sc.planner.seed, [&] {
+        options.search, mf, region, res.start, res.goals, options.range, sc.planner.seed, [&] {
           // OMPL's samplers do not count into ours: the budget is the tree's size.
           return stop() || (budget > 0 && mf.stats().state_checks >= budget);
         });
