@@ -58,6 +58,18 @@ void placeOnFloor(RobotModel& m) {
 
 }  // namespace
 
+void applyGroupState(const RobotModel& m, const std::string& srdf_path, const std::string& state,
+                     const std::map<std::string, double>& values, Eigen::VectorXd& q) {
+  for (const auto& [joint, value] : values) {
+    const int li = m.jointLink(joint);
+    if (li >= 0 && m.links[li].mimic >= 0) continue;  // it follows its master
+    if (li < 0 || m.links[li].idx_q < 0)
+      throw LoadError(srdf_path + ": group_state '" + state + "': joint '" + joint +
+                      "' is not a movable joint of " + m.urdf_path);
+    q[m.links[li].idx_q] = value;
+  }
+}
+
 bool collisionPairDisabled(const RobotModel& m, int a, int b) {
   if (a == b) return true;
   const int ra = rigidRoot(m, a), rb = rigidRoot(m, b);
@@ -140,16 +152,8 @@ RobotModelPtr loadRobot(const std::string& profile_path) {
   if (auto s = r.optional(y, "srdf")) {
     const std::string srdf_path = rel(r.string(y, "srdf"));
     const Srdf srdf = loadSrdf(srdf_path);
-    if (auto it = srdf.group_states.find("half_sitting"); it != srdf.group_states.end()) {
-      for (const auto& [joint, value] : it->second) {
-        const int li = m->jointLink(joint);
-        if (li >= 0 && m->links[li].mimic >= 0) continue;  // it follows its master
-        if (li < 0 || m->links[li].idx_q < 0)
-          throw LoadError(srdf_path + ": group_state 'half_sitting': joint '" + joint +
-                          "' is not a movable joint of " + urdf_path);
-        m->half_sitting[m->links[li].idx_q] = value;
-      }
-    }
+    if (auto it = srdf.group_states.find("half_sitting"); it != srdf.group_states.end())
+      applyGroupState(*m, srdf_path, it->first, it->second, m->half_sitting);
     for (const auto& [a, b] : srdf.disabled_collisions) {
       const int ia = m->linkIndex(a), ib = m->linkIndex(b);
       if (ia < 0 || ib < 0)

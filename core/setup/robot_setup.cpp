@@ -173,13 +173,14 @@ Eigen::VectorXd solveHalfSitting(const model::RobotModelPtr& m, double crouch,
     return p;
   };
   const std::vector<bool> legs = r.onFootChains();
-  std::vector<int> upper;
+  std::vector<int> upper, leg_joints;
   for (size_t l = 0; l < r.links.size(); ++l) {
     if (!independent(r, static_cast<int>(l))) continue;
     if (!legs[l]) {
       upper.push_back(static_cast<int>(l));
       continue;
     }
+    leg_joints.push_back(static_cast<int>(l));
     const auto [lo, hi] = r.jointRange(static_cast<int>(l));
     if (std::isfinite(lo) && std::isfinite(hi))
       q[r.links[l].idx_q] = std::clamp(0.5 * (lo + hi), -0.2, 0.2);
@@ -195,9 +196,6 @@ Eigen::VectorXd solveHalfSitting(const model::RobotModelPtr& m, double crouch,
                                     frameVertical(0, "waist")};
   if (!upper.empty()) stance.push_back(lockedJoints(r, upper, q, "upper body"));
   const Eigen::VectorXd seed = q;
-  std::vector<int> leg_joints;
-  for (size_t l = 0; l < r.links.size(); ++l)
-    if (legs[l] && independent(r, static_cast<int>(l))) leg_joints.push_back(static_cast<int>(l));
   ProjectorOptions options;
   options.max_iterations = 200;
   options.soft_iterations = 50;
@@ -294,13 +292,7 @@ RobotProposal proposeProfile(const std::string& urdf_path, const std::string& sr
     auto it = srdf.group_states.find("half_sitting");
     if (it == srdf.group_states.end()) it = srdf.group_states.begin();
     out.half_sitting_source = "SRDF group state '" + it->first + "'";
-    for (const auto& [joint, value] : it->second) {
-      const int l = m->jointLink(joint);
-      if (l < 0 || !movable(*m, l))
-        throw LoadError(srdf_path + ": group_state '" + it->first + "': joint '" + joint +
-                        "' is not a movable joint of " + urdf_path);
-      if (independent(*m, l)) q[m->links[l].idx_q] = value;
-    }
+    model::applyGroupState(*m, srdf_path, it->first, it->second, q);
     for (const auto& [a, b] : srdf.disabled_collisions) {
       const int ia = m->linkIndex(a), ib = m->linkIndex(b);
       if (ia >= 0 && ib >= 0) m->disabled_collisions.insert({std::min(ia, ib), std::max(ia, ib)});
