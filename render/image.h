@@ -19,8 +19,8 @@ struct Image {
 /// Largest texture side taken (OpenGL 4.5 implementations guarantee 16384).
 constexpr int kMaxTextureSide = 16384;
 
-/// Reads an image file (JPEG, PNG, BMP or TGA: stb_image) as 8-bit RGBA. Throws
-/// std::runtime_error naming the file and what is wrong.
+/// Reads an image file (JPEG: libjpeg-turbo, PNG: libpng, BMP or TGA: stb_image) as 8-bit RGBA.
+/// Throws std::runtime_error naming the file and what is wrong.
 Image readImage(const std::string& path);
 /// The same from an image file's bytes; `name` is what an error calls it.
 Image decodeImage(const std::uint8_t* data, std::size_t size, const std::string& name);
