@@ -7,6 +7,7 @@
 #include "app/cli/cancel_latency.h"
 #include "app/cli/cli_util.h"
 #include "app/cli/commands.h"
+#include "app/cli/simulate.h"
 #include "core/planning/sliding_planner.h"
 #include "core/walk/scene_planner.h"
 
@@ -23,6 +24,8 @@ struct BenchArgs {
   std::optional<long> max_samples;
   int cancels = 0;
   bool json = false;
+  bool simulate = false;
+  sim::SimOptions sim;
 };
 
 double median(std::vector<double> v) {
@@ -71,6 +74,8 @@ int run(const BenchArgs& a) {
     if (walk)
       std::printf(" %9s %9s %9s %9s %9s %9s %9s %9s %9s", "s2 med s", "s2 max s", "walk s",
                   "RTF med", "RTF min", "m/s", "path/str", "cuts", "stops");
+    if (walk && a.simulate)
+      std::printf(" %9s %9s %9s %9s %9s", "sim ok", "CoP rms", "CoP max", "slip mm", "torque %");
     std::printf("\n");
   }
   for (const auto& path : a.scenes) {
@@ -80,7 +85,8 @@ int run(const BenchArgs& a) {
     const collision::CollisionModel cm(s.robot, s.obstacles);
     std::vector<double> t1, lengths, t2, durations, rtf;
     std::vector<double> straight, base_path, speed, stops, upper, cuts;
-    int solved = 0, sliding = 0;
+    std::vector<double> cop_rms, cop_max, slip, torque, sim_rtf;
+    int solved = 0, sliding = 0, upright = 0;
     for (int seed = 1; seed <= a.trials; ++seed) {
       s.planner.seed = static_cast<unsigned>(seed);
       const planning::Termination stop(s.planner.timeout, interrupted);
@@ -120,6 +126,20 @@ int run(const BenchArgs& a) {
       stops.push_back(w.quality.stops);
       upper.push_back(w.quality.upper_body_motion);
       cuts.push_back(w.cuts);
+      if (!a.simulate) continue;
+      const sim::SimResult sr = sim::simulateWalk(*s.robot, s.obstacles, w.trajectory, a.sim);
+      if (sr.ok())
+        ++upright;
+      else if (sr.fell)
+        std::cerr << s.name << " seed " << seed << ": simulation: fell at " << sr.fell_at << " s\n";
+      else
+        std::cerr << s.name << " seed " << seed << ": simulation: touched "
+                  << sr.contacts.front().obstacle << " with " << sr.contacts.front().link << "\n";
+      cop_rms.push_back(sr.cop_zmp_rms);
+      cop_max.push_back(sr.cop_zmp_max);
+      slip.push_back(sr.max_slip);
+      torque.push_back(sr.maxTorqueRatio().first);
+      sim_rtf.push_back(sr.duration / std::max(1e-9, sr.wall_seconds));
     }
     const Stats s1 = stats(t1), s2 = stats(t2), rt = stats(rtf);
     nlohmann::json j{{"scene", s.name},
@@ -146,6 +166,14 @@ int run(const BenchArgs& a) {
       j["median_upper_body_motion"] = median(upper);
       j["median_cuts"] = median(cuts);
     }
+    if (walk && a.simulate) {
+      j["simulated_ok"] = upright;
+      j["median_cop_zmp_rms"] = median(cop_rms);
+      j["max_cop_zmp"] = stats(cop_max).max;
+      j["max_slip"] = stats(slip).max;
+      j["max_torque_ratio"] = stats(torque).max;
+      j["median_simulation_speed"] = median(sim_rtf);
+    }
     out.push_back(j);
     if (!a.json) {
       std::printf("%-10s %4d/%-4d %9.3f %9.3f %9.3f", s.name.c_str(), solved, a.trials, s1.median,
@@ -155,6 +183,9 @@ int run(const BenchArgs& a) {
                     median(durations), rt.median, rt.min, median(speed),
                     median(base_path) / std::max(1e-9, median(straight)), median(cuts),
                     median(stops));
+      if (walk && a.simulate)
+        std::printf(" %4d/%-4d %9.3f %9.3f %9.2f %9.0f", upright, solved, median(cop_rms),
+                    stats(cop_max).max, 1e3 * stats(slip).max, 100 * stats(torque).max);
       std::printf("\n");
     }
   }
@@ -180,6 +211,8 @@ Command addBench(CLI::App& app) {
   sub->add_option("--cancels", a->cancels,
                   "Instead: press Cancel at N random moments of a plan, report the stop times")
       ->check(CLI::PositiveNumber);
+  sub->add_flag("--simulate", a->simulate, "Also replay each walk in MuJoCo");
+  addSimulationOptions(sub, a->sim);
   sub->add_flag("--json", a->json, "Print JSON");
   return {sub, [=] { return run(*a); }};
 }

@@ -22,5 +22,6 @@ Command addRender(CLI::App& app);
 Command addVideo(CLI::App& app);
 Command addPlot(CLI::App& app);
 Command addSetupRobot(CLI::App& app);
+Command addSimulate(CLI::App& app);
 
 }  // namespace glissade::cli

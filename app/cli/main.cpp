@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
       glissade::cli::addBench(app),       glissade::cli::addPreviewGains(app),
       glissade::cli::addWalkInPlace(app), glissade::cli::addRender(app),
       glissade::cli::addVideo(app),       glissade::cli::addPlot(app), glissade::cli::addSetupRobot(app),
+      glissade::cli::addSimulate(app),
   };
   try {
     app.parse(argc, argv);

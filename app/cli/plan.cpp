@@ -6,6 +6,7 @@
 #include "app/cli/cli_util.h"
 #include "app/cli/commands.h"
 #include "app/cli/plots.h"
+#include "app/cli/simulate.h"
 #include "app/cli/snapshot.h"
 #include "core/planning/report.h"
 #include "core/planning/sliding_planner.h"
@@ -25,6 +26,8 @@ struct PlanArgs {
   std::string screenshot;
   bool plots = false;
   bool json = false;
+  bool simulate = false;
+  sim::SimOptions sim;
 };
 
 // Writes text to dir/name when there is something to write, else removes an older file of that
@@ -50,13 +53,19 @@ int run(const PlanArgs& a) {
   const planning::SlidingResult& r = plan.sliding;
   const std::optional<walk::WalkPlan>& w = plan.walk;
   const bool sliding_ok = r.status == planning::Status::kSolved;
-  const nlohmann::json report = plan.report(s.planner.seed);
+  nlohmann::json report = plan.report(s.planner.seed);
   const bool walk_ok = w && w->ok;
   if (stop.cancelled()) {  // interrupted: what an earlier run wrote stays as it was
     std::cerr << "glissade-cli: " << a.scene << ": interrupted; " << a.out << " left as it was\n";
     return interruptedExitCode();
   }
   std::filesystem::create_directories(a.out);
+  // The simulation's files stay only beside the walk they replay.
+  if (a.simulate && walk_ok)
+    report["simulation"] = simulateAndWrite(s, w->trajectory, a.sim, a.out);
+  else
+    for (const char* f : {"simulation.csv", "simulation.json"})
+      std::filesystem::remove(a.out + "/" + f);
   writeFileAtomic(a.out + "/report.json", report.dump(2) + "\n");
   writeOrRemove(a.out, "sliding_path.csv", sliding_ok,
                 [&] { return planning::slidingPathCsv(*s.robot, r.path); });
@@ -100,12 +109,22 @@ int run(const PlanArgs& a) {
                   << w->min_clearance.distance << " m (" << w->min_clearance.first << " - "
                   << w->min_clearance.second << ")\n";
     }
+    if (report.contains("simulation"))
+      std::cout << "simulation: " << simulationSummary(report["simulation"]);
     std::cout << "wrote " << a.out << "/report.json" << (sliding_ok ? ", sliding_path.csv" : "")
-              << (walk_ok ? ", walk.csv, footsteps.csv" : "") << "\n";
+              << (walk_ok ? ", walk.csv, footsteps.csv" : "")
+              << (report.contains("simulation") ? ", simulation.csv, simulation.json" : "") << "\n";
   }
   if (!ok) {
     std::cerr << "glissade-cli: " << a.scene << ": " << report["status"].get<std::string>() << ": "
               << report["message"].get<std::string>() << "\n";
+    return 1;
+  }
+  if (report.contains("simulation") && !report["simulation"]["ok"].get<bool>()) {
+    std::cerr << "glissade-cli: " << a.scene << ": the walk was planned, but in simulation "
+              << (report["simulation"]["fell"].get<bool>() ? "the robot fell"
+                                                           : "the robot touched an obstacle")
+              << "\n";
     return 1;
   }
   return 0;
@@ -131,6 +150,9 @@ Command addPlan(CLI::App& app) {
   sub->add_option("--screenshot", a->screenshot, "Also render a still of the result (PNG)")
       ->check(outputFile());
   sub->add_flag("--plots", a->plots, "Also plot CoM and ZMP into OUT/plots (PNG and SVG)");
+  sub->add_flag("--simulate", a->simulate,
+                "Also replay the walk in MuJoCo (OUT/simulation.csv, simulation.json)");
+  addSimulationOptions(sub, a->sim);
   sub->add_flag("--json", a->json, "Print the report as JSON");
   return {sub, [=] { return run(*a); }};
 }

@@ -95,6 +95,7 @@ struct RobotModel {
   Eigen::VectorXd lower;             ///< position limits (nq); free-flyer position -inf..inf
   Eigen::VectorXd upper;             ///< (nq)
   Eigen::VectorXd velocity_limit;    ///< (nv)
+  Eigen::VectorXd effort_limit;      ///< (nv) URDF <limit effort>, inf where absent or 0
   std::vector<std::string> q_names;  ///< configuration column names (nq)
   /// Per link: links root..itself whose joint moves (has a dof or mimics one).
   std::vector<std::vector<int>> supports;

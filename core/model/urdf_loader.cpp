@@ -111,6 +111,7 @@ struct Limits {
   double lower = -std::numeric_limits<double>::infinity();
   double upper = std::numeric_limits<double>::infinity();
   double velocity = std::numeric_limits<double>::infinity();
+  double effort = std::numeric_limits<double>::infinity();
 };
 
 Limits readLimits(const urdf::Joint& uj, const Link& l, const std::string& source) {
@@ -120,6 +121,9 @@ Limits readLimits(const urdf::Joint& uj, const Link& l, const std::string& sourc
     if (std::isnan(uj.limits->velocity))
       throw LoadError(jwhere + ": <limit velocity>: expected a number");
     if (uj.limits->velocity > 0) out.velocity = uj.limits->velocity;
+    if (std::isnan(uj.limits->effort))
+      throw LoadError(jwhere + ": <limit effort>: expected a number");
+    if (uj.limits->effort > 0) out.effort = uj.limits->effort;
     if (l.joint_type != JointType::Continuous) {
       out.lower = uj.limits->lower;
       out.upper = uj.limits->upper;
@@ -196,6 +200,7 @@ void finalizeModel(RobotModel& model) {
     model.upper[i] = hi[i];
   }
   for (size_t i = 0; i < vel.size(); ++i) model.velocity_limit[i] = vel[i];
+  model.effort_limit = Eigen::VectorXd::Constant(model.nv, std::numeric_limits<double>::infinity());
   model.supports.assign(n, {});
   model.subtree.assign(n, {});
   for (int i = 0; i < n; ++i) {
@@ -324,6 +329,7 @@ RobotModel parseUrdf(const std::string& xml, const std::string& source,
     model.lower[l.idx_q] = j.lower;
     model.upper[l.idx_q] = j.upper;
     model.velocity_limit[l.idx_v] = j.velocity;
+    model.effort_limit[l.idx_v] = j.effort;
   }
   // A master's range and speed are cut so that each of its mimics stays within its own.
   for (const auto& [index, mimic] : mimics) {

@@ -1,0 +1,112 @@
+// glissade-cli simulate: replays a planned walk in MuJoCo and says whether it would walk.
+#include "app/cli/simulate.h"
+
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "app/cli/cli_util.h"
+#include "app/cli/commands.h"
+#include "core/sim/sim_report.h"
+#include "core/walk/walk_csv.h"
+
+namespace glissade::cli {
+
+void addSimulationOptions(CLI::App* sub, sim::SimOptions& o) {
+  sub->add_option("--friction", o.friction, "Coulomb friction of every contact (default 1.0)")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--servo-hz", o.servo_hz,
+                  "Joint servo bandwidth on the inertia each joint carries (default 2 Hz)")
+      ->check(CLI::PositiveNumber);
+  sub->add_flag(
+      "--no-feedforward", [&o](std::int64_t) { o.feedforward = false; },
+      "Track with the PD servos alone, without inverse-dynamics torques");
+  sub->add_option("--armature", o.armature,
+                  "Rotor inertia reflected at every joint, kg m^2 (default 0.3)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_flag("--saturate", o.saturate, "Clamp joint torques to the URDF effort limits");
+  sub->add_option("--hold", o.hold, "Seconds simulated after the walk ends (default 1)")
+      ->check(CLI::NonNegativeNumber);
+}
+
+nlohmann::json simulateAndWrite(const scene::Scene& s, const walk::WalkTrajectory& w,
+                                const sim::SimOptions& o, const std::string& out) {
+  const sim::SimResult r = sim::simulateWalk(*s.robot, s.obstacles, w, o);
+  nlohmann::json j = sim::simulationJson(r, o);
+  if (!out.empty()) {
+    std::filesystem::create_directories(out);
+    writeFileAtomic(out + "/simulation.csv", sim::simulationCsv(*s.robot, r));
+    writeFileAtomic(out + "/simulation.json", j.dump(2) + "\n");
+  }
+  return j;
+}
+
+std::string simulationSummary(const nlohmann::json& j) {
+  std::ostringstream s;
+  s.precision(3);
+  if (j["fell"].get<bool>())
+    s << "fell at t = " << j["fell_at"].get<double>() << " s\n";
+  else
+    s << "stayed up for " << j["simulated_seconds"].get<double>() << " s\n";
+  s << "  base error " << j["max_base_position_error"].get<double>() * 100 << " cm, "
+    << j["max_base_orientation_error"].get<double>() << " rad; sole slip "
+    << j["max_slip"].get<double>() * 1000 << " mm\n"
+    << "  CoP - planned ZMP: rms " << j["cop_zmp_rms"].get<double>() * 100 << " cm, largest "
+    << j["cop_zmp_max"].get<double>() * 100 << " cm\n"
+    << "  peak torque " << j["max_torque_ratio"].get<double>() * 100 << " % of its limit ("
+    << j["max_torque_joint"].get<std::string>() << ")";
+  if (!j["over_limit"].empty()) s << "; over the limit: " << j["over_limit"].size() << " joints";
+  s << "\n";
+  for (const auto& c : j["obstacle_contacts"])
+    s << "  touched " << c["obstacle"].get<std::string>() << " with "
+      << c["link"].get<std::string>() << " at t = " << c["t"].get<double>() << " s\n";
+  s << "  " << j["simulated_seconds"].get<double>() << " s simulated in "
+    << j["wall_seconds"].get<double>() << " s (" << j["realtime_factor"].get<double>()
+    << "x real time)\n";
+  return s.str();
+}
+
+namespace {
+
+struct SimulateArgs {
+  std::string scene, walk, out;
+  sim::SimOptions options;
+  bool json = false;
+};
+
+int run(const SimulateArgs& a) {
+  const scene::Scene s = scene::loadScene(a.scene);
+  const walk::WalkTrajectory w = walk::readWalkCsv(*s.robot, a.walk);
+  const std::string out =
+      a.out.empty() ? std::filesystem::path(a.walk).parent_path().string() : a.out;
+  const nlohmann::json j = simulateAndWrite(s, w, a.options, out.empty() ? "." : out);
+  if (a.json)
+    printJson(j);
+  else
+    std::cout << simulationSummary(j) << "wrote " << (out.empty() ? "." : out)
+              << "/simulation.csv, simulation.json\n";
+  if (!j["ok"].get<bool>()) {
+    std::cerr << "glissade-cli: " << a.walk << ": "
+              << (j["fell"].get<bool>() ? "the robot fell" : "the robot touched an obstacle")
+              << " in simulation\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+Command addSimulate(CLI::App& app) {
+  auto* sub = app.add_subcommand(
+      "simulate", "Replay a walk in MuJoCo: does it stay up, slip, or touch anything?");
+  auto a = std::make_shared<SimulateArgs>();
+  sub->add_option("scene", a->scene, "Scene file (YAML)")->required()->check(CLI::ExistingFile);
+  sub->add_option("walk", a->walk, "walk.csv from plan")->required()->check(CLI::ExistingFile);
+  sub->add_option("--out", a->out, "Output folder (default: the walk's folder)")
+      ->check(outputFolder());
+  addSimulationOptions(sub, a->options);
+  sub->add_flag("--json", a->json, "Print simulation.json");
+  return {sub, [=] { return run(*a); }};
+}
+
+}  // namespace glissade::cli

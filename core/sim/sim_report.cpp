@@ -1,0 +1,84 @@
+#include "core/sim/sim_report.h"
+
+#include <sstream>
+
+#include "core/io/csv.h"
+#include "core/model/errors.h"
+#include "core/planning/sliding_path.h"
+
+namespace glissade::sim {
+
+std::string simulationCsv(const model::RobotModel& m, const SimResult& r) {
+  std::ostringstream s;
+  s << "t";
+  for (const auto& n : m.q_names) s << ',' << n;
+  s << ",cop_x,cop_y,zmp_x,zmp_y,force_left,force_right\n";
+  for (const auto& x : r.samples) {
+    std::vector<double> row{x.t};
+    row.insert(row.end(), x.q.data(), x.q.data() + x.q.size());
+    row.insert(row.end(), {x.cop.x(), x.cop.y(), x.zmp.x(), x.zmp.y(), x.force[0], x.force[1]});
+    s << io::csvRow(row) << '\n';
+  }
+  return s.str();
+}
+
+nlohmann::json simulationJson(const SimResult& r, const SimOptions& o) {
+  nlohmann::json contacts = nlohmann::json::array();
+  for (const auto& c : r.contacts)
+    contacts.push_back(
+        {{"t", c.t}, {"link", c.link}, {"obstacle", c.obstacle}, {"depth", c.depth}});
+  nlohmann::json torques = nlohmann::json::array(), over = nlohmann::json::array();
+  for (const auto& t : r.torques) {
+    if (t.peak > t.limit) over.push_back(t.joint);
+    nlohmann::json j{{"joint", t.joint}, {"peak", t.peak}};
+    j["limit"] = std::isfinite(t.limit) ? nlohmann::json(t.limit) : nlohmann::json();
+    j["ratio"] = std::isfinite(t.limit) ? nlohmann::json(t.peak / t.limit) : nlohmann::json();
+    torques.push_back(j);
+  }
+  const auto [ratio, joint] = r.maxTorqueRatio();
+  nlohmann::json j{{"ok", r.ok()},
+                   {"fell", r.fell},
+                   {"diverged", r.diverged},
+                   {"dropped_contacts", r.dropped_contacts},
+                   {"simulated_seconds", r.duration},
+                   {"wall_seconds", r.wall_seconds},
+                   {"realtime_factor", r.wall_seconds > 0 ? r.duration / r.wall_seconds : 0.0},
+                   {"max_base_position_error", r.max_base_position_error},
+                   {"max_base_orientation_error", r.max_base_orientation_error},
+                   {"max_slip", r.max_slip},
+                   {"cop_zmp_rms", r.cop_zmp_rms},
+                   {"cop_zmp_max", r.cop_zmp_max},
+                   {"obstacle_contacts", contacts},
+                   {"max_torque_ratio", ratio},
+                   {"max_torque_joint", joint},
+                   {"over_limit", over},
+                   {"torques", torques},
+                   {"options",
+                    {{"friction", o.friction},
+                     {"timestep", o.timestep},
+                     {"armature", o.armature},
+                     {"servo_hz", o.servo_hz},
+                     {"damping_ratio", o.damping_ratio},
+                     {"feedforward", o.feedforward},
+                     {"saturate", o.saturate},
+                     {"hold", o.hold},
+                     {"fall_height", o.fall_height},
+                     {"fall_tilt", o.fall_tilt}}}};
+  j["fell_at"] = r.fell ? nlohmann::json(r.fell_at) : nlohmann::json();
+  return j;
+}
+
+std::vector<SimSample> readSimulationCsv(const model::RobotModel& m, const std::string& file) {
+  const io::CsvTable t = io::CsvTable::read(file);
+  const int ct = t.column("t");
+  if (ct < 0) throw LoadError(file + ": header: missing column 't'");
+  std::vector<Eigen::VectorXd> qs = planning::configurationsFromCsv(m, t);
+  std::vector<SimSample> out(qs.size());
+  for (size_t r = 0; r < qs.size(); ++r) {
+    out[r].t = t.number(r, ct);
+    out[r].q = std::move(qs[r]);
+  }
+  return out;
+}
+
+}  // namespace glissade::sim

@@ -1,0 +1,23 @@
+#pragma once
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "core/model/robot_model.h"
+#include "core/sim/simulation.h"
+
+namespace glissade::sim {
+
+/// simulation.csv: t, the configuration columns (model.q_names: root_x .. root_qw is the base
+/// pose), cop_x, cop_y (measured), zmp_x, zmp_y (planned multibody ZMP), force_left, force_right
+/// (vertical force on each sole, N).
+std::string simulationCsv(const model::RobotModel& m, const SimResult& r);
+
+/// simulation.json: the verdict (ok, fell, fell_at), the errors against the plan, the obstacle
+/// contacts, the torques against their limits, the options used and the speed.
+nlohmann::json simulationJson(const SimResult& r, const SimOptions& o);
+
+/// Reads the configurations of simulation.csv (its t and configuration columns). Throws
+/// LoadError naming the file, line and column.
+std::vector<SimSample> readSimulationCsv(const model::RobotModel& m, const std::string& file);
+
+}  // namespace glissade::sim
