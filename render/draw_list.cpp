@@ -136,12 +136,13 @@ void addGeometry(DrawList& list, const model::Geometry& g, const Eigen::Isometry
   using Shape = model::Geometry::Shape;
   DrawMesh d;
   d.color = color ? *color : g.color;
+  d.tinted = color != nullptr;
   switch (g.shape) {
     case Shape::Mesh:
       if (!g.mesh) return;
       d.mesh = g.mesh;
       d.model = toMatrix(pose, g.scale);
-      d.texture = meshTexture(*g.mesh);
+      if (!color) d.texture = meshTexture(*g.mesh);
       break;
     case Shape::Box:
       d.mesh = unitBox();
@@ -313,6 +314,37 @@ void addWalkOverlays(DrawList& list, const model::RobotModel& m, const walk::Wal
     addPolyline(poly, pts, true);
     list.lines.push_back(poly);
   }
+}
+
+size_t Replay::at(double time) const {
+  const auto it = std::upper_bound(t.begin(), t.end(), time);
+  return it == t.begin() ? 0 : static_cast<size_t>(it - t.begin()) - 1;
+}
+
+void addReplay(DrawList& list, const model::RobotModel& m, const Replay& r, double t,
+               const Overlays& on) {
+  const size_t k = r.at(t);
+  model::RobotData d(m);
+  model::forwardKinematics(m, d, r.q[k]);
+  addRobot(list, m, d, &colors::kReplay);
+  if (!on.zmp || r.cop.size() != r.q.size()) return;
+  constexpr float kLift = 0.004f;  // over the planned ZMP traces
+  auto floor = [&](const Eigen::Vector2d& p) {
+    return Eigen::Vector3f(static_cast<float>(p.x()), static_cast<float>(p.y()), kLift);
+  };
+  DrawLines trace, cross;
+  trace.color = cross.color = colors::kCop;
+  std::vector<Eigen::Vector3f> pts;
+  for (size_t i = 0; i < r.cop.size(); i += 4) pts.push_back(floor(r.cop[i]));
+  addPolyline(trace, pts, false);
+  const Eigen::Vector3f c = floor(r.cop[k]);
+  for (const Eigen::Vector3f& e :
+       {Eigen::Vector3f(0.03f, 0.03f, 0), Eigen::Vector3f(0.03f, -0.03f, 0)}) {
+    cross.points.push_back(c - e);
+    cross.points.push_back(c + e);
+  }
+  list.lines.push_back(std::move(trace));
+  list.lines.push_back(std::move(cross));
 }
 
 }  // namespace glissade::render

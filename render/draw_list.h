@@ -22,6 +22,7 @@ struct DrawMesh {
   Eigen::Matrix4f model = Eigen::Matrix4f::Identity();  ///< mesh frame (scale included) to world
   Eigen::Vector4f color = Eigen::Vector4f(0.7f, 0.7f, 0.7f, 1.f);
   std::shared_ptr<const Image> texture;  ///< the mesh's texture image, if it has one
+  bool tinted = false;   ///< drawn in `color` alone, without its vertex colours (ghosts)
   int pick = kPickNone;  ///< what a click on it selects: an object index (>= 0) or a kPick tag
 };
 
@@ -58,7 +59,18 @@ const Eigen::Vector4f kSupport(0.1f, 0.1f, 0.1f, 1.f);
 const Eigen::Vector4f kPath(0.2f, 0.2f, 0.6f, 1.f);
 const Eigen::Vector4f kGhost(0.62f, 0.7f, 0.88f, 1.f);
 const Eigen::Vector4f kGoal(0.1f, 0.6f, 0.3f, 1.f);
+const Eigen::Vector4f kReplay(1.0f, 0.45f, 0.1f, 0.45f);  ///< translucent: the plan shows through
+const Eigen::Vector4f kCop(0.8f, 0.05f, 0.45f, 1.f);
 }  // namespace colors
+
+/// Another run of the walk (a physics simulation's), drawn translucent over the planned robot.
+struct Replay {
+  std::vector<double> t;
+  std::vector<Eigen::VectorXd> q;
+  std::vector<Eigen::Vector2d> cop;  ///< measured centre of pressure per sample, or empty
+  /// The last sample at or before `time` (the first before it starts).
+  size_t at(double time) const;
+};
 
 /// Unit meshes of the primitives (box of side 1, cylinder of radius 1 and length 1 along z,
 /// sphere of radius 1), shared.
@@ -80,6 +92,10 @@ void addFloorGrid(DrawList& list, const Eigen::AlignedBox3d& area, double step =
 /// three ZMP trajectories and the current multibody ZMP, footprints, the support polygon.
 void addWalkOverlays(DrawList& list, const model::RobotModel& m, const walk::WalkTrajectory& walk,
                      double t, const Overlays& on);
+/// The replay's robot at t, translucent, and (with the ZMP overlay) its measured CoP: the trace
+/// and the current point as a diagonal cross.
+void addReplay(DrawList& list, const model::RobotModel& m, const Replay& r, double t,
+               const Overlays& on);
 /// The sliding path: the base's line and, with on.ghosts, the robot at `ghosts` configurations
 /// spread along it.
 void addSlidingPath(DrawList& list, const model::RobotModel& m, const planning::SlidingPath& path,

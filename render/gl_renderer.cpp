@@ -23,6 +23,7 @@ namespace {
   X(PFNGLBINDRENDERBUFFERPROC, BindRenderbuffer) \
   X(PFNGLBINDTEXTUREPROC, BindTexture) \
   X(PFNGLBINDVERTEXARRAYPROC, BindVertexArray) \
+  X(PFNGLBLENDFUNCPROC, BlendFunc) \
   X(PFNGLBLITFRAMEBUFFERPROC, BlitFramebuffer) \
   X(PFNGLBUFFERDATAPROC, BufferData) \
   X(PFNGLCHECKFRAMEBUFFERSTATUSPROC, CheckFramebufferStatus) \
@@ -39,6 +40,7 @@ namespace {
   X(PFNGLDELETETEXTURESPROC, DeleteTextures) \
   X(PFNGLDELETEVERTEXARRAYSPROC, DeleteVertexArrays) \
   X(PFNGLDEPTHFUNCPROC, DepthFunc) \
+  X(PFNGLDEPTHMASKPROC, DepthMask) \
   X(PFNGLDISABLEPROC, Disable) \
   X(PFNGLDRAWARRAYSPROC, DrawArrays) \
   X(PFNGLDRAWELEMENTSPROC, DrawElements) \
@@ -332,7 +334,8 @@ void GlRenderer::draw(const DrawList& list, const Camera& camera, int width, int
   gl.PolygonOffset(1, 1);
   im.stats = {};
   auto drawMesh = [&](const std::shared_ptr<const model::Mesh>& mesh, const Eigen::Matrix4f& model,
-                      const Eigen::Vector4f& color, const std::shared_ptr<const Image>& texture) {
+                      const Eigen::Vector4f& color, const std::shared_ptr<const Image>& texture,
+                      bool tinted) {
     const GpuMesh& g = im.upload(mesh);
     const Eigen::Matrix4f mvp = vp * model;
     if (outsideView(vp, worldBounds(model, g.lo, g.hi))) {
@@ -342,7 +345,7 @@ void GlRenderer::draw(const DrawList& list, const Camera& camera, int width, int
     gl.UniformMatrix4fv(u_mvp, 1, GL_FALSE, mvp.data());
     gl.UniformMatrix4fv(u_model, 1, GL_FALSE, model.data());
     gl.Uniform4fv(u_tint, 1, color.data());
-    gl.Uniform1i(u_vc, g.colors ? 1 : 0);
+    gl.Uniform1i(u_vc, g.colors && !tinted ? 1 : 0);
     gl.Uniform1i(u_textured, texture ? 1 : 0);
     if (texture) gl.BindTexture(GL_TEXTURE_2D, im.texture(texture));
     gl.BindVertexArray(g.vao);
@@ -362,9 +365,18 @@ void GlRenderer::draw(const DrawList& list, const Camera& camera, int width, int
   std::sort(order.begin(), order.end(),
             [](const auto& a, const auto& b) { return a.first < b.first; });
   for (const auto& [distance, b] : order)
-    drawMesh(b->mesh, Eigen::Matrix4f::Identity(), Eigen::Vector4f::Ones(), b->texture);
+    drawMesh(b->mesh, Eigen::Matrix4f::Identity(), Eigen::Vector4f::Ones(), b->texture, false);
   for (const DrawMesh& d : list.meshes)
-    if (d.pick < 0) drawMesh(d.mesh, d.model, d.color, d.texture);
+    if (d.pick < 0 && d.color.w() >= 1) drawMesh(d.mesh, d.model, d.color, d.texture, d.tinted);
+  // Translucent meshes (a simulated robot over the planned one) last, blended over the rest
+  // without hiding each other.
+  gl.Enable(GL_BLEND);
+  gl.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  gl.DepthMask(GL_FALSE);
+  for (const DrawMesh& d : list.meshes)
+    if (d.pick < 0 && d.color.w() < 1) drawMesh(d.mesh, d.model, d.color, d.texture, d.tinted);
+  gl.DepthMask(GL_TRUE);
+  gl.Disable(GL_BLEND);
   gl.Disable(GL_POLYGON_OFFSET_FILL);
 
   gl.UseProgram(im.line_program);

@@ -16,6 +16,7 @@ DrawList sceneDrawList(const scene::Scene& s, const Eigen::VectorXd& q, const Sc
   if (on.goal) addGoal(list, s);
   if (c.path) addSlidingPath(list, *s.robot, *c.path, on);
   if (c.walk) addWalkOverlays(list, *s.robot, *c.walk, c.t, on);
+  if (c.replay && !c.replay->q.empty()) addReplay(list, *s.robot, *c.replay, c.t, on);
   return list;
 }
 

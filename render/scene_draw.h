@@ -11,6 +11,7 @@ struct SceneContent {
   const planning::SlidingPath* path = nullptr;
   const walk::WalkTrajectory* walk = nullptr;
   double t = 0;  ///< walk time of the overlays
+  const Replay* replay = nullptr;
 };
 
 /// The scene, the robot at q, the goal and the content's overlays (those switched on);

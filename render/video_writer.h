@@ -15,6 +15,7 @@ struct VideoOptions {
   double fps = 30;
   std::optional<Camera> camera;  ///< else the default view of the scene
   Overlays overlays;
+  const Replay* replay = nullptr;  ///< drawn over the walk, at the same times
 };
 
 /// ffmpeg on PATH, or empty.

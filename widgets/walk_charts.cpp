@@ -110,6 +110,7 @@ void addAxes(QChart& chart, const QString& x, const QString& y) {
 
 // Colours of render/'s overlays, so figures and 3D views agree.
 const QColor kCom(217, 26, 26), kRef(26, 89, 230), kCart(26, 179, 230), kZmp(242, 153, 13);
+const QColor kCop(204, 13, 115);      // as the 3D view draws it
 const QColor kEpsilon(120, 60, 200);  // the walk-in-place band: a colour no curve has
 
 }  // namespace
@@ -163,6 +164,12 @@ WalkSeries readWalkSeries(const std::string& dir) {
       w.footprints.push_back(p);
     }
   }
+  if (QFile::exists(QString::fromStdString(dir + "/simulation.csv"))) {
+    const io::CsvTable c = io::CsvTable::read(dir + "/simulation.csv");
+    w.cop_t = column(c, "t");
+    w.cop_x = column(c, "cop_x");
+    w.cop_y = column(c, "cop_y");
+  }
   return w;
 }
 
@@ -171,6 +178,8 @@ std::unique_ptr<QChart> comZmpChart(const WalkSeries& w, int axis) {
   const bool x = axis == 0;
   chart->setTitle(x ? "CoM and ZMP, x" : "CoM and ZMP, y");
   // The noisiest curve underneath, the CoM on top.
+  if (!w.cop_t.empty())
+    chart->addSeries(series("measured CoP (simulation)", w.cop_t, x ? w.cop_x : w.cop_y, kCop));
   chart->addSeries(series("multibody ZMP", w.t, x ? w.zmp_x : w.zmp_y, kZmp));
   chart->addSeries(series("cart-table ZMP", w.t, x ? w.cart_x : w.cart_y, kCart));
   chart->addSeries(series("ZMP reference", w.t, x ? w.ref_x : w.ref_y, kRef));

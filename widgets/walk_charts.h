@@ -15,17 +15,20 @@ namespace glissade::widgets {
 struct WalkSeries {
   std::vector<double> t, com_x, com_y, ref_x, ref_y, cart_x, cart_y, zmp_x, zmp_y, waist_x, waist_y;
   std::vector<walk::Footprint> footprints;
+  std::vector<double> cop_t, cop_x, cop_y;  ///< measured CoP of a simulation, or empty
   Eigen::Vector2d sole = Eigen::Vector2d(0.24, 0.14);  ///< sole rectangle (length, width)
 };
 
 /// A walk in memory as plotted.
 WalkSeries walkSeries(const walk::WalkTrajectory& walk, const model::RobotModel& robot);
 
-/// Reads DIR/walk.csv and, where present, DIR/footsteps.csv. Throws LoadError naming the file.
+/// Reads DIR/walk.csv and, where present, DIR/footsteps.csv and the measured CoP of
+/// DIR/simulation.csv. Throws LoadError naming the file.
 WalkSeries readWalkSeries(const std::string& dir);
 
 /// The paper's figures: CoM and the three ZMPs against time for one axis (0 = x, 1 = y), with
-/// axis titles, units and a legend; and the top view of the CoM and waist paths over the
+/// axis titles, units and a legend (with a simulation's measured CoP where there is one); and
+/// the top view of the CoM and waist paths over the
 /// footprints.
 std::unique_ptr<QChart> comZmpChart(const WalkSeries& w, int axis);
 std::unique_ptr<QChart> topViewChart(const WalkSeries& w);

@@ -12,8 +12,8 @@ int main(int argc, char** argv) {
       glissade::cli::addPlan(app),        glissade::cli::addVerify(app),
       glissade::cli::addBench(app),       glissade::cli::addPreviewGains(app),
       glissade::cli::addWalkInPlace(app), glissade::cli::addRender(app),
-      glissade::cli::addVideo(app),       glissade::cli::addPlot(app), glissade::cli::addSetupRobot(app),
-      glissade::cli::addSimulate(app),
+      glissade::cli::addVideo(app),       glissade::cli::addPlot(app),
+      glissade::cli::addSetupRobot(app),  glissade::cli::addSimulate(app),
   };
   try {
     app.parse(argc, argv);

@@ -5,6 +5,7 @@
 
 #include "app/cli/cli_util.h"
 #include "app/cli/commands.h"
+#include "app/cli/simulate.h"
 #include "app/cli/snapshot.h"
 #include "core/io/csv.h"
 #include "core/planning/sliding_path.h"
@@ -15,8 +16,8 @@ namespace glissade::cli {
 namespace {
 
 struct RenderArgs {
-  std::string scene, trajectory, size = "1280x720",
-                                 overlays = "com,zmp,footprints,support,path,goal", out;
+  std::string scene, trajectory, simulation, size = "1280x720",
+                                             overlays = "com,zmp,footprints,support,path,goal", out;
   std::optional<double> time;
   std::optional<long> frame;
   std::vector<double> eye, target;
@@ -78,7 +79,11 @@ int run(const RenderArgs& a) {
       q = path->configurations[k];
     }
   }
-  writeSnapshot(s, q, {path ? &*path : nullptr, walk ? &*walk : nullptr, t}, o, a.out);
+  std::optional<render::Replay> replay;
+  if (!a.simulation.empty()) replay = readReplay(*s.robot, a.simulation);
+  writeSnapshot(s, q,
+                {path ? &*path : nullptr, walk ? &*walk : nullptr, t, replay ? &*replay : nullptr},
+                o, a.out);
   std::cout << "wrote " << a.out << " (" << o.width << "x" << o.height << ")\n";
   return 0;
 }
@@ -90,6 +95,9 @@ Command addRender(CLI::App& app) {
   auto a = std::make_shared<RenderArgs>();
   sub->add_option("scene", a->scene, "Scene file (YAML)")->required()->check(CLI::ExistingFile);
   sub->add_option("--trajectory", a->trajectory, "walk.csv or sliding_path.csv")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--simulation", a->simulation,
+                  "simulation.csv from simulate: the simulated robot drawn over the planned one")
       ->check(CLI::ExistingFile);
   auto* time = sub->add_option("--time", a->time, "Walk time (s)");
   sub->add_option("--frame", a->frame, "Row of the trajectory")->excludes(time);

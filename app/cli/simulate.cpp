@@ -41,6 +41,16 @@ nlohmann::json simulateAndWrite(const scene::Scene& s, const walk::WalkTrajector
   return j;
 }
 
+render::Replay readReplay(const model::RobotModel& m, const std::string& file) {
+  render::Replay r;
+  for (auto& x : sim::readSimulationCsv(m, file)) {
+    r.t.push_back(x.t);
+    r.q.push_back(std::move(x.q));
+    r.cop.push_back(x.cop);
+  }
+  return r;
+}
+
 std::string simulationSummary(const nlohmann::json& j) {
   std::ostringstream s;
   s.precision(3);

@@ -5,6 +5,7 @@
 
 #include "core/scene/scene.h"
 #include "core/sim/simulation.h"
+#include "render/draw_list.h"
 
 namespace glissade::cli {
 
@@ -15,6 +16,9 @@ void addSimulationOptions(CLI::App* sub, sim::SimOptions& o);
 /// not empty) and returns simulation.json's content.
 nlohmann::json simulateAndWrite(const scene::Scene& s, const walk::WalkTrajectory& w,
                                 const sim::SimOptions& o, const std::string& out);
+
+/// --simulation FILE of render and video: simulation.csv as the replay drawn over the walk.
+render::Replay readReplay(const model::RobotModel& m, const std::string& file);
 
 /// One line per finding: the verdict, the errors, the contacts and the torques.
 std::string simulationSummary(const nlohmann::json& j);

@@ -4,6 +4,7 @@
 
 #include "app/cli/cli_util.h"
 #include "app/cli/commands.h"
+#include "app/cli/simulate.h"
 #include "core/scene/scene.h"
 #include "core/walk/walk_csv.h"
 #include "render/video_writer.h"
@@ -13,7 +14,7 @@ namespace glissade::cli {
 namespace {
 
 struct VideoArgs {
-  std::string scene, walk, out, size = "1280x720";
+  std::string scene, walk, simulation, out, size = "1280x720";
   double fps = 30;
 };
 
@@ -28,6 +29,9 @@ int run(const VideoArgs& a) {
   o.width = w;
   o.height = h;
   o.fps = a.fps;
+  std::optional<render::Replay> replay;
+  if (!a.simulation.empty()) replay = readReplay(*s.robot, a.simulation);
+  o.replay = replay ? &*replay : nullptr;
   const int frames = render::writeWalkVideo(s, walk, o, a.out);
   std::cout << "wrote " << a.out << " (" << frames << " frames, " << w << "x" << h << ", " << a.fps
             << " fps)\n";
@@ -41,6 +45,9 @@ Command addVideo(CLI::App& app) {
   auto a = std::make_shared<VideoArgs>();
   sub->add_option("scene", a->scene, "Scene file (YAML)")->required()->check(CLI::ExistingFile);
   sub->add_option("walk", a->walk, "walk.csv from plan")->required()->check(CLI::ExistingFile);
+  sub->add_option("--simulation", a->simulation,
+                  "simulation.csv from simulate: the simulated robot drawn over the planned one")
+      ->check(CLI::ExistingFile);
   sub->add_option("--out", a->out, "MP4 file")->required()->check(outputFile());
   sub->add_option("--fps", a->fps, "Frames per second (default 30)")->check(CLI::Range(1.0, 120.0));
   sub->add_option("--size", a->size, "Frame size WxH (default 1280x720)");

@@ -73,10 +73,12 @@ std::vector<SimSample> readSimulationCsv(const model::RobotModel& m, const std::
   const int ct = t.column("t");
   if (ct < 0) throw LoadError(file + ": header: missing column 't'");
   std::vector<Eigen::VectorXd> qs = planning::configurationsFromCsv(m, t);
+  const int cx = t.column("cop_x"), cy = t.column("cop_y");
   std::vector<SimSample> out(qs.size());
   for (size_t r = 0; r < qs.size(); ++r) {
     out[r].t = t.number(r, ct);
     out[r].q = std::move(qs[r]);
+    if (cx >= 0 && cy >= 0) out[r].cop = {t.number(r, cx), t.number(r, cy)};
   }
   return out;
 }

@@ -16,7 +16,7 @@ std::string simulationCsv(const model::RobotModel& m, const SimResult& r);
 /// contacts, the torques against their limits, the options used and the speed.
 nlohmann::json simulationJson(const SimResult& r, const SimOptions& o);
 
-/// Reads the configurations of simulation.csv (its t and configuration columns). Throws
+/// Reads simulation.csv's t, configuration and (where present) CoP columns. Throws
 /// LoadError naming the file, line and column.
 std::vector<SimSample> readSimulationCsv(const model::RobotModel& m, const std::string& file);
 

@@ -315,6 +315,36 @@ TEST(Cli, PlanThenVerifyAWalk) {
   EXPECT_EQ(jv["kind"], "walk");
   EXPECT_GT(jv["min_zmp_margin"].get<double>(), 0);
 
+  // Replayed in MuJoCo, beside the walk (its folder by default): it stays up, touches nothing,
+  // and its measured CoP joins the figures and the stills.
+  const CliRun sim = run("simulate " + scene + " " + dir + "/walk.csv --json");
+  ASSERT_EQ(sim.code, 0) << sim.err;
+  const auto js = nlohmann::json::parse(sim.out);
+  EXPECT_TRUE(js["ok"].get<bool>());
+  EXPECT_TRUE(js["obstacle_contacts"].empty());
+  EXPECT_LT(js["cop_zmp_rms"].get<double>(), 0.05);
+  EXPECT_EQ(nlohmann::json::parse(std::ifstream(dir + "/simulation.json")), js);
+  std::ifstream sim_csv(dir + "/simulation.csv");
+  std::string sim_header;
+  std::getline(sim_csv, sim_header);
+  EXPECT_EQ(sim_header.rfind("t,root_x,", 0), 0u);
+  EXPECT_NE(sim_header.find(",cop_x,cop_y,zmp_x,zmp_y,force_left,force_right"), std::string::npos);
+  ASSERT_EQ(run("plot " + dir).code, 0);
+  std::ifstream svg_y(dir + "/plots/com_zmp_y.svg");
+  const std::string text_y((std::istreambuf_iterator<char>(svg_y)),
+                           std::istreambuf_iterator<char>());
+  EXPECT_NE(text_y.find("measured CoP"), std::string::npos);
+  const CliRun still = run("render " + scene + " --trajectory " + dir + "/walk.csv --simulation " +
+                           dir + "/simulation.csv --time 5 --size 320x180 --out " + dir + "/g.png");
+  ASSERT_EQ(still.code, 0) << still.err;
+  EXPECT_EQ(pngSize(dir + "/g.png"), std::make_pair(320, 180));
+  const std::string no_support =
+      glissade::test::writeFile(dir + "/nosupport.csv", "t,root_x\n0,0\n");
+  const CliRun bad_sim = run("simulate " + scene + " " + no_support);
+  EXPECT_EQ(bad_sim.code, 1);
+  EXPECT_NE(bad_sim.err.find("nosupport.csv"), std::string::npos) << bad_sim.err;
+  EXPECT_NE(bad_sim.err.find("'support'"), std::string::npos) << bad_sim.err;
+
   // Shift the whole robot 1 mm sideways in one row of single support: its stance foot slips.
   size_t row = 0;
   while (row < rows.size() && rows[row].substr(rows[row].rfind(',') + 1) == "double") ++row;
@@ -423,8 +453,9 @@ TEST(Cli, SetupRobotWritesAProfileCheckRobotAccepts) {
 }
 
 TEST(Cli, HelpOnEveryCommand) {
-  for (const char* c : {"", "check-robot ", "check-scene ", "plan ", "verify ", "bench ",
-                        "preview-gains ", "render ", "setup-robot "}) {
+  for (const char* c :
+       {"", "check-robot ", "check-scene ", "plan ", "verify ", "bench ", "preview-gains ",
+        "render ", "setup-robot ", "simulate ", "video ", "plot "}) {
     const CliRun r = run(std::string(c) + "--help");
     EXPECT_EQ(r.code, 0) << c;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << c;

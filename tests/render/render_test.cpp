@@ -116,5 +116,43 @@ TEST(GlRenderer, DrawsAnOverlayLineInItsColour) {
   EXPECT_LT(px.z(), 100);  // orange, not the pale background
 }
 
+// A replay drawn over the plan: where it stands apart it shows in its own orange, blended with
+// what is behind it (translucent); where the planned robot stands, the plan shows through.
+TEST(GlRenderer, DrawsAReplayTranslucentBesideThePlannedRobot) {
+  const scene::Scene s = scene::loadScene(test::sourcePath("scenes/chairs.yaml"));
+  const Eigen::VectorXd planned = s.robot->halfSittingAt(-1.2, 0, 0);
+  Replay replay;
+  replay.t = {0, 1};
+  replay.q = {planned, s.robot->halfSittingAt(-1.2, -0.8, 0)};
+  replay.cop = {Eigen::Vector2d(-1.2, 0), Eigen::Vector2d(-1.2, -0.8)};
+  model::RobotData d(*s.robot);
+  model::forwardKinematics(*s.robot, d, planned);
+  DrawList list;
+  addRobot(list, *s.robot, d);
+  addReplay(list, *s.robot, replay, 1.0, Overlays{});
+  Camera c;
+  c.eye = {1.5, -0.4, 1.0};
+  c.target = {-1.2, -0.4, 0.6};
+  OsmesaContext context;
+  GlRenderer renderer(context.procAddress());
+  Rendered r;
+  r.rgba = renderer.image(list, c, r.w, r.h);
+  const Eigen::Vector3f bg = list.background.head<3>() * 255;
+  const Eigen::Vector3f orange = colors::kReplay.head<3>() * 255;
+  const Eigen::Vector3d chest(-1.2, -0.8, 1.0);
+  const Eigen::Vector3f px = r.at(c.project(chest, r.w, r.h)).cast<float>();
+  // Between the background and the replay's colour, by the blend: red above blue.
+  EXPECT_GT(px.x() - px.z(), 40) << px.transpose();
+  EXPECT_LT((px - orange).norm(), (bg - orange).norm()) << px.transpose();
+  EXPECT_GT((px - orange).norm(), 10) << px.transpose();  // not opaque
+  // The planned robot, at the replay's first sample, is grey: no orange over it at t = 1.
+  const Eigen::Vector3f head =
+      r.at(c.project(d.oMl[s.robot->linkIndex("HEAD_LINK1")].translation(), r.w, r.h))
+          .cast<float>();
+  EXPECT_LT(std::abs(head.x() - head.z()), 30) << head.transpose();
+  EXPECT_EQ(replay.at(0.5), 0u);
+  EXPECT_EQ(replay.at(7), 1u);
+}
+
 }  // namespace
 }  // namespace glissade::render

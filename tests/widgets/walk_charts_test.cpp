@@ -6,6 +6,7 @@
 #include <QTemporaryDir>
 #include <QtCharts/QLineSeries>
 #include <cmath>
+#include <fstream>
 #include <random>
 
 #include "widgets/walk_plot.h"
@@ -114,6 +115,35 @@ TEST(Legend, FlowsIntoRowsAndNeverCutsANameShort) {
   plot.resize(1200, 300);  // wide: one row
   const std::vector<LegendItem> wide = plot.legend();
   EXPECT_EQ(wide.front().rect.top(), wide.back().rect.top());
+}
+
+// A simulation beside the walk puts its measured CoP on the CoM/ZMP figures, in its own series.
+TEST(Charts, ShowTheSimulatedCopWhereThereIsOne) {
+  ensureApp();
+  QTemporaryDir dir;
+  const std::string d = dir.path().toStdString();
+  {
+    std::ofstream walk(d + "/walk.csv");
+    walk << "t,com_x,com_y,zmp_ref_x,zmp_ref_y,zmp_cart_x,zmp_cart_y,zmp_x,zmp_y,root_x,root_y\n";
+    for (int i = 0; i < 5; ++i) walk << 0.1 * i << ",0,0,0,0,0,0,0,0,0,0\n";
+  }
+  auto named = [](QChart& c, const QString& name) -> QLineSeries* {
+    for (QAbstractSeries* s : c.series())
+      if (s->name() == name) return qobject_cast<QLineSeries*>(s);
+    return nullptr;
+  };
+  EXPECT_EQ(named(*comZmpChart(readWalkSeries(d), 1), "measured CoP (simulation)"), nullptr);
+  {
+    std::ofstream sim(d + "/simulation.csv");
+    sim << "t,cop_x,cop_y\n0.1,0.01,0.02\n0.2,0.03,0.04\n0.3,0.05,-0.06\n0.4,0.07,0.08\n";
+  }
+  const WalkSeries w = readWalkSeries(d);
+  auto chart = comZmpChart(w, 1);
+  QLineSeries* cop = named(*chart, "measured CoP (simulation)");
+  ASSERT_NE(cop, nullptr);
+  ASSERT_EQ(cop->count(), 2);  // every other sample, as the other curves
+  EXPECT_DOUBLE_EQ(cop->at(1).x(), 0.3);
+  EXPECT_DOUBLE_EQ(cop->at(1).y(), -0.06);  // the y chart plots cop_y
 }
 
 }  // namespace
