@@ -10,6 +10,7 @@
 #include "app/cli/snapshot.h"
 #include "core/planning/report.h"
 #include "core/planning/sliding_planner.h"
+#include "core/sim/sim_report.h"
 #include "core/walk/scene_planner.h"
 #include "core/walk/walk_csv.h"
 
@@ -110,7 +111,7 @@ int run(const PlanArgs& a) {
                   << w->min_clearance.second << ")\n";
     }
     if (report.contains("simulation"))
-      std::cout << "simulation: " << simulationSummary(report["simulation"]);
+      std::cout << "simulation: " << sim::simulationSummary(report["simulation"]);
     std::cout << "wrote " << a.out << "/report.json" << (sliding_ok ? ", sliding_path.csv" : "")
               << (walk_ok ? ", walk.csv, footsteps.csv" : "")
               << (report.contains("simulation") ? ", simulation.csv, simulation.json" : "") << "\n";

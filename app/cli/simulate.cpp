@@ -3,7 +3,6 @@
 
 #include <filesystem>
 #include <iostream>
-#include <sstream>
 
 #include "app/cli/cli_util.h"
 #include "app/cli/commands.h"
@@ -51,31 +50,6 @@ render::Replay readReplay(const model::RobotModel& m, const std::string& file) {
   return r;
 }
 
-std::string simulationSummary(const nlohmann::json& j) {
-  std::ostringstream s;
-  s.precision(3);
-  if (j["fell"].get<bool>())
-    s << "fell at t = " << j["fell_at"].get<double>() << " s\n";
-  else
-    s << "stayed up for " << j["simulated_seconds"].get<double>() << " s\n";
-  s << "  base error " << j["max_base_position_error"].get<double>() * 100 << " cm, "
-    << j["max_base_orientation_error"].get<double>() << " rad; sole slip "
-    << j["max_slip"].get<double>() * 1000 << " mm\n"
-    << "  CoP - planned ZMP: rms " << j["cop_zmp_rms"].get<double>() * 100 << " cm, largest "
-    << j["cop_zmp_max"].get<double>() * 100 << " cm\n"
-    << "  peak torque " << j["max_torque_ratio"].get<double>() * 100 << " % of its limit ("
-    << j["max_torque_joint"].get<std::string>() << ")";
-  if (!j["over_limit"].empty()) s << "; over the limit: " << j["over_limit"].size() << " joints";
-  s << "\n";
-  for (const auto& c : j["obstacle_contacts"])
-    s << "  touched " << c["obstacle"].get<std::string>() << " with "
-      << c["link"].get<std::string>() << " at t = " << c["t"].get<double>() << " s\n";
-  s << "  " << j["simulated_seconds"].get<double>() << " s simulated in "
-    << j["wall_seconds"].get<double>() << " s (" << j["realtime_factor"].get<double>()
-    << "x real time)\n";
-  return s.str();
-}
-
 namespace {
 
 struct SimulateArgs {
@@ -93,7 +67,7 @@ int run(const SimulateArgs& a) {
   if (a.json)
     printJson(j);
   else
-    std::cout << simulationSummary(j) << "wrote " << (out.empty() ? "." : out)
+    std::cout << sim::simulationSummary(j) << "wrote " << (out.empty() ? "." : out)
               << "/simulation.csv, simulation.json\n";
   if (!j["ok"].get<bool>()) {
     std::cerr << "glissade-cli: " << a.walk << ": "

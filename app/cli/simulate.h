@@ -20,7 +20,4 @@ nlohmann::json simulateAndWrite(const scene::Scene& s, const walk::WalkTrajector
 /// --simulation FILE of render and video: simulation.csv as the replay drawn over the walk.
 render::Replay readReplay(const model::RobotModel& m, const std::string& file);
 
-/// One line per finding: the verdict, the errors, the contacts and the torques.
-std::string simulationSummary(const nlohmann::json& j);
-
 }  // namespace glissade::cli

@@ -88,6 +88,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
                                               .arg(cuts)
                                               .arg(seconds, 0, 'f', 1));
           });
+  connect(&sim_runner_, &SimRunner::finished, this, &MainWindow::simulationDone);
+  connect(&sim_runner_, &SimRunner::progress, this, [this](double share) {
+    status_->setText(QString("Simulating: %1 %").arg(100 * share, 0, 'f', 0));
+  });
   auto* fps_timer = new QTimer(this);
   connect(fps_timer, &QTimer::timeout, this, [this] {
     const widgets::FrameStats f = viewport_->frameStats();
@@ -285,6 +289,8 @@ void MainWindow::buildMenus() {
   cancel_action_ =
       planm->addAction("&Cancel", QKeySequence(Qt::Key_Escape), this, &MainWindow::cancelPlan);
   cancel_action_->setEnabled(false);
+  simulate_action_ = planm->addAction("Si&mulate", QKeySequence(Qt::CTRL | Qt::Key_M), this,
+                                      &MainWindow::simulate);
   bar->addActions({plan_action_, cancel_action_});
   bar->addSeparator();
   bar->addActions(over->actions());
@@ -365,6 +371,7 @@ void MainWindow::drawScene() {
   if (outcome_ && outcome_->ok() && source_ == Source::kWalk) {
     content.walk = &outcome_->walk->trajectory;
     content.t = content.walk->samples.front().t + timeline_->time();
+    content.replay = replay_.get();
   }
   render::DrawList list =
       render::sceneDrawList(doc_.scene(), currentConfiguration(), content, overlays_, &scene_box_);
@@ -461,6 +468,7 @@ void MainWindow::updateTitle() {
 void MainWindow::sceneChanged() {
   // A result belongs to the scene it was planned on.
   if (outcome_) {
+    clearSimulation();
     outcome_.reset();
     for (auto* p : plots_) p->clear();
     log("scene changed: the plan was cleared");
@@ -481,6 +489,7 @@ void MainWindow::closeEvent(QCloseEvent* e) {
     settings.setValue("window/state", saveState());
   }
   runner_.cancel();
+  sim_runner_.cancel();
   if (video_stop_) *video_stop_ = true;
   e->accept();
 }

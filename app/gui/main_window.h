@@ -6,6 +6,7 @@
 
 #include "app/gui/plan_runner.h"
 #include "app/gui/scene_document.h"
+#include "app/gui/sim_runner.h"
 #include "app/gui/viewport_tools.h"
 #include "render/draw_list.h"
 
@@ -52,6 +53,11 @@ class MainWindow : public QMainWindow, public ToolHost {
   void cancelPlan();
   bool planning() const { return runner_.running(); }
   std::shared_ptr<const PlanOutcome> outcome() const { return outcome_; }
+  /// Replays the walk in MuJoCo off the GUI thread (Plan > Simulate): its robot is drawn over
+  /// the walk, its measured CoP joins the plots, its verdict goes to the log.
+  void simulate();
+  bool simulating() const { return sim_runner_.running(); }
+  std::shared_ptr<const SimOutcome> simulation() const { return simulation_; }
 
   // Playback.
   void setSource(Source s);
@@ -91,6 +97,8 @@ class MainWindow : public QMainWindow, public ToolHost {
 
  signals:
   void planFinished(bool ok);
+  /// ok: the simulated robot stayed up and touched nothing.
+  void simulationFinished(bool ok);
 
  protected:
   void closeEvent(QCloseEvent* e) override;
@@ -106,6 +114,9 @@ class MainWindow : public QMainWindow, public ToolHost {
   void updateTitle();
   void sceneChanged();
   void planDone(std::shared_ptr<const PlanOutcome> out);
+  void simulationDone(std::shared_ptr<const SimOutcome> out);
+  /// Drops the simulation (a new plan, an edit): it belongs to the walk it replayed.
+  void clearSimulation();
   void timeChanged(double t);
   void fitView();
   void drawScene();
@@ -115,6 +126,9 @@ class MainWindow : public QMainWindow, public ToolHost {
   SceneDocument doc_;
   PlanRunner runner_;
   std::shared_ptr<const PlanOutcome> outcome_;
+  SimRunner sim_runner_;
+  std::shared_ptr<const SimOutcome> simulation_;
+  std::unique_ptr<render::Replay> replay_;  // simulation_'s, as drawn
   widgets::Viewport* viewport_;
   widgets::Timeline* timeline_;
   widgets::WalkPlot* plots_[2];
@@ -125,6 +139,7 @@ class MainWindow : public QMainWindow, public ToolHost {
   QProgressBar* progress_;
   QAction* plan_action_;
   QAction* cancel_action_;
+  QAction* simulate_action_;
   QAction* frame_log_action_;
   QActionGroup* tools_;
   QMenu* recent_menu_;

@@ -15,6 +15,7 @@
 #include "core/constraints/stance.h"
 #include "core/io/atomic_file.h"
 #include "core/model/robot_loader.h"
+#include "core/sim/sim_report.h"
 #include "core/walk/walk_csv.h"
 #include "render/video_writer.h"
 #include "widgets/timeline.h"
@@ -165,6 +166,7 @@ void MainWindow::plan() {
   // The new plan replaces the old whatever its outcome: let the old go now, not at the peak of
   // the new one (a walk and its plot series are some 10 MB).
   if (outcome_) {
+    clearSimulation();
     outcome_.reset();
     for (auto* p : plots_) p->clear();
     setSource(Source::kStart);
@@ -205,6 +207,57 @@ void MainWindow::planDone(std::shared_ptr<const PlanOutcome> out) {
     reportError(summary);
   }
   emit planFinished(out->ok());
+}
+
+void MainWindow::simulate() {
+  if (!outcome_ || !outcome_->ok()) {
+    reportError("no walk to simulate: plan first");
+    return;
+  }
+  if (sim_runner_.running()) return;
+  clearSimulation();
+  sim_runner_.start(outcome_);
+  simulate_action_->setEnabled(false);
+  progress_->show();
+  log("simulating the walk in MuJoCo...");
+}
+
+void MainWindow::clearSimulation() {
+  sim_runner_.cancel();
+  simulation_.reset();
+  replay_.reset();
+}
+
+void MainWindow::simulationDone(std::shared_ptr<const SimOutcome> out) {
+  simulate_action_->setEnabled(true);
+  if (!runner_.running()) progress_->hide();
+  if (out->plan != outcome_ || out->stopped) {  // replanned or edited meanwhile
+    log("simulation stopped");
+    emit simulationFinished(false);
+    return;
+  }
+  if (!out->error.empty()) {
+    reportError(QString::fromStdString(out->error));
+    emit simulationFinished(false);
+    return;
+  }
+  simulation_ = out;
+  replay_ = std::make_unique<render::Replay>(out->replay());
+  widgets::WalkSeries series =
+      widgets::walkSeries(out->plan->walk->trajectory, *out->plan->scene.robot);
+  for (const auto& s : out->result.samples) {
+    series.cop_t.push_back(s.t);
+    series.cop_x.push_back(s.cop.x());
+    series.cop_y.push_back(s.cop.y());
+  }
+  for (auto* p : plots_) p->setSeries(series);
+  for (const QString& line : QString::fromStdString(sim::simulationSummary(out->json)).split('\n'))
+    if (!line.isEmpty()) log("simulation: " + line.trimmed());
+  if (!out->result.ok())
+    reportError("in simulation the robot " +
+                QString(out->result.fell ? "fell" : "touched an obstacle"));
+  refreshView();
+  emit simulationFinished(out->result.ok());
 }
 
 bool MainWindow::exportWalkCsv(const QString& path) {

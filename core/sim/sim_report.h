@@ -16,6 +16,9 @@ std::string simulationCsv(const model::RobotModel& m, const SimResult& r);
 /// contacts, the torques against their limits, the options used and the speed.
 nlohmann::json simulationJson(const SimResult& r, const SimOptions& o);
 
+/// simulation.json as a few lines: the verdict, the errors, the contacts, the torques, the speed.
+std::string simulationSummary(const nlohmann::json& j);
+
 /// Reads simulation.csv's t, configuration and (where present) CoP columns. Throws
 /// LoadError naming the file, line and column.
 std::vector<SimSample> readSimulationCsv(const model::RobotModel& m, const std::string& file);

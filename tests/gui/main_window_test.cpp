@@ -257,6 +257,30 @@ class MainWindowTest : public QObject {
     QTest::keyClick(&w_->viewport(), Qt::Key_Space);
     QVERIFY(w_->timeline()->playing());
     w_->timeline()->pause();
+    // Plan > Simulate: MuJoCo replays the walk off the GUI thread; the simulated robot is drawn
+    // translucent orange over the planned one (it shows where it is in front of it: within a
+    // millimetre here, half its surface) and its measured CoP joins the plots.
+    w_->timeline()->setTime(0.5 * w_->timeline()->duration());
+    const QImage plain = w_->viewport().grabFramebuffer();
+    QSignalSpy simulated(w_.get(), &MainWindow::simulationFinished);
+    w_->simulate();
+    QVERIFY(w_->simulating());
+    QVERIFY(simulated.wait(600000));
+    QVERIFY(simulated.takeFirst().at(0).toBool());
+    QVERIFY(w_->simulation() && !w_->simulation()->result.fell);
+    QVERIFY(w_->logText().contains("simulation: stayed up"));
+    const QImage tinted = w_->viewport().grabFramebuffer();
+    int orange = 0;
+    for (int y = 0; y < plain.height(); ++y)
+      for (int x = 0; x < plain.width(); ++x) {
+        const QColor a = plain.pixelColor(x, y), b = tinted.pixelColor(x, y);
+        orange += b.red() - b.blue() > a.red() - a.blue() + 20;
+      }
+    QVERIFY(orange > 500);  // where the simulated body is in front of the planned one
+    QCOMPARE(tinted.pixelColor(2, 2), plain.pixelColor(2, 2));
+    bool cop = false;
+    for (const auto& item : w_->plot(1)->legend()) cop |= item.name.contains("measured CoP");
+    QVERIFY(cop);
     QTemporaryDir dir;
     QVERIFY(w_->exportWalkCsv(dir.filePath("walk.csv")));
     QVERIFY(w_->exportReport(dir.filePath("report.json")));
