@@ -122,6 +122,8 @@ SimResult simulateWalk(const model::RobotModel& robot,
                        const walk::WalkTrajectory& walk, const SimOptions& o,
                        const std::function<bool(double)>& progress) {
   if (walk.samples.empty()) throw std::invalid_argument("simulate: the walk has no samples");
+  if (robot.feet[0].link < 0 || robot.feet[1].link < 0)
+    throw std::invalid_argument("simulate: " + robot.name + " has no feet in its profile");
   const auto t0 = std::chrono::steady_clock::now();
   MjWorld w(robot, obstacles, o);
   mjModel* m = w.m;
