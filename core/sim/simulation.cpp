@@ -69,7 +69,8 @@ struct ContactReading {
 };
 
 ContactReading readContacts(const MjWorld& w, const std::vector<collision::Obstacle>& obstacles,
-                            SimResult& out, std::map<std::pair<int, int>, size_t>& touched) {
+                            double t, SimResult& out,
+                            std::map<std::pair<int, int>, size_t>& touched) {
   const mjModel* m = w.m;
   const mjData* d = w.d;
   ContactReading c;
@@ -99,7 +100,7 @@ ContactReading readContacts(const MjWorld& w, const std::vector<collision::Obsta
     if (it == touched.end()) {
       touched[key] = out.contacts.size();
       out.contacts.push_back(
-          {d->time, w.robot.links[robot_link].name, obstacles[obstacle].name, -k.dist});
+          {t, w.robot.links[robot_link].name, obstacles[obstacle].name, -k.dist});
     } else {
       out.contacts[it->second].depth = std::max(out.contacts[it->second].depth, -k.dist);
     }
@@ -124,7 +125,7 @@ SimResult simulateWalk(const model::RobotModel& robot,
   if (walk.samples.empty()) throw std::invalid_argument("simulate: the walk has no samples");
   if (robot.feet[0].link < 0 || robot.feet[1].link < 0)
     throw std::invalid_argument("simulate: " + robot.name + " has no feet in its profile");
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto started = std::chrono::steady_clock::now();
   MjWorld w(robot, obstacles, o);
   mjModel* m = w.m;
   mjData* d = w.d;
@@ -153,6 +154,7 @@ SimResult simulateWalk(const model::RobotModel& robot,
   std::copy(plan.qpos[0].data(), plan.qpos[0].data() + m->nq, d->qpos);
   mj_forward(m, d);
   const size_t n = walk.samples.size();
+  const double t0 = walk.samples.front().t;  // the simulation's clock starts at 0, the walk's here
   const int per_sample = std::max(1, static_cast<int>(std::lround(walk.dt / o.timestep)));
   const long steps = static_cast<long>((walk.duration() + o.hold) / o.timestep);
   const double weight = robot.totalMass() * 9.81;
@@ -181,7 +183,7 @@ SimResult simulateWalk(const model::RobotModel& robot,
     mj_step(m, d);
     if (d->warning[mjWARN_BADQACC].number > 0) {
       out.diverged = out.fell = true;
-      out.fell_at = d->time;
+      out.fell_at = t0 + d->time;
       break;
     }
     if ((step + 1) % per_sample != 0) continue;
@@ -189,10 +191,10 @@ SimResult simulateWalk(const model::RobotModel& robot,
     const size_t s = std::min(static_cast<size_t>(std::lround(d->time / walk.dt)), n - 1);
     const walk::WalkSample& planned = walk.samples[s];
     SimSample sample;
-    sample.t = d->time;
+    sample.t = t0 + d->time;
     sample.q = w.fromQpos(d->qpos);
     sample.zmp = zmp[s];
-    const ContactReading c = readContacts(w, obstacles, out, touched);
+    const ContactReading c = readContacts(w, obstacles, sample.t, out, touched);
     sample.cop = c.cop;
     sample.force = c.force;
     out.samples.push_back(sample);
@@ -205,7 +207,7 @@ SimResult simulateWalk(const model::RobotModel& robot,
         std::max(out.max_base_orientation_error, r.angularDistance(r_plan));
     if (p.z() < p_plan.z() - o.fall_height || tilt(r, r_plan) > o.fall_tilt) {
       out.fell = true;
-      out.fell_at = d->time;
+      out.fell_at = sample.t;
       break;
     }
     if (c.total > 0.5 * weight) {
@@ -231,7 +233,8 @@ SimResult simulateWalk(const model::RobotModel& robot,
   out.dropped_contacts = d->warning[mjWARN_CONTACTFULL].number;
   out.cop_zmp_rms = counted ? std::sqrt(sq / static_cast<double>(counted)) : 0.0;
   out.duration = d->time;
-  out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return out;
 }
 

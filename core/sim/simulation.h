@@ -59,7 +59,7 @@ struct SimSample {
 
 struct SimResult {
   bool fell = false;
-  double fell_at = -1;
+  double fell_at = -1;  ///< walk time, as every time here
   /// The step diverged (MuJoCo found a bad acceleration and would reset the state): counted
   /// as a fall at that time.
   bool diverged = false;
