@@ -1,7 +1,9 @@
 // glissade-cli bench: both stages (or stage 1 alone) over seeds 1..N for each scene.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <map>
 #include <numeric>
 
 #include "app/cli/cancel_latency.h"
@@ -9,7 +11,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/simulate.h"
 #include "core/planning/sliding_planner.h"
-#include "core/walk/scene_planner.h"
+#include "core/walk/baselines.h"
 
 namespace glissade::cli {
 
@@ -26,6 +28,36 @@ struct BenchArgs {
   bool json = false;
   bool simulate = false;
   sim::SimOptions sim;
+  std::vector<std::string> methods;  // --methods; empty: --planner's search alone
+  bool table = false;
+};
+
+// One way of planning: Glissade with a stage-1 search, or a baseline.
+struct Way {
+  std::string name;
+  walk::Method method = walk::Method::kGlissade;
+  planning::SlidingOptions options;
+};
+
+std::vector<Way> ways(const BenchArgs& a) {
+  if (a.methods.empty())
+    return {{planning::searchName(a.options.search), walk::Method::kGlissade, a.options}};
+  std::vector<Way> out;
+  for (const auto& name : a.methods) {
+    Way w{name, walk::Method::kGlissade, a.options};
+    if (!walk::methodFromName(name, w.method) && !planning::searchFromName(name, w.options.search))
+      throw std::runtime_error("--methods: '" + name +
+                               "': expected glissade, ompl-projected, ompl-atlas, ompl-tangent, "
+                               "bounding-box or footsteps");
+    out.push_back(w);
+  }
+  return out;
+}
+
+// Per seed: stage-1 seconds (NaN where it failed), and whether the whole plan succeeded.
+struct Trials {
+  std::vector<double> stage1, stage2;
+  std::vector<bool> solved;
 };
 
 double median(std::vector<double> v) {
@@ -64,12 +96,55 @@ int runCancels(const BenchArgs& a) {
   return 0;
 }
 
+// The paper's table (Dalibard et al. 2011, table I) for these methods, as Markdown: stage
+// times over the trials that solved that stage, and each method's stage-1 time over Glissade's
+// on the seeds both solved.
+void printTable(const std::map<std::string, std::map<std::string, Trials>>& table,
+                const std::vector<Way>& ways, int trials) {
+  std::printf(
+      "| scene | method | solved | stage 1 mean s | stage 1 median s | stage 2 mean s | "
+      "stage 2 median s | stage 1 / Glissade's |\n|---|---|---|---|---|---|---|---|\n");
+  auto finite = [](const std::vector<double>& v) {
+    std::vector<double> out;
+    for (double x : v)
+      if (std::isfinite(x)) out.push_back(x);
+    return out;
+  };
+  auto cell = [](const std::vector<double>& v, bool mean) {
+    if (v.empty()) return std::string("-");
+    char b[32];
+    std::snprintf(b, sizeof b, "%.3f", mean ? stats(v).mean : median(v));
+    return std::string(b);
+  };
+  for (const auto& [scene, rows] : table)
+    for (const Way& w : ways) {
+      const Trials& t = rows.at(w.name);
+      const std::vector<double> s1 = finite(t.stage1);
+      std::vector<double> s2;
+      for (size_t k = 0; k < t.solved.size(); ++k)
+        if (t.solved[k]) s2.push_back(t.stage2[k]);
+      std::string ratio = "-";
+      const auto g = rows.find("glissade");
+      if (g != rows.end() && w.name != "glissade") {
+        std::vector<double> r;
+        for (size_t k = 0; k < t.stage1.size() && k < g->second.stage1.size(); ++k)
+          if (std::isfinite(t.stage1[k]) && std::isfinite(g->second.stage1[k]))
+            r.push_back(t.stage1[k] / g->second.stage1[k]);
+        if (!r.empty()) ratio = cell(r, false) + " (" + std::to_string(r.size()) + " seeds)";
+      }
+      const long solved = std::count(t.solved.begin(), t.solved.end(), true);
+      std::printf("| %s | %s | %ld/%d | %s | %s | %s | %s | %s |\n", scene.c_str(), w.name.c_str(),
+                  solved, trials, cell(s1, true).c_str(), cell(s1, false).c_str(),
+                  cell(s2, true).c_str(), cell(s2, false).c_str(), ratio.c_str());
+    }
+}
+
 int run(const BenchArgs& a) {
   if (a.cancels > 0) return runCancels(a);
   const bool walk = a.stage == "all";
   const std::atomic<bool>* interrupted = catchInterrupts();
   nlohmann::json out = nlohmann::json::array();
-  if (!a.json) {
+  if (!a.json && !a.table) {
     std::printf("%-10s %9s %9s %9s %9s", "scene", "solved", "s1 med s", "s1 max s", "length");
     if (walk)
       std::printf(" %9s %9s %9s %9s %9s %9s %9s %9s %9s", "s2 med s", "s2 max s", "walk s",
@@ -78,117 +153,129 @@ int run(const BenchArgs& a) {
       std::printf(" %9s %9s %9s %9s %9s", "sim ok", "CoP rms", "CoP max", "slip mm", "torque %");
     std::printf("\n");
   }
-  for (const auto& path : a.scenes) {
-    scene::Scene s = scene::loadScene(path);
-    if (a.timeout) s.planner.timeout = *a.timeout;
-    if (a.max_samples) s.planner.max_samples = *a.max_samples;
-    const collision::CollisionModel cm(s.robot, s.obstacles);
-    std::vector<double> t1, lengths, t2, durations, rtf;
-    std::vector<double> straight, base_path, speed, stops, upper, cuts;
-    std::vector<double> cop_rms, cop_max, slip, torque, sim_rtf;
-    int solved = 0, sliding = 0, upright = 0;
-    for (int seed = 1; seed <= a.trials; ++seed) {
-      s.planner.seed = static_cast<unsigned>(seed);
-      const planning::Termination stop(s.planner.timeout, interrupted);
-      const walk::ScenePlan plan = walk::planScene(s, cm, walk, stop, a.options);
-      const planning::SlidingResult& r = plan.sliding;
-      if (stop.cancelled()) {
-        std::cerr << "glissade-cli: bench interrupted at " << s.name << " seed " << seed << "\n";
-        return interruptedExitCode();
-      }
-      t1.push_back(plan.stage1_seconds);
-      auto failed = [&](planning::Status st, const std::string& why) {
-        std::cerr << s.name << " seed " << seed << ": " << planning::statusName(st) << ": " << why
-                  << "\n";
-      };
-      if (r.status != planning::Status::kSolved) {
-        failed(r.status, r.message);
-        continue;
-      }
-      ++sliding;
-      lengths.push_back(r.path.length());
-      if (!walk) {
+  std::map<std::string, std::map<std::string, Trials>> table;  // scene, way
+  const std::vector<Way> all = ways(a);
+  for (const auto& path : a.scenes)
+    for (const Way& way : all) {
+      scene::Scene s = scene::loadScene(path);
+      Trials& tr = table[s.name][way.name];
+      if (a.timeout) s.planner.timeout = *a.timeout;
+      if (a.max_samples) s.planner.max_samples = *a.max_samples;
+      const collision::CollisionModel cm(s.robot, s.obstacles);
+      std::vector<double> t1, lengths, t2, durations, rtf;
+      std::vector<double> straight, base_path, speed, stops, upper, cuts;
+      std::vector<double> cop_rms, cop_max, slip, torque, sim_rtf;
+      int solved = 0, sliding = 0, upright = 0;
+      for (int seed = 1; seed <= a.trials; ++seed) {
+        s.planner.seed = static_cast<unsigned>(seed);
+        const planning::Termination stop(s.planner.timeout, interrupted);
+        const walk::ScenePlan plan =
+            walk::planWithMethod(way.method, s, cm, walk, stop, way.options);
+        const planning::SlidingResult& r = plan.sliding;
+        if (stop.cancelled()) {
+          std::cerr << "glissade-cli: bench interrupted at " << s.name << " seed " << seed << "\n";
+          return interruptedExitCode();
+        }
+        t1.push_back(plan.stage1_seconds);
+        const bool sliding_ok = r.status == planning::Status::kSolved;
+        tr.stage1.push_back(sliding_ok ? plan.stage1_seconds : NAN);
+        tr.stage2.push_back(plan.walk ? plan.stage2_seconds : NAN);
+        tr.solved.push_back(plan.ok(walk));
+        auto failed = [&](planning::Status st, const std::string& why) {
+          std::cerr << s.name << " " << way.name << " seed " << seed << ": "
+                    << planning::statusName(st) << ": " << why << "\n";
+        };
+        if (r.status != planning::Status::kSolved) {
+          failed(r.status, r.message);
+          continue;
+        }
+        ++sliding;
+        lengths.push_back(r.path.length());
+        if (!walk) {
+          ++solved;
+          continue;
+        }
+        const walk::WalkPlan& w = *plan.walk;
+        t2.push_back(plan.stage2_seconds);
+        if (!w.ok) {
+          failed(w.status, "stage 2: " + w.message);
+          continue;
+        }
         ++solved;
-        continue;
+        durations.push_back(w.trajectory.duration());
+        rtf.push_back(w.trajectory.duration() / plan.stage2_seconds);
+        straight.push_back(w.quality.straight_distance);
+        base_path.push_back(w.quality.base_path_length);
+        speed.push_back(w.quality.walk_speed);
+        stops.push_back(w.quality.stops);
+        upper.push_back(w.quality.upper_body_motion);
+        cuts.push_back(w.cuts);
+        if (!a.simulate) continue;
+        const sim::SimResult sr = sim::simulateWalk(*s.robot, s.obstacles, w.trajectory, a.sim);
+        if (sr.ok())
+          ++upright;
+        else if (sr.fell)
+          std::cerr << s.name << " seed " << seed << ": simulation: fell at " << sr.fell_at
+                    << " s\n";
+        else
+          std::cerr << s.name << " seed " << seed << ": simulation: touched "
+                    << sr.contacts.front().obstacle << " with " << sr.contacts.front().link << "\n";
+        cop_rms.push_back(sr.cop_zmp_rms);
+        cop_max.push_back(sr.cop_zmp_max);
+        slip.push_back(sr.max_slip);
+        torque.push_back(sr.maxTorqueRatio().first);
+        sim_rtf.push_back(sr.duration / std::max(1e-9, sr.wall_seconds));
       }
-      const walk::WalkPlan& w = *plan.walk;
-      t2.push_back(plan.stage2_seconds);
-      if (!w.ok) {
-        failed(w.status, "stage 2: " + w.message);
-        continue;
+      const Stats s1 = stats(t1), s2 = stats(t2), rt = stats(rtf);
+      nlohmann::json j{{"scene", s.name},
+                       {"stage", a.stage},
+                       {"planner", planning::searchName(way.options.search)},
+                       {"method", walk::methodName(way.method)},
+                       {"trials", a.trials},
+                       {"successes", solved},
+                       {"stage1_successes", sliding},
+                       {"mean_stage1_seconds", s1.mean},
+                       {"median_stage1_seconds", s1.median},
+                       {"min_stage1_seconds", s1.min},
+                       {"max_stage1_seconds", s1.max},
+                       {"median_path_length", median(lengths)}};
+      if (walk) {
+        j["median_stage2_seconds"] = s2.median;
+        j["max_stage2_seconds"] = s2.max;
+        j["median_walk_duration"] = median(durations);
+        j["median_real_time_factor"] = rt.median;
+        j["min_real_time_factor"] = rt.min;
+        j["median_straight_distance"] = median(straight);
+        j["median_base_path_length"] = median(base_path);
+        j["median_walk_speed"] = median(speed);
+        j["median_stops"] = median(stops);
+        j["median_upper_body_motion"] = median(upper);
+        j["median_cuts"] = median(cuts);
       }
-      ++solved;
-      durations.push_back(w.trajectory.duration());
-      rtf.push_back(w.trajectory.duration() / plan.stage2_seconds);
-      straight.push_back(w.quality.straight_distance);
-      base_path.push_back(w.quality.base_path_length);
-      speed.push_back(w.quality.walk_speed);
-      stops.push_back(w.quality.stops);
-      upper.push_back(w.quality.upper_body_motion);
-      cuts.push_back(w.cuts);
-      if (!a.simulate) continue;
-      const sim::SimResult sr = sim::simulateWalk(*s.robot, s.obstacles, w.trajectory, a.sim);
-      if (sr.ok())
-        ++upright;
-      else if (sr.fell)
-        std::cerr << s.name << " seed " << seed << ": simulation: fell at " << sr.fell_at << " s\n";
-      else
-        std::cerr << s.name << " seed " << seed << ": simulation: touched "
-                  << sr.contacts.front().obstacle << " with " << sr.contacts.front().link << "\n";
-      cop_rms.push_back(sr.cop_zmp_rms);
-      cop_max.push_back(sr.cop_zmp_max);
-      slip.push_back(sr.max_slip);
-      torque.push_back(sr.maxTorqueRatio().first);
-      sim_rtf.push_back(sr.duration / std::max(1e-9, sr.wall_seconds));
+      if (walk && a.simulate) {
+        j["simulated_ok"] = upright;
+        j["median_cop_zmp_rms"] = median(cop_rms);
+        j["max_cop_zmp"] = stats(cop_max).max;
+        j["max_slip"] = stats(slip).max;
+        j["max_torque_ratio"] = stats(torque).max;
+        j["median_simulation_speed"] = median(sim_rtf);
+      }
+      out.push_back(j);
+      if (!a.json && !a.table) {
+        std::printf("%-10s %4d/%-4d %9.3f %9.3f %9.3f", s.name.c_str(), solved, a.trials, s1.median,
+                    s1.max, median(lengths));
+        if (walk)
+          std::printf(" %9.3f %9.3f %9.1f %9.1f %9.1f %9.3f %9.2f %9.1f %9.1f", s2.median, s2.max,
+                      median(durations), rt.median, rt.min, median(speed),
+                      median(base_path) / std::max(1e-9, median(straight)), median(cuts),
+                      median(stops));
+        if (walk && a.simulate)
+          std::printf(" %4d/%-4d %9.3f %9.3f %9.2f %9.0f", upright, solved, median(cop_rms),
+                      stats(cop_max).max, 1e3 * stats(slip).max, 100 * stats(torque).max);
+        std::printf("\n");
+      }
     }
-    const Stats s1 = stats(t1), s2 = stats(t2), rt = stats(rtf);
-    nlohmann::json j{{"scene", s.name},
-                     {"stage", a.stage},
-                     {"planner", planning::searchName(a.options.search)},
-                     {"trials", a.trials},
-                     {"successes", solved},
-                     {"stage1_successes", sliding},
-                     {"mean_stage1_seconds", s1.mean},
-                     {"median_stage1_seconds", s1.median},
-                     {"min_stage1_seconds", s1.min},
-                     {"max_stage1_seconds", s1.max},
-                     {"median_path_length", median(lengths)}};
-    if (walk) {
-      j["median_stage2_seconds"] = s2.median;
-      j["max_stage2_seconds"] = s2.max;
-      j["median_walk_duration"] = median(durations);
-      j["median_real_time_factor"] = rt.median;
-      j["min_real_time_factor"] = rt.min;
-      j["median_straight_distance"] = median(straight);
-      j["median_base_path_length"] = median(base_path);
-      j["median_walk_speed"] = median(speed);
-      j["median_stops"] = median(stops);
-      j["median_upper_body_motion"] = median(upper);
-      j["median_cuts"] = median(cuts);
-    }
-    if (walk && a.simulate) {
-      j["simulated_ok"] = upright;
-      j["median_cop_zmp_rms"] = median(cop_rms);
-      j["max_cop_zmp"] = stats(cop_max).max;
-      j["max_slip"] = stats(slip).max;
-      j["max_torque_ratio"] = stats(torque).max;
-      j["median_simulation_speed"] = median(sim_rtf);
-    }
-    out.push_back(j);
-    if (!a.json) {
-      std::printf("%-10s %4d/%-4d %9.3f %9.3f %9.3f", s.name.c_str(), solved, a.trials, s1.median,
-                  s1.max, median(lengths));
-      if (walk)
-        std::printf(" %9.3f %9.3f %9.1f %9.1f %9.1f %9.3f %9.2f %9.1f %9.1f", s2.median, s2.max,
-                    median(durations), rt.median, rt.min, median(speed),
-                    median(base_path) / std::max(1e-9, median(straight)), median(cuts),
-                    median(stops));
-      if (walk && a.simulate)
-        std::printf(" %4d/%-4d %9.3f %9.3f %9.2f %9.0f", upright, solved, median(cop_rms),
-                    stats(cop_max).max, 1e3 * stats(slip).max, 100 * stats(torque).max);
-      std::printf("\n");
-    }
-  }
+  if (a.table) printTable(table, all, a.trials);
   if (a.json) printJson(out);
   return 0;
 }
@@ -211,6 +298,12 @@ Command addBench(CLI::App& app) {
   sub->add_option("--cancels", a->cancels,
                   "Instead: press Cancel at N random moments of a plan, report the stop times")
       ->check(CLI::PositiveNumber);
+  sub->add_option("--methods", a->methods,
+                  "Compare these: glissade, ompl-projected, ompl-atlas, ompl-tangent, "
+                  "bounding-box, footsteps (comma-separated; default: --planner's)")
+      ->delimiter(',');
+  sub->add_flag("--table", a->table,
+                "Print the paper's table as Markdown: successes and stage times per method");
   sub->add_flag("--simulate", a->simulate, "Also replay each walk in MuJoCo");
   addSimulationOptions(sub, a->sim);
   sub->add_flag("--json", a->json, "Print JSON");

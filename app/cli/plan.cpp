@@ -11,7 +11,7 @@
 #include "core/planning/report.h"
 #include "core/planning/sliding_planner.h"
 #include "core/sim/sim_report.h"
-#include "core/walk/scene_planner.h"
+#include "core/walk/baselines.h"
 #include "core/walk/walk_csv.h"
 
 namespace glissade::cli {
@@ -20,7 +20,7 @@ namespace {
 
 struct PlanArgs {
   planning::SlidingOptions options;  // --planner
-  std::string scene, stage = "all", out = "out/plan";
+  std::string scene, stage = "all", out = "out/plan", method = "glissade";
   std::optional<unsigned> seed;
   std::optional<double> timeout;
   std::optional<long> max_samples;
@@ -50,7 +50,10 @@ int run(const PlanArgs& a) {
   if (a.max_samples) s.planner.max_samples = *a.max_samples;
   const collision::CollisionModel cm(s.robot, s.obstacles);
   const planning::Termination stop(s.planner.timeout, interrupted);
-  const walk::ScenePlan plan = walk::planScene(s, cm, a.stage == "all", stop, a.options);
+  walk::Method method = walk::Method::kGlissade;
+  walk::methodFromName(a.method, method);
+  const walk::ScenePlan plan =
+      walk::planWithMethod(method, s, cm, a.stage == "all", stop, a.options);
   const planning::SlidingResult& r = plan.sliding;
   const std::optional<walk::WalkPlan>& w = plan.walk;
   const bool sliding_ok = r.status == planning::Status::kSolved;
@@ -138,6 +141,11 @@ Command addPlan(CLI::App& app) {
   auto a = std::make_shared<PlanArgs>();
   sub->add_option("scene", a->scene, "Scene file (YAML)")->required()->check(CLI::ExistingFile);
   addPlannerOption(sub, a->options.search);
+  sub->add_option("--method", a->method,
+                  "glissade (default), or a baseline the paper argues against: bounding-box "
+                  "(a rigid box slid on the floor) or footsteps (A* over footsteps); both walk "
+                  "with the upper body in half-sitting")
+      ->check(CLI::IsMember({"glissade", "bounding-box", "footsteps"}));
   sub->add_option("--stage", a->stage, "Stages to run: all (default) or sliding")
       ->check(CLI::IsMember({"all", "sliding"}));
   sub->add_option("--seed", a->seed, "Random seed (default: the scene's)");

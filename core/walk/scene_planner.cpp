@@ -16,6 +16,7 @@ nlohmann::json ScenePlan::report(unsigned seed) const {
   if (walk) addWalkReport(j, *walk);
   j["replans"] = replans;
   j["planner"] = planning::searchName(search);
+  j["method"] = method;
   j["stage1_clearance"] = clearance;
   j["stage1_seconds_total"] = stage1_seconds;
   j["stage2_seconds_total"] = stage2_seconds;

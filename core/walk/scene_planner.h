@@ -1,6 +1,7 @@
 #pragma once
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <string>
 
 #include "core/walk/walk_planner.h"
 
@@ -14,6 +15,7 @@ struct ScenePlan {
   /// clearance the returned sliding path keeps (the first attempt's, when none succeeded).
   int replans = 0;
   planning::Search search = planning::Search::kGlissade;
+  std::string method = "glissade";  ///< or a baseline's name (baselines.h)
   double clearance = 0;
   double stage1_seconds = 0, stage2_seconds = 0;  ///< over every attempt
   bool ok(bool walk_too) const;

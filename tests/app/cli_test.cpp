@@ -240,6 +240,27 @@ std::string editCells(const std::string& line,
 
 // Both stages on the chairs: the walk is sound by verify's own checks, faces forward, and a
 // stance foot moved by 1 mm in one row is caught.
+// The paper's table: one Markdown row per scene and method; a baseline's failure on stderr.
+TEST(Cli, BenchTableComparesMethodsAsMarkdown) {
+  const CliRun r = run("bench " + glissade::test::sourcePath("scenes/chairs.yaml") +
+                       " --trials 1 --methods glissade,footsteps --table" + kByWork);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("| scene | method | solved | stage 1 mean s |", 0), 0u) << r.out;
+  EXPECT_NE(r.out.find("| chairs | glissade | 1/1 |"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("| chairs | footsteps | 0/1 |"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("chairs footsteps seed 1: failed: stage 2"), std::string::npos) << r.err;
+  const std::string out = glissade::test::tempDir("cli_footsteps");
+  const CliRun p = run("plan " + glissade::test::sourcePath("scenes/chairs.yaml") +
+                       " --method footsteps --out " + out);
+  EXPECT_EQ(p.code, 1);
+  const auto j = nlohmann::json::parse(std::ifstream(out + "/report.json"));
+  EXPECT_EQ(j["method"], "footsteps");
+  const CliRun bad = run("bench " + glissade::test::sourcePath("scenes/chairs.yaml") +
+                         " --methods glissade,astar");
+  EXPECT_EQ(bad.code, 1);
+  EXPECT_NE(bad.err.find("'astar'"), std::string::npos) << bad.err;
+}
+
 TEST(Cli, PlanThenVerifyAWalk) {
   const std::string dir = glissade::test::tempDir("cli_walk");
   const std::string scene = glissade::test::sourcePath("scenes/chairs.yaml");
