@@ -262,7 +262,8 @@ int run(const BenchArgs& a) {
       }
       out.push_back(j);
       if (!a.json && !a.table) {
-        std::printf("%-10s %4d/%-4d %9.3f %9.3f %9.3f", s.name.c_str(), solved, a.trials, s1.median,
+        const std::string row = all.size() > 1 ? s.name + " " + way.name : s.name;
+        std::printf("%-10s %4d/%-4d %9.3f %9.3f %9.3f", row.c_str(), solved, a.trials, s1.median,
                     s1.max, median(lengths));
         if (walk)
           std::printf(" %9.3f %9.3f %9.1f %9.1f %9.1f %9.3f %9.2f %9.1f %9.1f", s2.median, s2.max,

@@ -202,14 +202,14 @@ TEST(Cli, PlanWithAnOmplConstrainedSpaceChecksItsPath) {
 }
 
 TEST(Cli, BenchPrintsOneRowPerScene) {
-  const CliRun r = run("bench " + glissade::test::sourcePath("scenes/apartment.yaml") +
+  const CliRun r = run("bench " + glissade::test::sourcePath("scenes/chairs.yaml") +
                        " --trials 2 --json" + kByWork);
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j.size(), 1u);
-  EXPECT_EQ(j[0]["scene"], "apartment");
+  EXPECT_EQ(j[0]["scene"], "chairs");
   EXPECT_EQ(j[0]["successes"], 2);
-  EXPECT_GT(j[0]["median_path_length"].get<double>(), 2.9);  // at least the 3 m walked
+  EXPECT_GT(j[0]["median_path_length"].get<double>(), 2.4);  // at least the 2.4 m walked
   EXPECT_LE(j[0]["min_stage1_seconds"].get<double>(), j[0]["median_stage1_seconds"].get<double>());
   EXPECT_GT(j[0]["median_walk_duration"].get<double>(), 10);
   EXPECT_GT(j[0]["median_real_time_factor"].get<double>(), 1);
@@ -240,21 +240,26 @@ std::string editCells(const std::string& line,
 
 // Both stages on the chairs: the walk is sound by verify's own checks, faces forward, and a
 // stance foot moved by 1 mm in one row is caught.
-// The paper's table: one Markdown row per scene and method; a baseline's failure on stderr.
+// The paper's table: one Markdown row per scene and method, each with its successes and times
+// (stage 1 here; Baselines.* walk them).
 TEST(Cli, BenchTableComparesMethodsAsMarkdown) {
-  const CliRun r = run("bench " + glissade::test::sourcePath("scenes/chairs.yaml") +
-                       " --trials 1 --methods glissade,footsteps --table" + kByWork);
+  const std::string apartment = glissade::test::sourcePath("scenes/apartment.yaml");
+  const CliRun r =
+      run("bench " + glissade::test::sourcePath("scenes/chairs.yaml") + " " + apartment +
+          " --trials 1 --stage sliding --methods glissade,footsteps --table" + kByWork);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.out.rfind("| scene | method | solved | stage 1 mean s |", 0), 0u) << r.out;
   EXPECT_NE(r.out.find("| chairs | glissade | 1/1 |"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("| chairs | footsteps | 0/1 |"), std::string::npos) << r.out;
-  EXPECT_NE(r.err.find("chairs footsteps seed 1: failed: stage 2"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("| chairs | footsteps | 1/1 |"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("| apartment | footsteps | 0/1 | - | - |"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("apartment footsteps seed 1: invalid_goal"), std::string::npos) << r.err;
   const std::string out = glissade::test::tempDir("cli_footsteps");
   const CliRun p = run("plan " + glissade::test::sourcePath("scenes/chairs.yaml") +
-                       " --method footsteps --out " + out);
-  EXPECT_EQ(p.code, 1);
+                       " --method footsteps --stage sliding --out " + out);
+  EXPECT_EQ(p.code, 0) << p.err;
   const auto j = nlohmann::json::parse(std::ifstream(out + "/report.json"));
   EXPECT_EQ(j["method"], "footsteps");
+  EXPECT_TRUE(std::filesystem::exists(out + "/sliding_path.csv"));
   const CliRun bad = run("bench " + glissade::test::sourcePath("scenes/chairs.yaml") +
                          " --methods glissade,astar");
   EXPECT_EQ(bad.code, 1);
