@@ -130,7 +130,9 @@ void printTable(const std::map<std::string, std::map<std::string, Trials>>& tabl
         for (size_t k = 0; k < t.stage1.size() && k < g->second.stage1.size(); ++k)
           if (std::isfinite(t.stage1[k]) && std::isfinite(g->second.stage1[k]))
             r.push_back(t.stage1[k] / g->second.stage1[k]);
-        if (!r.empty()) ratio = cell(r, false) + " (" + std::to_string(r.size()) + " seeds)";
+        if (!r.empty())
+          ratio = cell(r, false) + " (" + std::to_string(r.size()) +
+                  (r.size() == 1 ? " seed)" : " seeds)");
       }
       const long solved = std::count(t.solved.begin(), t.solved.end(), true);
       std::printf("| %s | %s | %ld/%d | %s | %s | %s | %s | %s |\n", scene.c_str(), w.name.c_str(),
