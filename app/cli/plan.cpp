@@ -65,11 +65,17 @@ int run(const PlanArgs& a) {
   }
   std::filesystem::create_directories(a.out);
   // The simulation's files stay only beside the walk they replay.
-  if (a.simulate && walk_ok)
-    report["simulation"] = simulateAndWrite(s, w->trajectory, a.sim, a.out);
-  else
+  std::string sim_error;  // the plan's files are written whatever the simulator says
+  if (a.simulate && walk_ok) {
+    try {
+      report["simulation"] = simulateAndWrite(s, w->trajectory, a.sim, a.out);
+    } catch (const std::exception& e) {
+      sim_error = e.what();
+    }
+  } else {
     for (const char* f : {"simulation.csv", "simulation.json"})
       std::filesystem::remove(a.out + "/" + f);
+  }
   writeFileAtomic(a.out + "/report.json", report.dump(2) + "\n");
   writeOrRemove(a.out, "sliding_path.csv", sliding_ok,
                 [&] { return planning::slidingPathCsv(*s.robot, r.path); });
@@ -122,6 +128,10 @@ int run(const PlanArgs& a) {
   if (!ok) {
     std::cerr << "glissade-cli: " << a.scene << ": " << report["status"].get<std::string>() << ": "
               << report["message"].get<std::string>() << "\n";
+    return 1;
+  }
+  if (!sim_error.empty()) {
+    std::cerr << "glissade-cli: " << a.scene << ": the walk was planned, but " << sim_error << "\n";
     return 1;
   }
   if (report.contains("simulation") && !report["simulation"]["ok"].get<bool>()) {
