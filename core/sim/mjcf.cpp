@@ -96,8 +96,7 @@ void writeGeometry(Writer& w, std::ostringstream& out, const Geometry& g,
   }
 }
 
-void writeBody(Writer& w, const model::RobotModel& m, const std::vector<int>& children, int l,
-               std::ostringstream& out) {
+void writeBody(Writer& w, const model::RobotModel& m, int l, std::ostringstream& out) {
   const model::Link& link = m.links[l];
   out << "<body name=\"" << link.name << "\" " << pose(link.placement) << ">\n";
   if (link.joint_type == JointType::FreeFlyer) {
@@ -144,8 +143,8 @@ void writeBody(Writer& w, const model::RobotModel& m, const std::vector<int>& ch
         << vec(f.sole_center + kHalfThickness * Eigen::Vector3d::UnitZ()) << "\" contype=\""
         << kFloorBit << "\" conaffinity=\"0\"/>\n";
   }
-  for (int c : children)
-    if (m.links[c].parent == l) writeBody(w, m, children, c, out);
+  for (size_t c = 0; c < m.links.size(); ++c)
+    if (m.links[c].parent == l) writeBody(w, m, static_cast<int>(c), out);
   out << "</body>\n";
 }
 
@@ -169,9 +168,7 @@ std::string buildMjcf(const model::RobotModel& m, const std::vector<collision::O
   for (size_t i = 0; i < obstacles.size(); ++i)
     writeGeometry(w, w.world, obstacles[i].geometry, obstacles[i].pose,
                   "obstacle_" + std::to_string(i) + "_", obstacle_contact);
-  std::vector<int> all(m.links.size());
-  for (size_t l = 0; l < all.size(); ++l) all[l] = static_cast<int>(l);
-  writeBody(w, m, all, 0, w.world);
+  writeBody(w, m, 0, w.world);
 
   std::ostringstream x;
   x.precision(10);

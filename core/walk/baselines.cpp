@@ -9,6 +9,7 @@
 #include <tuple>
 
 #include "core/collision/queries.h"
+#include "core/io/format.h"
 #include "core/model/configuration.h"
 #include "core/model/kinematics.h"
 #include "core/walk/footsteps.h"
@@ -44,7 +45,6 @@ void walkThePath(const scene::Scene& s, const collision::CollisionModel& whole_b
 // The planar pose of the base (x, y, yaw) that puts a sole, in half-sitting, on a footprint.
 struct Stance {
   std::array<Eigen::Isometry3d, 2> sole_in_base;  // each sole frame in the base frame
-  Eigen::Isometry3d base0;                        // the half-sitting base at the origin
 };
 
 Stance halfSittingStance(const model::RobotModel& m) {
@@ -52,7 +52,6 @@ Stance halfSittingStance(const model::RobotModel& m) {
   const Eigen::VectorXd q = m.halfSittingAt(0, 0, 0);
   model::forwardKinematics(m, d, q);
   Stance st;
-  st.base0 = d.oMl[0];
   for (int side : {0, 1}) st.sole_in_base[side] = d.oMl[0].inverse() * d.oMf[m.feet[side].frame];
   return st;
 }
@@ -141,9 +140,8 @@ ScenePlan planBoundingBox(const scene::Scene& s, const collision::CollisionModel
   p.sliding = planning::planSliding(boxed, cm, {}, stop);
   if (p.sliding.status != Status::kSolved) {
     const Eigen::Vector3d size = boxed.robot->links[0].collisions[0].size;
-    p.sliding.message = "bounding box (" + std::to_string(size.x()).substr(0, 4) + " x " +
-                        std::to_string(size.y()).substr(0, 4) + " x " +
-                        std::to_string(size.z()).substr(0, 4) + " m): " + p.sliding.message;
+    p.sliding.message = "bounding box (" + io::fmt(size.x(), 2) + " x " + io::fmt(size.y(), 2) +
+                        " x " + io::fmt(size.z(), 3) + " m): " + p.sliding.message;
   }
   walkThePath(s, whole_body, walk_too, stop, p);
   return p;
