@@ -1,6 +1,8 @@
 #include "core/walk/algorithm1.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 #include "core/collision/segment_check.h"
 #include "core/io/format.h"
@@ -12,6 +14,8 @@ namespace {
 
 using io::fmt;
 
+constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+
 struct Recursion {
   const collision::CollisionModel& cm;
   const planning::SlidingPath& path;
@@ -22,41 +26,94 @@ struct Recursion {
   model::RobotData rd;
   collision::CollisionData cd;
   WalkResult& out;
+  // A piece with its stride scale and, when its strides were shortened for a failure inside
+  // it, the path parameter of that failure (NaN otherwise).
   struct Span {
-    double a, b, scale;
+    double a, b, scale, hit;
   };
   std::vector<Span> spans;  // the pieces animated, in order, with their stride scales
   long samples_before = 0;  // made by an earlier pass (progress counts work, so it only grows)
 
   // Animates [a, b] from q (the end of the walk so far) and appends it; false on failure.
-  bool run(double a, double b, const Eigen::VectorXd& q, double scale) {
+  bool run(double a, double b, const Eigen::VectorXd& q, double scale, double hit) {
     if (stop()) {
       out.message = stop.cancelled() ? "cancelled" : "timeout during stage 2";
       return false;
     }
     AnimationOptions ao = o.animation;
     ao.step_scale = scale;
-    return animate(a, b, q, ao, scale);
+    return animate(a, b, q, ao, scale, hit);
   }
 
-  // Pieces k0..k1 walked as one from q, else each half (a new start at rest between them).
-  bool join(const std::vector<Span>& spans, size_t k0, size_t k1, const Eigen::VectorXd& q) {
+  // Pieces k0..k1 walked as one from q, each with its strides.
+  bool asOne(const std::vector<Span>& spans, size_t k0, size_t k1, const Eigen::VectorXd& q) {
     AnimationOptions ao = o.animation;
     for (size_t k = k0; k <= k1; ++k) {
       ao.strides.s.push_back(spans[k].a);
       ao.strides.scale.push_back(spans[k].scale);
     }
-    if (animate(spans[k0].a, spans[k1].b, q, ao, 0)) return true;
+    return animate(spans[k0].a, spans[k1].b, q, ao, 0, kNone);
+  }
+
+  // Pieces k0..k1 walked as one from q, else each half (a new start at rest between them).
+  bool join(const std::vector<Span>& spans, size_t k0, size_t k1, const Eigen::VectorXd& q) {
+    if (asOne(spans, k0, k1, q)) return true;
     if (k0 == k1 || stop()) return false;
     const size_t mid = (k0 + k1) / 2;
     return join(spans, k0, mid, q) && join(spans, mid + 1, k1, out.trajectory.samples.back().q);
+  }
+
+  // The walk (in out) of `profile` as one, with shortened strides given back where the
+  // failure that shortened them is not: the shortest-strided piece (the longest of those) gets
+  // doubled strides over its half away from its failure, or whole when the failure was in
+  // another piece. A walk that stays certified replaces out; a failed one costs only up to
+  // where it fails.
+  void relax(std::vector<Span> profile, const Eigen::VectorXd& start) {
+    std::vector<bool> tried(profile.size(), false);
+    for (int attempts = 0; attempts < o.relax_attempts && !stop(); ++attempts) {
+      int k = -1;
+      for (size_t i = 0; i < profile.size(); ++i) {
+        const Span& p = profile[i];
+        if (tried[i] || p.scale >= 1 || p.b - p.a < 2 * o.min_piece) continue;
+        if (k < 0 || p.scale < profile[k].scale ||
+            (p.scale == profile[k].scale && p.b - p.a > profile[k].b - profile[k].a))
+          k = static_cast<int>(i);
+      }
+      if (k < 0) return;
+      const Span p = profile[k];
+      const double mid = 0.5 * (p.a + p.b), up = std::min(1.0, 2 * p.scale);
+      std::vector<Span> next(profile.begin(), profile.begin() + k);
+      if (std::isnan(p.hit)) {
+        next.push_back({p.a, p.b, up, kNone});
+      } else {
+        next.push_back({p.a, mid, p.hit < mid ? p.scale : up, p.hit < mid ? p.hit : kNone});
+        next.push_back({mid, p.b, p.hit < mid ? up : p.scale, p.hit < mid ? kNone : p.hit});
+      }
+      const size_t added = next.size() - k;
+      next.insert(next.end(), profile.begin() + k + 1, profile.end());
+      WalkResult kept = std::move(out);
+      out = WalkResult{};
+      out.trajectory.dt = kept.trajectory.dt;
+      samples_before += static_cast<long>(kept.trajectory.samples.size());
+      if (asOne(next, 0, next.size() - 1, start) &&
+          out.trajectory.duration() < kept.trajectory.duration()) {
+        out.ok = true;
+        out.cuts = kept.cuts;
+        out.relaxed = kept.relaxed + 1;
+        profile = std::move(next);
+        tried.insert(tried.begin() + k, added - 1, false);
+      } else {
+        out = std::move(kept);
+        tried[k] = true;
+      }
+    }
   }
 
   // One piece [a, b] with the given options, certified as it is made, appended when good (as
   // the recursion's piece of scale `scale`); otherwise cut or shortened as Algorithm 1 says,
   // when scale > 0, or reported as failed.
   bool animate(double a, double b, const Eigen::VectorXd& q, const AnimationOptions& ao,
-               double scale) {
+               double scale, double hit) {
     // Certify each new stretch of the walk as it is made (joined to the walk so far), so a
     // colliding piece stops where it collides. Each stretch is measured afresh: carried over
     // a swaying walk, the pairs' approach bounds add up its back-and-forth motion and would ask
@@ -92,7 +149,7 @@ struct Recursion {
       out.trajectory.append(piece.trajectory);
       out.min_clearance = closest;
       ++out.pieces;
-      spans.push_back({a, b, scale});
+      spans.push_back({a, b, scale, hit});
       return true;
     }
     const std::string& why = piece.message;
@@ -109,12 +166,16 @@ struct Recursion {
       return false;
     }
     const double shorter = std::max(0.5 * scale, o.min_step_scale);
-    if (!can_cut) return run(a, b, q, shorter);
+    if (!can_cut) return run(a, b, q, shorter, where);
     ++out.cuts;
     if (planning::Progress* p = stop.progress()) p->cuts = out.cuts;
     const double mid = 0.5 * (a + b);
-    if (!run(a, mid, q, where <= mid ? shorter : scale)) return false;
-    return run(mid, b, out.trajectory.samples.back().q, where >= mid ? shorter : scale);
+    // A half that keeps the strides keeps the failure that shortened them, if it holds it.
+    auto inside = [&](double lo, double hi) { return hit >= lo && hit <= hi ? hit : kNone; };
+    if (!run(a, mid, q, where <= mid ? shorter : scale, where <= mid ? where : inside(a, mid)))
+      return false;
+    return run(mid, b, out.trajectory.samples.back().q, where >= mid ? shorter : scale,
+               where >= mid ? where : inside(mid, b));
   }
 };
 
@@ -144,7 +205,7 @@ WalkResult animateSlidingPath(const collision::CollisionModel& cm,
               {},
               0};
   out.trajectory.dt = wp.dt;
-  out.ok = r.run(0, path.length(), start, o.animation.step_scale);
+  out.ok = r.run(0, path.length(), start, o.animation.step_scale, kNone);
   if (out.ok && out.pieces > 1 && !stop()) {
     // The recursion stops on both feet at every cut. Consecutive pieces walked again as one,
     // each with its own strides, keep walking through; where such a walk is not certified, its
@@ -158,6 +219,7 @@ WalkResult animateSlidingPath(const collision::CollisionModel& cm,
     if (r.join(spans, 0, spans.size() - 1, start)) {
       out.ok = true;
       out.cuts = pieces.cuts;
+      if (out.pieces == 1) r.relax(spans, start);
     } else {
       out = std::move(pieces);
     }

@@ -14,6 +14,8 @@ struct Algorithm1Options {
   double min_piece = 0.05;  ///< give up on pieces shorter than this (configuration distance)
   double margin = 1e-3;     ///< clearance certified along the walk (m)
   double min_step_scale = 1.0 / 32;  ///< shortest stride allowed, as a share of the nominal
+  /// Walks tried that give half of a shortened piece its strides back (a count, not a time).
+  int relax_attempts = 4;
 };
 
 struct WalkResult {
@@ -21,6 +23,7 @@ struct WalkResult {
   std::string message;
   WalkTrajectory trajectory;
   int cuts = 0;               ///< times a piece was cut in half
+  int relaxed = 0;            ///< halves of shortened pieces given their strides back
   int pieces = 0;             ///< pieces animated in the final walk
   double min_step_ratio = 1;  ///< shortest step's share of the nominal time and height
   collision::Contact min_clearance = {"", "", false, std::numeric_limits<double>::infinity()};
@@ -31,7 +34,9 @@ struct WalkResult {
 /// in half and animate each half, recursively, with strides halved (AnimationOptions::
 /// step_scale; a piece too short to cut only halves its strides). Short steps are faster and
 /// lower by the step rule, so the CoM sways less about the path. Pieces start and end at rest on
-/// both feet on the path, so they join continuously.
+/// both feet on the path, so they join continuously. Then the pieces are walked again as one,
+/// and the halves of a piece whose strides were shortened get them back where the walk stays
+/// certified: the collision that shortened them lies in one half.
 WalkResult animateSlidingPath(const collision::CollisionModel& cm,
                               const planning::SlidingPath& path, const Eigen::VectorXd& start,
                               const scene::WalkParameters& wp, const Algorithm1Options& options,

@@ -23,6 +23,7 @@ WalkPlan planWalk(const collision::CollisionModel& cm, const planning::SlidingPa
                                 : planning::Status::kFailed;
   p.message = r.message;
   p.cuts = r.cuts;
+  p.relaxed = r.relaxed;
   p.pieces = r.pieces;
   p.min_step_ratio = r.min_step_ratio;
   p.trajectory = std::move(r.trajectory);

@@ -19,6 +19,7 @@ struct WalkPlan {
   std::string message;
   WalkTrajectory trajectory;
   int cuts = 0, pieces = 0;
+  int relaxed = 0;  ///< halves of shortened pieces given their strides back
   double min_step_ratio = 1;
   double seconds = 0;
   double min_zmp_margin = 0;    ///< multibody ZMP to the support polygon's edge (m, > 0 inside)

@@ -13,6 +13,7 @@ void addWalkReport(nlohmann::json& j, const WalkPlan& p) {
   j["footsteps"] = p.ok ? tr.steps.size() : 0;
   j["cuts"] = p.cuts;
   j["pieces"] = p.pieces;
+  j["relaxed"] = p.relaxed;
   j["min_step_ratio"] = p.min_step_ratio;
   const auto& r = tr.residuals;
   j["max_task_residual"] = {

@@ -323,8 +323,9 @@ namespace {
 // smallest, and the progress counters follow the run (the GUI's progress bar reads them).
 // Between the chairs Algorithm 1 cuts the path (seed 2: seven times), and each piece would
 // start and end standing; walked again as one with each piece's strides, the robot keeps
-// walking, and the walk is as sound as the pieces were.
-TEST(WalkPlanner, CutPiecesJoinIntoOneWalkWithoutStops) {
+// walking, and the walk is as sound as the pieces were. Strides shortened over a whole piece
+// then get back where the collision was not: a shorter walk, still sound.
+TEST(WalkPlanner, CutPiecesJoinIntoOneWalkWithoutStopsAndLongerStrides) {
   scene::Scene sc = scene::loadScene(test::sourcePath("scenes/chairs.yaml"));
   sc.planner.seed = 4;  // a path with cuts (most seeds' walks have none since whole-range draws)
   sc.planner.max_samples = 50000;
@@ -342,6 +343,14 @@ TEST(WalkPlanner, CutPiecesJoinIntoOneWalkWithoutStops) {
   EXPECT_EQ(w.quality.stops, 0);
   const WalkCheck c = checkWalk(sc, cm, w.trajectory);
   EXPECT_TRUE(c.ok) << c.violation;
+  WalkPlanOptions unrelaxed;
+  unrelaxed.algorithm.relax_attempts = 0;
+  const WalkPlan u = planWalk(cm, r.path, r.start, sc.walk, unrelaxed, stop);
+  ASSERT_TRUE(u.ok) << u.message;
+  EXPECT_EQ(u.relaxed, 0);
+  EXPECT_GT(w.relaxed, 0);
+  EXPECT_LT(w.trajectory.duration(), u.trajectory.duration() - 1.0);
+  EXPECT_EQ(w.cuts, u.cuts);
 }
 
 // A user's own building: 122 links, doors opened through joints: (a double door's second
