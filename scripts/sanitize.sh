@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Sanitized builds and test runs (CMake presets asan and tsan, build-asan/ and build-tsan/).
 #
-#   scripts/sanitize.sh asan   AddressSanitizer + UndefinedBehaviorSanitizer, the whole test
-#                              suite, the fuzz regression inputs among it (.ci/run runs this)
+#   scripts/sanitize.sh asan   AddressSanitizer + UndefinedBehaviorSanitizer, the test suite
+#                              but two long walks, the fuzz regression inputs among it (.ci/run
+#                              runs this)
 #   scripts/sanitize.sh tsan   ThreadSanitizer, the tests that run planning on one thread and
 #                              cancel it from another (Termination, Progress), then the app's
 #                              functions that start our threads: the planning worker with its
@@ -17,7 +18,10 @@ cd "$(dirname "$0")/.."
 
 kind=${1:-}
 case "$kind" in
-  asan) tests=() ;;
+  # Two long walks that only add size (a 122-link building, stage 1 planned three times) run
+  # in the release suite alone: under ASan they took three minutes; the same planners run in the
+  # other tests there.
+  asan) tests=(-E "WalksThroughAGeneratedBuildingOfOverAHundredLinks|PlansStageOneAgainWithMoreRoom") ;;
   tsan) tests=(-R "CancelFromAnotherThread|TimeoutAndCancel") ;;
   *)
     echo "usage: scripts/sanitize.sh asan|tsan" >&2
