@@ -27,9 +27,10 @@ struct Recursion {
   collision::CollisionData cd;
   WalkResult& out;
   // A piece with its stride scale and, when its strides were shortened for a failure inside
-  // it, the path parameter of that failure (NaN otherwise).
+  // it, the path parameter of that failure (NaN otherwise); `tried`: relax gave up on it.
   struct Span {
     double a, b, scale, hit;
+    bool tried = false;
   };
   std::vector<Span> spans;  // the pieces animated, in order, with their stride scales
   long samples_before = 0;  // made by an earlier pass (progress counts work, so it only grows)
@@ -69,12 +70,11 @@ struct Recursion {
   // another piece. A walk that stays certified replaces out; a failed one costs only up to
   // where it fails.
   void relax(std::vector<Span> profile, const Eigen::VectorXd& start) {
-    std::vector<bool> tried(profile.size(), false);
     for (int attempts = 0; attempts < o.relax_attempts && !stop(); ++attempts) {
       int k = -1;
       for (size_t i = 0; i < profile.size(); ++i) {
         const Span& p = profile[i];
-        if (tried[i] || p.scale >= 1 || p.b - p.a < 2 * o.min_piece) continue;
+        if (p.tried || p.scale >= 1 || p.b - p.a < 2 * o.min_piece) continue;
         if (k < 0 || p.scale < profile[k].scale ||
             (p.scale == profile[k].scale && p.b - p.a > profile[k].b - profile[k].a))
           k = static_cast<int>(i);
@@ -86,10 +86,10 @@ struct Recursion {
       if (std::isnan(p.hit)) {
         next.push_back({p.a, p.b, up, kNone});
       } else {
-        next.push_back({p.a, mid, p.hit < mid ? p.scale : up, p.hit < mid ? p.hit : kNone});
-        next.push_back({mid, p.b, p.hit < mid ? up : p.scale, p.hit < mid ? kNone : p.hit});
+        const bool low = p.hit < mid;  // the failure's half keeps the strides and the failure
+        next.push_back({p.a, mid, low ? p.scale : up, low ? p.hit : kNone});
+        next.push_back({mid, p.b, low ? up : p.scale, low ? kNone : p.hit});
       }
-      const size_t added = next.size() - k;
       next.insert(next.end(), profile.begin() + k + 1, profile.end());
       WalkResult kept = std::move(out);
       out = WalkResult{};
@@ -101,10 +101,9 @@ struct Recursion {
         out.cuts = kept.cuts;
         out.relaxed = kept.relaxed + 1;
         profile = std::move(next);
-        tried.insert(tried.begin() + k, added - 1, false);
       } else {
         out = std::move(kept);
-        tried[k] = true;
+        profile[k].tried = true;
       }
     }
   }

@@ -238,8 +238,6 @@ std::string editCells(const std::string& line,
   return out;
 }
 
-// Both stages on the chairs: the walk is sound by verify's own checks, faces forward, and a
-// stance foot moved by 1 mm in one row is caught.
 // The paper's table: one Markdown row per scene and method, each with its successes and times
 // (stage 1 here; Baselines.* walk them).
 TEST(Cli, BenchTableComparesMethodsAsMarkdown) {
@@ -266,6 +264,8 @@ TEST(Cli, BenchTableComparesMethodsAsMarkdown) {
   EXPECT_NE(bad.err.find("'astar'"), std::string::npos) << bad.err;
 }
 
+// Both stages on the chairs: the walk is sound by verify's own checks, faces forward, and a
+// stance foot moved by 1 mm in one row is caught.
 TEST(Cli, PlanThenVerifyAWalk) {
   const std::string dir = glissade::test::tempDir("cli_walk");
   const std::string scene = glissade::test::sourcePath("scenes/chairs.yaml");
