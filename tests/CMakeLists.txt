@@ -7,11 +7,18 @@ target_compile_definitions(glissade_test_util INTERFACE
   GLISSADE_CLI="$<TARGET_FILE:glissade-cli>")
 target_include_directories(glissade_test_util INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 
+# glissade_test(name [COST c] sources...): COST ranks the executable's tests for ctest, which
+# starts the costliest first; on a fresh clone it has no timings of its own, and a long test
+# started last would leave the other core idle to the end (the sanitized half most of all).
 function(glissade_test name)
-  add_executable(${name} ${ARGN})
+  cmake_parse_arguments(T "" "COST" "" ${ARGN})
+  if(NOT T_COST)
+    set(T_COST 1)
+  endif()
+  add_executable(${name} ${T_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE glissade_scene glissade_collision glissade_model
     glissade_test_util glissade_warnings GTest::gmock GTest::gtest_main)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 COST ${T_COST})
 endfunction()
 
 if(GLISSADE_BUILD_TESTS)
@@ -26,14 +33,14 @@ if(GLISSADE_BUILD_TESTS)
   target_link_libraries(setup_tests PRIVATE glissade_setup glissade_constraints)
   glissade_test(planning_tests core/planning_test.cpp)
   target_link_libraries(planning_tests PRIVATE glissade_planning)
-  glissade_test(walk_tests core/walk_test.cpp core/walk_quality_test.cpp core/baselines_test.cpp)
+  glissade_test(walk_tests COST 20 core/walk_test.cpp core/walk_quality_test.cpp core/baselines_test.cpp)
   target_link_libraries(walk_tests PRIVATE glissade_walk)
   glissade_test(sim_tests core/sim_test.cpp)
   target_link_libraries(sim_tests PRIVATE glissade_sim glissade_constraints)
   glissade_test(render_tests render/render_test.cpp render/picking_test.cpp
     render/texture_test.cpp render/mesh_batch_test.cpp render/planar_simplify_test.cpp)
   target_link_libraries(render_tests PRIVATE glissade_offscreen PkgConfig::STB)
-  glissade_test(scene_tests core/scene_test.cpp app/cli_test.cpp)
+  glissade_test(scene_tests COST 10 core/scene_test.cpp app/cli_test.cpp)
   add_dependencies(scene_tests glissade-cli)
   add_subdirectory(fuzz)
 endif()
@@ -72,7 +79,7 @@ if(GLISSADE_BUILD_TESTS AND GLISSADE_BUILD_GUI)
   # LSan is off in this one process tree: Qt's D-Bus connection leaks 1 KB inside libdbus at
   # exit, through frames LSan cannot unwind (no frame pointers), so no suppression can name it;
   # every other test keeps leak detection (tests/sanitizers/lsan.supp).
-  set_tests_properties(gui_tests PROPERTIES TIMEOUT 2400
+  set_tests_properties(gui_tests PROPERTIES TIMEOUT 2400 COST 100
     ENVIRONMENT "QTEST_FUNCTION_TIMEOUT=1800000"
     ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::detect_leaks=0")
 endif()
