@@ -565,7 +565,7 @@ TEST(Cli, InterruptedPlanLeavesThePreviousOutputs) {
           "start: {base: [0, 0, 0]}\ngoal: {base: [2, 0, 0]}\nplanner: {timeout: 1000000}\n");
   const std::string out = dir + "/out";
   ASSERT_EQ(
-      run("plan " + glissade::test::sourcePath("scenes/apartment.yaml") + " --out " + out + kByWork)
+      run("plan " + glissade::test::sourcePath("scenes/chairs.yaml") + " --out " + out + kByWork)
           .code,
       0);
   const auto before = filesIn(out);
