@@ -75,7 +75,15 @@ GoalSet handGoals(const scene::Scene& sc, const Eigen::VectorXd& start, Manifold
   double best = std::numeric_limits<double>::infinity();
   std::string best_name, last_contact;
   int reached = 0;
-  for (int i = 0; i < attempts && static_cast<int>(out.configurations.size()) < count; ++i) {
+  std::vector<bool> free_joint = m.onFootChains();  // neither a leg nor the hand's chain
+  for (int l = m.hands[hand].link; l >= 0; l = m.links[l].parent) free_joint[l] = true;
+  for (size_t l = 0; l < m.links.size(); ++l)
+    free_joint[l] = !free_joint[l] && m.links[l].idx_q >= 0 &&
+                    m.links[l].joint_type != model::JointType::FreeFlyer;
+  std::vector<Eigen::VectorXd> unsettled;  // valid goals whose free joints stay random
+  for (int i = 0;
+       i < attempts && static_cast<int>(out.configurations.size() + unsettled.size()) < count;
+       ++i) {
     if (stop()) break;
     // Stand 0.25-0.6 m from the target, roughly facing it; the projection settles the rest.
     const double dir = M_PI * u(rng), r = 0.425 + 0.175 * u(rng);
@@ -100,16 +108,23 @@ GoalSet handGoals(const scene::Scene& sc, const Eigen::VectorXd& start, Manifold
       return why.empty();
     };
     // The random posture only seeds the search; what the hand task leaves free goes back to the
-    // reference wherever that stays valid.
+    // reference wherever that stays valid. Joints off the legs and the hand's chain start from
+    // the reference, since the damped posture level takes them back only slowly.
     Eigen::VectorXd settled = q;
-    if (natural.project(settled).success && valid(settled))
+    for (size_t l = 0; l < m.links.size(); ++l)
+      if (free_joint[l]) settled[m.links[l].idx_q] = m.half_sitting[m.links[l].idx_q];
+    const bool natural_ok = natural.project(settled).success && valid(settled);
+    if (natural_ok)
       q = settled;
     else if (!valid(q))
       continue;
     bool diverse = true;
     for (const auto& o : out.configurations) diverse = diverse && model::distance(m, o, q) > 0.3;
-    if (diverse) out.configurations.push_back(q);
+    for (const auto& o : unsettled) diverse = diverse && model::distance(m, o, q) > 0.3;
+    if (diverse) (natural_ok ? out.configurations : unsettled).push_back(q);
   }
+  // Random postures only where none settled: the search reaches any of the goals.
+  if (out.configurations.empty()) out.configurations = std::move(unsettled);
   out.ok = !out.configurations.empty();
   const std::string target = "hand target (" + fmt(g.position.x()) + ", " + fmt(g.position.y()) +
                              ", " + fmt(g.position.z()) + ") for hand '" + g.hand + "'";

@@ -122,8 +122,14 @@ void ManifoldSampler::sampleUniform(ob::State* state) {
   for (int attempt = 0; attempt < 100; ++attempt) {
     const double x = r.lo.x() + (r.hi.x() - r.lo.x()) * 0.5 * (u(rng) + 1);
     const double y = r.lo.y() + (r.hi.y() - r.lo.y()) * 0.5 * (u(rng) + 1);
-    // Any yaw in range, the reference's height and tilt (the projection settles them anyway).
-    const double yaw = r.yaw_lo + (r.yaw_hi - r.yaw_lo) * 0.5 * (u(rng) + 1);
+    // A yaw in range, mostly around the heading; the reference's height and tilt (the
+    // projection settles them anyway).
+    double yaw = r.yaw_lo + (r.yaw_hi - r.yaw_lo) * 0.5 * (u(rng) + 1);
+    if (r.heading_share > 0 && 0.5 * (u(rng) + 1) < r.heading_share) {
+      const double a = std::remainder(
+          std::normal_distribution<double>(r.heading, r.heading_sigma)(rng), 2 * M_PI);
+      if (a >= r.yaw_lo && a <= r.yaw_hi) yaw = a;
+    }
     Eigen::VectorXd q = model::withBasePose(r.reference, x, y, yaw);
     if (0.5 * (u(rng) + 1) < r.wide_share) {
       for (int i : upper_) q[i] = m.lower[i] + (m.upper[i] - m.lower[i]) * 0.5 * (u(rng) + 1);

@@ -23,6 +23,10 @@ struct SamplingRegion {
   /// Share of samples whose upper-body joints are drawn over their whole range instead: without
   /// them, postures far from the reference (a torso pitched to its limit to duck) are never drawn.
   double wide_share = 0.25;
+  /// Share of samples whose yaw is drawn around `heading` (normal, heading_sigma) instead of
+  /// uniformly, when that falls in range.
+  double heading_share = 0;
+  double heading = 0, heading_sigma = 0.3;
 };
 
 /// Configurations stored as the nq-vector q. Interpolation walks on the manifold, so states made

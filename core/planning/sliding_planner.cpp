@@ -198,6 +198,14 @@ SlidingResult planSliding(const scene::Scene& sc, const collision::CollisionMode
   region.yaw_hi = sc.planner.yaw_hi;
   region.reference = res.start;
   region.joint_spread = options.joint_spread;
+  // Yaws drawn around the way to the goals: a walk is fast facing its way, slow sideways.
+  Eigen::Vector2d way = -res.start.head<2>();
+  for (const auto& g : res.goals) way += g.head<2>() / static_cast<double>(res.goals.size());
+  if (way.norm() > kHeadingDistance) {
+    region.heading_share = options.heading_share;
+    region.heading = std::atan2(way.y(), way.x());
+    region.heading_sigma = options.heading_sigma;
+  }
   if (options.search != Search::kGlissade) {
     const long budget = sc.planner.max_samples;
     ConstrainedSearch cs = searchConstrained(

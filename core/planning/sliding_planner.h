@@ -32,7 +32,19 @@ struct SlidingOptions {
   int hand_goals = 4;          ///< goal configurations generated for a hand target
   int hand_goal_attempts = 400;
   double joint_spread = 0.5;  ///< sampler: upper-body joints around the start (half-range share)
+  /// Share of samples whose base yaw is drawn around the way from the start to the goals (normal,
+  /// sigma rad) rather than uniformly: the robot walks 0.2 m a step facing its way and 4.5 cm
+  /// sideways, so the path should face its way where the obstacles allow it.
+  double heading_share = 0.8;
+  double heading_sigma = 0.3;
+  /// First try for the walk's sway (m): stage 1 keeps this from the obstacles where it can find
+  /// such a path within room_samples samples, else it keeps the scene's clearance.
+  double room = 0.04;
+  long room_samples = 1000;
 };
+
+/// Goals nearer than this (m) to the start have no way to face.
+constexpr double kHeadingDistance = 0.3;
 
 struct SlidingStats {
   ManifoldStats work;

@@ -25,31 +25,51 @@ nlohmann::json ScenePlan::report(unsigned seed) const {
 
 ScenePlan planScene(const scene::Scene& scene, const collision::CollisionModel& cm, bool walk_too,
                     const planning::Termination& stop, const planning::SlidingOptions& options) {
-  scene::Scene sc = scene;
-  ScenePlan first;
-  for (int attempt = 0;; ++attempt) {
+  double seconds1 = 0, seconds2 = 0;  // of the attempts before
+  auto attempt = [&](const scene::Scene& sc, const planning::SlidingOptions& o) {
     ScenePlan p;
-    p.replans = attempt;
-    p.search = options.search;
+    p.search = o.search;
     p.clearance = sc.planner.clearance;
-    p.sliding = planning::planSliding(sc, cm, options, stop);
-    p.stage1_seconds = first.stage1_seconds + p.sliding.seconds;
-    p.stage2_seconds = first.stage2_seconds;
+    p.sliding = planning::planSliding(sc, cm, o, stop);
+    seconds1 += p.sliding.seconds;
     if (p.sliding.status == planning::Status::kSolved && walk_too) {
       p.walk = planWalk(cm, p.sliding.path, p.sliding.start, sc.walk, {}, stop);
-      p.stage2_seconds += p.walk->seconds;
+      seconds2 += p.walk->seconds;
     }
+    p.stage1_seconds = seconds1;
+    p.stage2_seconds = seconds2;
+    return p;
+  };
+  // Room for the walk's sway first, within a sample budget: a path that keeps it is walked with
+  // fewer cuts. Where none is found (a passage narrower), the scene's clearance is planned.
+  if (options.search == planning::Search::kGlissade && options.room > scene.planner.clearance) {
+    scene::Scene roomy = scene;
+    roomy.planner.clearance = options.room;
+    roomy.planner.max_samples = scene.planner.max_samples > 0
+                                    ? std::min(scene.planner.max_samples, options.room_samples)
+                                    : options.room_samples;
+    ScenePlan p = attempt(roomy, options);
+    if (p.ok(walk_too) || stop()) return p;
+  }
+  // Without that room, yaws are drawn uniformly: facing its way, the robot may not fit.
+  planning::SlidingOptions tight = options;
+  tight.heading_share = 0;
+  scene::Scene sc = scene;
+  ScenePlan first;
+  for (int n = 0;; ++n) {
+    ScenePlan p = attempt(sc, tight);
+    p.replans = n;
     if (p.ok(walk_too)) return p;
-    if (attempt == 0) {
+    if (n == 0) {
       first = p;
     } else {
-      first.replans = attempt;  // the first outcome, with the attempts made after it
+      first.replans = n;  // the first outcome, with the attempts made after it
       first.stage1_seconds = p.stage1_seconds;
       first.stage2_seconds = p.stage2_seconds;
     }
     // Only a walk that failed on a found path asks for more room; a timeout or a Cancel stops.
     const bool walk_failed = p.walk && p.walk->status == planning::Status::kFailed;
-    if (attempt == kReplans || stop() || !walk_failed) return first;
+    if (n == kReplans || stop() || !walk_failed) return first;
     sc.planner.clearance = std::max(2 * sc.planner.clearance, 0.005);
   }
 }

@@ -23,9 +23,12 @@ struct ScenePlan {
 };
 
 /// Stage 1, then stage 2 when `walk_too`. Stage 1's clearance is the room left for the walk's
-/// sway around the sliding path: when the walk fails (a piece collides even at its shortest
-/// strides), stage 1 is planned again keeping twice that room, up to kReplans times, within the
-/// same time budget. Without success the first attempt's outcome is returned.
+/// sway around the sliding path. With Glissade's search, stage 1 first looks for a path keeping
+/// options.room, its yaws drawn around the way to the goal, within options.room_samples samples;
+/// where none is found (a passage narrower than that), it plans with the scene's clearance and
+/// uniform yaws. When the walk fails (a piece collides even at its shortest strides), stage 1 is
+/// planned again keeping twice that room, up to kReplans times, within the same time budget.
+/// Without success the first attempt at the scene's clearance is returned.
 constexpr int kReplans = 2;
 ScenePlan planScene(const scene::Scene& scene, const collision::CollisionModel& cm, bool walk_too,
                     const planning::Termination& stop,

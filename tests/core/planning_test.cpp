@@ -41,6 +41,15 @@ struct Problem {
   std::unique_ptr<collision::CollisionModel> cm;
 };
 
+// Where the scene's planner draws, around its start.
+SamplingRegion regionOf(const scene::Scene& sc) {
+  SamplingRegion region;
+  region.lo = sc.planner.bounds_lo;
+  region.hi = sc.planner.bounds_hi;
+  region.reference = sc.start_configuration;
+  return region;
+}
+
 TEST(SlidingPlanner, ChairsPathIsStableCollisionFreeAndReachesTheGoal) {
   Problem p("chairs");
   const SlidingResult r = p.plan();
@@ -65,10 +74,7 @@ TEST(ManifoldSampler, DrawsUpperBodyPosturesOverTheWholeRange) {
   Problem p("cluttered");
   const model::RobotModel& m = *p.scene.robot;
   Manifold mf(*p.cm, {{constraints::staticStability(m, p.scene.start_configuration), true}});
-  SamplingRegion region;
-  region.lo = p.scene.planner.bounds_lo;
-  region.hi = p.scene.planner.bounds_hi;
-  region.reference = p.scene.start_configuration;
+  SamplingRegion region = regionOf(p.scene);
   auto space = std::make_shared<ConfigurationSpace>(mf, region, 1);
   const auto sampler = space->allocDefaultStateSampler();
   ompl::base::ScopedState<> s(space);
@@ -81,6 +87,30 @@ TEST(ManifoldSampler, DrawsUpperBodyPosturesOverTheWholeRange) {
     most = std::max(most, q[chest]);
   }
   EXPECT_GT(most, region.reference[chest] + 0.5);
+}
+
+// With a heading, most yaws fall around it (the rest uniformly over the circle): 80 % drawn
+// from a normal of 0.3 rad put about 75 % of the samples within 0.5 rad of it, uniform draws
+// alone about 16 %.
+TEST(ManifoldSampler, DrawsYawsAroundTheHeading) {
+  Problem p("cluttered");
+  const model::RobotModel& m = *p.scene.robot;
+  Manifold mf(*p.cm, {{constraints::staticStability(m, p.scene.start_configuration), true}});
+  SamplingRegion region = regionOf(p.scene);
+  region.heading_share = 0.8;
+  region.heading = 2.5;
+  region.heading_sigma = 0.3;
+  auto space = std::make_shared<ConfigurationSpace>(mf, region, 1);
+  const auto sampler = space->allocDefaultStateSampler();
+  ompl::base::ScopedState<> s(space);
+  int near = 0, far = 0;
+  for (int i = 0; i < 200; ++i) {
+    sampler->sampleUniform(s.get());
+    const double d = std::abs(std::remainder(model::baseYaw(space->vec(s.get())) - 2.5, 2 * M_PI));
+    (d < 0.5 ? near : far)++;
+  }
+  EXPECT_GT(near, 130);
+  EXPECT_GT(far, 20);  // still every yaw: a passage may need the robot turned
 }
 
 // OMPL's view of the stability constraints: the ambient Jacobian (free flyer as position and
@@ -324,7 +354,10 @@ TEST(PathCheck, FindsCollisionsAndConstraintViolations) {
   lifted.configurations[lifted.size() / 2][2] += 0.01;
   const PathCheck l = checkSlidingPath(chairs.scene, *chairs.cm, lifted);
   EXPECT_FALSE(l.ok);
-  EXPECT_NE(l.violation.find("sole on floor"), std::string::npos) << l.violation;
+  // Both the soles and the CoM rise with it: either constraint is named, whichever comes first.
+  EXPECT_TRUE(l.violation.find("sole on floor") != std::string::npos ||
+              l.violation.find("CoM height") != std::string::npos)
+      << l.violation;
 }
 
 TEST(SlidingPath, CsvRoundTrip) {

@@ -5,6 +5,7 @@
 #include <random>
 #include <thread>
 
+#include "core/collision/queries.h"
 #include "core/constraints/projector.h"
 #include "core/constraints/stability.h"
 #include "core/model/configuration.h"
@@ -319,6 +320,19 @@ TEST(WalkInPlace, PreviewComAmplitudeFallsWithStepFrequency) {
 namespace glissade::walk {
 namespace {
 
+// Smallest distance from the environment over a path's configurations (robot pairs left out).
+double obstacleClearance(const collision::CollisionModel& cm, const planning::SlidingPath& path) {
+  model::RobotData d(cm.robot());
+  collision::CollisionData cd(cm);
+  double least = INFINITY;
+  for (const auto& q : path.configurations) {
+    model::forwardKinematics(cm.robot(), d, q);
+    collision::updatePlacements(cm, d, cd);
+    least = std::min(least, collision::minimumDistance(cm, cd, false).distance);
+  }
+  return least;
+}
+
 // planWalk in free space: the walk ends where the path does, its ZMP margin is its samples'
 // smallest, and the progress counters follow the run (the GUI's progress bar reads them).
 // Between the chairs Algorithm 1 cuts the path (seed 2: seven times), and each piece would
@@ -332,7 +346,9 @@ TEST(WalkPlanner, CutPiecesJoinIntoOneWalkWithoutStopsAndLongerStrides) {
   const collision::CollisionModel cm(sc.robot, sc.obstacles);
   planning::Progress progress;
   const planning::Termination stop(INFINITY, nullptr, &progress);
-  const planning::SlidingResult r = planning::planSliding(sc, cm, {}, stop);
+  planning::SlidingOptions tight;  // as planScene plans where the walk's room is not found
+  tight.heading_share = 0;
+  const planning::SlidingResult r = planning::planSliding(sc, cm, tight, stop);
   ASSERT_EQ(r.status, planning::Status::kSolved) << r.message;
   const WalkPlan w = planWalk(cm, r.path, r.start, sc.walk, {}, stop);
   ASSERT_TRUE(w.ok) << w.message;
@@ -371,25 +387,68 @@ TEST(WalkPlanner, WalksThroughAGeneratedBuildingOfOverAHundredLinks) {
   EXPECT_TRUE(c.ok) << c.violation;
 }
 
-// Apartment seed 9's first sliding path hugs the doorway's edge with the right arm: the walk's
-// sway meets the wall even at the shortest strides. Stage 1 is planned again keeping 6 mm
-// instead of 3, and that walk is sound. (Another seed may be needed here if the planner's
-// draws change.)
+// Apartment seed 18 planned with no clearance: the sliding path hugs an edge and the walk's sway
+// meets it even at the shortest strides. Stage 1 is planned again keeping 5 mm, and that walk
+// is sound. (Another seed may be needed here if the planner's draws change.)
 TEST(ScenePlanner, PlansStageOneAgainWithMoreRoomWhenTheWalkCollides) {
+  scene::Scene sc = scene::loadScene(test::sourcePath("scenes/apartment.yaml"));
+  sc.planner.seed = 18;
+  sc.planner.max_samples = 50000;
+  sc.planner.clearance = 0;
+  const collision::CollisionModel cm(sc.robot, sc.obstacles);
+  const planning::Termination stop(INFINITY);
+  planning::SlidingOptions o;  // the scene's clearance first, as where no roomy path is found
+  o.room = 0;
+  const ScenePlan p = planScene(sc, cm, true, stop, o);
+  ASSERT_TRUE(p.ok(true)) << p.walk->message;
+  EXPECT_EQ(p.replans, 1);
+  EXPECT_DOUBLE_EQ(p.clearance, 0.005);
+  EXPECT_GE(obstacleClearance(cm, p.sliding.path), 0.005 - 1e-9);
+  EXPECT_GT(p.stage1_seconds, p.sliding.seconds);  // both attempts counted
+  const WalkCheck c = checkWalk(sc, cm, p.walk->trajectory);
+  EXPECT_TRUE(c.ok) << c.violation;
+  EXPECT_EQ(p.report(18)["replans"], 1);
+}
+
+// Apartment seed 9 again, as a user plans it: stage 1 first looks for a path keeping room for
+// the walk's sway (4 cm) and finds one through the 0.9 m doorway. That walk is sound, needs no
+// cut, and is faster than the one on the path kept 3 mm from the doorway's edge.
+TEST(ScenePlanner, KeepsRoomForTheWalkWhereThePassagesAllowIt) {
   scene::Scene sc = scene::loadScene(test::sourcePath("scenes/apartment.yaml"));
   sc.planner.seed = 9;
   sc.planner.max_samples = 50000;
   const collision::CollisionModel cm(sc.robot, sc.obstacles);
   const planning::Termination stop(INFINITY);
-  const ScenePlan p = planScene(sc, cm, true, stop);
+  const planning::SlidingOptions o;
+  const ScenePlan p = planScene(sc, cm, true, stop, o);
   ASSERT_TRUE(p.ok(true)) << p.walk->message;
-  EXPECT_EQ(p.replans, 1);
-  EXPECT_DOUBLE_EQ(p.clearance, 0.006);
-  EXPECT_GE(p.sliding.min_clearance.distance, 0.006 - 1e-9);
-  EXPECT_GT(p.stage1_seconds, p.sliding.seconds);  // both attempts counted
+  EXPECT_DOUBLE_EQ(p.clearance, o.room);
+  EXPECT_GE(obstacleClearance(cm, p.sliding.path), o.room - 1e-9);
+  EXPECT_EQ(p.replans, 0);
+  EXPECT_EQ(p.walk->cuts, 0);
   const WalkCheck c = checkWalk(sc, cm, p.walk->trajectory);
   EXPECT_TRUE(c.ok) << c.violation;
-  EXPECT_EQ(p.report(9)["replans"], 1);
+  planning::SlidingOptions tight;
+  tight.room = 0;
+  tight.heading_share = 0;
+  const ScenePlan t = planScene(sc, cm, true, stop, tight);
+  ASSERT_TRUE(t.ok(true)) << t.walk->message;
+  EXPECT_LT(p.walk->trajectory.duration(), t.walk->trajectory.duration());
+}
+
+// Between the boxes of the cluttered corridor no path keeps 4 cm within the room budget: stage 1
+// then plans with the scene's clearance, and both searches count into its time.
+TEST(ScenePlanner, PlansWithTheScenesClearanceWhereNoRoomyPathIsFound) {
+  scene::Scene sc = scene::loadScene(test::sourcePath("scenes/cluttered.yaml"));
+  sc.planner.max_samples = 50000;
+  const collision::CollisionModel cm(sc.robot, sc.obstacles);
+  planning::SlidingOptions o;
+  o.room_samples = 300;
+  const ScenePlan p = planScene(sc, cm, false, planning::Termination(INFINITY), o);
+  ASSERT_TRUE(p.ok(false)) << p.sliding.message;
+  EXPECT_DOUBLE_EQ(p.clearance, sc.planner.clearance);
+  EXPECT_GT(p.stage1_seconds, p.sliding.seconds);
+  EXPECT_GE(obstacleClearance(cm, p.sliding.path), sc.planner.clearance - 1e-9);
 }
 
 TEST(WalkPlanner, ReportsProgressAndTheSmallestZmpMargin) {
