@@ -21,7 +21,7 @@ case "$kind" in
   # Two long walks that only add size (a 122-link building, stage 1 planned three times) run
   # in the release suite alone: under ASan they took three minutes; the same planners run in the
   # other tests there.
-  asan) tests=(-E "WalksThroughAGeneratedBuildingOfOverAHundredLinks|PlansStageOneAgainWithMoreRoom") ;;
+  asan) tests=(-E "WalksThroughAGeneratedBuildingOfOverAHundredLinks|PlansStageOneAgainWithMoreRoom|KeepsRoomForTheWalk") ;;
   tsan) tests=(-R "CancelFromAnotherThread|TimeoutAndCancel") ;;
   *)
     echo "usage: scripts/sanitize.sh asan|tsan" >&2
