@@ -18,9 +18,9 @@ cd "$(dirname "$0")/.."
 
 kind=${1:-}
 case "$kind" in
-  # Two long walks that only add size (a 122-link building, stage 1 planned three times) run
-  # in the release suite alone: under ASan they took three minutes; the same planners run in the
-  # other tests there.
+  # Three long runs that only add size (a 122-link building, stage 1 planned three times, two
+  # whole plans of the apartment) run in the release suite alone: under ASan the first two took
+  # three minutes; the same planners run in the other tests there.
   asan) tests=(-E "WalksThroughAGeneratedBuildingOfOverAHundredLinks|PlansStageOneAgainWithMoreRoom|KeepsRoomForTheWalk") ;;
   tsan) tests=(-R "CancelFromAnotherThread|TimeoutAndCancel") ;;
   *)

@@ -1,16 +1,34 @@
 #pragma once
 #include <unistd.h>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <random>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "core/collision/queries.h"
+#include "core/model/kinematics.h"
 #include "core/model/resource_locator.h"
 #include "core/model/urdf_loader.h"
 
 namespace glissade::test {
+
+/// Smallest distance from the environment over configurations (robot pairs left out).
+inline double obstacleClearance(const collision::CollisionModel& cm,
+                                const std::vector<Eigen::VectorXd>& configurations) {
+  model::RobotData d(cm.robot());
+  collision::CollisionData cd(cm);
+  double least = std::numeric_limits<double>::infinity();
+  for (const auto& q : configurations) {
+    model::forwardKinematics(cm.robot(), d, q);
+    collision::updatePlacements(cm, d, cd);
+    least = std::min(least, collision::minimumDistance(cm, cd, false).distance);
+  }
+  return least;
+}
 
 inline std::string sourcePath(const std::string& rel) {
   return (std::filesystem::path(GLISSADE_SOURCE_DIR) / rel).string();

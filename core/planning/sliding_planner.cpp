@@ -57,6 +57,9 @@ namespace {
 
 using io::fmt;
 
+// Goals nearer than this (m) to the start have no way to face.
+constexpr double kHeadingDistance = 0.3;
+
 double since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }

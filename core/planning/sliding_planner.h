@@ -43,9 +43,6 @@ struct SlidingOptions {
   long room_samples = 1000;
 };
 
-/// Goals nearer than this (m) to the start have no way to face.
-constexpr double kHeadingDistance = 0.3;
-
 struct SlidingStats {
   ManifoldStats work;
   int start_tree = 0, goal_tree = 0;  ///< RRTConnect tree sizes

@@ -12,7 +12,8 @@ struct ScenePlan {
   planning::SlidingResult sliding;
   std::optional<WalkPlan> walk;  ///< when stage 2 ran
   /// Stage 1 planned again with more clearance after a walk that failed (0 or more), and the
-  /// clearance the returned sliding path keeps (the first attempt's, when none succeeded).
+  /// clearance the returned sliding path keeps (the first attempt's at the scene's clearance,
+  /// when none succeeded).
   int replans = 0;
   planning::Search search = planning::Search::kGlissade;
   std::string method = "glissade";  ///< or a baseline's name (baselines.h)

@@ -228,13 +228,7 @@ TEST(SlidingPlanner, ClearanceIsKeptFromTheEnvironment) {
   p.scene.planner.clearance = 0.015;
   const SlidingResult r = p.plan();
   ASSERT_EQ(r.status, Status::kSolved) << r.message;
-  model::RobotData d(*p.scene.robot);
-  collision::CollisionData cd(*p.cm);
-  for (const auto& q : r.path.configurations) {
-    model::forwardKinematics(*p.scene.robot, d, q);
-    collision::updatePlacements(*p.cm, d, cd);
-    EXPECT_GT(collision::minimumDistance(*p.cm, cd, false).distance, 0.015);
-  }
+  EXPECT_GT(test::obstacleClearance(*p.cm, r.path.configurations), 0.015);
   p.scene.planner.clearance = 1.0;  // the chairs are nearer than that to the start
   const SlidingResult far = p.plan();
   EXPECT_NE(far.status, Status::kSolved);

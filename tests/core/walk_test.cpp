@@ -5,7 +5,6 @@
 #include <random>
 #include <thread>
 
-#include "core/collision/queries.h"
 #include "core/constraints/projector.h"
 #include "core/constraints/stability.h"
 #include "core/model/configuration.h"
@@ -320,19 +319,6 @@ TEST(WalkInPlace, PreviewComAmplitudeFallsWithStepFrequency) {
 namespace glissade::walk {
 namespace {
 
-// Smallest distance from the environment over a path's configurations (robot pairs left out).
-double obstacleClearance(const collision::CollisionModel& cm, const planning::SlidingPath& path) {
-  model::RobotData d(cm.robot());
-  collision::CollisionData cd(cm);
-  double least = INFINITY;
-  for (const auto& q : path.configurations) {
-    model::forwardKinematics(cm.robot(), d, q);
-    collision::updatePlacements(cm, d, cd);
-    least = std::min(least, collision::minimumDistance(cm, cd, false).distance);
-  }
-  return least;
-}
-
 // planWalk in free space: the walk ends where the path does, its ZMP margin is its samples'
 // smallest, and the progress counters follow the run (the GUI's progress bar reads them).
 // Between the chairs Algorithm 1 cuts the path (seed 2: seven times), and each piece would
@@ -403,7 +389,7 @@ TEST(ScenePlanner, PlansStageOneAgainWithMoreRoomWhenTheWalkCollides) {
   ASSERT_TRUE(p.ok(true)) << p.walk->message;
   EXPECT_EQ(p.replans, 1);
   EXPECT_DOUBLE_EQ(p.clearance, 0.005);
-  EXPECT_GE(obstacleClearance(cm, p.sliding.path), 0.005 - 1e-9);
+  EXPECT_GE(test::obstacleClearance(cm, p.sliding.path.configurations), 0.005 - 1e-9);
   EXPECT_GT(p.stage1_seconds, p.sliding.seconds);  // both attempts counted
   const WalkCheck c = checkWalk(sc, cm, p.walk->trajectory);
   EXPECT_TRUE(c.ok) << c.violation;
@@ -423,7 +409,7 @@ TEST(ScenePlanner, KeepsRoomForTheWalkWhereThePassagesAllowIt) {
   const ScenePlan p = planScene(sc, cm, true, stop, o);
   ASSERT_TRUE(p.ok(true)) << p.walk->message;
   EXPECT_DOUBLE_EQ(p.clearance, o.room);
-  EXPECT_GE(obstacleClearance(cm, p.sliding.path), o.room - 1e-9);
+  EXPECT_GE(test::obstacleClearance(cm, p.sliding.path.configurations), o.room - 1e-9);
   EXPECT_EQ(p.replans, 0);
   EXPECT_EQ(p.walk->cuts, 0);
   const WalkCheck c = checkWalk(sc, cm, p.walk->trajectory);
@@ -448,7 +434,8 @@ TEST(ScenePlanner, PlansWithTheScenesClearanceWhereNoRoomyPathIsFound) {
   ASSERT_TRUE(p.ok(false)) << p.sliding.message;
   EXPECT_DOUBLE_EQ(p.clearance, sc.planner.clearance);
   EXPECT_GT(p.stage1_seconds, p.sliding.seconds);
-  EXPECT_GE(obstacleClearance(cm, p.sliding.path), sc.planner.clearance - 1e-9);
+  EXPECT_GE(test::obstacleClearance(cm, p.sliding.path.configurations),
+            sc.planner.clearance - 1e-9);
 }
 
 TEST(WalkPlanner, ReportsProgressAndTheSmallestZmpMargin) {
