@@ -43,6 +43,12 @@ collision::Contact Manifold::clearance(const Eigen::VectorXd& q) {
   return collision::minimumDistance(cm_, cdata_);
 }
 
+double Manifold::obstacleDistance(const Eigen::VectorXd& q) {
+  model::forwardKinematics(robot(), rdata_, q);
+  collision::updatePlacements(cm_, rdata_, cdata_);
+  return collision::minimumDistance(cm_, cdata_, false).distance;
+}
+
 bool Manifold::roomy(const Eigen::VectorXd& q, std::string& why) {
   model::forwardKinematics(robot(), rdata_, q);
   collision::updatePlacements(cm_, rdata_, cdata_);

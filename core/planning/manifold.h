@@ -49,6 +49,8 @@ class Manifold {
   std::vector<collision::Contact> contacts(const Eigen::VectorXd& q);
   /// Smallest distance at q with its pair.
   collision::Contact clearance(const Eigen::VectorXd& q);
+  /// Smallest distance at q to an obstacle (robot pairs left out).
+  double obstacleDistance(const Eigen::VectorXd& q);
   /// False when q is too close to leave it by a certified motion: an obstacle within
   /// obstacle_margin + margin, or a robot pair within 2 margin; `why` names the pair.
   bool roomy(const Eigen::VectorXd& q, std::string& why);

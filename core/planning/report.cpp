@@ -28,9 +28,11 @@ nlohmann::json slidingReport(const SlidingResult& r, unsigned seed) {
                 {"goal_tree", s.goal_tree},
                 {"waypoints", s.waypoints},
                 {"shortcuts", s.shortcuts},
+                {"turned", s.turned},
                 {"goals", s.goals},
                 {"rrt_seconds", s.rrt_seconds},
-                {"shortcut_seconds", s.shortcut_seconds}};
+                {"shortcut_seconds", s.shortcut_seconds},
+                {"turn_seconds", s.turn_seconds}};
   return j;
 }
 

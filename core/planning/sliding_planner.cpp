@@ -286,6 +286,9 @@ SlidingResult planSliding(const scene::Scene& sc, const collision::CollisionMode
   const auto t1 = std::chrono::steady_clock::now();
   res.stats.shortcuts = shortcutPath(mf, dense, options.shortcut_attempts, rng, stop);
   res.stats.shortcut_seconds = since(t1);
+  const auto t2 = std::chrono::steady_clock::now();
+  res.stats.turned = faceTravel(mf, dense, options.face, stop);
+  res.stats.turn_seconds = since(t2);
 
   res.path.configurations = std::move(dense);
   computeParameter(m, res.path);

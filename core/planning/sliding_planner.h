@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "core/planning/face_travel.h"
 #include "core/planning/manifold.h"
 #include "core/planning/sliding_path.h"
 #include "core/planning/termination.h"
@@ -29,6 +30,7 @@ struct SlidingOptions {
   double range = 0.6;          ///< RRTConnect's longest extension (configuration distance)
   int shortcut_attempts = 60;  ///< random shortcuts tried on the solution (a count, not a time,
                                ///< so that a seed gives one path on any machine)
+  FaceTravelOptions face;      ///< after the shortcuts: the base turned toward its way
   int hand_goals = 4;          ///< goal configurations generated for a hand target
   int hand_goal_attempts = 400;
   double joint_spread = 0.5;  ///< sampler: upper-body joints around the start (half-range share)
@@ -48,8 +50,9 @@ struct SlidingStats {
   int start_tree = 0, goal_tree = 0;  ///< RRTConnect tree sizes
   int waypoints = 0;                  ///< states of the raw RRT solution
   int shortcuts = 0;                  ///< shortcuts accepted
+  int turned = 0;                     ///< configurations turned toward the way (faceTravel)
   int goals = 0;                      ///< goal configurations planned to
-  double rrt_seconds = 0, shortcut_seconds = 0;
+  double rrt_seconds = 0, shortcut_seconds = 0, turn_seconds = 0;
 };
 
 /// A start off the stability manifold is projected when that moves no point of the robot more

@@ -51,9 +51,12 @@ ScenePlan planScene(const scene::Scene& scene, const collision::CollisionModel& 
     ScenePlan p = attempt(roomy, options);
     if (p.ok(walk_too) || stop()) return p;
   }
-  // Without that room, yaws are drawn uniformly: facing its way, the robot may not fit.
+  // Without that room, yaws are drawn uniformly: facing its way, the robot may not fit; and the
+  // path keeps its yaws: turned in a passage that tight, it walked into more cuts (corridor
+  // seeds 1-16: 942 s against 881 s).
   planning::SlidingOptions tight = options;
   tight.heading_share = 0;
+  tight.face.enabled = false;
   scene::Scene sc = scene;
   ScenePlan first;
   for (int n = 0;; ++n) {

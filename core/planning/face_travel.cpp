@@ -1,0 +1,106 @@
+#include "core/planning/face_travel.h"
+
+#include <cmath>
+
+#include "core/model/configuration.h"
+
+namespace glissade::planning {
+
+namespace {
+
+// Indices [first, second] of the configurations within r of base path from each one.
+std::vector<std::pair<int, int>> windows(const std::vector<double>& arc, double r) {
+  const int n = static_cast<int>(arc.size());
+  std::vector<std::pair<int, int>> out(n);
+  int lo = 0, hi = 0;
+  for (int k = 0; k < n; ++k) {
+    while (arc[k] - arc[lo] > r) ++lo;
+    while (hi + 1 < n && arc[hi + 1] - arc[k] <= r) ++hi;
+    out[k] = {lo, hi};
+  }
+  return out;
+}
+
+std::vector<double> averaged(const std::vector<double>& v,
+                             const std::vector<std::pair<int, int>>& win) {
+  std::vector<double> out(v.size());
+  for (size_t k = 0; k < v.size(); ++k) {
+    double sum = 0;
+    for (int i = win[k].first; i <= win[k].second; ++i) sum += v[i];
+    out[k] = sum / (win[k].second - win[k].first + 1);
+  }
+  return out;
+}
+
+}  // namespace
+
+int faceTravel(Manifold& mf, std::vector<Eigen::VectorXd>& path, const FaceTravelOptions& o,
+               const Termination& stop) {
+  const int n = static_cast<int>(path.size());
+  if (!o.enabled || n < 3) return 0;
+  std::vector<double> arc(n, 0.0);
+  for (int k = 1; k < n; ++k)
+    arc[k] = arc[k - 1] + (path[k].head<2>() - path[k - 1].head<2>()).norm();
+  const auto way = windows(arc, o.window), near = windows(arc, o.smooth);
+  // The turn each configuration wants: toward the base's displacement over the window (none
+  // where the base barely moves: a turn on the spot has no way), fading to none at the ends.
+  std::vector<double> want(n, 0.0);
+  for (int k = 1; k + 1 < n; ++k) {
+    const Eigen::Vector2d d = path[way[k].second].head<2>() - path[way[k].first].head<2>();
+    if (d.norm() < 0.5 * o.window) continue;
+    const double fade = std::min({1.0, arc[k] / o.window, (arc[n - 1] - arc[k]) / o.window});
+    want[k] = fade * std::remainder(std::atan2(d.y(), d.x()) - model::baseYaw(path[k]), 2 * M_PI);
+  }
+  want = averaged(want, way);
+  std::vector<double> floor(n, 0.0), share(n, 0.0);
+  auto turned = [&](int k, double s) {
+    const Eigen::VectorXd& q = path[k];
+    return model::withBasePose(q, q[0], q[1], model::baseYaw(q) + s * want[k]);
+  };
+  auto free = [&](const Eigen::VectorXd& q, int k) {
+    return mf.valid(q) && mf.obstacleDistance(q) >= floor[k];
+  };
+  for (int k = 1; k + 1 < n && !stop(); ++k) {
+    if (std::abs(want[k]) < 1e-3) continue;
+    floor[k] = std::min(o.room, mf.obstacleDistance(path[k]));
+    double lo = 0, hi = 1;  // the configuration itself is free
+    if (free(turned(k, hi), k)) lo = hi;
+    for (int i = 0; i < 4 && lo < hi; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (free(turned(k, mid), k) ? lo : hi) = mid;
+    }
+    share[k] = lo;
+  }
+  // The least over the nearby configurations, averaged: never more than a free share of each
+  // configuration's own neighbourhood, and smooth.
+  std::vector<double> least(n);
+  for (int k = 0; k < n; ++k) {
+    least[k] = share[k];
+    for (int i = near[k].first; i <= near[k].second; ++i) least[k] = std::min(least[k], share[i]);
+  }
+  share = averaged(least, near);
+  share.front() = share.back() = 0;
+  auto moves = [&](int k) { return k > 0 && k + 1 < n && share[k] * std::abs(want[k]) >= 1e-3; };
+  for (int round = 0; round <= o.rounds && !stop(); ++round) {
+    std::vector<Eigen::VectorXd> out(path);
+    for (int k = 1; k + 1 < n; ++k)
+      if (moves(k)) out[k] = turned(k, share[k]);
+    std::vector<int> failed;
+    for (int k = 1; k < n; ++k) {
+      if (moves(k) && !free(out[k], k)) failed.push_back(k);
+      if ((moves(k) || moves(k - 1)) && !mf.certify({out[k - 1], out[k]})) failed.push_back(k);
+    }
+    if (failed.empty()) {
+      int count = 0;
+      for (int k = 1; k + 1 < n; ++k) count += moves(k);
+      path = std::move(out);
+      return count;
+    }
+    const double keep = round + 1 < o.rounds ? 0.5 : 0.0;
+    for (int f : failed)
+      for (int i = near[f].first; i <= near[f].second; ++i) share[i] *= keep;
+  }
+  return 0;
+}
+
+}  // namespace glissade::planning
