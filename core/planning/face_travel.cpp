@@ -52,7 +52,7 @@ int faceTravel(Manifold& mf, std::vector<Eigen::VectorXd>& path, const FaceTrave
     want[k] = fade * std::remainder(std::atan2(d.y(), d.x()) - model::baseYaw(path[k]), 2 * M_PI);
   }
   want = averaged(want, way);
-  std::vector<double> floor(n, 0.0), share(n, 0.0);
+  std::vector<double> floor(n, 0.0), free_share(n, 0.0);
   auto turned = [&](int k, double s) {
     const Eigen::VectorXd& q = path[k];
     return model::withBasePose(q, q[0], q[1], model::baseYaw(q) + s * want[k]);
@@ -63,23 +63,40 @@ int faceTravel(Manifold& mf, std::vector<Eigen::VectorXd>& path, const FaceTrave
   for (int k = 1; k + 1 < n && !stop(); ++k) {
     if (std::abs(want[k]) < 1e-3) continue;
     floor[k] = std::min(o.room, mf.obstacleDistance(path[k]));
+    // Bisection: clearance need not fall monotonically with the share, so a share found free
+    // here may have a smaller one that is not; the certification below catches those.
     double lo = 0, hi = 1;  // the configuration itself is free
     if (free(turned(k, hi), k)) lo = hi;
     for (int i = 0; i < 4 && lo < hi; ++i) {
       const double mid = 0.5 * (lo + hi);
       (free(turned(k, mid), k) ? lo : hi) = mid;
     }
-    share[k] = lo;
+    free_share[k] = lo;
   }
   // The least over the nearby configurations, averaged: never more than a free share of each
   // configuration's own neighbourhood, and smooth.
-  std::vector<double> least(n);
-  for (int k = 0; k < n; ++k) {
-    least[k] = share[k];
-    for (int i = near[k].first; i <= near[k].second; ++i) least[k] = std::min(least[k], share[i]);
-  }
-  share = averaged(least, near);
-  share.front() = share.back() = 0;
+  std::vector<double> share;
+  auto smoothen = [&] {
+    std::vector<double> least(n);
+    for (int k = 0; k < n; ++k) {
+      least[k] = free_share[k];
+      for (int i = near[k].first; i <= near[k].second; ++i)
+        least[k] = std::min(least[k], free_share[i]);
+    }
+    share = averaged(least, near);
+    share.front() = share.back() = 0;
+    // And the turn changes by at most turn_rate per metre of base path (a two-pass distance
+    // transform): a large turn ramps in over its way, not between two configurations.
+    std::vector<double> cap(n);
+    for (int k = 0; k < n; ++k) cap[k] = share[k] * std::abs(want[k]);
+    for (int k = 1; k < n; ++k)
+      cap[k] = std::min(cap[k], cap[k - 1] + o.turn_rate * (arc[k] - arc[k - 1]));
+    for (int k = n - 2; k >= 0; --k)
+      cap[k] = std::min(cap[k], cap[k + 1] + o.turn_rate * (arc[k + 1] - arc[k]));
+    for (int k = 0; k < n; ++k)
+      if (std::abs(want[k]) > 0) share[k] = std::min(share[k], cap[k] / std::abs(want[k]));
+  };
+  smoothen();
   auto moves = [&](int k) { return k > 0 && k + 1 < n && share[k] * std::abs(want[k]) >= 1e-3; };
   for (int round = 0; round <= o.rounds && !stop(); ++round) {
     std::vector<Eigen::VectorXd> out(path);
@@ -88,7 +105,8 @@ int faceTravel(Manifold& mf, std::vector<Eigen::VectorXd>& path, const FaceTrave
     std::vector<int> failed;
     for (int k = 1; k < n; ++k) {
       if (moves(k) && !free(out[k], k)) failed.push_back(k);
-      if ((moves(k) || moves(k - 1)) && !mf.certify({out[k - 1], out[k]})) failed.push_back(k);
+      if ((moves(k) || moves(k - 1)) && !mf.certify({out[k - 1], out[k]}))
+        failed.insert(failed.end(), {k - 1, k});
     }
     if (failed.empty()) {
       int count = 0;
@@ -98,7 +116,8 @@ int faceTravel(Manifold& mf, std::vector<Eigen::VectorXd>& path, const FaceTrave
     }
     const double keep = round + 1 < o.rounds ? 0.5 : 0.0;
     for (int f : failed)
-      for (int i = near[f].first; i <= near[f].second; ++i) share[i] *= keep;
+      for (int i = near[f].first; i <= near[f].second; ++i) free_share[i] *= keep;
+    smoothen();  // a halved stretch must not end in a step
   }
   return 0;
 }
