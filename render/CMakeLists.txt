@@ -7,6 +7,9 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET GLOBAL stb)
 add_library(glissade_render camera.cpp draw_list.cpp gizmo.cpp gl_renderer.cpp image.cpp
   image_codecs.cpp mesh_batch.cpp picking.cpp planar_simplify.cpp png_file.cpp scene_draw.cpp)
 target_include_directories(glissade_render PUBLIC ${GLISSADE_SOURCE_DIR})
+# Its Impl holds types of its own anonymous namespace: included in a unity file, GCC would take
+# it for a header's class (-Wsubobject-linkage).
+set_source_files_properties(gl_renderer.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_include_directories(glissade_render SYSTEM PRIVATE ${STB_INCLUDE_DIRS})
 target_link_libraries(glissade_render PUBLIC glissade_walk Eigen3::Eigen PRIVATE PNG::PNG JPEG::JPEG
   glissade_warnings)

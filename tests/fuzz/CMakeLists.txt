@@ -2,6 +2,8 @@
 # corpus (files or folders, relative to the source tree); regressions/TARGET/ keeps every input a
 # fuzzer found a problem with. The normal build replays both through ctest, without libFuzzer.
 set(GLISSADE_FUZZ_TARGETS scene profile urdf srdf mesh sliding_path_csv walk_csv image)
+# Its weak LLVMFuzzerInitialize must stay a declaration apart from the target's definition.
+set_source_files_properties(replay_main.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 foreach(t IN LISTS GLISSADE_FUZZ_TARGETS)
   file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/seeds/${t}.txt seeds)
