@@ -57,9 +57,9 @@ int faceTravel(Manifold& mf, std::vector<Eigen::VectorXd>& path, const FaceTrave
     const Eigen::VectorXd& q = path[k];
     return model::withBasePose(q, q[0], q[1], model::baseYaw(q) + s * want[k]);
   };
-  auto free = [&](const Eigen::VectorXd& q, int k) {
-    return mf.valid(q) && mf.obstacleDistance(q) >= floor[k];
-  };
+  // A turn about the vertical moves no joint and no link against another, so of validity only
+  // the obstacles can change; floor[k] is above the margin valid() keeps (path[k] is valid).
+  auto free = [&](const Eigen::VectorXd& q, int k) { return mf.obstacleDistance(q) >= floor[k]; };
   for (int k = 1; k + 1 < n && !stop(); ++k) {
     if (std::abs(want[k]) < 1e-3) continue;
     floor[k] = std::min(o.room, mf.obstacleDistance(path[k]));
