@@ -51,12 +51,11 @@ ScenePlan planScene(const scene::Scene& scene, const collision::CollisionModel& 
     ScenePlan p = attempt(roomy, options);
     if (p.ok(walk_too) || stop()) return p;
   }
-  // Without that room, yaws are drawn uniformly: facing its way, the robot may not fit; and the
-  // path keeps its yaws: turned in a passage that tight, it walked into more cuts (corridor
-  // seeds 1-16: 942 s against 881 s).
+  // Without that room, yaws are drawn uniformly: facing its way, the robot may not fit (drawn
+  // around the way, corridor seeds 1-8 walked 485 s against 433 s). The path is still turned
+  // toward its way where it can be (seeds 1-16: 881 -> 852 s).
   planning::SlidingOptions tight = options;
   tight.heading_share = 0;
-  tight.face.enabled = false;
   scene::Scene sc = scene;
   ScenePlan first;
   for (int n = 0;; ++n) {

@@ -419,13 +419,15 @@ TEST(ScenePlanner, KeepsRoomForTheWalkWhereThePassagesAllowIt) {
   planning::SlidingOptions tight;
   tight.room = 0;
   tight.heading_share = 0;
+  tight.face.enabled = false;
   const ScenePlan t = planScene(sc, cm, true, stop, tight);
   ASSERT_TRUE(t.ok(true)) << t.walk->message;
   EXPECT_LT(p.walk->trajectory.duration(), t.walk->trajectory.duration());
 }
 
 // Between the boxes of the cluttered corridor no path keeps 4 cm within the room budget: stage 1
-// then plans with the scene's clearance, and both searches count into its time.
+// then plans with the scene's clearance, and both searches count into its time. That path too is
+// turned toward its way where the obstacles allow.
 TEST(ScenePlanner, PlansWithTheScenesClearanceWhereNoRoomyPathIsFound) {
   scene::Scene sc = scene::loadScene(test::sourcePath("scenes/cluttered.yaml"));
   sc.planner.max_samples = 50000;
@@ -435,6 +437,7 @@ TEST(ScenePlanner, PlansWithTheScenesClearanceWhereNoRoomyPathIsFound) {
   const ScenePlan p = planScene(sc, cm, false, planning::Termination(INFINITY), o);
   ASSERT_TRUE(p.ok(false)) << p.sliding.message;
   EXPECT_DOUBLE_EQ(p.clearance, sc.planner.clearance);
+  EXPECT_GT(p.sliding.stats.turned, 0);
   EXPECT_GT(p.stage1_seconds, p.sliding.seconds);
   EXPECT_GE(test::obstacleClearance(cm, p.sliding.path.configurations),
             sc.planner.clearance - 1e-9);
