@@ -28,6 +28,7 @@ nlohmann::json slidingReport(const SlidingResult& r, unsigned seed) {
                 {"goal_tree", s.goal_tree},
                 {"waypoints", s.waypoints},
                 {"shortcuts", s.shortcuts},
+                {"base_shortcuts", s.base_shortcuts},
                 {"turned", s.turned},
                 {"goals", s.goals},
                 {"rrt_seconds", s.rrt_seconds},

@@ -1,5 +1,6 @@
 #include "core/planning/shortcut.h"
 
+#include <algorithm>
 #include <limits>
 
 #include "core/model/configuration.h"
@@ -30,6 +31,53 @@ int shortcutPath(Manifold& mf, std::vector<Eigen::VectorXd>& path, int attempts,
     out.insert(out.end(), chain.begin(), chain.end());
     out.insert(out.end(), path.begin() + j + 1, path.end());
     path = std::move(out);
+    ++taken;
+  }
+  return taken;
+}
+
+int straightenBase(Manifold& mf, std::vector<Eigen::VectorXd>& path, int attempts, double room,
+                   std::mt19937_64& rng, const Termination& stop) {
+  const int n = static_cast<int>(path.size());
+  if (n < 3) return 0;
+  std::vector<double> clearance(n, -1);  // of path[k], measured when first needed
+  auto floorAt = [&](int k) {
+    if (clearance[k] < 0) clearance[k] = mf.obstacleDistance(path[k]);
+    return std::min(room, clearance[k]);
+  };
+  int taken = 0;
+  std::vector<Eigen::VectorXd> moved;
+  std::vector<double> moved_clearance;
+  std::uniform_int_distribution<int> pick(0, n - 1);
+  for (int a = 0; a < attempts && !stop(); ++a) {
+    int i = 0, j = n - 1;
+    if (a > 0) {
+      i = pick(rng);
+      j = pick(rng);
+      if (i > j) std::swap(i, j);
+      if (j - i < 2) continue;
+    }
+    // Bases placed along the chord in proportion to their way along the stretch.
+    std::vector<double> arc(j - i + 1, 0.0);
+    for (int k = i + 1; k <= j; ++k)
+      arc[k - i] = arc[k - i - 1] + (path[k].head<2>() - path[k - 1].head<2>()).norm();
+    const Eigen::Vector2d from = path[i].head<2>(), to = path[j].head<2>();
+    if (arc.back() < 1e-6 || (to - from).norm() > 0.98 * arc.back()) continue;
+    moved.assign(path.begin() + i, path.begin() + j + 1);
+    moved_clearance.assign(j - i + 1, 0.0);
+    bool free = true;
+    for (int k = i + 1; k < j && free; ++k) {
+      const Eigen::Vector2d p = from + arc[k - i] / arc.back() * (to - from);
+      Eigen::VectorXd& q = moved[k - i];
+      q = model::withBasePose(q, p.x(), p.y(), model::baseYaw(q));
+      // Shifted, no joint moves and no link moves against another: of validity only the
+      // obstacles can change, and the floor is above valid()'s margin (path[k] is valid).
+      moved_clearance[k - i] = mf.obstacleDistance(q);
+      free = moved_clearance[k - i] >= floorAt(k);
+    }
+    if (!free || !mf.certify(moved)) continue;
+    std::copy(moved.begin() + 1, moved.end() - 1, path.begin() + i + 1);
+    std::copy(moved_clearance.begin() + 1, moved_clearance.end() - 1, clearance.begin() + i + 1);
     ++taken;
   }
   return taken;

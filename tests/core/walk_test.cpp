@@ -396,13 +396,13 @@ TEST(ScenePlanner, PlansStageOneAgainWithMoreRoomWhenTheWalkCollides) {
   EXPECT_EQ(p.report(18)["replans"], 1);
 }
 
-// The apartment as a user plans it (seed 6): stage 1 first looks for a path keeping room for the
-// walk's sway (4 cm), finds one through the 0.9 m doorway and turns it toward its way. That walk
-// is sound, needs no cut, and is faster than the one on the path kept 3 mm from the doorway's
-// edge with the yaws it was found with.
+// The apartment as a user plans it (seed 13): stage 1 first looks for a path keeping room for the
+// walk's sway (4 cm), finds one through the 0.9 m doorway, straightens its base and turns it
+// toward its way. That walk is sound, needs no cut, and is faster than the one on the path kept
+// 3 mm from the doorway's edge with the yaws it was found with.
 TEST(ScenePlanner, KeepsRoomForTheWalkWhereThePassagesAllowIt) {
   scene::Scene sc = scene::loadScene(test::sourcePath("scenes/apartment.yaml"));
-  sc.planner.seed = 6;
+  sc.planner.seed = 13;
   sc.planner.max_samples = 50000;
   const collision::CollisionModel cm(sc.robot, sc.obstacles);
   const planning::Termination stop(INFINITY);
@@ -410,6 +410,7 @@ TEST(ScenePlanner, KeepsRoomForTheWalkWhereThePassagesAllowIt) {
   const ScenePlan p = planScene(sc, cm, true, stop, o);
   ASSERT_TRUE(p.ok(true)) << p.walk->message;
   EXPECT_DOUBLE_EQ(p.clearance, o.room);
+  EXPECT_GT(p.sliding.stats.base_shortcuts, 0);
   EXPECT_GT(p.sliding.stats.turned, 0);
   EXPECT_GE(test::obstacleClearance(cm, p.sliding.path.configurations), o.room - 1e-9);
   EXPECT_EQ(p.replans, 0);

@@ -1,28 +1,32 @@
-#include "core/planning/face_travel.h"
-
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
+#include <random>
 
 #include "core/constraints/stability.h"
 #include "core/model/configuration.h"
+#include "core/planning/face_travel.h"
 #include "core/planning/path_check.h"
+#include "core/planning/shortcut.h"
 #include "test_util.h"
 
 namespace glissade::planning {
 namespace {
 
-// hrp2c crossing `length` of floor sideways (yaw pi/2 while it moves along x), its
+// hrp2c crossing `length` of floor along x with base yaw `yaw`, its base at y = lateral(x), its
 // configurations 5 cm apart and projected onto the stability manifold; `extra` adds obstacles.
-struct Sideways {
-  Sideways(const std::string& name, double length, const std::string& extra = "") {
-    const std::string end = std::to_string(length);
+struct Strip {
+  Strip(const std::string& name, double length, double yaw,
+        const std::function<double(double)>& lateral, const std::string& extra = "") {
+    const std::string end = std::to_string(length), turn = std::to_string(yaw);
     const std::string dir = test::tempDir(name);
     scene = scene::loadScene(test::writeFile(
-        dir + "/floor.yaml", "robot: " + test::robotProfile() +
-                                 "\nstart: {base: [0, 0, 1.5707963]}\n"
-                                 "goal: {base: [" +
-                                 end + ", 0, 1.5707963]}\n" + "planner: {bounds: [-0.5, -1, " +
+        dir + "/floor.yaml", "robot: " + test::robotProfile() + "\nstart: {base: [0, " +
+                                 std::to_string(lateral(0)) + ", " + turn + "]}\ngoal: {base: [" +
+                                 end + ", " + std::to_string(lateral(length)) + ", " + turn +
+                                 "]}\nplanner: {bounds: [-0.5, -1, " +
                                  std::to_string(length + 0.5) + ", 1]}\n" + extra));
     cm = std::make_unique<collision::CollisionModel>(scene.robot, scene.obstacles);
     const model::RobotModel& m = *scene.robot;
@@ -31,12 +35,12 @@ struct Sideways {
                  {constraints::staticStability(m, scene.start_configuration), true}});
     const int n = static_cast<int>(std::lround(length / 0.05));
     for (int i = 0; i <= n; ++i) {
-      Eigen::VectorXd q = m.halfSittingAt(0.05 * i, 0, M_PI / 2);
+      Eigen::VectorXd q = m.halfSittingAt(0.05 * i, lateral(0.05 * i), yaw);
       EXPECT_TRUE(mf->project(q));
       path.configurations.push_back(q);
     }
     path.configurations.front() = scene.start_configuration;
-    path.configurations.back() = m.halfSittingAt(length, 0, M_PI / 2);
+    path.configurations.back() = m.halfSittingAt(length, lateral(length), yaw);
     EXPECT_TRUE(mf->project(path.configurations.back()));
   }
   double yawAt(double x) const {  // of the configuration nearest x
@@ -52,6 +56,12 @@ struct Sideways {
     }
     return rate;
   }
+  double baseLength() const {
+    double l = 0;
+    for (size_t k = 1; k < path.size(); ++k)
+      l += (path.configurations[k].head<2>() - path.configurations[k - 1].head<2>()).norm();
+    return l;
+  }
   PathCheck check() {
     computeParameter(*scene.robot, path);
     return checkSlidingPath(scene, *cm, path);
@@ -60,6 +70,13 @@ struct Sideways {
   std::unique_ptr<collision::CollisionModel> cm;
   std::unique_ptr<Manifold> mf;
   SlidingPath path;
+};
+
+// Sideways: yaw pi/2 on the line y = 0.
+struct Sideways : Strip {
+  Sideways(const std::string& name, double length, const std::string& extra = "")
+      : Strip(
+            name, length, M_PI / 2, [](double) { return 0.0; }, extra) {}
 };
 
 // On an open floor the middle turns to face +x; the ends stay; the path stays stable and
@@ -122,6 +139,50 @@ TEST(FaceTravel, LeavesThePathAloneWhenDisabled) {
   EXPECT_EQ(p.path.configurations, before);
   std::vector<Eigen::VectorXd> two(before.begin(), before.begin() + 2);
   EXPECT_EQ(faceTravel(*p.mf, two, {}, Termination(INFINITY)), 0);
+}
+
+// A base weaving +-0.3 m across an open floor, facing +x: the first try joins the ends, so every
+// base comes onto the line between them; yaw and joints stay, and the path stays stable and
+// collision-free under the independent check.
+TEST(StraightenBase, PutsAWeavingBaseOnAStraightLine) {
+  Strip p("straighten_open", 3.2, 0, [](double x) { return 0.3 * std::sin(2 * M_PI * x / 1.6); });
+  const auto before = p.path.configurations;
+  const double length = p.baseLength();
+  ASSERT_GT(length, 3.8);
+  std::mt19937_64 rng(1);
+  EXPECT_GE(straightenBase(*p.mf, p.path.configurations, 10, 0.08, rng, Termination(INFINITY)), 1);
+  EXPECT_NEAR(p.baseLength(), 3.2, 1e-6);
+  for (size_t k = 0; k < p.path.size(); ++k) {
+    EXPECT_NEAR(p.path.configurations[k][1], 0.0, 1e-6) << k;
+    EXPECT_NEAR(model::baseYaw(p.path.configurations[k]), 0.0, 1e-9) << k;
+    EXPECT_EQ(p.path.configurations[k].tail(p.scene.robot->nq - 7),
+              before[k].tail(p.scene.robot->nq - 7));
+  }
+  const PathCheck c = p.check();
+  EXPECT_TRUE(c.ok) << c.violation;
+  EXPECT_LE(c.max_residual, 1e-4);
+}
+
+// The base detours 0.6 m round a post standing on the line between its ends (0.8 m ramps, 0.8 m
+// level beside the post): the chord is blocked, so only the detour's corners are cut. The way
+// gets shorter, it still goes round the post, and no configuration comes closer to it than
+// min(room, its clearance before).
+TEST(StraightenBase, ShortensOnlyWhatTheObstaclesAllow) {
+  auto detour = [](double x) {
+    return 0.6 * std::clamp((1.6 - std::abs(x - 1.6)) / 0.8, 0.0, 1.0);
+  };
+  Strip p("straighten_post", 3.2, 0, detour,
+          "environment:\n  - {name: post, box: [0.2, 0.2, 1.8], pose: {xyz: [1.6, 0, 0.9]}}\n");
+  const double before = test::obstacleClearance(*p.cm, p.path.configurations);
+  const double length = p.baseLength();
+  ASSERT_TRUE(p.check().ok);
+  std::mt19937_64 rng(1);
+  EXPECT_GE(straightenBase(*p.mf, p.path.configurations, 60, 0.08, rng, Termination(INFINITY)), 1);
+  EXPECT_LT(p.baseLength(), length - 0.05);
+  EXPECT_GT(p.path.configurations[p.path.size() / 2][1], 0.3);  // still round the post
+  EXPECT_GE(test::obstacleClearance(*p.cm, p.path.configurations), std::min(0.08, before) - 1e-9);
+  const PathCheck c = p.check();
+  EXPECT_TRUE(c.ok) << c.violation;
 }
 
 }  // namespace
