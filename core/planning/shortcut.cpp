@@ -65,14 +65,21 @@ int straightenBase(Manifold& mf, std::vector<Eigen::VectorXd>& path, int attempt
     if (arc.back() < 1e-6 || (to - from).norm() > 0.98 * arc.back()) continue;
     moved.assign(path.begin() + i, path.begin() + j + 1);
     moved_clearance.assign(j - i + 1, 0.0);
-    bool free = true;
-    for (int k = i + 1; k < j && free; ++k) {
+    std::vector<std::pair<double, int>> order;  // (shift, k), the farthest shifted first
+    for (int k = i + 1; k < j; ++k) {
       const Eigen::Vector2d p = from + arc[k - i] / arc.back() * (to - from);
       Eigen::VectorXd& q = moved[k - i];
+      order.emplace_back((p - q.head<2>()).norm(), k);
       q = model::withBasePose(q, p.x(), p.y(), model::baseYaw(q));
-      // Shifted, no joint moves and no link moves against another: of validity only the
-      // obstacles can change, and the floor is above valid()'s margin (path[k] is valid).
-      moved_clearance[k - i] = mf.obstacleDistance(q);
+    }
+    std::sort(order.rbegin(), order.rend());
+    // Shifted, no joint moves and no link moves against another: of validity only the obstacles
+    // can change, and the floor is above valid()'s margin (path[k] is valid). The farthest
+    // shifted fail first, so most failed tries stop after a query or two.
+    bool free = true;
+    for (size_t o = 0; o < order.size() && free; ++o) {
+      const int k = order[o].second;
+      moved_clearance[k - i] = mf.obstacleDistance(moved[k - i]);
       free = moved_clearance[k - i] >= floorAt(k);
     }
     if (!free || !mf.certify(moved)) continue;
