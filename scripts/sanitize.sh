@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Sanitized builds and test runs (CMake presets asan and tsan, build-asan/ and build-tsan/).
 #
-#   scripts/sanitize.sh asan   AddressSanitizer + UndefinedBehaviorSanitizer, the test suite
-#                              but two long walks, the fuzz regression inputs among it (.ci/run
-#                              runs this)
+#   scripts/sanitize.sh asan   AddressSanitizer + UndefinedBehaviorSanitizer, a unity build
+#                              (CMake's batches of 8 sources), the test suite but three long
+#                              runs, the fuzz regression inputs among it (.ci/run runs this)
 #   scripts/sanitize.sh tsan   ThreadSanitizer, the tests that run planning on one thread and
 #                              cancel it from another (Termination, Progress), then the app's
 #                              functions that start our threads: the planning worker with its
