@@ -101,6 +101,13 @@ void clampToLimits(const RobotModel& model, Eigen::VectorXd& q) {
   for (int i = oq; i < model.nq; ++i) q[i] = std::clamp(q[i], model.lower[i], model.upper[i]);
 }
 
+std::vector<double> baseArc(const std::vector<Eigen::VectorXd>& path, int first, int last) {
+  std::vector<double> arc(last - first + 1, 0.0);
+  for (int k = first + 1; k <= last; ++k)
+    arc[k - first] = arc[k - first - 1] + (path[k].head<2>() - path[k - 1].head<2>()).norm();
+  return arc;
+}
+
 int jointOutsideLimits(const RobotModel& model, const Eigen::VectorXd& q, double tol) {
   const int oq = model.free_flyer ? 7 : 0;
   for (int i = oq; i < model.nq; ++i)

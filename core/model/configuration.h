@@ -1,6 +1,7 @@
 #pragma once
 #include <Eigen/Core>
 #include <random>
+#include <vector>
 
 #include "core/model/robot_model.h"
 
@@ -36,6 +37,9 @@ double baseYaw(const Eigen::VectorXd& q);
 /// q with the free flyer moved to (x, y) and turned to yaw about the world vertical; its height,
 /// its tilt and the joints kept.
 Eigen::VectorXd withBasePose(const Eigen::VectorXd& q, double x, double y, double yaw);
+/// The way the free flyer travels on the floor from path[first]: entry k - first is its length up
+/// to path[k], for k in [first, last].
+std::vector<double> baseArc(const std::vector<Eigen::VectorXd>& path, int first, int last);
 /// Configuration index of the first joint outside its limits by more than tol, -1 if none.
 int jointOutsideLimits(const RobotModel& model, const Eigen::VectorXd& q, double tol = 1e-9);
 /// True when joints are within limits (tolerance tol).

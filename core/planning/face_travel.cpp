@@ -38,9 +38,7 @@ int faceTravel(Manifold& mf, std::vector<Eigen::VectorXd>& path, const FaceTrave
                const Termination& stop) {
   const int n = static_cast<int>(path.size());
   if (!o.enabled || n < 3) return 0;
-  std::vector<double> arc(n, 0.0);
-  for (int k = 1; k < n; ++k)
-    arc[k] = arc[k - 1] + (path[k].head<2>() - path[k - 1].head<2>()).norm();
+  const std::vector<double> arc = model::baseArc(path, 0, n - 1);
   const auto way = windows(arc, o.window), near = windows(arc, o.smooth);
   // The turn each configuration wants: toward the base's displacement over the window (none
   // where the base barely moves: a turn on the spot has no way), fading to none at the ends.

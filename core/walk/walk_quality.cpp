@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "core/model/configuration.h"
+
 namespace glissade::walk {
 
 namespace {
@@ -39,8 +41,7 @@ WalkQuality measureQuality(const model::RobotModel& m, const planning::SlidingPa
   if (!m.free_flyer || path.configurations.empty()) return q;
   const auto& c = path.configurations;
   q.straight_distance = (baseXy(c.back()) - baseXy(c.front())).norm();
-  for (size_t i = 1; i < c.size(); ++i)
-    q.base_path_length += (baseXy(c[i]) - baseXy(c[i - 1])).norm();
+  q.base_path_length = model::baseArc(c, 0, static_cast<int>(c.size()) - 1).back();
   const double duration = walk.duration();
   q.walk_speed = duration > 0 ? q.straight_distance / duration : 0;
   q.stops = countStops(walk, wp);

@@ -57,10 +57,7 @@ struct Strip {
     return rate;
   }
   double baseLength() const {
-    double l = 0;
-    for (size_t k = 1; k < path.size(); ++k)
-      l += (path.configurations[k].head<2>() - path.configurations[k - 1].head<2>()).norm();
-    return l;
+    return model::baseArc(path.configurations, 0, static_cast<int>(path.size()) - 1).back();
   }
   PathCheck check() {
     computeParameter(*scene.robot, path);
