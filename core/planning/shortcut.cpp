@@ -7,6 +7,22 @@
 
 namespace glissade::planning {
 
+namespace {
+
+// Try a's stretch [i, j] of a path of n configurations: the whole path first, then random pairs;
+// false when a pair is too close to have a middle.
+bool pickStretch(int a, int n, std::mt19937_64& rng, int& i, int& j) {
+  i = 0, j = n - 1;
+  if (a == 0) return true;
+  std::uniform_int_distribution<int> pick(0, n - 1);
+  i = pick(rng);
+  j = pick(rng);
+  if (i > j) std::swap(i, j);
+  return j - i >= 2;
+}
+
+}  // namespace
+
 int shortcutPath(Manifold& mf, std::vector<Eigen::VectorXd>& path, int attempts,
                  std::mt19937_64& rng, const Termination& stop) {
   const model::RobotModel& m = mf.robot();
@@ -15,14 +31,8 @@ int shortcutPath(Manifold& mf, std::vector<Eigen::VectorXd>& path, int attempts,
   for (int a = 0; a < attempts && !stop(); ++a) {
     const int n = static_cast<int>(path.size());
     if (n < 3) break;
-    int i = 0, j = n - 1;
-    if (a > 0) {
-      std::uniform_int_distribution<int> pick(0, n - 1);
-      i = pick(rng);
-      j = pick(rng);
-      if (i > j) std::swap(i, j);
-      if (j - i < 2) continue;
-    }
+    int i, j;
+    if (!pickStretch(a, n, rng, i, j)) continue;
     double current = 0;
     for (int k = i; k < j; ++k) current += model::distance(m, path[k], path[k + 1]);
     if (!mf.walk(path[i], path[j], 0.95 * current, chain) || !mf.certify(chain)) continue;
@@ -48,19 +58,11 @@ int straightenBase(Manifold& mf, std::vector<Eigen::VectorXd>& path, int attempt
   int taken = 0;
   std::vector<Eigen::VectorXd> moved;
   std::vector<double> moved_clearance;
-  std::uniform_int_distribution<int> pick(0, n - 1);
   for (int a = 0; a < attempts && !stop(); ++a) {
-    int i = 0, j = n - 1;
-    if (a > 0) {
-      i = pick(rng);
-      j = pick(rng);
-      if (i > j) std::swap(i, j);
-      if (j - i < 2) continue;
-    }
+    int i, j;
+    if (!pickStretch(a, n, rng, i, j)) continue;
     // Bases placed along the chord in proportion to their way along the stretch.
-    std::vector<double> arc(j - i + 1, 0.0);
-    for (int k = i + 1; k <= j; ++k)
-      arc[k - i] = arc[k - i - 1] + (path[k].head<2>() - path[k - 1].head<2>()).norm();
+    const std::vector<double> arc = model::baseArc(path, i, j);
     const Eigen::Vector2d from = path[i].head<2>(), to = path[j].head<2>();
     if (arc.back() < 1e-6 || (to - from).norm() > 0.98 * arc.back()) continue;
     moved.assign(path.begin() + i, path.begin() + j + 1);
