@@ -175,24 +175,38 @@ std::vector<Footprint> placeFootsteps(const model::RobotModel& m, const planning
     lim = scaledLimits(nominal, profile.at(feet[moving].s));
     const double to = std::min(s_end, profile.nextDrop(feet[moving].s));
     double s = farthestAllowed(m, path, lim, feet[stance], moving, feet[moving].s, to);
-    // Greedy steps can corner the other foot where the path turns: shorten this one until the
-    // other foot can still advance from it.
-    // (The other foot steps with the stride where it stands.)
+    // Greedy steps can corner the other foot where the path turns, which then shuffles on a
+    // few millimetres a step. Shorten this one until the other foot can then come at least
+    // alongside it; where even a step in place leaves it no such step, until it can advance
+    // at all. (The other foot steps with the stride where it stands.)
     const FootstepLimits other = scaledLimits(nominal, profile.at(feet[stance].s));
     const double other_to = std::min(s_end, profile.nextDrop(feet[stance].s));
-    auto otherCanAdvance = [&](double at) {
-      if (at >= s_end || feet[stance].s >= s_end) return true;  // the other foot is done
+    auto otherReach = [&](double at) {
       const Footprint f = footprintsAt(m, path, at)[moving];
-      return farthestAllowed(m, path, other, f, stance, feet[stance].s, other_to) >
-             feet[stance].s + min_progress;
+      return farthestAllowed(m, path, other, f, stance, feet[stance].s, other_to);
     };
-    if (!otherCanAdvance(s)) {
+    auto done = [&](double at) { return at >= s_end || feet[stance].s >= s_end; };
+    auto keepsUp = [&](double at) {
+      if (done(at)) return true;
+      const double r = otherReach(at);
+      return r > feet[stance].s + min_progress && r >= std::min(at, other_to) - min_progress;
+    };
+    auto canAdvance = [&](double at) {
+      return done(at) || otherReach(at) > feet[stance].s + min_progress;
+    };
+    auto shortenUntil = [&](auto&& ok) {  // the farthest landing in [here, s] that is ok
       double lo = feet[moving].s, hi = s;
       for (int k = 0; k < 12; ++k) {
         const double mid = 0.5 * (lo + hi);
-        (otherCanAdvance(mid) ? lo : hi) = mid;
+        (ok(mid) ? lo : hi) = mid;
       }
       s = lo;
+    };
+    if (!keepsUp(s)) {
+      if (keepsUp(feet[moving].s))
+        shortenUntil(keepsUp);
+      else if (!canAdvance(s))
+        shortenUntil(canAdvance);
     }
     // Cornered behind the other foot (the path turns under greedy steps): come alongside it, to
     // the path's own stance there, as a piece's start does, and walk on from both feet.

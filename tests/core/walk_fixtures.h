@@ -9,13 +9,13 @@
 namespace glissade::test {
 
 /// The shipped robot standing at x = 0 .. 0.05 n m, each configuration projected onto the
-/// static-stability manifold.
+/// static-stability manifold; with a turn, its yaw goes 0 .. turn n rad on the way.
 struct StraightPath {
-  explicit StraightPath(int n = 24) {
+  explicit StraightPath(int n = 24, double turn = 0) {
     const Eigen::VectorXd ref = m->halfSittingAt(0, 0, 0);
     constraints::Projector p(m, {{constraints::staticStability(*m, ref), true}});
     for (int i = 0; i <= n; ++i) {
-      Eigen::VectorXd q = m->halfSittingAt(0.05 * i, 0, 0);
+      Eigen::VectorXd q = m->halfSittingAt(0.05 * i, 0, turn * i);
       ok = p.project(q).success && ok;
       path.configurations.push_back(q);
     }

@@ -96,6 +96,30 @@ TEST(Footsteps, AlternateWithinTheLimitsAndEndSideBySide) {
   EXPECT_NEAR(feet[0].x, feet[1].x, 1e-9);
 }
 
+// The base goes straight on while the robot turns to face its right (as where a path turns
+// to pass sideways): greedy steps would put the leading foot so far ahead that the other one
+// then shuffles on by millimetres. Each step keeps the other foot able to come alongside.
+TEST(Footsteps, TurningWhileWalkingOnDoesNotShuffle) {
+  StraightPath sp(24, -0.08);
+  ASSERT_TRUE(sp.ok);
+  const FootstepLimits lim = footstepLimits(*sp.m, sp.m->gait);
+  const auto steps = placeFootsteps(*sp.m, sp.path, 0, sp.path.length(), lim);
+  ASSERT_FALSE(steps.empty());
+  auto feet = footprintsAt(*sp.m, sp.path, 0);
+  int shuffles = 0;
+  for (size_t i = 0; i < steps.size(); ++i) {
+    const Footprint& p = steps[i];
+    EXPECT_TRUE(lim.allows(feet[1 - p.side], p)) << i;
+    const double moved = std::hypot(p.x - feet[p.side].x, p.y - feet[p.side].y);
+    const double turned = std::abs(p.yaw - feet[p.side].yaw);
+    shuffles += i + 1 < steps.size() && moved < 0.01 && turned < 0.02;
+    feet[p.side] = p;
+  }
+  EXPECT_EQ(shuffles, 0) << steps.size() << " steps";
+  EXPECT_DOUBLE_EQ(feet[0].s, sp.path.length());
+  EXPECT_DOUBLE_EQ(feet[1].s, sp.path.length());
+}
+
 // A stride profile: nominal, a quarter from s = 0.4, nominal again from 0.8. Each stride takes
 // the scale where its foot stood and never lands past the start of shorter strides.
 TEST(Footsteps, FollowAStrideProfile) {
