@@ -17,7 +17,7 @@ struct FaceTravelOptions {
 };
 
 /// Turns the base of a dense sliding path toward its direction of travel wherever the obstacles
-/// allow, every other coordinate kept: a walk covers 0.2 m a step facing its way and 4.5 cm
+/// allow, every other coordinate kept: a walk covers 0.2 m a step facing its way and 5 cm
 /// sideways. A turn about the vertical keeps static stability, so only collisions bound it. Each
 /// configuration takes the largest free share of its turn (no closer to an obstacle than
 /// min(room, its clearance before)); the shares are then the least over +-smooth, averaged, and

@@ -37,7 +37,7 @@ struct SlidingOptions {
   int hand_goal_attempts = 400;
   double joint_spread = 0.5;  ///< sampler: upper-body joints around the start (half-range share)
   /// Share of samples whose base yaw is drawn around the way from the start to the goals (normal,
-  /// sigma rad) rather than uniformly: the robot walks 0.2 m a step facing its way and 4.5 cm
+  /// sigma rad) rather than uniformly: the robot walks 0.2 m a step facing its way and 5 cm
   /// sideways, so the path should face its way where the obstacles allow it.
   double heading_share = 0.8;
   double heading_sigma = 0.3;
