@@ -29,9 +29,9 @@ struct FootstepLimits {
   double y_min = 0, y_max = 0;
   double yaw_min = 0, yaw_max = 0;
   Eigen::Vector2d sole = Eigen::Vector2d::Zero();  ///< sole rectangle (length, width)
-  /// The two sole rectangles stay this far apart (m). It bounds sidesteps: HRP-2's soles close
-  /// in to 0.15 m between centres, and a sidestep then covers 0.1 m of the gait's 0.25. The walk's
-  /// certified check covers the feet themselves.
+  /// The two sole rectangles stay this far apart (m). It bounds sidesteps: 0.14 m wide soles
+  /// close in to 0.15 m between centres, so a sidestep within HRP-2's 0.13-0.25 m covers 0.1 m.
+  /// The walk's certified check covers the feet themselves.
   double clearance = 0.01;
   /// How far the moving foot may go from where it stood (m, rad): Algorithm 1 shortens steps
   /// with these where a walk collides.
