@@ -163,7 +163,12 @@ SlidingResult planSliding(const scene::Scene& sc, const collision::CollisionMode
   const model::RobotModel& m = cm.robot();
   SlidingResult res;
   res.start = sc.start_configuration;
-  if (Progress* p = stop.progress()) p->stage = 1;
+  // A search after another stage-1 search (the room-first one that gave up) counts on from it.
+  long samples_before = 0;
+  if (Progress* p = stop.progress()) {
+    samples_before = p->stage == 1 ? p->samples.load() : 0;
+    p->stage = 1;
+  }
   ManifoldOptions mo = options.manifold;
   mo.margin = sc.planner.margin;
   mo.obstacle_margin = sc.planner.clearance;
@@ -259,7 +264,7 @@ SlidingResult planSliding(const scene::Scene& sc, const collision::CollisionMode
   bool spent = false;
   const ob::PlannerStatus ps = rrt->solve(ob::PlannerTerminationCondition([&] {
     const long samples = mf.stats().samples;
-    if (Progress* p = stop.progress()) p->samples = samples;
+    if (Progress* p = stop.progress()) p->samples = samples_before + samples;
     spent = spent || (budget > 0 && samples >= budget);
     return spent || stop();
   }));

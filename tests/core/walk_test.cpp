@@ -459,9 +459,15 @@ TEST(ScenePlanner, PlansWithTheScenesClearanceWhereNoRoomyPathIsFound) {
   const collision::CollisionModel cm(sc.robot, sc.obstacles);
   planning::SlidingOptions o;
   o.room_samples = 300;
-  const ScenePlan p = planScene(sc, cm, false, planning::Termination(INFINITY), o);
+  planning::Progress progress;
+  const ScenePlan p =
+      planScene(sc, cm, false, planning::Termination(INFINITY, nullptr, &progress), o);
   ASSERT_TRUE(p.ok(false)) << p.sliding.message;
   EXPECT_DOUBLE_EQ(p.clearance, sc.planner.clearance);
+  // The progress counts on through both searches: it does not restart when the first gives up
+  // (polled, it may miss the last few samples of each).
+  EXPECT_GT(progress.samples, p.sliding.stats.work.samples);
+  EXPECT_GE(progress.samples, o.room_samples);
   EXPECT_GT(p.sliding.stats.turned, 0);
   EXPECT_GT(p.stage1_seconds, p.sliding.seconds);
   EXPECT_GE(test::obstacleClearance(cm, p.sliding.path.configurations),
