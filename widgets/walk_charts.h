@@ -15,7 +15,7 @@ namespace glissade::widgets {
 struct WalkSeries {
   std::vector<double> t, com_x, com_y, ref_x, ref_y, cart_x, cart_y, zmp_x, zmp_y, waist_x, waist_y;
   std::vector<walk::Footprint> footprints;
-  std::vector<double> cop_t, cop_x, cop_y;  ///< measured CoP of a simulation, or empty
+  std::vector<double> cop_t, cop_x, cop_y;             ///< measured CoP of a simulation, or empty
   Eigen::Vector2d sole = Eigen::Vector2d(0.24, 0.14);  ///< sole rectangle (length, width)
 };
 

@@ -11,8 +11,8 @@ namespace {
 
 bool isType(const std::string& t) {
   static const std::set<std::string> types = {
-      "char",  "uchar", "short", "ushort", "int",   "uint",   "float",  "double", "int8",
-      "uint8", "int16", "uint16", "int32", "uint32", "float32", "float64"};
+      "char", "uchar", "short", "ushort", "int",   "uint",   "float",   "double",
+      "int8", "uint8", "int16", "uint16", "int32", "uint32", "float32", "float64"};
   return types.count(t) > 0;
 }
 
@@ -41,7 +41,8 @@ std::string plyHeaderError(const std::string& path) {
     }
     if (w.empty()) return at + "expected a header line, got an empty one";
     if (w[0] == "comment" || w[0] == "obj_info") continue;
-    if (w[0] == "end_header") return format && element ? "" : at + "expected a format and an element first";
+    if (w[0] == "end_header")
+      return format && element ? "" : at + "expected a format and an element first";
     if (w[0] == "format") {
       if (format || w.size() != 3 || w[2] != "1.0" ||
           (w[1] != "ascii" && w[1] != "binary_little_endian" && w[1] != "binary_big_endian"))

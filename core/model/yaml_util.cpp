@@ -96,8 +96,8 @@ Eigen::VectorXd YamlReader::vector(const YAML::Node& node, const std::string& ke
   return v;
 }
 
-Eigen::VectorXd YamlReader::vector(const YAML::Node& node, const std::string& key, int n,
-                                   double lo, double hi, const std::string& expected) const {
+Eigen::VectorXd YamlReader::vector(const YAML::Node& node, const std::string& key, int n, double lo,
+                                   double hi, const std::string& expected) const {
   const Eigen::VectorXd v = vector(node, key, n);
   for (int i = 0; i < n; ++i)
     if (!(v[i] >= lo && v[i] <= hi))

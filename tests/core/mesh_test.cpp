@@ -87,7 +87,8 @@ TEST(Mesh, MalformedPlyHeaderIsRefusedNotHung) {
   const std::string good =
       "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
       "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
-      "0 0 0\n1 0 0\n0 1 0\n" + body;
+      "0 0 0\n1 0 0\n0 1 0\n" +
+      body;
   EXPECT_EQ(meshError(test::writeFile(dir + "/good.ply", good)), "no error");
   std::string bad = good;
   bad.replace(bad.find("property float z"), 16, "property flato z");

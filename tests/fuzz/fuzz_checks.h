@@ -74,12 +74,12 @@ inline model::RobotModelPtr& keptRobot() {
   return robot;
 }
 
-#define FUZZ_KEEP_SHIPPED_ROBOT_LOADED                                                       \
-  extern "C" int LLVMFuzzerInitialize(int*, char***) {                                      \
-    glissade::fuzz::keptRobot() = glissade::model::loadRobot(                               \
-        (glissade::fuzz::sourceDir() / "resources/robots/hrp2c/hrp2c.yaml").string());      \
-    glissade::fuzz::scratch();                                                              \
-    return 0;                                                                               \
+#define FUZZ_KEEP_SHIPPED_ROBOT_LOADED                                                 \
+  extern "C" int LLVMFuzzerInitialize(int*, char***) {                                 \
+    glissade::fuzz::keptRobot() = glissade::model::loadRobot(                          \
+        (glissade::fuzz::sourceDir() / "resources/robots/hrp2c/hrp2c.yaml").string()); \
+    glissade::fuzz::scratch();                                                         \
+    return 0;                                                                          \
   }
 
 }  // namespace glissade::fuzz

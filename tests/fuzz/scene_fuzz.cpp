@@ -34,9 +34,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         !(p.bounds_lo.array() < p.bounds_hi.array()).all() || !(p.yaw_lo <= p.yaw_hi))
       fuzz::finding("impossible planner parameters accepted", path);
     const auto& w = s.walk;
-    if (!(w.single_support > 0) || !(w.double_support > 0) || !(w.step_height > 0) ||
-        !(w.dt > 0) || !(w.preview > 0) || !std::isfinite(w.single_support + w.double_support +
-                                                          w.step_height + w.dt + w.preview))
+    if (!(w.single_support > 0) || !(w.double_support > 0) || !(w.step_height > 0) || !(w.dt > 0) ||
+        !(w.preview > 0) ||
+        !std::isfinite(w.single_support + w.double_support + w.step_height + w.dt + w.preview))
       fuzz::finding("impossible walk parameters accepted", path);
     const collision::CollisionModel cm(s.robot, s.obstacles);
   });

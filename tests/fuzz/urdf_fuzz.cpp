@@ -4,8 +4,8 @@
 #include "core/collision/collision_model.h"
 #include "core/model/configuration.h"
 #include "core/model/kinematics.h"
-#include "core/model/urdf_loader.h"
 #include "core/model/robot_loader.h"
+#include "core/model/urdf_loader.h"
 #include "fuzz_checks.h"
 
 using namespace glissade;
