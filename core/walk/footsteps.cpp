@@ -181,32 +181,29 @@ std::vector<Footprint> placeFootsteps(const model::RobotModel& m, const planning
     // at all. (The other foot steps with the stride where it stands.)
     const FootstepLimits other = scaledLimits(nominal, profile.at(feet[stance].s));
     const double other_to = std::min(s_end, profile.nextDrop(feet[stance].s));
-    auto otherReach = [&](double at) {
+    // The other foot's reach once this one lands at `at`; unbounded when either foot is done.
+    auto reach = [&](double at) {
+      if (at >= s_end || feet[stance].s >= s_end) return std::numeric_limits<double>::infinity();
       const Footprint f = footprintsAt(m, path, at)[moving];
       return farthestAllowed(m, path, other, f, stance, feet[stance].s, other_to);
     };
-    auto done = [&](double at) { return at >= s_end || feet[stance].s >= s_end; };
-    auto keepsUp = [&](double at) {
-      if (done(at)) return true;
-      const double r = otherReach(at);
-      return r > feet[stance].s + min_progress && r >= std::min(at, other_to) - min_progress;
-    };
-    auto canAdvance = [&](double at) {
-      return done(at) || otherReach(at) > feet[stance].s + min_progress;
+    auto advances = [&](double, double r) { return r > feet[stance].s + min_progress; };
+    auto keepsUp = [&](double at, double r) {
+      return advances(at, r) && r >= std::min(at, other_to) - min_progress;
     };
     auto shortenUntil = [&](auto&& ok) {  // the farthest landing in [here, s] that is ok
       double lo = feet[moving].s, hi = s;
       for (int k = 0; k < 12; ++k) {
         const double mid = 0.5 * (lo + hi);
-        (ok(mid) ? lo : hi) = mid;
+        (ok(mid, reach(mid)) ? lo : hi) = mid;
       }
       s = lo;
     };
-    if (!keepsUp(s)) {
-      if (keepsUp(feet[moving].s))
+    if (const double r = reach(s); !keepsUp(s, r)) {
+      if (keepsUp(feet[moving].s, reach(feet[moving].s)))
         shortenUntil(keepsUp);
-      else if (!canAdvance(s))
-        shortenUntil(canAdvance);
+      else if (!advances(s, r))
+        shortenUntil(advances);
     }
     // Cornered behind the other foot (the path turns under greedy steps): come alongside it, to
     // the path's own stance there, as a piece's start does, and walk on from both feet.
