@@ -49,6 +49,12 @@ double Manifold::obstacleDistance(const Eigen::VectorXd& q) {
   return collision::minimumDistance(cm_, cdata_, false).distance;
 }
 
+bool Manifold::clearOfObstacles(const Eigen::VectorXd& q, double floor) {
+  model::forwardKinematics(robot(), rdata_, q);
+  collision::updatePlacements(cm_, rdata_, cdata_);
+  return collision::obstaclesClear(cm_, cdata_, floor);
+}
+
 bool Manifold::roomy(const Eigen::VectorXd& q, std::string& why) {
   model::forwardKinematics(robot(), rdata_, q);
   collision::updatePlacements(cm_, rdata_, cdata_);

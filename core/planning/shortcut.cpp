@@ -57,7 +57,6 @@ int straightenBase(Manifold& mf, std::vector<Eigen::VectorXd>& path, int attempt
   };
   int taken = 0;
   std::vector<Eigen::VectorXd> moved;
-  std::vector<double> moved_clearance;
   for (int a = 0; a < attempts && !stop(); ++a) {
     int i, j;
     if (!pickStretch(a, n, rng, i, j)) continue;
@@ -66,7 +65,6 @@ int straightenBase(Manifold& mf, std::vector<Eigen::VectorXd>& path, int attempt
     const Eigen::Vector2d from = path[i].head<2>(), to = path[j].head<2>();
     if (arc.back() < 1e-6 || (to - from).norm() > 0.98 * arc.back()) continue;
     moved.assign(path.begin() + i, path.begin() + j + 1);
-    moved_clearance.assign(j - i + 1, 0.0);
     std::vector<std::pair<double, int>> order;  // (shift, k), the farthest shifted first
     for (int k = i + 1; k < j; ++k) {
       const Eigen::Vector2d p = from + arc[k - i] / arc.back() * (to - from);
@@ -81,12 +79,11 @@ int straightenBase(Manifold& mf, std::vector<Eigen::VectorXd>& path, int attempt
     bool free = true;
     for (size_t o = 0; o < order.size() && free; ++o) {
       const int k = order[o].second;
-      moved_clearance[k - i] = mf.obstacleDistance(moved[k - i]);
-      free = moved_clearance[k - i] >= floorAt(k);
+      free = mf.clearOfObstacles(moved[k - i], floorAt(k));
     }
     if (!free || !mf.certify(moved)) continue;
     std::copy(moved.begin() + 1, moved.end() - 1, path.begin() + i + 1);
-    std::copy(moved_clearance.begin() + 1, moved_clearance.end() - 1, clearance.begin() + i + 1);
+    std::fill(clearance.begin() + i + 1, clearance.begin() + j, -1.0);  // measured again if needed
     ++taken;
   }
   return taken;

@@ -59,6 +59,25 @@ TEST(Collision, SelfCollisionOfNonAdjacentLinksOnly) {
   EXPECT_FALSE(inCollision(p.cm, p.cd));
 }
 
+// The bound test agrees with the smallest distance, at every floor and just either side of it.
+TEST(Collision, ObstaclesClearAgreesWithTheSmallestDistance) {
+  Probe p(test::planarArm(true), {test::boxObstacle("near", {0.2, 0.2, 0.2}, {1.2, 0.5, 0}),
+                                  test::boxObstacle("far", {0.4, 0.1, 0.3}, {-0.9, -0.8, 0.1})});
+  int clear = 0, blocked = 0;
+  for (double j1 = -3; j1 <= 3; j1 += 0.5)
+    for (double j2 = -2.5; j2 <= 2.5; j2 += 0.5) {
+      p.at(j1, j2);
+      const double d = minimumDistance(p.cm, p.cd, false).distance;
+      for (double floor : {0.01, 0.1, 0.3, d - 1e-9, d + 1e-9}) {
+        const bool expected = d >= floor;
+        EXPECT_EQ(obstaclesClear(p.cm, p.cd, floor), expected) << j1 << " " << j2 << " " << floor;
+        (expected ? clear : blocked)++;
+      }
+    }
+  EXPECT_GT(clear, 50);  // both answers were asked for
+  EXPECT_GT(blocked, 50);
+}
+
 TEST(Collision, PointClearance) {
   Probe p(test::planarArm(false), {test::boxObstacle("box", {0.2, 0.2, 0.2}, {2, 0, 0})});
   EXPECT_NEAR(pointClearance(p.cm, {2, 0, 0.5}), 0.4, 1e-6);
