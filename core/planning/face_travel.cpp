@@ -57,7 +57,7 @@ int faceTravel(Manifold& mf, std::vector<Eigen::VectorXd>& path, const FaceTrave
   };
   // A turn about the vertical moves no joint and no link against another, so of validity only
   // the obstacles can change; floor[k] is above the margin valid() keeps (path[k] is valid).
-  auto free = [&](const Eigen::VectorXd& q, int k) { return mf.obstacleDistance(q) >= floor[k]; };
+  auto free = [&](const Eigen::VectorXd& q, int k) { return mf.clearOfObstacles(q, floor[k]); };
   for (int k = 1; k + 1 < n && !stop(); ++k) {
     if (std::abs(want[k]) < 1e-3) continue;
     floor[k] = std::min(o.room, mf.obstacleDistance(path[k]));
@@ -96,14 +96,23 @@ int faceTravel(Manifold& mf, std::vector<Eigen::VectorXd>& path, const FaceTrave
   };
   smoothen();
   auto moves = [&](int k) { return k > 0 && k + 1 < n && share[k] * std::abs(want[k]) >= 1e-3; };
+  // The last round's configurations and verdicts: what a repair left as it was (most of the
+  // path: shares change near failures only) is not checked again.
+  std::vector<Eigen::VectorXd> last;
+  std::vector<char> free_last, segment_last;
   for (int round = 0; round <= o.rounds && !stop(); ++round) {
     std::vector<Eigen::VectorXd> out(path);
     for (int k = 1; k + 1 < n; ++k)
       if (moves(k)) out[k] = turned(k, share[k]);
+    auto same = [&](int k) { return !last.empty() && out[k] == last[k]; };
+    std::vector<char> free_now(n, 1), segment_now(n, 1);
     std::vector<int> failed;
     for (int k = 1; k < n; ++k) {
-      if (moves(k) && !free(out[k], k)) failed.push_back(k);
-      if ((moves(k) || moves(k - 1)) && !mf.certify({out[k - 1], out[k]}))
+      if (moves(k) && !(free_now[k] = same(k) ? free_last[k] : free(out[k], k)))
+        failed.push_back(k);
+      if ((moves(k) || moves(k - 1)) &&
+          !(segment_now[k] =
+                same(k - 1) && same(k) ? segment_last[k] : mf.certify({out[k - 1], out[k]})))
         failed.insert(failed.end(), {k - 1, k});
     }
     if (failed.empty()) {
@@ -112,6 +121,9 @@ int faceTravel(Manifold& mf, std::vector<Eigen::VectorXd>& path, const FaceTrave
       path = std::move(out);
       return count;
     }
+    last = std::move(out);
+    free_last = std::move(free_now);
+    segment_last = std::move(segment_now);
     const double keep = round + 1 < o.rounds ? 0.5 : 0.0;
     for (int f : failed)
       for (int i = near[f].first; i <= near[f].second; ++i) free_share[i] *= keep;
