@@ -33,6 +33,7 @@ nlohmann::json slidingReport(const SlidingResult& r, unsigned seed) {
                 {"goals", s.goals},
                 {"rrt_seconds", s.rrt_seconds},
                 {"shortcut_seconds", s.shortcut_seconds},
+                {"base_shortcut_seconds", s.base_shortcut_seconds},
                 {"turn_seconds", s.turn_seconds}};
   return j;
 }

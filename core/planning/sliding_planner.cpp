@@ -290,9 +290,11 @@ SlidingResult planSliding(const scene::Scene& sc, const collision::CollisionMode
 
   const auto t1 = std::chrono::steady_clock::now();
   res.stats.shortcuts = shortcutPath(mf, dense, options.shortcut_attempts, rng, stop);
+  res.stats.shortcut_seconds = since(t1);
+  const auto t_base = std::chrono::steady_clock::now();
   res.stats.base_shortcuts = straightenBase(mf, dense, options.base_shortcut_attempts,
                                             options.base_shortcut_room, rng, stop);
-  res.stats.shortcut_seconds = since(t1);
+  res.stats.base_shortcut_seconds = since(t_base);
   const auto t2 = std::chrono::steady_clock::now();
   res.stats.turned = faceTravel(mf, dense, options.face, stop);
   res.stats.turn_seconds = since(t2);

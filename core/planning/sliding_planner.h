@@ -55,7 +55,7 @@ struct SlidingStats {
   int base_shortcuts = 0;             ///< partial shortcuts of the base accepted
   int turned = 0;                     ///< configurations turned toward the way (faceTravel)
   int goals = 0;                      ///< goal configurations planned to
-  double rrt_seconds = 0, shortcut_seconds = 0, turn_seconds = 0;
+  double rrt_seconds = 0, shortcut_seconds = 0, base_shortcut_seconds = 0, turn_seconds = 0;
 };
 
 /// A start off the stability manifold is projected when that moves no point of the robot more
