@@ -149,9 +149,10 @@ bool obstaclesClear(const CollisionModel& model, CollisionData& cdata, double fl
   return true;
 }
 
-Contact minimumDistance(const CollisionModel& model, CollisionData& cdata, bool check_self) {
+Contact minimumDistance(const CollisionModel& model, CollisionData& cdata, bool check_self,
+                        double up_to) {
   Contact best;
-  best.distance = std::numeric_limits<double>::infinity();
+  best.distance = up_to;
   const auto& gs = model.geometries();
   const auto& links = model.robot().links;
   for (size_t g = 0; g < gs.size(); ++g) {

@@ -1,4 +1,5 @@
 #pragma once
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -25,8 +26,10 @@ bool inCollision(const CollisionModel& model, CollisionData& cdata,
                  std::vector<Contact>* contacts = nullptr, bool check_self = true);
 
 /// Smallest distance between the robot and the obstacles and between checked robot pairs,
-/// with the pair reached. Negative or zero in collision.
-Contact minimumDistance(const CollisionModel& model, CollisionData& cdata, bool check_self = true);
+/// with the pair reached. Negative or zero in collision. With `up_to`, min(up_to, that distance),
+/// sooner (pairs known farther are skipped); no pair is named when none is nearer.
+Contact minimumDistance(const CollisionModel& model, CollisionData& cdata, bool check_self = true,
+                        double up_to = std::numeric_limits<double>::infinity());
 
 /// True when every robot shape keeps at least `floor` from every obstacle: minimumDistance's
 /// test against a bound, which skips each pair whose bounding sphere is already that far.

@@ -60,7 +60,7 @@ int faceTravel(Manifold& mf, std::vector<Eigen::VectorXd>& path, const FaceTrave
   auto free = [&](const Eigen::VectorXd& q, int k) { return mf.clearOfObstacles(q, floor[k]); };
   for (int k = 1; k + 1 < n && !stop(); ++k) {
     if (std::abs(want[k]) < 1e-3) continue;
-    floor[k] = std::min(o.room, mf.obstacleDistance(path[k]));
+    floor[k] = mf.obstacleDistance(path[k], o.room);
     // Bisection: clearance need not fall monotonically with the share, so a share found free
     // here may have a smaller one that is not; the certification below catches those.
     double lo = 0, hi = 1;  // the configuration itself is free

@@ -43,10 +43,10 @@ collision::Contact Manifold::clearance(const Eigen::VectorXd& q) {
   return collision::minimumDistance(cm_, cdata_);
 }
 
-double Manifold::obstacleDistance(const Eigen::VectorXd& q) {
+double Manifold::obstacleDistance(const Eigen::VectorXd& q, double up_to) {
   model::forwardKinematics(robot(), rdata_, q);
   collision::updatePlacements(cm_, rdata_, cdata_);
-  return collision::minimumDistance(cm_, cdata_, false).distance;
+  return collision::minimumDistance(cm_, cdata_, false, up_to).distance;
 }
 
 bool Manifold::clearOfObstacles(const Eigen::VectorXd& q, double floor) {

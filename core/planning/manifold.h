@@ -1,5 +1,6 @@
 #pragma once
 #include <Eigen/Core>
+#include <limits>
 #include <vector>
 
 #include "core/collision/collision_data.h"
@@ -49,8 +50,9 @@ class Manifold {
   std::vector<collision::Contact> contacts(const Eigen::VectorXd& q);
   /// Smallest distance at q with its pair.
   collision::Contact clearance(const Eigen::VectorXd& q);
-  /// Smallest distance at q to an obstacle (robot pairs left out).
-  double obstacleDistance(const Eigen::VectorXd& q);
+  /// Smallest distance at q to an obstacle (robot pairs left out); min(up_to, it), sooner.
+  double obstacleDistance(const Eigen::VectorXd& q,
+                          double up_to = std::numeric_limits<double>::infinity());
   /// obstacleDistance(q) >= floor, sooner: most pairs are known farther from their bounds.
   bool clearOfObstacles(const Eigen::VectorXd& q, double floor);
   /// False when q is too close to leave it by a certified motion: an obstacle within

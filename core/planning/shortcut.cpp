@@ -50,10 +50,10 @@ int straightenBase(Manifold& mf, std::vector<Eigen::VectorXd>& path, int attempt
                    std::mt19937_64& rng, const Termination& stop) {
   const int n = static_cast<int>(path.size());
   if (n < 3) return 0;
-  std::vector<double> clearance(n, -1);  // of path[k], measured when first needed
+  std::vector<double> floor(n, -1);  // min(room, clearance of path[k]), measured when first needed
   auto floorAt = [&](int k) {
-    if (clearance[k] < 0) clearance[k] = mf.obstacleDistance(path[k]);
-    return std::min(room, clearance[k]);
+    if (floor[k] < 0) floor[k] = mf.obstacleDistance(path[k], room);
+    return floor[k];
   };
   int taken = 0;
   std::vector<Eigen::VectorXd> moved;
@@ -83,7 +83,7 @@ int straightenBase(Manifold& mf, std::vector<Eigen::VectorXd>& path, int attempt
     }
     if (!free || !mf.certify(moved)) continue;
     std::copy(moved.begin() + 1, moved.end() - 1, path.begin() + i + 1);
-    std::fill(clearance.begin() + i + 1, clearance.begin() + j, -1.0);  // measured again if needed
+    std::fill(floor.begin() + i + 1, floor.begin() + j, -1.0);  // measured again if needed
     ++taken;
   }
   return taken;

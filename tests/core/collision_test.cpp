@@ -59,7 +59,8 @@ TEST(Collision, SelfCollisionOfNonAdjacentLinksOnly) {
   EXPECT_FALSE(inCollision(p.cm, p.cd));
 }
 
-// The bound test agrees with the smallest distance, at every floor and just either side of it.
+// The bound test agrees with the smallest distance, at every floor and just either side of it,
+// and so does the distance up to a bound.
 TEST(Collision, ObstaclesClearAgreesWithTheSmallestDistance) {
   Probe p(test::planarArm(true), {test::boxObstacle("near", {0.2, 0.2, 0.2}, {1.2, 0.5, 0}),
                                   test::boxObstacle("far", {0.4, 0.1, 0.3}, {-0.9, -0.8, 0.1})});
@@ -71,6 +72,7 @@ TEST(Collision, ObstaclesClearAgreesWithTheSmallestDistance) {
       for (double floor : {0.01, 0.1, 0.3, d - 1e-9, d + 1e-9}) {
         const bool expected = d >= floor;
         EXPECT_EQ(obstaclesClear(p.cm, p.cd, floor), expected) << j1 << " " << j2 << " " << floor;
+        EXPECT_EQ(minimumDistance(p.cm, p.cd, false, floor).distance, std::min(floor, d));
         (expected ? clear : blocked)++;
       }
     }
