@@ -140,15 +140,6 @@ double fclSelfDistance(CollisionData& cdata, int a, int b) {
   return fcl::distance(cdata.objects[a].get(), cdata.objects[b].get(), request, result);
 }
 
-bool obstaclesClear(const CollisionModel& model, CollisionData& cdata, double floor) {
-  for (int g = 0; g < static_cast<int>(model.geometries().size()); ++g)
-    for (int k = 0; k < static_cast<int>(model.obstacles().size()); ++k)
-      if (obstacleDistanceLowerBound(model, cdata, g, k) < floor &&
-          obstacleDistance(model, cdata, g, k) < floor)
-        return false;
-  return true;
-}
-
 Contact minimumDistance(const CollisionModel& model, CollisionData& cdata, bool check_self,
                         double up_to) {
   Contact best;

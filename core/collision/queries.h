@@ -31,10 +31,6 @@ bool inCollision(const CollisionModel& model, CollisionData& cdata,
 Contact minimumDistance(const CollisionModel& model, CollisionData& cdata, bool check_self = true,
                         double up_to = std::numeric_limits<double>::infinity());
 
-/// True when every robot shape keeps at least `floor` from every obstacle: minimumDistance's
-/// test against a bound, which skips each pair whose bounding sphere is already that far.
-bool obstaclesClear(const CollisionModel& model, CollisionData& cdata, double floor);
-
 /// Distance between robot geometry g and obstacle k: a certified lower bound within 1e-5 m by
 /// GJK where both are made of convex pieces, else exact by FCL's BVH. 0 or less on contact.
 double obstacleDistance(const CollisionModel& model, CollisionData& cdata, int g, int k);

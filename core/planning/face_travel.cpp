@@ -57,7 +57,9 @@ int faceTravel(Manifold& mf, std::vector<Eigen::VectorXd>& path, const FaceTrave
   };
   // A turn about the vertical moves no joint and no link against another, so of validity only
   // the obstacles can change; floor[k] is above the margin valid() keeps (path[k] is valid).
-  auto free = [&](const Eigen::VectorXd& q, int k) { return mf.clearOfObstacles(q, floor[k]); };
+  auto free = [&](const Eigen::VectorXd& q, int k) {
+    return mf.obstacleDistance(q, floor[k]) >= floor[k];
+  };
   for (int k = 1; k + 1 < n && !stop(); ++k) {
     if (std::abs(want[k]) < 1e-3) continue;
     floor[k] = mf.obstacleDistance(path[k], o.room);

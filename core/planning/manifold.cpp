@@ -49,12 +49,6 @@ double Manifold::obstacleDistance(const Eigen::VectorXd& q, double up_to) {
   return collision::minimumDistance(cm_, cdata_, false, up_to).distance;
 }
 
-bool Manifold::clearOfObstacles(const Eigen::VectorXd& q, double floor) {
-  model::forwardKinematics(robot(), rdata_, q);
-  collision::updatePlacements(cm_, rdata_, cdata_);
-  return collision::obstaclesClear(cm_, cdata_, floor);
-}
-
 bool Manifold::roomy(const Eigen::VectorXd& q, std::string& why) {
   model::forwardKinematics(robot(), rdata_, q);
   collision::updatePlacements(cm_, rdata_, cdata_);

@@ -79,7 +79,8 @@ int straightenBase(Manifold& mf, std::vector<Eigen::VectorXd>& path, int attempt
     bool free = true;
     for (size_t o = 0; o < order.size() && free; ++o) {
       const int k = order[o].second;
-      free = mf.clearOfObstacles(moved[k - i], floorAt(k));
+      const double floor_k = floorAt(k);
+      free = mf.obstacleDistance(moved[k - i], floor_k) >= floor_k;
     }
     if (!free || !mf.certify(moved)) continue;
     std::copy(moved.begin() + 1, moved.end() - 1, path.begin() + i + 1);

@@ -59,9 +59,9 @@ TEST(Collision, SelfCollisionOfNonAdjacentLinksOnly) {
   EXPECT_FALSE(inCollision(p.cm, p.cd));
 }
 
-// The bound test agrees with the smallest distance, at every floor and just either side of it,
-// and so does the distance up to a bound.
-TEST(Collision, ObstaclesClearAgreesWithTheSmallestDistance) {
+// The distance up to a bound is min(bound, the smallest distance), at every bound and just
+// either side of it.
+TEST(Collision, DistanceUpToABoundAgreesWithTheSmallestDistance) {
   Probe p(test::planarArm(true), {test::boxObstacle("near", {0.2, 0.2, 0.2}, {1.2, 0.5, 0}),
                                   test::boxObstacle("far", {0.4, 0.1, 0.3}, {-0.9, -0.8, 0.1})});
   int clear = 0, blocked = 0;
@@ -71,8 +71,9 @@ TEST(Collision, ObstaclesClearAgreesWithTheSmallestDistance) {
       const double d = minimumDistance(p.cm, p.cd, false).distance;
       for (double floor : {0.01, 0.1, 0.3, d - 1e-9, d + 1e-9}) {
         const bool expected = d >= floor;
-        EXPECT_EQ(obstaclesClear(p.cm, p.cd, floor), expected) << j1 << " " << j2 << " " << floor;
-        EXPECT_EQ(minimumDistance(p.cm, p.cd, false, floor).distance, std::min(floor, d));
+        const double up_to = minimumDistance(p.cm, p.cd, false, floor).distance;
+        EXPECT_EQ(up_to >= floor, expected) << j1 << " " << j2 << " " << floor;
+        EXPECT_EQ(up_to, std::min(floor, d));
         (expected ? clear : blocked)++;
       }
     }
