@@ -58,6 +58,8 @@ if(GLISSADE_BUILD_BENCHMARKS)
     bench/projector_bench.cpp bench/walk_bench.cpp bench/render_bench.cpp)
   target_link_libraries(glissade_bench PRIVATE glissade_offscreen glissade_walk glissade_constraints glissade_scene glissade_collision glissade_model
     glissade_test_util glissade_warnings benchmark::benchmark_main)
+  # Each benchmark file keeps its own fixture under one name, so they are compiled apart.
+  set_target_properties(glissade_bench PROPERTIES UNITY_BUILD OFF)
 endif()
 
 # The desktop app with Qt Test, under a virtual X server where there is no display.
