@@ -198,9 +198,10 @@ std::vector<size_t> sampleTimeline(const std::vector<Phase>& phases, std::array<
 }
 
 // The paper's IK stack at one sample: (1) feet (and locked joints), (2) CoM x-y, (3) CoM height,
-// (4) waist vertical and facing the path's yaw, all required and met by the legs and the base
-// alone: 18 equations in 18 unknowns, so the legs have no freedom left and (5), the posture
-// task in the null space of (1)-(4), is exactly the upper body, set outside the projector.
+// (4) waist vertical and facing the path's yaw (its corners rounded), all required and met by
+// the legs and the base alone: 18 equations in 18 unknowns, so the legs have no freedom left and
+// (5), the posture task in the null space of (1)-(4), is exactly the upper body, set outside the
+// projector.
 // Were the CoM task free to move the chest and arms, its least-norm steps would swing them
 // and their angular momentum would shake the multibody ZMP by centimetres.
 std::vector<constraints::Level> ikStack(const model::RobotModel& m,
@@ -254,6 +255,7 @@ class WholeBody {
     constexpr size_t kMonitorEvery = 100;  // samples
     size_t watched = 0;
     Eigen::VectorXd q = q_start;
+    const std::vector<double> yaw = waistYaws(path, traj);
     for (size_t k = 0; k < n; ++k) {
       WalkSample& w = traj.samples[k];
       w.zmp_cart << cx.zmp[k], cy.zmp[k];
@@ -264,8 +266,7 @@ class WholeBody {
             swingPose(st.from, st.to, st.height, (w.t - st.t_lift) / (st.t_land - st.t_lift));
       }
       const Eigen::VectorXd posture = path.at(m, w.s);
-      ik.setLevels(
-          ikStack(m, sole, {cx.c[k], cy.c[k]}, com_z, model::baseYaw(posture), q_start, upper_v_));
+      ik.setLevels(ikStack(m, sole, {cx.c[k], cy.c[k]}, com_z, yaw[k], q_start, upper_v_));
       // Task (5): the upper body follows the path's posture through a first-order lag of about
       // five samples, which smooths the posture's own corners.
       for (int i : upper_q_) q[i] += o_.posture_gain * (posture[i] - q[i]);
@@ -312,6 +313,32 @@ class WholeBody {
   }
 
  private:
+  // Task (4)'s yaw: the path's at each sample, its corners rounded by a triangular kernel of
+  // half-width waist_smoothing (symmetric, so a steady turn keeps its yaw). The path's yaw has
+  // corners (a turn's ramp ends at one), and the waist turning a corner in one sample jerks
+  // the hip yaws and the multibody ZMP with them.
+  std::vector<double> waistYaws(const planning::SlidingPath& path,
+                                const WalkTrajectory& traj) const {
+    const size_t n = traj.samples.size();
+    std::vector<double> raw(n), out(n);
+    for (size_t k = 0; k < n; ++k) {
+      const double y = model::baseYaw(path.at(*mp_, traj.samples[k].s));
+      raw[k] = k == 0 ? y : raw[k - 1] + std::remainder(y - raw[k - 1], 2 * M_PI);
+    }
+    const long w = std::lround(o_.waist_smoothing / traj.dt);
+    for (size_t k = 0; k < n; ++k) {
+      double sum = 0, weight = 0;
+      for (long i = -w; i <= w; ++i) {
+        const long j = std::clamp(static_cast<long>(k) + i, 0L, static_cast<long>(n) - 1);
+        const double c = static_cast<double>(w + 1 - std::abs(i));
+        sum += c * raw[j];
+        weight += c;
+      }
+      out[k] = sum / weight;
+    }
+    return out;
+  }
+
   model::RobotModelPtr mp_;
   const AnimationOptions& o_;
   std::vector<int> upper_q_, upper_v_;

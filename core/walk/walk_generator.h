@@ -29,7 +29,8 @@ struct AnimationOptions {
                              ///< first weight shift does not swing the CoM out
   double posture_speed = 0.5;         ///< peak joint speed of the posture during a swing (rad/s)
   double posture_acceleration = 8.0;  ///< and its peak acceleration (rad/s^2)
-  double posture_gain = 0.2;  ///< share of the posture error the upper body closes per sample
+  double posture_gain = 0.2;      ///< share of the posture error the upper body closes per sample
+  double waist_smoothing = 0.05;  ///< the waist's yaw rounds the path's corners over +-this (s)
   double ik_tolerance = 1e-7;
   /// A piece whose multibody ZMP comes closer than this to the support polygon's edge (m) is
   /// generated again from a preview pass that corrects the ZMP error; 0 or less: no correction

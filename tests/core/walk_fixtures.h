@@ -1,5 +1,7 @@
 #pragma once
 // A straight sliding path in free space for the stage-2 tests and benchmarks.
+#include <algorithm>
+
 #include "core/constraints/projector.h"
 #include "core/constraints/stability.h"
 #include "core/model/robot_loader.h"
@@ -9,13 +11,14 @@
 namespace glissade::test {
 
 /// The shipped robot standing at x = 0 .. 0.05 n m, each configuration projected onto the
-/// static-stability manifold; with a turn, its yaw goes 0 .. turn n rad on the way.
+/// static-stability manifold; with a turn, its yaw goes 0 .. turn (n - turn_from) rad on the
+/// way, from configuration turn_from on.
 struct StraightPath {
-  explicit StraightPath(int n = 24, double turn = 0) {
+  explicit StraightPath(int n = 24, double turn = 0, int turn_from = 0) {
     const Eigen::VectorXd ref = m->halfSittingAt(0, 0, 0);
     constraints::Projector p(m, {{constraints::staticStability(*m, ref), true}});
     for (int i = 0; i <= n; ++i) {
-      Eigen::VectorXd q = m->halfSittingAt(0.05 * i, 0, turn * i);
+      Eigen::VectorXd q = m->halfSittingAt(0.05 * i, 0, turn * std::max(0, i - turn_from));
       ok = p.project(q).success && ok;
       path.configurations.push_back(q);
     }

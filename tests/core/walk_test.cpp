@@ -238,6 +238,42 @@ TEST(WalkGenerator, ShorterStridesSwayLess) {
   EXPECT_LT(previous, 0.004);  // a few millimetres with 12.5 mm strides
 }
 
+// The path's yaw turns a corner: straight, then 1.6 rad/m from its ninth configuration on.
+// Taken in one sample, a corner jerks the hips' yaw and the multibody ZMP with them (a 4 cm
+// spike in one sample of a kestrel_apartment walk, which then failed); the waist rounds it over
+// +-50 ms, and keeps the path's yaw elsewhere.
+TEST(WalkGenerator, TheWaistRoundsTheCornersOfThePathsYaw) {
+  StraightPath sp(16, -0.08, 8);
+  ASSERT_TRUE(sp.ok);
+  auto walk = [&](double smoothing) {
+    AnimationOptions o;
+    o.zmp_correction_below = 0;
+    o.waist_smoothing = smoothing;
+    const PieceResult r = animateStraight(sp, sp.path.length(), o);
+    EXPECT_TRUE(r.ok) << r.message;
+    return r.trajectory;
+  };
+  auto peakAcceleration = [](const WalkTrajectory& t) {  // of the waist's yaw (rad/s^2)
+    auto turn = [&](size_t k) {                          // from sample k - 1 to k
+      return std::remainder(model::baseYaw(t.samples[k].q) - model::baseYaw(t.samples[k - 1].q),
+                            2 * M_PI);
+    };
+    double peak = 0;
+    for (size_t k = 1; k + 1 < t.samples.size(); ++k)
+      peak = std::max(peak, std::abs(turn(k + 1) - turn(k)) / (t.dt * t.dt));
+    return peak;
+  };
+  const WalkTrajectory sharp = walk(0), rounded = walk(0.05);
+  ASSERT_FALSE(rounded.samples.empty());
+  EXPECT_LT(peakAcceleration(rounded), 0.25 * peakAcceleration(sharp)) << peakAcceleration(sharp);
+  double off = 0;
+  for (const auto& w : rounded.samples) {
+    const double path_yaw = model::baseYaw(sp.path.at(*sp.m, w.s));
+    off = std::max(off, std::abs(std::remainder(model::baseYaw(w.q) - path_yaw, 2 * M_PI)));
+  }
+  EXPECT_LT(off, 0.005);
+}
+
 TEST(WalkCsv, RoundTripsAndNamesABadSupport) {
   StraightPath sp(4);
   const PieceResult r = animateStraight(sp, sp.path.length(), {});
