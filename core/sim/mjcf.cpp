@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstring>
 #include <sstream>
+#include <vector>
 
 #include "core/collision/convex.h"
 
@@ -20,9 +21,12 @@ constexpr int kFloorBit = 1, kObstacleBit = 2;
 struct Writer {
   std::ostringstream assets, world, equality;
   int meshes = 0;
+  std::vector<std::vector<int>> children;  // of each link, in the model's order
 
-  Writer() {
+  explicit Writer(const model::RobotModel& m) : children(m.links.size()) {
     for (auto* s : {&assets, &world, &equality}) s->precision(10);
+    for (size_t c = 0; c < m.links.size(); ++c)
+      if (m.links[c].parent >= 0) children[m.links[c].parent].push_back(static_cast<int>(c));
   }
 };
 
@@ -143,8 +147,7 @@ void writeBody(Writer& w, const model::RobotModel& m, int l, std::ostringstream&
         << vec(f.sole_center + kHalfThickness * Eigen::Vector3d::UnitZ()) << "\" contype=\""
         << kFloorBit << "\" conaffinity=\"0\"/>\n";
   }
-  for (size_t c = 0; c < m.links.size(); ++c)
-    if (m.links[c].parent == l) writeBody(w, m, static_cast<int>(c), out);
+  for (int c : w.children[l]) writeBody(w, m, c, out);
   out << "</body>\n";
 }
 
@@ -162,7 +165,7 @@ int obstacleOfGeom(const char* name) {
 
 std::string buildMjcf(const model::RobotModel& m, const std::vector<collision::Obstacle>& obstacles,
                       const WorldOptions& o) {
-  Writer w;
+  Writer w(m);
   const std::string obstacle_contact =
       " contype=\"0\" conaffinity=\"" + std::to_string(kObstacleBit) + "\"";
   for (size_t i = 0; i < obstacles.size(); ++i)
