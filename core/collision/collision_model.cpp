@@ -16,14 +16,17 @@ namespace glissade::collision {
 
 using model::Geometry;
 
-FclGeometryPtr makeFclGeometry(const Geometry& g) {
+FclObjectPtr fclPrototype(const Geometry& g) {
+  auto shape = [](FclGeometryPtr geometry) -> FclObjectPtr {
+    return std::make_shared<fcl::CollisionObjectd>(std::move(geometry));
+  };
   switch (g.shape) {
     case Geometry::Shape::Box:
-      return std::make_shared<fcl::Boxd>(g.size[0], g.size[1], g.size[2]);
+      return shape(std::make_shared<fcl::Boxd>(g.size[0], g.size[1], g.size[2]));
     case Geometry::Shape::Cylinder:
-      return std::make_shared<fcl::Cylinderd>(g.size[0], g.size[1]);
+      return shape(std::make_shared<fcl::Cylinderd>(g.size[0], g.size[1]));
     case Geometry::Shape::Sphere:
-      return std::make_shared<fcl::Sphered>(g.size[0]);
+      return shape(std::make_shared<fcl::Sphered>(g.size[0]));
     case Geometry::Shape::Mesh:
       break;
   }
@@ -31,7 +34,7 @@ FclGeometryPtr makeFclGeometry(const Geometry& g) {
   // An entry also remembers its mesh, so a new mesh at a freed one's address never hits it.
   struct Entry {
     std::weak_ptr<const model::Mesh> mesh;
-    std::weak_ptr<fcl::CollisionGeometryd> bvh;
+    std::weak_ptr<const fcl::CollisionObjectd> object;
   };
   static std::mutex mutex;
   static std::map<std::pair<const model::Mesh*, std::array<double, 3>>, Entry> cache;
@@ -40,7 +43,7 @@ FclGeometryPtr makeFclGeometry(const Geometry& g) {
   std::lock_guard<std::mutex> lock(mutex);
   Entry& entry = cache[key];
   if (entry.mesh.lock() == g.mesh)
-    if (auto hit = entry.bvh.lock()) return hit;
+    if (auto hit = entry.object.lock()) return hit;
   auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
   std::vector<fcl::Vector3d> vertices;
   vertices.reserve(g.mesh->positions.size());
@@ -52,9 +55,13 @@ FclGeometryPtr makeFclGeometry(const Geometry& g) {
   bvh->beginModel(static_cast<int>(triangles.size()), static_cast<int>(vertices.size()));
   bvh->addSubModel(vertices, triangles);
   bvh->endModel();
-  bvh->computeLocalAABB();
-  entry = {g.mesh, bvh};
-  return bvh;
+  FclObjectPtr object = shape(std::move(bvh));  // computes the BVH's local box, once
+  entry = {g.mesh, object};
+  return object;
+}
+
+std::unique_ptr<fcl::CollisionObjectd> copyObject(const fcl::CollisionObjectd& prototype) {
+  return std::make_unique<fcl::CollisionObjectd>(prototype);
 }
 
 namespace {
@@ -104,7 +111,7 @@ CollisionModel::CollisionModel(model::RobotModelPtr robot, std::vector<Obstacle>
       RobotGeometry rg;
       rg.link = static_cast<int>(l);
       rg.placement = g.origin;
-      rg.fcl = makeFclGeometry(g);
+      rg.fcl = fclPrototype(g);
       boundingSphere(g, rg.center, rg.radius);
       rg.pieces = convexPieces(g);
       for (const auto& p : rg.pieces) rg.convex = rg.convex && p.exact;
@@ -141,8 +148,8 @@ CollisionModel::CollisionModel(model::RobotModelPtr robot, std::vector<Obstacle>
 
   broadphase_ = std::make_unique<fcl::DynamicAABBTreeCollisionManagerd>();
   for (size_t i = 0; i < obstacles_.size(); ++i) {
-    auto obj = std::make_shared<fcl::CollisionObjectd>(makeFclGeometry(obstacles_[i].geometry),
-                                                       obstacles_[i].pose);
+    std::shared_ptr<fcl::CollisionObjectd> obj = copyObject(*fclPrototype(obstacles_[i].geometry));
+    obj->setTransform(obstacles_[i].pose);
     obj->computeAABB();
     obj->setUserData(reinterpret_cast<void*>(i));
     const fcl::AABBd& bb = obj->getAABB();

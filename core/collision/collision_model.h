@@ -20,6 +20,9 @@ class BroadPhaseCollisionManager;
 namespace glissade::collision {
 
 using FclGeometryPtr = std::shared_ptr<fcl::CollisionGeometry<double>>;
+/// A shape at the identity, copied for each use: FCL's constructors write the shape's local box
+/// (computeLocalAABB), which would race with another thread's queries on a shared shape.
+using FclObjectPtr = std::shared_ptr<const fcl::CollisionObject<double>>;
 
 /// A fixed obstacle of the environment.
 struct Obstacle {
@@ -32,9 +35,9 @@ struct Obstacle {
 struct RobotGeometry {
   int link = 0;
   Eigen::Isometry3d placement;  ///< in the link frame
-  FclGeometryPtr fcl;
-  Eigen::Vector3d center;  ///< bounding-sphere centre, link frame
-  double radius = 0;       ///< bounding-sphere radius
+  FclObjectPtr fcl;             ///< copied into each CollisionData
+  Eigen::Vector3d center;       ///< bounding-sphere centre, link frame
+  double radius = 0;            ///< bounding-sphere radius
   /// Displacement bound: any point of the shape moves at most sum |dq_v| * r over these
   /// (velocity index, lever arm) pairs, plus the free-flyer terms below (Schwarzer et al. 2005).
   std::vector<std::pair<int, double>> levers;
@@ -87,7 +90,11 @@ class CollisionModel {
   std::unique_ptr<fcl::BroadPhaseCollisionManager<double>> broadphase_;
 };
 
-/// FCL shape of a geometry (BVH with OBBRSS for meshes, scale applied). Shared per mesh+scale.
-FclGeometryPtr makeFclGeometry(const model::Geometry& g);
+/// A geometry's FCL shape (BVH with OBBRSS for meshes, scale applied) in an object at the
+/// identity. Shared per mesh+scale.
+FclObjectPtr fclPrototype(const model::Geometry& g);
+/// A copy of a prototype, to place: copying reads the shape and writes nothing in it.
+std::unique_ptr<fcl::CollisionObject<double>> copyObject(
+    const fcl::CollisionObject<double>& prototype);
 
 }  // namespace glissade::collision

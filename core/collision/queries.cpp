@@ -11,8 +11,7 @@
 namespace glissade::collision {
 
 CollisionData::CollisionData(const CollisionModel& model) {
-  for (const auto& g : model.geometries())
-    objects.push_back(std::make_unique<fcl::CollisionObjectd>(g.fcl));
+  for (const auto& g : model.geometries()) objects.push_back(copyObject(*g.fcl));
   centers.resize(model.geometries().size(), Eigen::Vector3d::Zero());
   poses.resize(model.geometries().size(), Eigen::Isometry3d::Identity());
 }
