@@ -5,7 +5,8 @@
 #                              (CMake's batches of 8 sources), the test suite but five long
 #                              runs, the fuzz regression inputs among it (.ci/run runs this)
 #   scripts/sanitize.sh tsan   ThreadSanitizer, the tests that run planning on one thread and
-#                              cancel it from another (Termination, Progress), then the app's
+#                              cancel it from another (Termination, Progress), stage 1's two
+#                              searches side by side (planScene) to the end, then the app's
 #                              functions that start our threads: the planning worker with its
 #                              progress and Cancel, and the video writer. The rest of the Qt
 #                              suite is left out: Debian's Qt, glib and Mesa are not
@@ -23,7 +24,7 @@ case "$kind" in
   # minutes), and the two bench runs, which loop over the plans Cli.PlanThenVerify* make there
   # (three minutes of the sanitized suite). The same planners run in the other tests.
   asan) tests=(-E "WalksThroughAGeneratedBuildingOfOverAHundredLinks|PlansStageOneAgainWithMoreRoom|KeepsRoomForTheWalk|Cli.Bench") ;;
-  tsan) tests=(-R "CancelFromAnotherThread|TimeoutAndCancel") ;;
+  tsan) tests=(-R "CancelFromAnotherThread|TimeoutAndCancel|NoRoomyPathIsFound") ;;
   *)
     echo "usage: scripts/sanitize.sh asan|tsan" >&2
     exit 2

@@ -163,10 +163,10 @@ SlidingResult planSliding(const scene::Scene& sc, const collision::CollisionMode
   const model::RobotModel& m = cm.robot();
   SlidingResult res;
   res.start = sc.start_configuration;
-  // A search after another stage-1 search (the room-first one that gave up) counts on from it.
-  long samples_before = 0;
-  if (Progress* p = stop.progress()) {
-    samples_before = p->stage == 1 ? p->samples.load() : 0;
+  // Samples are added to the counter, not written: stage-1 searches run one after the other or
+  // side by side (planScene) count on from each other.
+  if (Progress* p = stop.progress(); p && p->stage != 1) {
+    p->samples = 0;
     p->stage = 1;
   }
   ManifoldOptions mo = options.manifold;
@@ -262,9 +262,11 @@ SlidingResult planSliding(const scene::Scene& sc, const collision::CollisionMode
   rrt->setup();
   const long budget = sc.planner.max_samples;
   bool spent = false;
+  long counted = 0;
   const ob::PlannerStatus ps = rrt->solve(ob::PlannerTerminationCondition([&] {
     const long samples = mf.stats().samples;
-    if (Progress* p = stop.progress()) p->samples = samples_before + samples;
+    if (Progress* p = stop.progress()) p->samples += samples - counted;
+    counted = samples;
     spent = spent || (budget > 0 && samples >= budget);
     return spent || stop();
   }));

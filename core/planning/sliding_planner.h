@@ -45,6 +45,7 @@ struct SlidingOptions {
   /// such a path within room_samples samples, else it keeps the scene's clearance.
   double room = 0.04;
   long room_samples = 1000;
+  bool search_beside = true;  ///< meanwhile plan the scene's clearance on another core
 };
 
 struct SlidingStats {

@@ -22,11 +22,21 @@ class Termination {
   Termination(double timeout_seconds, const std::atomic<bool>* cancel = nullptr,
               Progress* progress = nullptr)
       : deadline_(deadlineAfter(timeout_seconds)), cancel_(cancel), progress_(progress) {}
-  bool cancelled() const { return cancel_ && cancel_->load(std::memory_order_relaxed); }
+  bool cancelled() const {
+    return (cancel_ && cancel_->load(std::memory_order_relaxed)) ||
+           (dropped_ && dropped_->load(std::memory_order_relaxed));
+  }
   bool timedOut() const { return Clock::now() >= deadline_; }
   bool operator()() const { return cancelled() || timedOut(); }
   /// Where the run reports its progress, or null.
   Progress* progress() const { return progress_; }
+  /// This one, also stopped by `dropped`: for a search run beside another, dropped once that
+  /// other one's result is taken.
+  Termination orDropped(const std::atomic<bool>* dropped) const {
+    Termination t = *this;
+    t.dropped_ = dropped;
+    return t;
+  }
 
  private:
   // Past a century the clock's range would overflow into the past: no deadline instead.
@@ -37,6 +47,7 @@ class Termination {
   }
   Clock::time_point deadline_ = Clock::time_point::max();
   const std::atomic<bool>* cancel_ = nullptr;
+  const std::atomic<bool>* dropped_ = nullptr;
   Progress* progress_ = nullptr;
 };
 

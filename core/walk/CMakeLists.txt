@@ -3,4 +3,4 @@ add_library(glissade_walk preview_control.cpp footsteps.cpp swing_foot.cpp walk_
   walk_planner.cpp walk_csv.cpp walk_report.cpp walk_check.cpp walk_quality.cpp scene_planner.cpp
   baselines.cpp)
 target_link_libraries(glissade_walk PUBLIC glissade_planning glissade_collision glissade_constraints glissade_model
-  PRIVATE glissade_warnings)
+  PRIVATE glissade_warnings Threads::Threads)

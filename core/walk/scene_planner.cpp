@@ -1,6 +1,9 @@
 #include "core/walk/scene_planner.h"
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <thread>
 
 #include "core/planning/report.h"
 #include "core/walk/walk_report.h"
@@ -25,13 +28,19 @@ nlohmann::json ScenePlan::report(unsigned seed) const {
 
 ScenePlan planScene(const scene::Scene& scene, const collision::CollisionModel& cm, bool walk_too,
                     const planning::Termination& stop, const planning::SlidingOptions& options) {
+  if (planning::Progress* p = stop.progress()) {
+    p->samples = 0;
+    p->stage = 1;
+  }
   double seconds1 = 0, seconds2 = 0;  // of the attempts before
-  auto attempt = [&](const scene::Scene& sc, const planning::SlidingOptions& o) {
+  // Stage 2 on a sliding path that took `seconds` (of the clock) to find.
+  auto walkOn = [&](const scene::Scene& sc, const planning::SlidingOptions& o,
+                    planning::SlidingResult sliding, double seconds) {
     ScenePlan p;
     p.search = o.search;
     p.clearance = sc.planner.clearance;
-    p.sliding = planning::planSliding(sc, cm, o, stop);
-    seconds1 += p.sliding.seconds;
+    p.sliding = std::move(sliding);
+    seconds1 += seconds;
     if (p.sliding.status == planning::Status::kSolved && walk_too) {
       p.walk = planWalk(cm, p.sliding.path, p.sliding.start, sc.walk, {}, stop);
       seconds2 += p.walk->seconds;
@@ -40,26 +49,51 @@ ScenePlan planScene(const scene::Scene& scene, const collision::CollisionModel& 
     p.stage2_seconds = seconds2;
     return p;
   };
+  auto attempt = [&](const scene::Scene& sc, const planning::SlidingOptions& o) {
+    planning::SlidingResult r = planning::planSliding(sc, cm, o, stop);
+    const double seconds = r.seconds;
+    return walkOn(sc, o, std::move(r), seconds);
+  };
+  // Without the walk's room (below), yaws are drawn uniformly: facing its way, the robot may not
+  // fit (drawn around the way, corridor seeds 1-8 walked 485 s against 433 s). The path is still
+  // turned toward its way where it can be (seeds 1-16: 881 -> 852 s).
+  planning::SlidingOptions tight = options;
+  tight.heading_share = 0;
+  std::optional<planning::SlidingResult> found_beside;
   // Room for the walk's sway first, within a sample budget: a path that keeps it is walked with
-  // fewer cuts. Where none is found (a passage narrower), the scene's clearance is planned.
+  // fewer cuts. Where none is found (a passage narrower), the scene's clearance is planned. That
+  // search runs beside the first on another core, dropped if the first finds its path: each is
+  // the search it is alone, so a seed still gives one path (the corridor's roomy search gives up
+  // on every seed, after about as long as the other search takes).
   if (options.search == planning::Search::kGlissade && options.room > scene.planner.clearance) {
     scene::Scene roomy = scene;
     roomy.planner.clearance = options.room;
     roomy.planner.max_samples = scene.planner.max_samples > 0
                                     ? std::min(scene.planner.max_samples, options.room_samples)
                                     : options.room_samples;
-    ScenePlan p = attempt(roomy, options);
+    const auto t0 = std::chrono::steady_clock::now();
+    std::atomic<bool> dropped{false};
+    planning::SlidingResult beside;
+    std::thread worker;
+    if (options.search_beside && std::thread::hardware_concurrency() > 1)
+      worker = std::thread(
+          [&] { beside = planning::planSliding(scene, cm, tight, stop.orDropped(&dropped)); });
+    planning::SlidingResult r = planning::planSliding(roomy, cm, options, stop);
+    dropped = r.status == planning::Status::kSolved;
+    if (worker.joinable()) {
+      worker.join();
+      if (!dropped) found_beside = std::move(beside);
+    }
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    ScenePlan p = walkOn(roomy, options, std::move(r), seconds);
     if (p.ok(walk_too) || stop()) return p;
   }
-  // Without that room, yaws are drawn uniformly: facing its way, the robot may not fit (drawn
-  // around the way, corridor seeds 1-8 walked 485 s against 433 s). The path is still turned
-  // toward its way where it can be (seeds 1-16: 881 -> 852 s).
-  planning::SlidingOptions tight = options;
-  tight.heading_share = 0;
   scene::Scene sc = scene;
   ScenePlan first;
   for (int n = 0;; ++n) {
-    ScenePlan p = attempt(sc, tight);
+    ScenePlan p = n == 0 && found_beside ? walkOn(sc, tight, std::move(*found_beside), 0)
+                                         : attempt(sc, tight);
     p.replans = n;
     if (p.ok(walk_too)) return p;
     if (n == 0) {

@@ -18,7 +18,7 @@ struct ScenePlan {
   planning::Search search = planning::Search::kGlissade;
   std::string method = "glissade";  ///< or a baseline's name (baselines.h)
   double clearance = 0;
-  double stage1_seconds = 0, stage2_seconds = 0;  ///< over every attempt
+  double stage1_seconds = 0, stage2_seconds = 0;  ///< over every attempt, by the clock
   bool ok(bool walk_too) const;
   nlohmann::json report(unsigned seed) const;
 };
@@ -27,9 +27,11 @@ struct ScenePlan {
 /// sway around the sliding path. With Glissade's search, stage 1 first looks for a path keeping
 /// options.room, its yaws drawn around the way to the goal, within options.room_samples samples;
 /// where none is found (a passage narrower than that), it plans with the scene's clearance and
-/// uniform yaws. When the walk fails (a piece collides even at its shortest strides), stage 1 is
-/// planned again keeping twice that room, up to kReplans times, within the same time budget.
-/// Without success the first attempt at the scene's clearance is returned.
+/// uniform yaws, a search run meanwhile on a second core (options.search_beside) and dropped when
+/// the first finds its path; stage1_seconds is then the clock's time over both. When the walk fails
+/// (a piece collides even at its shortest strides), stage 1 is planned again keeping twice that
+/// room, up to kReplans times, within the same time budget. Without success the first attempt at
+/// the scene's clearance is returned.
 constexpr int kReplans = 2;
 ScenePlan planScene(const scene::Scene& scene, const collision::CollisionModel& cm, bool walk_too,
                     const planning::Termination& stop,

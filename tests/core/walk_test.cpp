@@ -487,8 +487,9 @@ TEST(ScenePlanner, KeepsRoomForTheWalkWhereThePassagesAllowIt) {
 }
 
 // Between the boxes of the cluttered corridor no path keeps 4 cm within the room budget: stage 1
-// then plans with the scene's clearance, and both searches count into its time. That path too is
-// turned toward its way where the obstacles allow.
+// then takes the path at the scene's clearance, searched beside the roomy one on another core;
+// it is the path that search finds alone, after it. That path too is turned toward its way where
+// the obstacles allow.
 TEST(ScenePlanner, PlansWithTheScenesClearanceWhereNoRoomyPathIsFound) {
   scene::Scene sc = scene::loadScene(test::sourcePath("scenes/cluttered.yaml"));
   sc.planner.max_samples = 50000;
@@ -500,14 +501,23 @@ TEST(ScenePlanner, PlansWithTheScenesClearanceWhereNoRoomyPathIsFound) {
       planScene(sc, cm, false, planning::Termination(INFINITY, nullptr, &progress), o);
   ASSERT_TRUE(p.ok(false)) << p.sliding.message;
   EXPECT_DOUBLE_EQ(p.clearance, sc.planner.clearance);
-  // The progress counts on through both searches: it does not restart when the first gives up
-  // (polled, it may miss the last few samples of each).
+  // The progress counts both searches: it does not restart when the first gives up (polled, it
+  // may miss the last few samples of each).
   EXPECT_GT(progress.samples, p.sliding.stats.work.samples);
   EXPECT_GE(progress.samples, o.room_samples);
   EXPECT_GT(p.sliding.stats.turned, 0);
-  EXPECT_GT(p.stage1_seconds, p.sliding.seconds);
+  EXPECT_GE(p.stage1_seconds, p.sliding.seconds);
   EXPECT_GE(test::obstacleClearance(cm, p.sliding.path.configurations),
             sc.planner.clearance - 1e-9);
+  o.search_beside = false;
+  planning::Progress after;
+  const ScenePlan alone =
+      planScene(sc, cm, false, planning::Termination(INFINITY, nullptr, &after), o);
+  ASSERT_TRUE(alone.ok(false)) << alone.sliding.message;
+  EXPECT_TRUE(alone.sliding.path.configurations == p.sliding.path.configurations);
+  EXPECT_EQ(alone.sliding.stats.work.samples, p.sliding.stats.work.samples);
+  EXPECT_GT(after.samples, alone.sliding.stats.work.samples);
+  EXPECT_GT(alone.stage1_seconds, alone.sliding.seconds);  // both searches, one after the other
 }
 
 TEST(WalkPlanner, ReportsProgressAndTheSmallestZmpMargin) {
@@ -536,9 +546,10 @@ TEST(WalkPlanner, ReportsProgressAndTheSmallestZmpMargin) {
 namespace glissade::walk {
 namespace {
 
-// Cancel pressed from another thread (the app's GUI thread) at random moments of a plan: both
-// stages stop as cancelled, or the plan had already finished; never another status, never a
-// half-made walk. The moments are seeded, so the run is repeatable; under a sanitizer, fewer.
+// Cancel pressed from another thread (the app's GUI thread) at random moments of a plan, as the
+// app plans (stage 1's two searches side by side, then the walk): both stages stop as cancelled,
+// or the plan had already finished; never another status, never a half-made walk. The moments are
+// seeded, so the run is repeatable; under a sanitizer, fewer.
 TEST(WalkPlanner, CancelFromAnotherThreadStopsEitherStage) {
   scene::Scene sc = scene::loadScene(test::sourcePath("scenes/apartment.yaml"));
   sc.planner.max_samples = 50000;
@@ -554,19 +565,16 @@ TEST(WalkPlanner, CancelFromAnotherThreadStopsEitherStage) {
   for (int k = 0; k < trials; ++k) {
     std::atomic<bool> cancel{k == 0};  // the first before it starts: stopped on any machine
     planning::Progress progress;
-    planning::SlidingResult r;
-    std::optional<WalkPlan> w;
-    std::thread worker([&] {
-      const planning::Termination stop(INFINITY, &cancel, &progress);
-      r = planning::planSliding(sc, cm, {}, stop);
-      if (r.status == planning::Status::kSolved)
-        w = planWalk(cm, r.path, r.start, sc.walk, {}, stop);
-    });
+    ScenePlan p;
+    std::thread worker(
+        [&] { p = planScene(sc, cm, true, planning::Termination(INFINITY, &cancel, &progress)); });
     std::this_thread::sleep_for(std::chrono::milliseconds(moment_ms(rng)));
     const int stage_seen = progress.stage;  // read while it runs, as the progress bar does
     cancel = true;
     worker.join();
     EXPECT_TRUE(stage_seen >= 0 && stage_seen <= 2);
+    const planning::SlidingResult& r = p.sliding;
+    const std::optional<WalkPlan>& w = p.walk;
     if (r.status == planning::Status::kCancelled) {
       ++stopped;
       EXPECT_FALSE(w.has_value());
