@@ -27,7 +27,10 @@ struct AnimationOptions {
   int rock_half_cycles = 3;  ///< short steps start (end) rocking on both feet this many times with
                              ///< growing (falling) amplitude: the section-IV transient, so the
                              ///< first weight shift does not swing the CoM out
-  double posture_speed = 0.5;         ///< peak joint speed of the posture during a swing (rad/s)
+  /// Peak joint speed of the posture during a swing (rad/s): a quarter of the shipped robots'
+  /// lowest URDF limit (4 rad/s). At 0.5 the swings that raise an arm between the chairs took up
+  /// to 2.6 s (seeds 1-16: 352.1 s of walk, against 269.9 s at 1 rad/s).
+  double posture_speed = 1.0;
   double posture_acceleration = 8.0;  ///< and its peak acceleration (rad/s^2)
   double posture_gain = 0.2;      ///< share of the posture error the upper body closes per sample
   double waist_smoothing = 0.05;  ///< the waist's yaw rounds the path's corners over +-this (s)

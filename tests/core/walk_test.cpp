@@ -238,6 +238,41 @@ TEST(WalkGenerator, ShorterStridesSwayLess) {
   EXPECT_LT(previous, 0.004);  // a few millimetres with 12.5 mm strides
 }
 
+// The path raises the right arm 1.2 rad while it walks 0.8 m. The posture moves during the swings
+// (minimum jerk) and each swing lasts long enough for its peak speed to stay under
+// posture_speed. That limit paces this walk: at twice the limit the walk is shorter and moves the
+// arm faster than the lower limit allows, and at either the limit holds.
+TEST(WalkGenerator, TheArmsSpeedLimitPacesTheSwings) {
+  StraightPath sp(16);
+  ASSERT_TRUE(sp.ok);
+  const int arm = sp.m->links[sp.m->jointLink("RARM_JOINT0")].idx_q;
+  const Eigen::VectorXd ref = sp.path.configurations.front();
+  constraints::Projector p(sp.m, {{constraints::staticStability(*sp.m, ref), true}});
+  const double n = static_cast<double>(sp.path.size() - 1);
+  for (size_t i = 0; i < sp.path.size(); ++i) {
+    sp.path.configurations[i][arm] -= 1.2 * static_cast<double>(i) / n;
+    ASSERT_TRUE(p.project(sp.path.configurations[i]).success);
+  }
+  planning::computeParameter(*sp.m, sp.path);
+  auto walk = [&](double speed, double& peak) {
+    AnimationOptions o;
+    o.posture_speed = speed;
+    const PieceResult r = animateStraight(sp, sp.path.length(), o);
+    EXPECT_TRUE(r.ok) << r.message;
+    peak = 0;
+    const auto& w = r.trajectory.samples;
+    for (size_t k = 1; k < w.size(); ++k)
+      peak = std::max(peak, std::abs(w[k].q[arm] - w[k - 1].q[arm]) / r.trajectory.dt);
+    return r.trajectory.duration();
+  };
+  double slow_peak, fast_peak;
+  const double slow = walk(0.5, slow_peak), fast = walk(1.0, fast_peak);
+  EXPECT_LE(slow_peak, 0.5 * 1.05);
+  EXPECT_LE(fast_peak, 1.0 * 1.05);
+  EXPECT_GT(fast_peak, 0.5 * 1.05) << "the slow limit binds nowhere: " << fast_peak << " rad/s";
+  EXPECT_LT(fast, slow - 0.5) << fast << " s against " << slow << " s";
+}
+
 // The path's yaw turns a corner: straight, then 1.6 rad/m from its ninth configuration on.
 // Taken in one sample, a corner jerks the hips' yaw and the multibody ZMP with them (a 4 cm
 // spike in one sample of a kestrel_apartment walk, which then failed); the waist rounds it over
