@@ -144,20 +144,28 @@ std::vector<int> upperBodyJoints(const model::RobotModel& m) {
 // whose peak speed is 1.875 d / T and peak acceleration 5.77 d / T^2 for a joint moving d in T:
 // a swing lasts long enough to keep both under the limits where the path moves its upper body
 // more than its feet (its angular momentum moves the multibody ZMP; the cart-table model does
-// not see it).
+// not see it). A joint whose URDF limit is below posture_speed keeps to its limit.
 std::vector<double> minSwingTimes(const model::RobotModel& m, const planning::SlidingPath& path,
                                   std::array<Footprint, 2> feet,
                                   const std::vector<Footprint>& prints, const AnimationOptions& o) {
   std::vector<double> out;
   const std::vector<int> upper = upperBodyJoints(m);
+  std::vector<double> speed;
+  for (int l : upper) {
+    const double limit = m.velocity_limit[m.links[l].idx_v];
+    speed.push_back(limit > 0 ? std::min(o.posture_speed, limit) : o.posture_speed);
+  }
   Eigen::VectorXd q0 = path.at(m, 0.5 * (feet[0].s + feet[1].s));
   for (const Footprint& p : prints) {
     feet[p.side] = p;
     Eigen::VectorXd q1 = path.at(m, 0.5 * (feet[0].s + feet[1].s));
-    double d = 0;
-    for (int l : upper) d = std::max(d, std::abs(q1[m.links[l].idx_q] - q0[m.links[l].idx_q]));
-    out.push_back(
-        std::max(1.875 * d / o.posture_speed, std::sqrt(5.77 * d / o.posture_acceleration)));
+    double t = 0;
+    for (size_t j = 0; j < upper.size(); ++j) {
+      const int i = m.links[upper[j]].idx_q;
+      const double d = std::abs(q1[i] - q0[i]);
+      t = std::max({t, 1.875 * d / speed[j], std::sqrt(5.77 * d / o.posture_acceleration)});
+    }
+    out.push_back(t);
     q0 = std::move(q1);
   }
   return out;

@@ -240,8 +240,9 @@ TEST(WalkGenerator, ShorterStridesSwayLess) {
 
 // The path raises the right arm 1.2 rad while it walks 0.8 m. The posture moves during the swings
 // (minimum jerk) and each swing lasts long enough for its peak speed to stay under
-// posture_speed. That limit paces this walk: at twice the limit the walk is shorter and moves the
-// arm faster than the lower limit allows, and at either the limit holds.
+// posture_speed, or the joint's own URDF limit where lower. That limit paces this walk: at twice
+// the limit the walk is shorter and moves the arm faster than the lower limit allows, and at
+// either the limit holds.
 TEST(WalkGenerator, TheArmsSpeedLimitPacesTheSwings) {
   StraightPath sp(16);
   ASSERT_TRUE(sp.ok);
@@ -271,6 +272,13 @@ TEST(WalkGenerator, TheArmsSpeedLimitPacesTheSwings) {
   EXPECT_LE(fast_peak, 1.0 * 1.05);
   EXPECT_GT(fast_peak, 0.5 * 1.05) << "the slow limit binds nowhere: " << fast_peak << " rad/s";
   EXPECT_LT(fast, slow - 0.5) << fast << " s against " << slow << " s";
+  // An arm whose URDF limit is 0.5 rad/s keeps to it under the 1 rad/s limit.
+  auto limited = std::make_shared<model::RobotModel>(*sp.m);
+  limited->velocity_limit[limited->links[limited->jointLink("RARM_JOINT0")].idx_v] = 0.5;
+  sp.m = limited;
+  double limited_peak;
+  EXPECT_NEAR(walk(1.0, limited_peak), slow, 1e-9);
+  EXPECT_LE(limited_peak, 0.5 * 1.05);
 }
 
 // The path's yaw turns a corner: straight, then 1.6 rad/m from its ninth configuration on.
