@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <exception>
 #include <thread>
 
 #include "core/planning/report.h"
@@ -74,14 +75,30 @@ ScenePlan planScene(const scene::Scene& scene, const collision::CollisionModel& 
     const auto t0 = std::chrono::steady_clock::now();
     std::atomic<bool> dropped{false};
     planning::SlidingResult beside;
+    std::exception_ptr beside_error;  // thrown where it would have been, had it run after
     std::thread worker;
     if (options.search_beside && std::thread::hardware_concurrency() > 1)
-      worker = std::thread(
-          [&] { beside = planning::planSliding(scene, cm, tight, stop.orDropped(&dropped)); });
+      worker = std::thread([&] {
+        try {
+          beside = planning::planSliding(scene, cm, tight, stop.orDropped(&dropped));
+        } catch (...) {
+          beside_error = std::current_exception();
+        }
+      });
+    struct Join {  // also when the roomy search throws
+      std::thread& worker;
+      std::atomic<bool>& dropped;
+      ~Join() {
+        if (!worker.joinable()) return;
+        dropped = true;
+        worker.join();
+      }
+    } join{worker, dropped};
     planning::SlidingResult r = planning::planSliding(roomy, cm, options, stop);
     dropped = r.status == planning::Status::kSolved;
     if (worker.joinable()) {
       worker.join();
+      if (!dropped && beside_error) std::rethrow_exception(beside_error);
       if (!dropped) found_beside = std::move(beside);
     }
     const double seconds =
