@@ -1,0 +1,234 @@
+// Stage 2 as planWalk and planScene run it on the shipped scenes: cuts, joins, replans, progress
+// and Cancel.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <random>
+#include <thread>
+
+#include "core/planning/sliding_planner.h"
+#include "core/scene/scene.h"
+#include "core/walk/scene_planner.h"
+#include "core/walk/walk_check.h"
+#include "core/walk/walk_planner.h"
+#include "walk_fixtures.h"
+
+namespace glissade::walk {
+namespace {
+
+// planWalk in free space: the walk ends where the path does, its ZMP margin is its samples'
+// smallest, and the progress counters follow the run (the GUI's progress bar reads them).
+// Between the chairs Algorithm 1 cuts the path (seed 2: seven times), and each piece would
+// start and end standing; walked again as one with each piece's strides, the robot keeps
+// walking, and the walk is as sound as the pieces were. Strides shortened over a whole piece
+// then get back where the collision was not: a shorter walk, still sound.
+TEST(WalkPlanner, CutPiecesJoinIntoOneWalkWithoutStopsAndLongerStrides) {
+  scene::Scene sc = scene::loadScene(test::sourcePath("scenes/chairs.yaml"));
+  sc.planner.seed = 4;  // a path with cuts (most seeds' walks have none since whole-range draws)
+  sc.planner.max_samples = 50000;
+  const collision::CollisionModel cm(sc.robot, sc.obstacles);
+  planning::Progress progress;
+  const planning::Termination stop(INFINITY, nullptr, &progress);
+  planning::SlidingOptions tight;  // as planScene plans where the walk's room is not found
+  tight.heading_share = 0;
+  const planning::SlidingResult r = planning::planSliding(sc, cm, tight, stop);
+  ASSERT_EQ(r.status, planning::Status::kSolved) << r.message;
+  const WalkPlan w = planWalk(cm, r.path, r.start, sc.walk, {}, stop);
+  ASSERT_TRUE(w.ok) << w.message;
+  EXPECT_GT(w.cuts, 0);
+  EXPECT_EQ(w.pieces, 1);
+  // Progress counts the pieces' samples and then the joined walk's: it never goes back.
+  EXPECT_GT(progress.samples, static_cast<long>(w.trajectory.samples.size()));
+  EXPECT_EQ(w.quality.stops, 0);
+  const WalkCheck c = checkWalk(sc, cm, w.trajectory);
+  EXPECT_TRUE(c.ok) << c.violation;
+  WalkPlanOptions unrelaxed;
+  unrelaxed.algorithm.relax_attempts = 0;
+  const WalkPlan u = planWalk(cm, r.path, r.start, sc.walk, unrelaxed, stop);
+  ASSERT_TRUE(u.ok) << u.message;
+  EXPECT_EQ(u.relaxed, 0);
+  EXPECT_GT(w.relaxed, 0);
+  EXPECT_LT(w.trajectory.duration(), u.trajectory.duration() - 1.0);
+  EXPECT_EQ(w.cuts, u.cuts);
+}
+
+// A user's own building: 122 links, doors opened through joints: (a double door's second
+// leaf following the first by <mimic>), the walk from one room through two doors to another.
+TEST(WalkPlanner, WalksThroughAGeneratedBuildingOfOverAHundredLinks) {
+  scene::Scene sc = scene::loadScene(test::sourcePath("scenes/building.yaml"));
+  ASSERT_GT(sc.obstacles.size(), 100u);
+  sc.planner.seed = 3;
+  sc.planner.max_samples = 50000;
+  const collision::CollisionModel cm(sc.robot, sc.obstacles);
+  const planning::Termination stop(INFINITY);
+  const planning::SlidingResult r = planning::planSliding(sc, cm, {}, stop);
+  ASSERT_EQ(r.status, planning::Status::kSolved) << r.message;
+  const WalkPlan w = planWalk(cm, r.path, r.start, sc.walk, {}, stop);
+  ASSERT_TRUE(w.ok) << w.message;
+  EXPECT_GT(w.quality.straight_distance, 5.5);  // (2, 2) to (6, 6)
+  const WalkCheck c = checkWalk(sc, cm, w.trajectory);
+  EXPECT_TRUE(c.ok) << c.violation;
+}
+
+// Apartment seed 18 planned with no clearance: the sliding path hugs an edge and the walk's sway
+// meets it even at the shortest strides. Stage 1 is planned again keeping 5 mm, and that walk
+// is sound. (Another seed may be needed here if the planner's draws change.)
+TEST(ScenePlanner, PlansStageOneAgainWithMoreRoomWhenTheWalkCollides) {
+  scene::Scene sc = scene::loadScene(test::sourcePath("scenes/apartment.yaml"));
+  sc.planner.seed = 18;
+  sc.planner.max_samples = 50000;
+  sc.planner.clearance = 0;
+  const collision::CollisionModel cm(sc.robot, sc.obstacles);
+  const planning::Termination stop(INFINITY);
+  planning::SlidingOptions o;  // the scene's clearance first, as where no roomy path is found
+  o.room = 0;
+  const ScenePlan p = planScene(sc, cm, true, stop, o);
+  ASSERT_TRUE(p.ok(true)) << p.walk->message;
+  EXPECT_EQ(p.replans, 1);
+  EXPECT_DOUBLE_EQ(p.clearance, 0.005);
+  EXPECT_GE(test::obstacleClearance(cm, p.sliding.path.configurations), 0.005 - 1e-9);
+  EXPECT_GT(p.stage1_seconds, p.sliding.seconds);  // both attempts counted
+  const WalkCheck c = checkWalk(sc, cm, p.walk->trajectory);
+  EXPECT_TRUE(c.ok) << c.violation;
+  EXPECT_EQ(p.report(18)["replans"], 1);
+}
+
+// The apartment as a user plans it (seed 13): stage 1 first looks for a path keeping room for the
+// walk's sway (4 cm), finds one through the 0.9 m doorway, straightens its base and turns it
+// toward its way. That walk is sound, needs no cut, and is faster than the one on the path kept
+// 3 mm from the doorway's edge with the yaws it was found with.
+TEST(ScenePlanner, KeepsRoomForTheWalkWhereThePassagesAllowIt) {
+  scene::Scene sc = scene::loadScene(test::sourcePath("scenes/apartment.yaml"));
+  sc.planner.seed = 13;
+  sc.planner.max_samples = 50000;
+  const collision::CollisionModel cm(sc.robot, sc.obstacles);
+  const planning::Termination stop(INFINITY);
+  const planning::SlidingOptions o;
+  const ScenePlan p = planScene(sc, cm, true, stop, o);
+  ASSERT_TRUE(p.ok(true)) << p.walk->message;
+  EXPECT_DOUBLE_EQ(p.clearance, o.room);
+  EXPECT_GT(p.sliding.stats.base_shortcuts, 0);
+  EXPECT_GT(p.sliding.stats.turned, 0);
+  EXPECT_GE(test::obstacleClearance(cm, p.sliding.path.configurations), o.room - 1e-9);
+  EXPECT_EQ(p.replans, 0);
+  EXPECT_EQ(p.walk->cuts, 0);
+  const WalkCheck c = checkWalk(sc, cm, p.walk->trajectory);
+  EXPECT_TRUE(c.ok) << c.violation;
+  planning::SlidingOptions tight;
+  tight.room = 0;
+  tight.heading_share = 0;
+  tight.face.enabled = false;
+  const ScenePlan t = planScene(sc, cm, true, stop, tight);
+  ASSERT_TRUE(t.ok(true)) << t.walk->message;
+  EXPECT_LT(p.walk->trajectory.duration(), t.walk->trajectory.duration());
+}
+
+// Between the boxes of the cluttered corridor no path keeps 4 cm within the room budget: stage 1
+// then takes the path at the scene's clearance, searched beside the roomy one on another core;
+// it is the path that search finds alone, after it. That path too is turned toward its way where
+// the obstacles allow.
+TEST(ScenePlanner, PlansWithTheScenesClearanceWhereNoRoomyPathIsFound) {
+  scene::Scene sc = scene::loadScene(test::sourcePath("scenes/cluttered.yaml"));
+  sc.planner.max_samples = 50000;
+  const collision::CollisionModel cm(sc.robot, sc.obstacles);
+  planning::SlidingOptions o;
+  o.room_samples = 300;
+  planning::Progress progress;
+  const ScenePlan p =
+      planScene(sc, cm, false, planning::Termination(INFINITY, nullptr, &progress), o);
+  ASSERT_TRUE(p.ok(false)) << p.sliding.message;
+  EXPECT_DOUBLE_EQ(p.clearance, sc.planner.clearance);
+  // The progress counts both searches: it does not restart when the first gives up (polled, it
+  // may miss the last few samples of each).
+  EXPECT_GT(progress.samples, p.sliding.stats.work.samples);
+  EXPECT_GE(progress.samples, o.room_samples);
+  EXPECT_GT(p.sliding.stats.turned, 0);
+  EXPECT_GE(p.stage1_seconds, p.sliding.seconds);
+  EXPECT_GE(test::obstacleClearance(cm, p.sliding.path.configurations),
+            sc.planner.clearance - 1e-9);
+  o.search_beside = false;
+  planning::Progress after;
+  const ScenePlan alone =
+      planScene(sc, cm, false, planning::Termination(INFINITY, nullptr, &after), o);
+  ASSERT_TRUE(alone.ok(false)) << alone.sliding.message;
+  EXPECT_TRUE(alone.sliding.path.configurations == p.sliding.path.configurations);
+  EXPECT_EQ(alone.sliding.stats.work.samples, p.sliding.stats.work.samples);
+  EXPECT_GT(after.samples, alone.sliding.stats.work.samples);
+  EXPECT_GT(alone.stage1_seconds, alone.sliding.seconds);  // both searches, one after the other
+}
+
+TEST(WalkPlanner, ReportsProgressAndTheSmallestZmpMargin) {
+  test::StraightPath sp(16);
+  ASSERT_TRUE(sp.ok);
+  const collision::CollisionModel cm(sp.m, {});
+  planning::Progress progress;
+  const planning::Termination stop(INFINITY, nullptr, &progress);
+  const WalkPlan w =
+      planWalk(cm, sp.path, sp.path.configurations.front(), scene::walkParameters(*sp.m), {}, stop);
+  ASSERT_TRUE(w.ok) << w.message;
+  EXPECT_EQ(progress.stage, 2);
+  EXPECT_EQ(progress.samples, static_cast<long>(w.trajectory.samples.size()));
+  EXPECT_EQ(progress.cuts, w.cuts);
+  EXPECT_NEAR(w.trajectory.samples.back().q[0], 0.8, 1e-3);
+  double smallest = INFINITY;
+  for (const WalkSample& s : w.trajectory.samples)
+    smallest = std::min(smallest, polygonMargin(supportPolygon(s, sp.m->feet[0].sole_size), s.zmp));
+  EXPECT_NEAR(w.min_zmp_margin, smallest, 1e-12);
+  EXPECT_GT(w.min_zmp_margin, 0);
+}
+
+}  // namespace
+}  // namespace glissade::walk
+
+namespace glissade::walk {
+namespace {
+
+// Cancel pressed from another thread (the app's GUI thread) at random moments of a plan, as the
+// app plans (stage 1's two searches side by side, then the walk): both stages stop as cancelled,
+// or the plan had already finished; never another status, never a half-made walk. The moments are
+// seeded, so the run is repeatable; under a sanitizer, fewer.
+TEST(WalkPlanner, CancelFromAnotherThreadStopsEitherStage) {
+  scene::Scene sc = scene::loadScene(test::sourcePath("scenes/apartment.yaml"));
+  sc.planner.max_samples = 50000;
+  const collision::CollisionModel cm(sc.robot, sc.obstacles);
+#ifdef GLISSADE_SANITIZED
+  const int trials = 4;
+#else
+  const int trials = 12;
+#endif
+  std::mt19937_64 rng(7);
+  std::uniform_int_distribution<int> moment_ms(0, 1500);
+  int stopped = 0;
+  for (int k = 0; k < trials; ++k) {
+    std::atomic<bool> cancel{k == 0};  // the first before it starts: stopped on any machine
+    planning::Progress progress;
+    ScenePlan p;
+    std::thread worker(
+        [&] { p = planScene(sc, cm, true, planning::Termination(INFINITY, &cancel, &progress)); });
+    std::this_thread::sleep_for(std::chrono::milliseconds(moment_ms(rng)));
+    const int stage_seen = progress.stage;  // read while it runs, as the progress bar does
+    cancel = true;
+    worker.join();
+    EXPECT_TRUE(stage_seen >= 0 && stage_seen <= 2);
+    const planning::SlidingResult& r = p.sliding;
+    const std::optional<WalkPlan>& w = p.walk;
+    if (r.status == planning::Status::kCancelled) {
+      ++stopped;
+      EXPECT_FALSE(w.has_value());
+      continue;
+    }
+    ASSERT_EQ(r.status, planning::Status::kSolved) << r.message;
+    ASSERT_TRUE(w.has_value());
+    if (w->status == planning::Status::kCancelled) {
+      ++stopped;
+      EXPECT_FALSE(w->ok);
+    } else {
+      EXPECT_TRUE(w->ok) << w->message;
+    }
+  }
+  EXPECT_GT(stopped, 0);
+}
+
+}  // namespace
+}  // namespace glissade::walk
