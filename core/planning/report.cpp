@@ -28,11 +28,13 @@ nlohmann::json slidingReport(const SlidingResult& r, unsigned seed) {
                 {"goal_tree", s.goal_tree},
                 {"waypoints", s.waypoints},
                 {"shortcuts", s.shortcuts},
+                {"limb_shortcuts", s.limb_shortcuts},
                 {"base_shortcuts", s.base_shortcuts},
                 {"turned", s.turned},
                 {"goals", s.goals},
                 {"rrt_seconds", s.rrt_seconds},
                 {"shortcut_seconds", s.shortcut_seconds},
+                {"limb_shortcut_seconds", s.limb_shortcut_seconds},
                 {"base_shortcut_seconds", s.base_shortcut_seconds},
                 {"turn_seconds", s.turn_seconds}};
   return j;

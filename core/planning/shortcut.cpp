@@ -21,6 +21,30 @@ bool pickStretch(int a, int n, std::mt19937_64& rng, int& i, int& j) {
   return j - i >= 2;
 }
 
+// min(room, clearance of path[k]): what a partial shortcut's moved configuration keeps from the
+// obstacles, measured when first needed and again once path[k] has moved.
+class Floors {
+ public:
+  Floors(Manifold& mf, const std::vector<Eigen::VectorXd>& path, double room)
+      : mf_(mf), path_(path), room_(room), floor_(path.size(), -1) {}
+  double at(int k) {
+    if (floor_[k] < 0) floor_[k] = mf_.obstacleDistance(path_[k], room_);
+    return floor_[k];
+  }
+  // Puts the inside of `moved` (path[i] .. path[i + moved.size() - 1]) in its place.
+  void replace(std::vector<Eigen::VectorXd>& path, const std::vector<Eigen::VectorXd>& moved,
+               int i) {
+    std::copy(moved.begin() + 1, moved.end() - 1, path.begin() + i + 1);
+    std::fill(floor_.begin() + i + 1, floor_.begin() + i + moved.size() - 1, -1.0);
+  }
+
+ private:
+  Manifold& mf_;
+  const std::vector<Eigen::VectorXd>& path_;
+  double room_;
+  std::vector<double> floor_;
+};
+
 }  // namespace
 
 int shortcutPath(Manifold& mf, std::vector<Eigen::VectorXd>& path, int attempts,
@@ -50,11 +74,7 @@ int straightenBase(Manifold& mf, std::vector<Eigen::VectorXd>& path, int attempt
                    std::mt19937_64& rng, const Termination& stop) {
   const int n = static_cast<int>(path.size());
   if (n < 3) return 0;
-  std::vector<double> floor(n, -1);  // min(room, clearance of path[k]), measured when first needed
-  auto floorAt = [&](int k) {
-    if (floor[k] < 0) floor[k] = mf.obstacleDistance(path[k], room);
-    return floor[k];
-  };
+  Floors floors(mf, path, room);
   int taken = 0;
   std::vector<Eigen::VectorXd> moved;
   for (int a = 0; a < attempts && !stop(); ++a) {
@@ -79,12 +99,83 @@ int straightenBase(Manifold& mf, std::vector<Eigen::VectorXd>& path, int attempt
     bool free = true;
     for (size_t o = 0; o < order.size() && free; ++o) {
       const int k = order[o].second;
-      const double floor_k = floorAt(k);
+      const double floor_k = floors.at(k);
       free = mf.obstacleDistance(moved[k - i], floor_k) >= floor_k;
     }
     if (!free || !mf.certify(moved)) continue;
-    std::copy(moved.begin() + 1, moved.end() - 1, path.begin() + i + 1);
-    std::fill(floor.begin() + i + 1, floor.begin() + j, -1.0);  // measured again if needed
+    floors.replace(path, moved, i);
+    ++taken;
+  }
+  return taken;
+}
+
+std::vector<std::vector<int>> limbGroups(const model::RobotModel& m) {
+  const int n = static_cast<int>(m.links.size());
+  std::vector<bool> skip = m.onFootChains();
+  for (int l : m.locked_joints) skip[l] = true;
+  // Children with a dof in their subtree: a fixed sensor frame does not split an arm.
+  std::vector<bool> moves(n, false);
+  for (int l = n - 1; l >= 0; --l) {
+    moves[l] = moves[l] || m.links[l].nv() == 1;
+    if (m.links[l].parent >= 0 && moves[l]) moves[m.links[l].parent] = true;
+  }
+  std::vector<int> branches(n, 0);
+  for (int l = 0; l < n; ++l)
+    if (m.links[l].parent >= 0 && moves[l]) ++branches[m.links[l].parent];
+  std::vector<int> key(n, -1), index;  // key: the limb's top link
+  std::vector<std::vector<int>> out;
+  for (int l = 0; l < n; ++l) {
+    const int p = m.links[l].parent;
+    if (p < 0) continue;
+    key[l] = branches[p] > 1 || key[p] < 0 ? l : key[p];
+    if (skip[l] || m.links[l].nv() != 1 || m.links[l].joint_type == model::JointType::FreeFlyer)
+      continue;
+    const auto it = std::find(index.begin(), index.end(), key[l]);
+    if (it == index.end()) {
+      index.push_back(key[l]);
+      out.push_back({m.links[l].idx_q});
+    } else {
+      out[it - index.begin()].push_back(m.links[l].idx_q);
+    }
+  }
+  return out;
+}
+
+int straightenLimbs(Manifold& mf, std::vector<Eigen::VectorXd>& path, int attempts, double room,
+                    std::mt19937_64& rng, const Termination& stop) {
+  const int n = static_cast<int>(path.size());
+  const std::vector<std::vector<int>> groups = limbGroups(mf.robot());
+  if (n < 3 || groups.empty()) return 0;
+  const int g_count = static_cast<int>(groups.size());
+  Floors floors(mf, path, room);
+  int taken = 0;
+  std::vector<Eigen::VectorXd> moved;
+  std::vector<double> travel;
+  for (int a = 0; a < attempts && !stop(); ++a) {
+    const std::vector<int>& g = groups[a % g_count];
+    int i, j;
+    if (!pickStretch(a < g_count ? 0 : a, n, rng, i, j)) continue;
+    auto part = [&](const Eigen::VectorXd& q) {
+      Eigen::VectorXd v(g.size());
+      for (size_t c = 0; c < g.size(); ++c) v[c] = q[g[c]];
+      return v;
+    };
+    travel.assign(1, 0.0);  // the group's travel along the stretch, from path[i]
+    for (int k = i; k < j; ++k)
+      travel.push_back(travel.back() + (part(path[k + 1]) - part(path[k])).norm());
+    const Eigen::VectorXd from = part(path[i]), to = part(path[j]);
+    if (travel.back() < 1e-6 || (to - from).norm() > 0.98 * travel.back()) continue;
+    moved.assign(path.begin() + i, path.begin() + j + 1);
+    bool ok = true;
+    for (int k = i + 1; k < j && ok; ++k) {
+      Eigen::VectorXd& q = moved[k - i];
+      const Eigen::VectorXd v = from + travel[k - i] / travel.back() * (to - from);
+      for (size_t c = 0; c < g.size(); ++c) q[g[c]] = v[c];
+      const double floor_k = floors.at(k);
+      ok = mf.project(q) && mf.valid(q) && mf.obstacleDistance(q, floor_k) >= floor_k;
+    }
+    if (!ok || !mf.certify(moved)) continue;
+    floors.replace(path, moved, i);
     ++taken;
   }
   return taken;

@@ -293,6 +293,12 @@ SlidingResult planSliding(const scene::Scene& sc, const collision::CollisionMode
   const auto t1 = std::chrono::steady_clock::now();
   res.stats.shortcuts = shortcutPath(mf, dense, options.shortcut_attempts, rng, stop);
   res.stats.shortcut_seconds = since(t1);
+  const auto t_limb = std::chrono::steady_clock::now();
+  // Its own copy of the draws: the base's shortcuts draw what they drew before it came in.
+  std::mt19937_64 limb_rng = rng;
+  res.stats.limb_shortcuts = straightenLimbs(mf, dense, options.limb_shortcut_attempts,
+                                             options.base_shortcut_room, limb_rng, stop);
+  res.stats.limb_shortcut_seconds = since(t_limb);
   const auto t_base = std::chrono::steady_clock::now();
   res.stats.base_shortcuts = straightenBase(mf, dense, options.base_shortcut_attempts,
                                             options.base_shortcut_room, rng, stop);

@@ -7,6 +7,7 @@
 
 #include "core/constraints/stability.h"
 #include "core/model/configuration.h"
+#include "core/model/robot_loader.h"
 #include "core/planning/face_travel.h"
 #include "core/planning/path_check.h"
 #include "core/planning/shortcut.h"
@@ -180,6 +181,52 @@ TEST(StraightenBase, ShortensOnlyWhatTheObstaclesAllow) {
   EXPECT_GE(test::obstacleClearance(*p.cm, p.path.configurations), std::min(0.08, before) - 1e-9);
   const PathCheck c = p.check();
   EXPECT_TRUE(c.ok) << c.violation;
+}
+
+// hrp2c's limbs: the chest, the head and each arm, a group each, named alike; no leg joint, and
+// not the hands, which the profile locks.
+TEST(StraightenLimbs, GroupsTheUpperBodyByLimb) {
+  const model::RobotModelPtr m = model::loadRobot(test::robotProfile());
+  const auto groups = limbGroups(*m);
+  ASSERT_EQ(groups.size(), 4u);
+  std::vector<size_t> sizes;
+  for (const auto& g : groups) {
+    sizes.push_back(g.size());
+    const std::string limb = m->q_names[g[0]].substr(0, m->q_names[g[0]].find('_'));
+    for (int i : g) {
+      EXPECT_EQ(m->q_names[i].substr(0, limb.size()), limb) << m->q_names[i];
+      EXPECT_EQ(m->q_names[i].find("LEG"), std::string::npos) << m->q_names[i];
+    }
+  }
+  std::sort(sizes.begin(), sizes.end());
+  EXPECT_EQ(sizes, (std::vector<size_t>{2, 2, 6, 6}));
+}
+
+// Walking forward on an open floor, the right arm swings up 0.6 rad and back down: the first
+// try for its group joins the path's ends, so the arm holds still; the base barely moves (the
+// projection only makes up for the arm's mass), and the path stays stable and collision-free.
+TEST(StraightenLimbs, PutsAWanderingArmOnAStraightLine) {
+  Strip p("limbs_open", 1.6, 0, [](double) { return 0.0; });
+  const model::RobotModel& m = *p.scene.robot;
+  const int shoulder = static_cast<int>(
+      std::find(m.q_names.begin(), m.q_names.end(), "RARM_JOINT0") - m.q_names.begin());
+  ASSERT_LT(shoulder, m.nq);
+  auto& path = p.path.configurations;
+  for (size_t k = 1; k + 1 < path.size(); ++k) {
+    path[k][shoulder] -= 0.6 * std::sin(M_PI * static_cast<double>(k) / (path.size() - 1));
+    ASSERT_TRUE(p.mf->project(path[k]));
+  }
+  ASSERT_TRUE(p.check().ok);
+  const auto before = path;
+  std::mt19937_64 rng(1);
+  EXPECT_GE(straightenLimbs(*p.mf, path, 4, 0.08, rng, Termination(INFINITY)), 1);
+  for (size_t k = 0; k < path.size(); ++k) {
+    EXPECT_NEAR(path[k][shoulder], path[0][shoulder], 5e-3) << k;  // projection's share: 1.4e-3
+    EXPECT_LT((path[k].head<2>() - before[k].head<2>()).norm(), 0.02) << k;
+  }
+  const PathCheck c = p.check();
+  EXPECT_TRUE(c.ok) << c.violation;
+  EXPECT_LE(c.max_residual, 1e-4);
 }
 
 }  // namespace
