@@ -149,8 +149,8 @@ int run(const BenchArgs& a) {
   if (!a.json && !a.table) {
     std::printf("%-10s %9s %9s %9s %9s", "scene", "solved", "s1 med s", "s1 max s", "length");
     if (walk)
-      std::printf(" %9s %9s %9s %9s %9s %9s %9s %9s %9s", "s2 med s", "s2 max s", "walk s",
-                  "RTF med", "RTF min", "m/s", "path/str", "cuts", "stops");
+      std::printf(" %9s %9s %9s %9s %9s %9s %9s %9s %9s %9s", "s2 med s", "s2 max s", "walk s",
+                  "RTF med", "RTF min", "m/s", "path/str", "cuts", "stops", "upper rad");
     if (walk && a.simulate)
       std::printf(" %9s %9s %9s %9s %9s", "sim ok", "CoP rms", "CoP max", "slip mm", "torque %");
     std::printf("\n");
@@ -268,10 +268,10 @@ int run(const BenchArgs& a) {
         std::printf("%-10s %4d/%-4d %9.3f %9.3f %9.3f", row.c_str(), solved, a.trials, s1.median,
                     s1.max, median(lengths));
         if (walk)
-          std::printf(" %9.3f %9.3f %9.1f %9.1f %9.1f %9.3f %9.2f %9.1f %9.1f", s2.median, s2.max,
-                      median(durations), rt.median, rt.min, median(speed),
+          std::printf(" %9.3f %9.3f %9.1f %9.1f %9.1f %9.3f %9.2f %9.1f %9.1f %9.2f", s2.median,
+                      s2.max, median(durations), rt.median, rt.min, median(speed),
                       median(base_path) / std::max(1e-9, median(straight)), median(cuts),
-                      median(stops));
+                      median(stops), median(upper));
         if (walk && a.simulate)
           std::printf(" %4d/%-4d %9.3f %9.3f %9.2f %9.0f", upright, solved, median(cop_rms),
                       stats(cop_max).max, 1e3 * stats(slip).max, 100 * stats(torque).max);
