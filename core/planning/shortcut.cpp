@@ -151,6 +151,7 @@ int straightenLimbs(Manifold& mf, std::vector<Eigen::VectorXd>& path, int attemp
   int taken = 0;
   std::vector<Eigen::VectorXd> moved;
   std::vector<double> travel;
+  std::vector<std::pair<double, int>> order;
   for (int a = 0; a < attempts && !stop(); ++a) {
     const std::vector<int>& g = groups[a % g_count];
     int i, j;
@@ -166,11 +167,18 @@ int straightenLimbs(Manifold& mf, std::vector<Eigen::VectorXd>& path, int attemp
     const Eigen::VectorXd from = part(path[i]), to = part(path[j]);
     if (travel.back() < 1e-6 || (to - from).norm() > 0.98 * travel.back()) continue;
     moved.assign(path.begin() + i, path.begin() + j + 1);
-    bool ok = true;
-    for (int k = i + 1; k < j && ok; ++k) {
+    order.clear();  // (move, k): the farthest moved are checked first, and fail first
+    for (int k = i + 1; k < j; ++k) {
       Eigen::VectorXd& q = moved[k - i];
       const Eigen::VectorXd v = from + travel[k - i] / travel.back() * (to - from);
+      order.emplace_back((v - part(q)).norm(), k);
       for (size_t c = 0; c < g.size(); ++c) q[g[c]] = v[c];
+    }
+    std::sort(order.rbegin(), order.rend());
+    bool ok = true;
+    for (size_t o = 0; o < order.size() && ok; ++o) {
+      const int k = order[o].second;
+      Eigen::VectorXd& q = moved[k - i];
       const double floor_k = floors.at(k);
       ok = mf.project(q) && mf.valid(q) && mf.obstacleDistance(q, floor_k) >= floor_k;
     }
