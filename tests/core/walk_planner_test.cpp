@@ -9,6 +9,7 @@
 
 #include "core/planning/sliding_planner.h"
 #include "core/scene/scene.h"
+#include "core/walk/multibody_zmp.h"
 #include "core/walk/scene_planner.h"
 #include "core/walk/walk_check.h"
 #include "core/walk/walk_planner.h"
