@@ -25,22 +25,21 @@ bool pickStretch(int a, int n, std::mt19937_64& rng, int& i, int& j) {
 // obstacles, measured when first needed and again once path[k] has moved.
 class Floors {
  public:
-  Floors(Manifold& mf, const std::vector<Eigen::VectorXd>& path, double room)
+  Floors(Manifold& mf, std::vector<Eigen::VectorXd>& path, double room)
       : mf_(mf), path_(path), room_(room), floor_(path.size(), -1) {}
   double at(int k) {
     if (floor_[k] < 0) floor_[k] = mf_.obstacleDistance(path_[k], room_);
     return floor_[k];
   }
   // Puts the inside of `moved` (path[i] .. path[i + moved.size() - 1]) in its place.
-  void replace(std::vector<Eigen::VectorXd>& path, const std::vector<Eigen::VectorXd>& moved,
-               int i) {
-    std::copy(moved.begin() + 1, moved.end() - 1, path.begin() + i + 1);
+  void replace(const std::vector<Eigen::VectorXd>& moved, int i) {
+    std::copy(moved.begin() + 1, moved.end() - 1, path_.begin() + i + 1);
     std::fill(floor_.begin() + i + 1, floor_.begin() + i + moved.size() - 1, -1.0);
   }
 
  private:
   Manifold& mf_;
-  const std::vector<Eigen::VectorXd>& path_;
+  std::vector<Eigen::VectorXd>& path_;
   double room_;
   std::vector<double> floor_;
 };
@@ -103,7 +102,7 @@ int straightenBase(Manifold& mf, std::vector<Eigen::VectorXd>& path, int attempt
       free = mf.obstacleDistance(moved[k - i], floor_k) >= floor_k;
     }
     if (!free || !mf.certify(moved)) continue;
-    floors.replace(path, moved, i);
+    floors.replace(moved, i);
     ++taken;
   }
   return taken;
@@ -128,8 +127,7 @@ std::vector<std::vector<int>> limbGroups(const model::RobotModel& m) {
     const int p = m.links[l].parent;
     if (p < 0) continue;
     key[l] = branches[p] > 1 || key[p] < 0 ? l : key[p];
-    if (skip[l] || m.links[l].nv() != 1 || m.links[l].joint_type == model::JointType::FreeFlyer)
-      continue;
+    if (skip[l] || m.links[l].nv() != 1) continue;
     const auto it = std::find(index.begin(), index.end(), key[l]);
     if (it == index.end()) {
       index.push_back(key[l]);
@@ -183,7 +181,7 @@ int straightenLimbs(Manifold& mf, std::vector<Eigen::VectorXd>& path, int attemp
       ok = mf.project(q) && mf.valid(q) && mf.obstacleDistance(q, floor_k) >= floor_k;
     }
     if (!ok || !mf.certify(moved)) continue;
-    floors.replace(path, moved, i);
+    floors.replace(moved, i);
     ++taken;
   }
   return taken;
