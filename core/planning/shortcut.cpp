@@ -148,29 +148,28 @@ int straightenLimbs(Manifold& mf, std::vector<Eigen::VectorXd>& path, int attemp
   Floors floors(mf, path, room);
   int taken = 0;
   std::vector<Eigen::VectorXd> moved;
+  std::vector<Eigen::VectorXd> parts;
   std::vector<double> travel;
   std::vector<std::pair<double, int>> order;
   for (int a = 0; a < attempts && !stop(); ++a) {
     const std::vector<int>& g = groups[a % g_count];
     int i, j;
     if (!pickStretch(a < g_count ? 0 : a, n, rng, i, j)) continue;
-    auto part = [&](const Eigen::VectorXd& q) {
-      Eigen::VectorXd v(g.size());
-      for (size_t c = 0; c < g.size(); ++c) v[c] = q[g[c]];
-      return v;
-    };
-    travel.assign(1, 0.0);  // the group's travel along the stretch, from path[i]
-    for (int k = i; k < j; ++k)
-      travel.push_back(travel.back() + (part(path[k + 1]) - part(path[k])).norm());
-    const Eigen::VectorXd from = part(path[i]), to = part(path[j]);
+    // The limb's joints along the stretch (Eigen 3.4 indexes by a list), and its travel.
+    parts.clear();
+    travel.assign(1, 0.0);
+    for (int k = i; k <= j; ++k) {
+      parts.emplace_back(path[k](g));
+      if (k > i) travel.push_back(travel.back() + (parts.back() - parts[parts.size() - 2]).norm());
+    }
+    const Eigen::VectorXd &from = parts.front(), &to = parts.back();
     if (travel.back() < 1e-6 || (to - from).norm() > 0.98 * travel.back()) continue;
     moved.assign(path.begin() + i, path.begin() + j + 1);
     order.clear();  // (move, k): the farthest moved are checked first, and fail first
     for (int k = i + 1; k < j; ++k) {
-      Eigen::VectorXd& q = moved[k - i];
       const Eigen::VectorXd v = from + travel[k - i] / travel.back() * (to - from);
-      order.emplace_back((v - part(q)).norm(), k);
-      for (size_t c = 0; c < g.size(); ++c) q[g[c]] = v[c];
+      order.emplace_back((v - parts[k - i]).norm(), k);
+      moved[k - i](g) = v;
     }
     std::sort(order.rbegin(), order.rend());
     bool ok = true;
