@@ -149,8 +149,8 @@ int run(const BenchArgs& a) {
   if (!a.json && !a.table) {
     std::printf("%-10s %9s %9s %9s %9s", "scene", "solved", "s1 med s", "s1 max s", "length");
     if (walk)
-      std::printf(" %9s %9s %9s %9s %9s %9s %9s %9s %9s %9s", "s2 med s", "s2 max s", "walk s",
-                  "RTF med", "RTF min", "m/s", "path/str", "cuts", "stops", "upper rad");
+      std::printf(" %9s %9s %9s %9s %9s %9s %9s %9s %9s %9s %9s", "s2 med s", "s2 max s", "walk s",
+                  "RTF med", "RTF min", "m/s", "path/str", "cuts", "stops", "upper rad", "side m");
     if (walk && a.simulate)
       std::printf(" %9s %9s %9s %9s %9s", "sim ok", "CoP rms", "CoP max", "slip mm", "torque %");
     std::printf("\n");
@@ -165,7 +165,7 @@ int run(const BenchArgs& a) {
       if (a.max_samples) s.planner.max_samples = *a.max_samples;
       const collision::CollisionModel cm(s.robot, s.obstacles);
       std::vector<double> t1, lengths, t2, durations, rtf;
-      std::vector<double> straight, base_path, speed, stops, upper, cuts;
+      std::vector<double> straight, base_path, speed, stops, upper, sideways, cuts;
       std::vector<double> cop_rms, cop_max, slip, torque, sim_rtf;
       int solved = 0, sliding = 0, upright = 0;
       for (int seed = 1; seed <= a.trials; ++seed) {
@@ -211,6 +211,7 @@ int run(const BenchArgs& a) {
         speed.push_back(w.quality.walk_speed);
         stops.push_back(w.quality.stops);
         upper.push_back(w.quality.upper_body_motion);
+        sideways.push_back(w.quality.sideways_distance);
         cuts.push_back(w.cuts);
         if (!a.simulate) continue;
         const sim::SimResult sr = sim::simulateWalk(*s.robot, s.obstacles, w.trajectory, a.sim);
@@ -252,6 +253,7 @@ int run(const BenchArgs& a) {
         j["median_walk_speed"] = median(speed);
         j["median_stops"] = median(stops);
         j["median_upper_body_motion"] = median(upper);
+        j["median_sideways_distance"] = median(sideways);
         j["median_cuts"] = median(cuts);
       }
       if (walk && a.simulate) {
@@ -268,10 +270,10 @@ int run(const BenchArgs& a) {
         std::printf("%-10s %4d/%-4d %9.3f %9.3f %9.3f", row.c_str(), solved, a.trials, s1.median,
                     s1.max, median(lengths));
         if (walk)
-          std::printf(" %9.3f %9.3f %9.1f %9.1f %9.1f %9.3f %9.2f %9.1f %9.1f %9.2f", s2.median,
-                      s2.max, median(durations), rt.median, rt.min, median(speed),
+          std::printf(" %9.3f %9.3f %9.1f %9.1f %9.1f %9.3f %9.2f %9.1f %9.1f %9.2f %9.2f",
+                      s2.median, s2.max, median(durations), rt.median, rt.min, median(speed),
                       median(base_path) / std::max(1e-9, median(straight)), median(cuts),
-                      median(stops), median(upper));
+                      median(stops), median(upper), median(sideways));
         if (walk && a.simulate)
           std::printf(" %4d/%-4d %9.3f %9.3f %9.2f %9.0f", upright, solved, median(cop_rms),
                       stats(cop_max).max, 1e3 * stats(slip).max, 100 * stats(torque).max);

@@ -53,6 +53,12 @@ WalkQuality measureQuality(const model::RobotModel& m, const planning::SlidingPa
       q.upper_body_motion +=
           std::abs(walk.samples[k].q[link.idx_q] - walk.samples[k - 1].q[link.idx_q]);
   }
+  for (const Step& s : walk.steps) {
+    const Eigen::Vector2d d(s.to.x - s.from.x, s.to.y - s.from.y);
+    const Eigen::Vector2d forward(std::cos(s.from.yaw), std::sin(s.from.yaw));
+    const double along = d.dot(forward), across = d.x() * forward.y() - d.y() * forward.x();
+    if (std::abs(across) > std::abs(along)) q.sideways_distance += 0.5 * d.norm();
+  }
   return q;
 }
 

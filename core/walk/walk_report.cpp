@@ -31,6 +31,7 @@ void addWalkReport(nlohmann::json& j, const WalkPlan& p) {
   j["walk_speed"] = orNull(wq.walk_speed);
   j["stops"] = p.ok ? nlohmann::json(wq.stops) : nlohmann::json();
   j["upper_body_motion"] = orNull(wq.upper_body_motion);
+  j["sideways_distance"] = orNull(wq.sideways_distance);
   j["real_time_factor"] = orNull(p.seconds > 0 ? tr.duration() / p.seconds : 0.0);
 }
 

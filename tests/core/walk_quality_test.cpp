@@ -31,6 +31,20 @@ TEST_F(StraightWalk, WalksItsDistanceWithoutStopping) {
   EXPECT_DOUBLE_EQ(q.walk_speed, q.straight_distance / plan.trajectory.duration());
   EXPECT_EQ(q.stops, 0);
   EXPECT_GE(q.upper_body_motion, 0);
+  EXPECT_DOUBLE_EQ(q.sideways_distance, 0);  // every step forward
+}
+
+// The same 0.8 m with the robot turned to its right: it sidesteps all the way to its left.
+TEST(SidewaysWalk, CountsItsDistance) {
+  test::StraightPath sp{16, 0, 0, -M_PI / 2};
+  ASSERT_TRUE(sp.ok);
+  const collision::CollisionModel cm(sp.m, {});
+  const scene::WalkParameters wp = scene::walkParameters(*sp.m);
+  const WalkPlan plan = planWalk(cm, sp.path, sp.path.configurations.front(), wp, {},
+                                 planning::Termination(INFINITY));
+  ASSERT_TRUE(plan.ok) << plan.message;
+  EXPECT_GT(plan.trajectory.steps.size(), 12u);  // 5 cm a step, not 0.2 m
+  EXPECT_NEAR(plan.quality.sideways_distance, 0.8, 0.01);
 }
 
 // A hold of two step periods mid-walk is a stop; one at either end is standing, not stopping.
