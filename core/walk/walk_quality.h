@@ -14,8 +14,8 @@ struct WalkQuality {
   int stops = 0;                 ///< standing still on both feet longer than a step, mid-walk
   double upper_body_motion = 0;  ///< summed joint travel of every joint not on a leg (rad)
   /// Floor distance covered by steps more sideways than forward (m): half of each such step's
-  /// foot displacement, as a step pair moves the body by the mean of its two. The gait covers
-  /// 0.2 m a step forward and 5 cm sideways, so this is where a walk's time goes.
+  /// foot displacement, as a step pair moves the body by the mean of its two. HRP-2's gait
+  /// covers 0.2 m a step forward and 5 cm sideways, so this is where a slow walk's time goes.
   double sideways_distance = 0;
 };
 
