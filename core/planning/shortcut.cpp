@@ -31,10 +31,20 @@ class Floors {
     if (floor_[k] < 0) floor_[k] = mf_.obstacleDistance(path_[k], room_);
     return floor_[k];
   }
-  // Puts the inside of `moved` (path[i] .. path[i + moved.size() - 1]) in its place.
-  void replace(const std::vector<Eigen::VectorXd>& moved, int i) {
+  // Puts the inside of `moved` (path[i] .. path[i + moved.size() - 1]) in its place when each
+  // moved configuration passes ok(q, floor) and the stretch is certified. `order` holds (move,
+  // k): the farthest moved are checked first, and fail first, so most failed tries stop after a
+  // query or two.
+  template <class Ok>
+  bool replaceIf(std::vector<Eigen::VectorXd>& moved, int i,
+                 std::vector<std::pair<double, int>>& order, Ok ok) {
+    std::sort(order.rbegin(), order.rend());
+    for (const auto& [moved_by, k] : order)
+      if (!ok(moved[k - i], at(k))) return false;
+    if (!mf_.certify(moved)) return false;
     std::copy(moved.begin() + 1, moved.end() - 1, path_.begin() + i + 1);
     std::fill(floor_.begin() + i + 1, floor_.begin() + i + moved.size() - 1, -1.0);
+    return true;
   }
 
  private:
@@ -84,26 +94,18 @@ int straightenBase(Manifold& mf, std::vector<Eigen::VectorXd>& path, int attempt
     const Eigen::Vector2d from = path[i].head<2>(), to = path[j].head<2>();
     if (arc.back() < 1e-6 || (to - from).norm() > 0.98 * arc.back()) continue;
     moved.assign(path.begin() + i, path.begin() + j + 1);
-    std::vector<std::pair<double, int>> order;  // (shift, k), the farthest shifted first
+    std::vector<std::pair<double, int>> order;  // (shift, k)
     for (int k = i + 1; k < j; ++k) {
       const Eigen::Vector2d p = from + arc[k - i] / arc.back() * (to - from);
       Eigen::VectorXd& q = moved[k - i];
       order.emplace_back((p - q.head<2>()).norm(), k);
       q = model::withBasePose(q, p.x(), p.y(), model::baseYaw(q));
     }
-    std::sort(order.rbegin(), order.rend());
     // Shifted, no joint moves and no link moves against another: of validity only the obstacles
-    // can change, and the floor is above valid()'s margin (path[k] is valid). The farthest
-    // shifted fail first, so most failed tries stop after a query or two.
-    bool free = true;
-    for (size_t o = 0; o < order.size() && free; ++o) {
-      const int k = order[o].second;
-      const double floor_k = floors.at(k);
-      free = mf.obstacleDistance(moved[k - i], floor_k) >= floor_k;
-    }
-    if (!free || !mf.certify(moved)) continue;
-    floors.replace(moved, i);
-    ++taken;
+    // can change, and the floor is above valid()'s margin (path[k] is valid).
+    taken += floors.replaceIf(moved, i, order, [&](const Eigen::VectorXd& q, double floor) {
+      return mf.obstacleDistance(q, floor) >= floor;
+    });
   }
   return taken;
 }
@@ -165,23 +167,15 @@ int straightenLimbs(Manifold& mf, std::vector<Eigen::VectorXd>& path, int attemp
     const Eigen::VectorXd &from = parts.front(), &to = parts.back();
     if (travel.back() < 1e-6 || (to - from).norm() > 0.98 * travel.back()) continue;
     moved.assign(path.begin() + i, path.begin() + j + 1);
-    order.clear();  // (move, k): the farthest moved are checked first, and fail first
+    order.clear();  // (move, k)
     for (int k = i + 1; k < j; ++k) {
       const Eigen::VectorXd v = from + travel[k - i] / travel.back() * (to - from);
       order.emplace_back((v - parts[k - i]).norm(), k);
       moved[k - i](g) = v;
     }
-    std::sort(order.rbegin(), order.rend());
-    bool ok = true;
-    for (size_t o = 0; o < order.size() && ok; ++o) {
-      const int k = order[o].second;
-      Eigen::VectorXd& q = moved[k - i];
-      const double floor_k = floors.at(k);
-      ok = mf.project(q) && mf.valid(q) && mf.obstacleDistance(q, floor_k) >= floor_k;
-    }
-    if (!ok || !mf.certify(moved)) continue;
-    floors.replace(moved, i);
-    ++taken;
+    taken += floors.replaceIf(moved, i, order, [&](Eigen::VectorXd& q, double floor) {
+      return mf.project(q) && mf.valid(q) && mf.obstacleDistance(q, floor) >= floor;
+    });
   }
   return taken;
 }
