@@ -297,11 +297,11 @@ SlidingResult planSliding(const scene::Scene& sc, const collision::CollisionMode
   // Its own copy of the draws: the base's shortcuts draw what they drew before it came in.
   std::mt19937_64 limb_rng = rng;
   res.stats.limb_shortcuts = straightenLimbs(mf, dense, options.limb_shortcut_attempts,
-                                             options.base_shortcut_room, limb_rng, stop);
+                                             options.shortcut_room, limb_rng, stop);
   res.stats.limb_shortcut_seconds = since(t_limb);
   const auto t_base = std::chrono::steady_clock::now();
-  res.stats.base_shortcuts = straightenBase(mf, dense, options.base_shortcut_attempts,
-                                            options.base_shortcut_room, rng, stop);
+  res.stats.base_shortcuts =
+      straightenBase(mf, dense, options.base_shortcut_attempts, options.shortcut_room, rng, stop);
   res.stats.base_shortcut_seconds = since(t_base);
   const auto t2 = std::chrono::steady_clock::now();
   res.stats.turned = faceTravel(mf, dense, options.face, stop);

@@ -30,11 +30,11 @@ struct SlidingOptions {
   double range = 0.6;          ///< RRTConnect's longest extension (configuration distance)
   int shortcut_attempts = 60;  ///< random shortcuts tried on the solution (a count, not a time,
                                ///< so that a seed gives one path on any machine)
-  int limb_shortcut_attempts = 60;   ///< then partial shortcuts of one limb at a time (a count)
-  int base_shortcut_attempts = 60;   ///< then partial shortcuts of the base alone (a count)
-  double base_shortcut_room = 0.08;  ///< a moved base or limb keeps min(this, its clearance before)
-  FaceTravelOptions face;            ///< after the shortcuts: the base turned toward its way
-  int hand_goals = 4;                ///< goal configurations generated for a hand target
+  int limb_shortcut_attempts = 60;  ///< then partial shortcuts of one limb at a time (a count)
+  int base_shortcut_attempts = 60;  ///< then partial shortcuts of the base alone (a count)
+  double shortcut_room = 0.08;      ///< a moved base or limb keeps min(this, its clearance before)
+  FaceTravelOptions face;           ///< after the shortcuts: the base turned toward its way
+  int hand_goals = 4;               ///< goal configurations generated for a hand target
   int hand_goal_attempts = 400;
   double joint_spread = 0.5;  ///< sampler: upper-body joints around the start (half-range share)
   /// Share of samples whose base yaw is drawn around the way from the start to the goals (normal,
@@ -58,8 +58,8 @@ struct SlidingStats {
   int base_shortcuts = 0;             ///< partial shortcuts of the base accepted
   int turned = 0;                     ///< configurations turned toward the way (faceTravel)
   int goals = 0;                      ///< goal configurations planned to
-  double rrt_seconds = 0, shortcut_seconds = 0, base_shortcut_seconds = 0,
-         limb_shortcut_seconds = 0, turn_seconds = 0;
+  double rrt_seconds = 0, shortcut_seconds = 0, limb_shortcut_seconds = 0,
+         base_shortcut_seconds = 0, turn_seconds = 0;
 };
 
 /// A start off the stability manifold is projected when that moves no point of the robot more
