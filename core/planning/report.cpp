@@ -31,12 +31,14 @@ nlohmann::json slidingReport(const SlidingResult& r, unsigned seed) {
                 {"limb_shortcuts", s.limb_shortcuts},
                 {"base_shortcuts", s.base_shortcuts},
                 {"turned", s.turned},
+                {"cleared", s.cleared},
                 {"goals", s.goals},
                 {"rrt_seconds", s.rrt_seconds},
                 {"shortcut_seconds", s.shortcut_seconds},
                 {"limb_shortcut_seconds", s.limb_shortcut_seconds},
                 {"base_shortcut_seconds", s.base_shortcut_seconds},
-                {"turn_seconds", s.turn_seconds}};
+                {"turn_seconds", s.turn_seconds},
+                {"clearance_seconds", s.clearance_seconds}};
   return j;
 }
 

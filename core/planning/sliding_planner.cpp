@@ -306,6 +306,9 @@ SlidingResult planSliding(const scene::Scene& sc, const collision::CollisionMode
   const auto t2 = std::chrono::steady_clock::now();
   res.stats.turned = faceTravel(mf, dense, options.face, stop);
   res.stats.turn_seconds = since(t2);
+  const auto t3 = std::chrono::steady_clock::now();
+  res.stats.cleared = raiseClearance(mf, dense, options.clearance, stop);
+  res.stats.clearance_seconds = since(t3);
   // Cancel pressed while the path was shaped: a partly shaped path is not what was asked for (a
   // timeout keeps it: it is valid, and the run is out of time).
   if (stop.cancelled()) return finish(Status::kCancelled, "cancelled while shaping the path");

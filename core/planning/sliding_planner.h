@@ -5,6 +5,7 @@
 
 #include "core/planning/face_travel.h"
 #include "core/planning/manifold.h"
+#include "core/planning/raise_clearance.h"
 #include "core/planning/sliding_path.h"
 #include "core/planning/termination.h"
 #include "core/scene/scene.h"
@@ -34,6 +35,7 @@ struct SlidingOptions {
   int base_shortcut_attempts = 60;  ///< then partial shortcuts of the base alone (a count)
   double shortcut_room = 0.08;      ///< a moved base or limb keeps min(this, its clearance before)
   FaceTravelOptions face;           ///< after the shortcuts: the base turned toward its way
+  RaiseClearanceOptions clearance;  ///< last: the base shifted away from obstacles it passes near
   int hand_goals = 4;               ///< goal configurations generated for a hand target
   int hand_goal_attempts = 400;
   double joint_spread = 0.5;  ///< sampler: upper-body joints around the start (half-range share)
@@ -57,9 +59,10 @@ struct SlidingStats {
   int limb_shortcuts = 0;             ///< partial shortcuts of one limb accepted (straightenLimbs)
   int base_shortcuts = 0;             ///< partial shortcuts of the base accepted
   int turned = 0;                     ///< configurations turned toward the way (faceTravel)
-  int goals = 0;                      ///< goal configurations planned to
+  int cleared = 0;  ///< configurations shifted away from obstacles (raiseClearance)
+  int goals = 0;    ///< goal configurations planned to
   double rrt_seconds = 0, shortcut_seconds = 0, limb_shortcut_seconds = 0,
-         base_shortcut_seconds = 0, turn_seconds = 0;
+         base_shortcut_seconds = 0, turn_seconds = 0, clearance_seconds = 0;
 };
 
 /// A start off the stability manifold is projected when that moves no point of the robot more

@@ -10,6 +10,7 @@
 #include "core/model/robot_loader.h"
 #include "core/planning/face_travel.h"
 #include "core/planning/path_check.h"
+#include "core/planning/raise_clearance.h"
 #include "core/planning/shortcut.h"
 #include "test_util.h"
 
@@ -64,6 +65,12 @@ struct Strip {
     computeParameter(*scene.robot, path);
     return checkSlidingPath(scene, *cm, path);
   }
+  // Stable (residuals within 1e-4) and collision-free under the independent check.
+  void expectSound() {
+    const PathCheck c = check();
+    EXPECT_TRUE(c.ok) << c.violation;
+    EXPECT_LE(c.max_residual, 1e-4);
+  }
   scene::Scene scene;
   std::unique_ptr<collision::CollisionModel> cm;
   std::unique_ptr<Manifold> mf;
@@ -91,9 +98,7 @@ TEST(FaceTravel, TurnsASidewaysPathToFaceItsWay) {
   for (double x : {1.2, 1.6, 2.0}) EXPECT_NEAR(p.yawAt(x), 0.0, 0.02) << "x " << x;
   EXPECT_GT(p.yawAt(0.5), 0.5);  // still ramping in
   EXPECT_LE(p.largestTurnRate(), FaceTravelOptions{}.turn_rate + 1e-6);
-  const PathCheck c = p.check();
-  EXPECT_TRUE(c.ok) << c.violation;
-  EXPECT_LE(c.max_residual, 1e-4);
+  p.expectSound();
   for (size_t k = 1; k < p.path.size(); ++k) {  // nothing but the yaw changes
     EXPECT_NEAR(p.path.configurations[k][0], before[k][0], 1e-12);
     EXPECT_EQ(p.path.configurations[k].tail(p.scene.robot->nq - 7),
@@ -156,9 +161,7 @@ TEST(StraightenBase, PutsAWeavingBaseOnAStraightLine) {
     EXPECT_EQ(p.path.configurations[k].tail(p.scene.robot->nq - 7),
               before[k].tail(p.scene.robot->nq - 7));
   }
-  const PathCheck c = p.check();
-  EXPECT_TRUE(c.ok) << c.violation;
-  EXPECT_LE(c.max_residual, 1e-4);
+  p.expectSound();
 }
 
 // The base detours 0.6 m round a post standing on the line between its ends (0.8 m ramps, 0.8 m
@@ -224,9 +227,51 @@ TEST(StraightenLimbs, PutsAWanderingArmOnAStraightLine) {
     EXPECT_NEAR(path[k][shoulder], path[0][shoulder], 5e-3) << k;  // projection's share: 1.4e-3
     EXPECT_LT((path[k].head<2>() - before[k].head<2>()).norm(), 0.02) << k;
   }
-  const PathCheck c = p.check();
-  EXPECT_TRUE(c.ok) << c.violation;
-  EXPECT_LE(c.max_residual, 1e-4);
+  p.expectSound();
+}
+
+// Facing +x past a post just beside its left arm: the bases near the post move to the right
+// on the floor until the robot keeps room from it, the shifts fading out along the way; yaw and
+// joints stay, the ends stay, and the path stays stable and collision-free.
+TEST(RaiseClearance, MovesThePathAwayFromAPostBesideIt) {
+  Strip p(
+      "clear_post", 3.2, 0, [](double) { return 0.0; },
+      "environment:\n  - {name: post, box: [0.2, 0.1, 1.8], pose: {xyz: [1.6, 0.435, 0.9]}}\n");
+  const auto before = p.path.configurations;
+  const double near = test::obstacleClearance(*p.cm, before);
+  ASSERT_GT(near, 0.005);
+  ASSERT_LT(near, 0.015);
+  ASSERT_TRUE(p.check().ok);
+  const RaiseClearanceOptions o;
+  EXPECT_GT(raiseClearance(*p.mf, p.path.configurations, o, Termination(INFINITY)), 0);
+  // Averaged with their neighbours' smaller shifts, those nearest the post fall a little short.
+  EXPECT_GT(test::obstacleClearance(*p.cm, p.path.configurations), near + 0.015);
+  EXPECT_EQ(p.path.configurations.front(), before.front());
+  EXPECT_EQ(p.path.configurations.back(), before.back());
+  for (size_t k = 0; k < p.path.size(); ++k) {
+    const Eigen::VectorXd& q = p.path.configurations[k];
+    EXPECT_LE(q[1], 1e-12) << k;  // away from the post, never toward it
+    EXPECT_NEAR(model::baseYaw(q), 0.0, 1e-9) << k;
+    EXPECT_EQ(q.tail(p.scene.robot->nq - 7), before[k].tail(p.scene.robot->nq - 7)) << k;
+  }
+  p.expectSound();
+}
+
+// A bar across the way just over the head: a shift on the floor gains nothing there, so nothing
+// moves; nor does anything on an open floor.
+TEST(RaiseClearance, LeavesAlonePathsAShiftCannotHelp) {
+  Strip bar(
+      "clear_bar", 2.0, 0, [](double) { return 0.0; },
+      "environment:\n  - {name: bar, box: [0.06, 1.6, 0.06], pose: {xyz: [1.0, 0, 1.54]}}\n");
+  ASSERT_LT(test::obstacleClearance(*bar.cm, bar.path.configurations),
+            RaiseClearanceOptions{}.room);
+  const auto before = bar.path.configurations;
+  EXPECT_EQ(raiseClearance(*bar.mf, bar.path.configurations, {}, Termination(INFINITY)), 0);
+  EXPECT_EQ(bar.path.configurations, before);
+  Strip open("clear_open", 1.0, 0, [](double) { return 0.0; });
+  const auto free = open.path.configurations;
+  EXPECT_EQ(raiseClearance(*open.mf, open.path.configurations, {}, Termination(INFINITY)), 0);
+  EXPECT_EQ(open.path.configurations, free);
 }
 
 }  // namespace

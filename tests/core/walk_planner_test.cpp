@@ -74,7 +74,8 @@ TEST(WalkPlanner, WalksThroughAGeneratedBuildingOfOverAHundredLinks) {
 
 // Apartment seed 18 planned with no clearance: the sliding path hugs an edge and the walk's sway
 // meets it even at the shortest strides. Stage 1 is planned again keeping 5 mm, and that walk
-// is sound. (Another seed may be needed here if the planner's draws change.)
+// is sound. (Another seed may be needed here if the planner's draws change.) The path is left
+// hugging the edge here; raiseClearance moves it off, and then the first walk is sound.
 TEST(ScenePlanner, PlansStageOneAgainWithMoreRoomWhenTheWalkCollides) {
   scene::Scene sc = scene::loadScene(test::sourcePath("scenes/apartment.yaml"));
   sc.planner.seed = 18;
@@ -84,6 +85,7 @@ TEST(ScenePlanner, PlansStageOneAgainWithMoreRoomWhenTheWalkCollides) {
   const planning::Termination stop(INFINITY);
   planning::SlidingOptions o;  // the scene's clearance first, as where no roomy path is found
   o.room = 0;
+  o.clearance.enabled = false;
   const ScenePlan p = planScene(sc, cm, true, stop, o);
   ASSERT_TRUE(p.ok(true)) << p.walk->message;
   EXPECT_EQ(p.replans, 1);
@@ -93,6 +95,12 @@ TEST(ScenePlanner, PlansStageOneAgainWithMoreRoomWhenTheWalkCollides) {
   const WalkCheck c = checkWalk(sc, cm, p.walk->trajectory);
   EXPECT_TRUE(c.ok) << c.violation;
   EXPECT_EQ(p.report(18)["replans"], 1);
+  o.clearance.enabled = true;
+  const ScenePlan q = planScene(sc, cm, true, stop, o);
+  ASSERT_TRUE(q.ok(true)) << q.walk->message;
+  EXPECT_GT(q.sliding.stats.cleared, 0);
+  EXPECT_EQ(q.replans, 0);
+  EXPECT_TRUE(checkWalk(sc, cm, q.walk->trajectory).ok);
 }
 
 // The apartment as a user plans it (seed 13): stage 1 first looks for a path keeping room for the
