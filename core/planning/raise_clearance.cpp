@@ -21,7 +21,7 @@ int raiseClearance(Manifold& mf, std::vector<Eigen::VectorXd>& path, const Raise
                    const Termination& stop) {
   const int n = static_cast<int>(path.size());
   if (!o.enabled || n < 3) return 0;
-  // Distances beyond room + probe never steer a step (only nearer configurations move).
+  // Only configurations nearer than room move, and their probes see at most room + probe.
   const double cap = o.room + 2 * o.probe;
   auto distance = [&](int k, const Eigen::Vector2d& d) {
     return mf.obstacleDistance(shifted(path[k], d), cap);
