@@ -27,22 +27,25 @@ int raiseClearance(Manifold& mf, std::vector<Eigen::VectorXd>& path, const Raise
     return mf.obstacleDistance(shifted(path[k], d), cap);
   };
   std::vector<Eigen::Vector2d> shift(n, Eigen::Vector2d::Zero());
+  std::vector<double> before(n, o.room);  // min(room, clearance before), what a move must keep
   for (int k = 1; k + 1 < n && !stop(); ++k) {
+    double d = distance(k, Eigen::Vector2d::Zero());  // at shift[k], as it grows
+    before[k] = std::min(o.room, d);
     // Only across the way: a shift along it moves the robot past the obstacle no farther from it.
     const Eigen::Vector2d way = path[k + 1].head<2>() - path[k - 1].head<2>();
     if (way.norm() < 1e-3) continue;  // a turn on the spot has no way to be across
     const Eigen::Vector2d across(-way.y() / way.norm(), way.x() / way.norm());
-    for (int it = 0; it < o.iterations; ++it) {
-      const double d = distance(k, shift[k]);
-      if (d >= o.room) break;
+    for (int it = 0; it < o.iterations && d < o.room; ++it) {
       const Eigen::Vector2d h = o.probe * across;
       const double slope = (distance(k, shift[k] + h) - distance(k, shift[k] - h)) / (2 * o.probe);
       if (std::abs(slope) < kLeastSlope) break;
       // A Newton step toward d = room, no longer than max_step.
       const Eigen::Vector2d step =
           std::clamp((o.room - d) / slope, -o.max_step, o.max_step) * across;
-      if (distance(k, shift[k] + step) <= d) break;
+      const double next = distance(k, shift[k] + step);
+      if (next <= d) break;
       shift[k] += step;
+      d = next;
     }
   }
   std::vector<Eigen::VectorXd> out = path;
@@ -54,8 +57,7 @@ int raiseClearance(Manifold& mf, std::vector<Eigen::VectorXd>& path, const Raise
     mean /= hi - lo + 1;
     if (mean.norm() < 1e-6) continue;
     const Eigen::VectorXd p = shifted(path[k], mean);
-    const double before = mf.obstacleDistance(path[k], o.room);
-    if (mf.obstacleDistance(p, before) < before) continue;
+    if (mf.obstacleDistance(p, before[k]) < before[k]) continue;
     out[k] = p;
     moved[k] = 1;
   }
