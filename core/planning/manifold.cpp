@@ -49,6 +49,12 @@ double Manifold::obstacleDistance(const Eigen::VectorXd& q, double up_to) {
   return collision::minimumDistance(cm_, cdata_, false, up_to).distance;
 }
 
+collision::Contact Manifold::nearestObstacle(const Eigen::VectorXd& q, double up_to) {
+  model::forwardKinematics(robot(), rdata_, q);
+  collision::updatePlacements(cm_, rdata_, cdata_);
+  return collision::minimumDistance(cm_, cdata_, false, up_to);
+}
+
 bool Manifold::roomy(const Eigen::VectorXd& q, std::string& why) {
   model::forwardKinematics(robot(), rdata_, q);
   collision::updatePlacements(cm_, rdata_, cdata_);

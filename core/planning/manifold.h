@@ -53,6 +53,8 @@ class Manifold {
   /// Smallest distance at q to an obstacle (robot pairs left out); min(up_to, it), sooner.
   double obstacleDistance(const Eigen::VectorXd& q,
                           double up_to = std::numeric_limits<double>::infinity());
+  /// The obstacle pair nearest at q when nearer than up_to (else unnamed, distance up_to).
+  collision::Contact nearestObstacle(const Eigen::VectorXd& q, double up_to);
   /// False when q is too close to leave it by a certified motion: an obstacle within
   /// obstacle_margin + margin, or a robot pair within 2 margin; `why` names the pair.
   bool roomy(const Eigen::VectorXd& q, std::string& why);

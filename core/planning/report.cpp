@@ -32,6 +32,8 @@ nlohmann::json slidingReport(const SlidingResult& r, unsigned seed) {
                 {"base_shortcuts", s.base_shortcuts},
                 {"turned", s.turned},
                 {"cleared", s.cleared},
+                {"passages_found", s.passages_found},
+                {"passages_joined", s.passages_joined},
                 {"goals", s.goals},
                 {"rrt_seconds", s.rrt_seconds},
                 {"shortcut_seconds", s.shortcut_seconds},

@@ -18,6 +18,7 @@
 #include "core/planning/goals.h"
 #include "core/planning/ompl_constrained.h"
 #include "core/planning/ompl_space.h"
+#include "core/planning/passages.h"
 #include "core/planning/path_check.h"
 #include "core/planning/reach.h"
 #include "core/planning/shortcut.h"
@@ -243,48 +244,116 @@ SlidingResult planSliding(const scene::Scene& sc, const collision::CollisionMode
   si->setStateValidityChecker(std::make_shared<ValidityChecker>(si, mf));
   si->setMotionValidator(std::make_shared<CertifiedMotionValidator>(si));
   si->setup();
-  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-  ob::ScopedState<> s(space);
-  space->vec(s.get()) = res.start;
-  pdef->addStartState(s);
-  auto goal = std::make_shared<ob::GoalStates>(si);
-  for (const auto& g : res.goals) {
-    ob::ScopedState<> gs(space);
-    space->vec(gs.get()) = g;
-    goal->addState(gs);
-  }
-  pdef->setGoal(goal);
-  auto rrt = std::make_shared<og::RRTConnect>(si);
-  rrt->setRange(options.range);
-  // Exact and deterministic: OMPL's GNAT draws pivots from a process-wide seed.
-  rrt->setNearestNeighbors<ompl::NearestNeighborsLinear>();
-  rrt->setProblemDefinition(pdef);
-  rrt->setup();
   const long budget = sc.planner.max_samples;
   bool spent = false;
   long counted = 0;
-  const ob::PlannerStatus ps = rrt->solve(ob::PlannerTerminationCondition([&] {
-    const long samples = mf.stats().samples;
-    if (Progress* p = stop.progress()) p->samples += samples - counted;
-    counted = samples;
-    spent = spent || (budget > 0 && samples >= budget);
-    return spent || stop();
-  }));
+  // One RRTConnect search from `from` to `targets`, its samples within `leg_budget` (0: none but
+  // the scene's); appends its waypoints after the first to `out`.
+  auto leg = [&](const Eigen::VectorXd& from, const std::vector<Eigen::VectorXd>& targets,
+                 long leg_budget, std::vector<Eigen::VectorXd>& out, unsigned& nodes) {
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    ob::ScopedState<> s(space);
+    space->vec(s.get()) = from;
+    pdef->addStartState(s);
+    auto goal = std::make_shared<ob::GoalStates>(si);
+    for (const auto& g : targets) {
+      ob::ScopedState<> gs(space);
+      space->vec(gs.get()) = g;
+      goal->addState(gs);
+    }
+    pdef->setGoal(goal);
+    auto rrt = std::make_shared<og::RRTConnect>(si);
+    rrt->setRange(options.range);
+    // Exact and deterministic: OMPL's GNAT draws pivots from a process-wide seed.
+    rrt->setNearestNeighbors<ompl::NearestNeighborsLinear>();
+    rrt->setProblemDefinition(pdef);
+    rrt->setup();
+    const long leg_start = mf.stats().samples;
+    const ob::PlannerStatus ps = rrt->solve(ob::PlannerTerminationCondition([&] {
+      const long samples = mf.stats().samples;
+      if (Progress* p = stop.progress()) p->samples += samples - counted;
+      counted = samples;
+      spent = spent || (budget > 0 && samples >= budget);
+      return spent || stop() || (leg_budget > 0 && samples - leg_start >= leg_budget);
+    }));
+    ob::PlannerData data(si);
+    rrt->getPlannerData(data);
+    nodes = data.numVertices();
+    for (unsigned i = 0; i < data.numVertices(); ++i)
+      (data.getVertex(i).getTag() == 1 ? res.stats.start_tree : res.stats.goal_tree)++;
+    if (ps != ob::PlannerStatus::EXACT_SOLUTION) return false;
+    const auto& sol = *pdef->getSolutionPath()->as<og::PathGeometric>();
+    for (size_t i = 1; i < sol.getStateCount(); ++i) out.emplace_back(space->vec(sol.getState(i)));
+    return true;
+  };
+  // The straight way's passages first: the search runs from root to root (start, each passage's
+  // entrance and exit, the goals), a passage whose leg fails within its budget left out; a leg
+  // whose straight local path is certified needs no search.
+  std::vector<Passage> passages;
+  if (options.passage_samples > 0) {
+    std::mt19937_64 passage_rng(sc.planner.seed ^ 0x9e3779b97f4a7c15ULL);
+    passages =
+        findPassages(mf, region, res.start, res.goals.front(), options.passage, passage_rng, stop);
+  }
+  res.stats.passages_found = static_cast<int>(passages.size());
+  std::vector<Eigen::VectorXd> waypoints{res.start};
+  // A leg without search: the straight local path, or the posture changed where the robot stands
+  // and then slid to the other base pose, or the other way round (a slide on the floor keeps
+  // static stability).
+  auto direct = [&](const Eigen::VectorXd& from, const Eigen::VectorXd& to) {
+    std::vector<Eigen::VectorXd> one;
+    auto joined = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                      std::vector<Eigen::VectorXd>& chain) {
+      return mf.walk(a, b, std::numeric_limits<double>::infinity(), chain) && mf.certify(chain);
+    };
+    if (joined(from, to, one)) {
+      space->storeChain(one);
+      waypoints.push_back(to);
+      return true;
+    }
+    for (const Eigen::VectorXd& mid :
+         {model::withBasePose(to, from[0], from[1], model::baseYaw(from)),
+          model::withBasePose(from, to[0], to[1], model::baseYaw(to))}) {
+      std::vector<Eigen::VectorXd> two;
+      if (joined(from, mid, one) && joined(mid, to, two)) {
+        space->storeChain(one);
+        space->storeChain(two);
+        waypoints.push_back(mid);
+        waypoints.push_back(to);
+        return true;
+      }
+    }
+    return false;
+  };
+  unsigned nodes = 0;
+  bool solved = false;
+  for (size_t next = 0; !solved; ++next) {
+    if (next == passages.size()) {
+      if (options.passage_samples > 0)
+        for (const auto& g : res.goals) solved = solved || direct(waypoints.back(), g);
+      solved = solved || leg(waypoints.back(), res.goals, 0, waypoints, nodes);
+      break;
+    }
+    const size_t mark = waypoints.size();
+    const Passage& p = passages[next];
+    if ((direct(waypoints.back(), p.entrance) ||
+         leg(waypoints.back(), {p.entrance}, options.passage_samples, waypoints, nodes)) &&
+        (direct(p.entrance, p.exit) ||
+         leg(p.entrance, {p.exit}, options.passage_samples, waypoints, nodes))) {
+      ++res.stats.passages_joined;
+      continue;
+    }
+    waypoints.resize(mark);
+    if (spent || stop()) break;
+  }
   res.stats.rrt_seconds = since(t0);
-  ob::PlannerData data(si);
-  rrt->getPlannerData(data);
-  for (unsigned i = 0; i < data.numVertices(); ++i)
-    (data.getVertex(i).getTag() == 1 ? res.stats.start_tree : res.stats.goal_tree)++;
-  if (ps != ob::PlannerStatus::EXACT_SOLUTION) {
+  if (!solved) {
     if (stop.cancelled()) return finish(Status::kCancelled, "cancelled during the RRT search");
     return finish(stop.timedOut() || spent ? Status::kTimeout : Status::kFailed,
-                  "no sliding path found (" + std::to_string(data.numVertices()) + " tree nodes, " +
+                  "no sliding path found (" + std::to_string(nodes) + " tree nodes, " +
                       std::to_string(mf.stats().samples) + " samples" +
                       (spent ? ": planner.max_samples reached)" : ")"));
   }
-  auto& sol = *pdef->getSolutionPath()->as<og::PathGeometric>();
-  std::vector<Eigen::VectorXd> waypoints;
-  for (const ob::State* st : sol.getStates()) waypoints.emplace_back(space->vec(st));
   res.stats.waypoints = static_cast<int>(waypoints.size());
   std::vector<Eigen::VectorXd> dense;
   if (!densify(*space, waypoints, dense))

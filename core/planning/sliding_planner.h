@@ -5,6 +5,7 @@
 
 #include "core/planning/face_travel.h"
 #include "core/planning/manifold.h"
+#include "core/planning/passages.h"
 #include "core/planning/raise_clearance.h"
 #include "core/planning/sliding_path.h"
 #include "core/planning/termination.h"
@@ -48,7 +49,14 @@ struct SlidingOptions {
   /// such a path within room_samples samples, else it keeps the scene's clearance.
   double room = 0.04;
   long room_samples = 1000;
-  bool search_beside = true;  ///< meanwhile plan the scene's clearance on another core
+  bool search_beside = true;  ///< meanwhile plan another search on another core
+  /// Samples each leg of the search to or through a passage may take; 0: no passages, one
+  /// search from start to goal.
+  long passage_samples = 400;
+  /// The sample budget of the search for the walk's room rooted in passages (planScene runs it
+  /// beside the plain one and takes it where that finds nothing).
+  long passage_room_samples = 2000;
+  PassageOptions passage;
 };
 
 struct SlidingStats {
@@ -59,8 +67,10 @@ struct SlidingStats {
   int limb_shortcuts = 0;             ///< partial shortcuts of one limb accepted (straightenLimbs)
   int base_shortcuts = 0;             ///< partial shortcuts of the base accepted
   int turned = 0;                     ///< configurations turned toward the way (faceTravel)
-  int cleared = 0;  ///< configurations shifted away from obstacles (raiseClearance)
-  int goals = 0;    ///< goal configurations planned to
+  int passages_found = 0;   ///< passages of the straight way given a posture (findPassages)
+  int passages_joined = 0;  ///< of them, those the path goes through
+  int cleared = 0;          ///< configurations shifted away from obstacles (raiseClearance)
+  int goals = 0;            ///< goal configurations planned to
   double rrt_seconds = 0, shortcut_seconds = 0, limb_shortcut_seconds = 0,
          base_shortcut_seconds = 0, turn_seconds = 0, clearance_seconds = 0;
 };

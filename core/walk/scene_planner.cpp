@@ -60,27 +60,39 @@ ScenePlan planScene(const scene::Scene& scene, const collision::CollisionModel& 
   // turned toward its way where it can be (seeds 1-16: 881 -> 852 s).
   planning::SlidingOptions tight = options;
   tight.heading_share = 0;
+  tight.passage_samples = 0;
   std::optional<planning::SlidingResult> found_beside;
   // Room for the walk's sway first, within a sample budget: a path that keeps it is walked with
-  // fewer cuts. Where none is found (a passage narrower), the scene's clearance is planned. That
-  // search runs beside the first on another core, dropped if the first finds its path: each is
-  // the search it is alone, so a seed still gives one path (the corridor's roomy search gives up
-  // on every seed, after about as long as the other search takes).
+  // fewer cuts. Beside it on another core runs the same room's search rooted in the straight
+  // way's passages (the corridor's boxes, which the plain search does not pass), taken only where
+  // the plain one finds nothing (apartment seeds 1-12 walked 354 s rooted, 309 s plain); where
+  // neither finds a path (a passage narrower), the scene's clearance is planned. Each search is
+  // the search it is alone, so a seed still gives one path. Without passages the scene's
+  // clearance is what runs beside.
   if (options.search == planning::Search::kGlissade && options.room > scene.planner.clearance) {
-    scene::Scene roomy = scene;
-    roomy.planner.clearance = options.room;
-    roomy.planner.max_samples = scene.planner.max_samples > 0
-                                    ? std::min(scene.planner.max_samples, options.room_samples)
-                                    : options.room_samples;
+    auto budgeted = [&](long samples) {
+      scene::Scene s = scene;
+      s.planner.clearance = options.room;
+      s.planner.max_samples =
+          scene.planner.max_samples > 0 ? std::min(scene.planner.max_samples, samples) : samples;
+      return s;
+    };
+    const scene::Scene roomy = budgeted(options.room_samples);
+    const bool rooted = options.passage_samples > 0;
+    const scene::Scene beside_scene = rooted ? budgeted(options.passage_room_samples) : scene;
+    planning::SlidingOptions plain = options;
+    plain.passage_samples = 0;
+    const planning::SlidingOptions& beside_options = rooted ? options : tight;
     const auto t0 = std::chrono::steady_clock::now();
     std::atomic<bool> dropped{false};
-    planning::SlidingResult beside;
+    std::optional<planning::SlidingResult> beside;
     std::exception_ptr beside_error;  // thrown where it would have been, had it run after
     std::thread worker;
     if (options.search_beside && std::thread::hardware_concurrency() > 1)
       worker = std::thread([&] {
         try {
-          beside = planning::planSliding(scene, cm, tight, stop.orDropped(&dropped));
+          beside =
+              planning::planSliding(beside_scene, cm, beside_options, stop.orDropped(&dropped));
         } catch (...) {
           beside_error = std::current_exception();
         }
@@ -94,12 +106,19 @@ ScenePlan planScene(const scene::Scene& scene, const collision::CollisionModel& 
         worker.join();
       }
     } join{worker, dropped};
-    planning::SlidingResult r = planning::planSliding(roomy, cm, options, stop);
+    planning::SlidingResult r = planning::planSliding(roomy, cm, plain, stop);
     dropped = r.status == planning::Status::kSolved;
     if (worker.joinable()) {
       worker.join();
       if (!dropped && beside_error) std::rethrow_exception(beside_error);
-      if (!dropped) found_beside = std::move(beside);
+    } else if (!dropped && rooted && !stop()) {
+      beside = planning::planSliding(beside_scene, cm, beside_options, stop);  // one core
+    }
+    if (!dropped && beside) {
+      if (!rooted)
+        found_beside = std::move(beside);
+      else if (beside->status == planning::Status::kSolved || stop())
+        r = std::move(*beside);
     }
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

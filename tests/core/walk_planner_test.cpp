@@ -133,16 +133,17 @@ TEST(ScenePlanner, KeepsRoomForTheWalkWhereThePassagesAllowIt) {
   EXPECT_LT(p.walk->trajectory.duration(), t.walk->trajectory.duration());
 }
 
-// Between the boxes of the cluttered corridor no path keeps 4 cm within the room budget: stage 1
-// then takes the path at the scene's clearance, searched beside the roomy one on another core;
-// it is the path that search finds alone, after it. That path too is turned toward its way where
-// the obstacles allow.
+// Between the boxes of the cluttered corridor no path keeps 4 cm within the room budget when the
+// search is not rooted in passages: stage 1 then takes the path at the scene's clearance,
+// searched beside the roomy one on another core; it is the path that search finds alone, after
+// it. That path too is turned toward its way where the obstacles allow.
 TEST(ScenePlanner, PlansWithTheScenesClearanceWhereNoRoomyPathIsFound) {
   scene::Scene sc = scene::loadScene(test::sourcePath("scenes/cluttered.yaml"));
   sc.planner.max_samples = 50000;
   const collision::CollisionModel cm(sc.robot, sc.obstacles);
   planning::SlidingOptions o;
   o.room_samples = 300;
+  o.passage_samples = 0;
   planning::Progress progress;
   const ScenePlan p =
       planScene(sc, cm, false, planning::Termination(INFINITY, nullptr, &progress), o);
@@ -165,6 +166,24 @@ TEST(ScenePlanner, PlansWithTheScenesClearanceWhereNoRoomyPathIsFound) {
   EXPECT_EQ(alone.sliding.stats.work.samples, p.sliding.stats.work.samples);
   EXPECT_GT(after.samples, alone.sliding.stats.work.samples);
   EXPECT_GT(alone.stage1_seconds, alone.sliding.seconds);  // both searches, one after the other
+}
+
+// Rooted in the straight way's passages, the corridor's roomy search goes between the boxes where
+// the plain one finds nothing: the path keeps the room; run beside the plain one or after it on
+// one core, it is the same path.
+TEST(ScenePlanner, TakesTheSearchRootedInPassagesWhereThePlainOneFindsNothing) {
+  scene::Scene sc = scene::loadScene(test::sourcePath("scenes/cluttered.yaml"));
+  const collision::CollisionModel cm(sc.robot, sc.obstacles);
+  planning::SlidingOptions o;
+  const ScenePlan p = planScene(sc, cm, false, planning::Termination(INFINITY), o);
+  ASSERT_TRUE(p.ok(false)) << p.sliding.message;
+  EXPECT_DOUBLE_EQ(p.clearance, o.room);
+  EXPECT_GT(p.sliding.stats.passages_joined, 0);
+  EXPECT_GE(test::obstacleClearance(cm, p.sliding.path.configurations), o.room - 1e-9);
+  o.search_beside = false;
+  const ScenePlan alone = planScene(sc, cm, false, planning::Termination(INFINITY), o);
+  ASSERT_TRUE(alone.ok(false)) << alone.sliding.message;
+  EXPECT_TRUE(alone.sliding.path.configurations == p.sliding.path.configurations);
 }
 
 TEST(WalkPlanner, ReportsProgressAndTheSmallestZmpMargin) {

@@ -1,0 +1,109 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/constraints/stability.h"
+#include "core/model/configuration.h"
+#include "core/planning/passages.h"
+#include "core/planning/path_check.h"
+#include "core/planning/sliding_planner.h"
+#include "test_util.h"
+
+namespace glissade::planning {
+namespace {
+
+constexpr double kRoom = 0.04;
+
+// hrp2c from x = 0 to x = 2 facing +x, stage 1 keeping kRoom; `environment` lists obstacles.
+struct Way {
+  explicit Way(const std::string& name, const std::string& environment = "") {
+    const std::string dir = test::tempDir(name);
+    scene = scene::loadScene(test::writeFile(
+        dir + "/way.yaml", "robot: " + test::robotProfile() +
+                               "\nstart: {base: [0, 0, 0]}\ngoal: {base: [2, 0, 0]}\n"
+                               "planner: {seed: 3, clearance: " +
+                               std::to_string(kRoom) +
+                               ", max_samples: 2500, bounds: [-0.5, -0.75, 2.5, 0.75]}\n" +
+                               environment));
+    cm = std::make_unique<collision::CollisionModel>(scene.robot, scene.obstacles);
+    ManifoldOptions mo;
+    mo.obstacle_margin = kRoom;
+    mf = std::make_unique<Manifold>(
+        *cm,
+        std::vector<constraints::Level>{
+            {constraints::staticStability(*scene.robot, scene.start_configuration), true}},
+        mo);
+    region.lo = {-0.5, -0.75};
+    region.hi = {2.5, 0.75};
+    region.reference = scene.start_configuration;
+  }
+  std::vector<Passage> find(unsigned seed) {
+    std::mt19937_64 rng(seed);
+    const Eigen::VectorXd goal = scene.robot->halfSittingAt(2, 0, 0);
+    return findPassages(*mf, region, scene.start_configuration, goal, {}, rng,
+                        Termination(INFINITY));
+  }
+  scene::Scene scene;
+  std::unique_ptr<collision::CollisionModel> cm;
+  std::unique_ptr<Manifold> mf;
+  SamplingRegion region;
+};
+
+// The corridor's boxes: 0.5 m apart at arm height (0.725-0.975 m), the shoulders 0.59 m wide.
+const char* kBoxes =
+    "environment:\n"
+    "  - {name: box_left, box: [0.3, 0.5, 0.25], pose: {xyz: [1.0, 0.5, 0.85]}}\n"
+    "  - {name: box_right, box: [0.3, 0.5, 0.25], pose: {xyz: [1.0, -0.5, 0.85]}}\n";
+
+// The start's posture cannot pass between the boxes; the passage's posture slides through them
+// with the room kept all the way (checked every centimetre, not only where it was drawn), enters
+// before them and leaves after, stays on the stability manifold, and the same seed gives it again.
+TEST(FindPassages, GivesAPostureThatSlidesBetweenBoxesAtArmHeight) {
+  Way w("passages_boxes", kBoxes);
+  const Eigen::VectorXd& start = w.scene.start_configuration;
+  ASSERT_LT(test::obstacleClearance(*w.cm, {model::withBasePose(start, 1.0, 0, 0)}), 0.01);
+  const std::vector<Passage> found = w.find(1);
+  ASSERT_EQ(found.size(), 1u);
+  const Passage& p = found.front();
+  EXPECT_LT(p.entrance[0], 1.0 - 0.15);  // the boxes span x 0.85-1.15
+  EXPECT_GT(p.exit[0], 1.0 + 0.15);
+  const int joints = w.scene.robot->nq - 7;
+  EXPECT_EQ(p.entrance.tail(joints), p.exit.tail(joints));
+  EXPECT_NEAR(model::baseYaw(p.entrance), model::baseYaw(p.exit), 1e-9);
+  EXPECT_GT((p.entrance.tail(joints) - start.tail(joints)).norm(), 0.3);  // a limb was moved
+  EXPECT_LE(w.mf->projector().residual(p.entrance), 1e-6);
+  std::vector<Eigen::VectorXd> slide;
+  for (int k = 0; k <= 100; ++k) {
+    const Eigen::Vector2d b = p.entrance.head<2>() + k / 100.0 * (p.exit - p.entrance).head<2>();
+    slide.push_back(model::withBasePose(p.entrance, b.x(), b.y(), model::baseYaw(p.entrance)));
+  }
+  EXPECT_GT(test::obstacleClearance(*w.cm, slide), kRoom);
+  const std::vector<Passage> again = w.find(1);
+  ASSERT_EQ(again.size(), 1u);
+  EXPECT_EQ(again.front().entrance, p.entrance);
+}
+
+// Nothing in the way: no passage. A wall across it: no posture passes, so none either.
+TEST(FindPassages, FindsNoneOnAnOpenFloorNorThroughAWall) {
+  Way open("passages_open");
+  EXPECT_TRUE(open.find(1).empty());
+  Way wall("passages_wall",
+           "environment:\n  - {name: wall, box: [0.1, 3.0, 2.0], pose: {xyz: [1.0, 0, 1.0]}}\n");
+  EXPECT_TRUE(wall.find(1).empty());
+}
+
+// Stage 1 rooted in the passage: solved with the room, through the passage, the path sound
+// under the independent check.
+TEST(FindPassages, RootsStageOneBetweenTheBoxes) {
+  Way w("passages_plan", kBoxes);
+  const SlidingResult r = planSliding(w.scene, *w.cm, {}, Termination(60));
+  ASSERT_EQ(r.status, Status::kSolved) << r.message;
+  EXPECT_EQ(r.stats.passages_found, 1);
+  EXPECT_EQ(r.stats.passages_joined, 1);
+  const PathCheck c = checkSlidingPath(w.scene, *w.cm, r.path);
+  EXPECT_TRUE(c.ok) << c.violation;
+  EXPECT_GT(test::obstacleClearance(*w.cm, r.path.configurations), kRoom);
+}
+
+}  // namespace
+}  // namespace glissade::planning
