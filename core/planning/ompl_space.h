@@ -47,6 +47,11 @@ class ConfigurationSpace : public ompl::base::RealVectorStateSpace {
 
   Manifold& manifold() const { return *manifold_; }
   const SamplingRegion& region() const { return region_; }
+  /// Draws bases within [lo, hi] from now on (a search between two near roots).
+  void setBaseBounds(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
+    region_.lo = lo;
+    region_.hi = hi;
+  }
   std::mt19937_64& rng() const { return rng_; }
 
   /// The certified local path between two states (either direction), if one was recorded.

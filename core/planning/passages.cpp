@@ -158,15 +158,16 @@ std::vector<Passage> findPassages(Manifold& mf, const SamplingRegion& region,
         }
         for (int i : groups[k]) q[i] = base[i] + hi * (drawn_q[i] - base[i]);
       }
-      // Then the base across the way and its yaw, a rigid move on the floor, toward more room
-      // than the search needs: the walk sways the robot about its path.
-      const double want = need + o.extra_room;
+      // Then the base across the way and its yaw, a rigid move on the floor, toward room for
+      // the walk's sway: the least distance with the robot also shifted `sway` to either side.
       auto room = [&](double lat, double yw) {
-        double r = want;
-        for (int k = from; k <= to && r > 0; ++k)
-          r = std::min(r, mf.obstacleDistance(slid(projected, k * step, lat, yw), r));
+        double r = need + o.extra_room;
+        for (const double shift : {0.0, -o.sway, o.sway})
+          for (int k = from; k <= to && r > 0; ++k)
+            r = std::min(r, mf.obstacleDistance(slid(projected, k * step, lat + shift, yw), r));
         return r;
       };
+      const double want = need + o.extra_room;
       double best_lateral = lateral, best_yaw = yaw, best = room(lateral, yaw);
       for (int it = 0; it < o.room_steps && best < want; ++it) {
         const double l = best_lateral + o.room_lateral_step * normal(rng);

@@ -14,6 +14,7 @@ struct PassageOptions {
   int limb_redraws = 24;     ///< per draw: the limb nearest an obstacle drawn again
   int pull_steps = 4;        ///< bisections drawing each drawn limb back toward the reference
   double extra_room = 0.04;  ///< m sought beyond stage 1's room by moving the base
+  double sway = 0.03;        ///< m to either side the walk sways the robot, kept room for
   int room_steps = 20;       ///< random moves tried for it
   double room_lateral_step = 0.02, room_yaw_step = 0.05;
   double lateral_sigma = 0.1;  ///< m, across the way

@@ -251,6 +251,16 @@ SlidingResult planSliding(const scene::Scene& sc, const collision::CollisionMode
   // the scene's); appends its waypoints after the first to `out`.
   auto leg = [&](const Eigen::VectorXd& from, const std::vector<Eigen::VectorXd>& targets,
                  long leg_budget, std::vector<Eigen::VectorXd>& out, unsigned& nodes) {
+    // A leg to a passage draws its bases near its two roots: a search over the whole region
+    // wanders, and its path with it.
+    if (leg_budget > 0) {
+      const Eigen::Vector2d a = from.head<2>(), b = targets.front().head<2>();
+      const Eigen::Vector2d pad = Eigen::Vector2d::Constant(options.passage_pad);
+      space->setBaseBounds((a.cwiseMin(b) - pad).cwiseMax(region.lo),
+                           (a.cwiseMax(b) + pad).cwiseMin(region.hi));
+    } else {
+      space->setBaseBounds(region.lo, region.hi);
+    }
     auto pdef = std::make_shared<ob::ProblemDefinition>(si);
     ob::ScopedState<> s(space);
     space->vec(s.get()) = from;
