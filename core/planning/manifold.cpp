@@ -55,6 +55,11 @@ collision::Contact Manifold::nearestObstacle(const Eigen::VectorXd& q, double up
   return collision::minimumDistance(cm_, cdata_, false, up_to);
 }
 
+bool Manifold::join(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                    std::vector<Eigen::VectorXd>& chain) {
+  return walk(a, b, std::numeric_limits<double>::infinity(), chain) && certify(chain);
+}
+
 bool Manifold::roomy(const Eigen::VectorXd& q, std::string& why) {
   model::forwardKinematics(robot(), rdata_, q);
   collision::updatePlacements(cm_, rdata_, cdata_);

@@ -63,6 +63,9 @@ class Manifold {
   /// a, the projected configurations and, when reached, b. Returns true when b was reached.
   bool walk(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double max_length,
             std::vector<Eigen::VectorXd>& chain);
+  /// walk() from a all the way to b, and the chain certified: a certified local path a -> b.
+  bool join(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+            std::vector<Eigen::VectorXd>& chain);
   /// Certifies every segment of the chain collision-free (conservative advancement).
   bool certify(const std::vector<Eigen::VectorXd>& chain);
   /// Certified segment check with the blocking pair.

@@ -65,10 +65,23 @@ std::vector<Passage> findPassages(Manifold& mf, const SamplingRegion& region,
     return mf.roomy(q, why);
   };
   // Whether posture q slides through sweep points [from, to]; else `near` is where it first fails.
+  // Past the first point a rigid slide moves no link against another, so only the obstacles are
+  // measured there (the robot's own pairs and the whole-robot distance stay as at the first), and
+  // the contacts are looked up only where one is met.
   auto slides = [&](const Eigen::VectorXd& q, int from, int to, double lateral, double yaw,
                     collision::Contact& near) {
-    for (int k = from; k <= to; ++k)
-      if (!check(slid(q, k * step, lateral, yaw), near)) return false;
+    if (!check(slid(q, from * step, lateral, yaw), near)) return false;
+    for (int k = from + 1; k <= to; ++k) {
+      const Eigen::VectorXd p = slid(q, k * step, lateral, yaw);
+      near = mf.nearestObstacle(p, need);
+      if (near.distance >= need) continue;
+      if (!mf.valid(p)) {
+        const auto c = mf.contacts(p);
+        near = c.empty() ? collision::Contact{} : c.front();
+      }
+      return false;
+    }
+    near = {};
     return true;
   };
   const std::vector<std::vector<int>> groups = limbGroups(m);

@@ -112,9 +112,7 @@ bool densify(const ConfigurationSpace& cs, const std::vector<Eigen::VectorXd>& w
   std::vector<Eigen::VectorXd> chain;
   for (size_t i = 0; i + 1 < waypoints.size(); ++i) {
     if (!cs.storedChain(waypoints[i], waypoints[i + 1], chain) &&
-        !(cs.manifold().walk(waypoints[i], waypoints[i + 1],
-                             std::numeric_limits<double>::infinity(), chain) &&
-          cs.manifold().certify(chain)))
+        !cs.manifold().join(waypoints[i], waypoints[i + 1], chain))
       return false;
     dense.insert(dense.end(), chain.begin() + 1, chain.end());
   }
@@ -312,11 +310,7 @@ SlidingResult planSliding(const scene::Scene& sc, const collision::CollisionMode
   // static stability).
   auto direct = [&](const Eigen::VectorXd& from, const Eigen::VectorXd& to) {
     std::vector<Eigen::VectorXd> one;
-    auto joined = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b,
-                      std::vector<Eigen::VectorXd>& chain) {
-      return mf.walk(a, b, std::numeric_limits<double>::infinity(), chain) && mf.certify(chain);
-    };
-    if (joined(from, to, one)) {
+    if (mf.join(from, to, one)) {
       space->storeChain(one);
       waypoints.push_back(to);
       return true;
@@ -325,7 +319,7 @@ SlidingResult planSliding(const scene::Scene& sc, const collision::CollisionMode
          {model::withBasePose(to, from[0], from[1], model::baseYaw(from)),
           model::withBasePose(from, to[0], to[1], model::baseYaw(to))}) {
       std::vector<Eigen::VectorXd> two;
-      if (joined(from, mid, one) && joined(mid, to, two)) {
+      if (mf.join(from, mid, one) && mf.join(mid, to, two)) {
         space->storeChain(one);
         space->storeChain(two);
         waypoints.push_back(mid);
