@@ -120,9 +120,19 @@ collision::SegmentCheckResult Manifold::checkSegment(const Eigen::VectorXd& a,
 }
 
 bool Manifold::certify(const std::vector<Eigen::VectorXd>& chain) {
-  for (size_t i = 0; i + 1 < chain.size(); ++i) {
-    if (!model::withinLimits(robot(), chain[i + 1], 1e-9)) return false;
-    if (!checkSegment(chain[i], chain[i + 1]).free) return false;
+  const size_t n = chain.size();
+  for (size_t i = 1; i < n; ++i)
+    if (!model::withinLimits(robot(), chain[i], 1e-9)) return false;
+  // The middle segment first, then the middles of the halves and so on: a chain that collides
+  // mostly does so away from its ends (they are valid), so a failure is met in a few checks.
+  if (n < 2) return true;
+  std::vector<std::pair<size_t, size_t>> spans{{0, n - 1}};  // segments [lo, hi)
+  for (size_t k = 0; k < spans.size(); ++k) {
+    const auto [lo, hi] = spans[k];
+    const size_t mid = lo + (hi - lo) / 2;
+    if (!checkSegment(chain[mid], chain[mid + 1]).free) return false;
+    if (mid > lo) spans.emplace_back(lo, mid);
+    if (mid + 1 < hi) spans.emplace_back(mid + 1, hi);
   }
   return true;
 }
