@@ -56,11 +56,16 @@ class Floors {
 
 }  // namespace
 
-int shortcutPath(Manifold& mf, std::vector<Eigen::VectorXd>& path, int attempts,
+int shortcutPath(Manifold& mf, std::vector<Eigen::VectorXd>& path, int attempts, double room,
                  std::mt19937_64& rng, const Termination& stop) {
   const model::RobotModel& m = mf.robot();
   int taken = 0;
   std::vector<Eigen::VectorXd> chain;
+  std::vector<double> clear(path.size(), -1);  // min(room, clearance of path[k]), once measured
+  auto clearance = [&](int k) {
+    if (clear[k] < 0) clear[k] = mf.obstacleDistance(path[k], room);
+    return clear[k];
+  };
   for (int a = 0; a < attempts && !stop(); ++a) {
     const int n = static_cast<int>(path.size());
     if (n < 3) break;
@@ -68,12 +73,27 @@ int shortcutPath(Manifold& mf, std::vector<Eigen::VectorXd>& path, int attempts,
     if (!pickStretch(a, n, rng, i, j)) continue;
     double current = 0;
     for (int k = i; k < j; ++k) current += model::distance(m, path[k], path[k + 1]);
+    // No walk from i to j is shorter than their distance: a stretch already that straight is
+    // left without projecting a step.
+    if (model::distance(m, path[i], path[j]) >= 0.95 * current) continue;
     if (!mf.walk(path[i], path[j], 0.95 * current, chain) || !mf.certify(chain)) continue;
+    // The walk keeps the room the stretch kept (up to `room`): a shortcut drawn taut along an
+    // obstacle leaves the walk's sway none, and the walk is cut there.
+    double floor = room;
+    for (int k = i; k <= j; ++k) floor = std::min(floor, clearance(k));
+    bool roomy = true;
+    for (size_t k = 1; k + 1 < chain.size() && roomy; ++k)
+      roomy = mf.obstacleDistance(chain[k], floor) >= floor;
+    if (!roomy) continue;
     // chain runs path[i] .. path[j]: splice it in place of the stretch.
     std::vector<Eigen::VectorXd> out(path.begin(), path.begin() + i);
     out.insert(out.end(), chain.begin(), chain.end());
     out.insert(out.end(), path.begin() + j + 1, path.end());
     path = std::move(out);
+    std::vector<double> c(clear.begin(), clear.begin() + i);
+    c.insert(c.end(), chain.size(), -1.0);
+    c.insert(c.end(), clear.begin() + j + 1, clear.end());
+    clear = std::move(c);
     ++taken;
   }
   return taken;

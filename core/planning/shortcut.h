@@ -8,9 +8,10 @@
 namespace glissade::planning {
 
 /// Shortens a dense manifold path: tries `attempts` random pairs (i, j) and replaces the
-/// stretch between them by the manifold walk from i to j when that walk is certified and
-/// shorter. The first attempt joins the two ends. Returns the number of shortcuts taken.
-int shortcutPath(Manifold& manifold, std::vector<Eigen::VectorXd>& path, int attempts,
+/// stretch between them by the manifold walk from i to j when that walk is certified, shorter,
+/// and keeps from the obstacles min(room, the least clearance along the stretch). The first
+/// attempt joins the two ends. Returns the number of shortcuts taken.
+int shortcutPath(Manifold& manifold, std::vector<Eigen::VectorXd>& path, int attempts, double room,
                  std::mt19937_64& rng, const Termination& stop);
 
 /// Partial shortcuts of the base alone: tries `attempts` random stretches (i, j) and slides the

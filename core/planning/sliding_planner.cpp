@@ -364,7 +364,8 @@ SlidingResult planSliding(const scene::Scene& sc, const collision::CollisionMode
     return finish(Status::kFailed, "internal: a solution edge could not be re-certified");
 
   const auto t1 = std::chrono::steady_clock::now();
-  res.stats.shortcuts = shortcutPath(mf, dense, options.shortcut_attempts, rng, stop);
+  res.stats.shortcuts =
+      shortcutPath(mf, dense, options.shortcut_attempts, options.shortcut_room, rng, stop);
   res.stats.shortcut_seconds = since(t1);
   const auto t_limb = std::chrono::steady_clock::now();
   // Its own copy of the draws: the base's shortcuts draw what they drew before it came in.

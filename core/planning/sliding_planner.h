@@ -28,13 +28,16 @@ bool searchFromName(const std::string& name, Search& out);
 
 struct SlidingOptions {
   Search search = Search::kGlissade;
-  ManifoldOptions manifold;    ///< margins are taken from the scene's planner parameters
-  double range = 0.6;          ///< RRTConnect's longest extension (configuration distance)
-  int shortcut_attempts = 60;  ///< random shortcuts tried on the solution (a count, not a time,
-                               ///< so that a seed gives one path on any machine)
+  ManifoldOptions manifold;  ///< margins are taken from the scene's planner parameters
+  double range = 0.6;        ///< RRTConnect's longest extension (configuration distance)
+  /// Random shortcuts tried on the solution: a count, not a time, so that a seed gives one path
+  /// on any machine. 60 left the corridor's legs between passages wandering: with 600, and
+  /// shortcut_room kept, its seeds 1-48 walk in 1781 s instead of 2029 s.
+  int shortcut_attempts = 600;
   int limb_shortcut_attempts = 60;  ///< then partial shortcuts of one limb at a time (a count)
   int base_shortcut_attempts = 60;  ///< then partial shortcuts of the base alone (a count)
-  double shortcut_room = 0.08;      ///< a moved base or limb keeps min(this, its clearance before)
+  /// A shortcut, a moved base or limb keeps min(this, its clearance before) from the obstacles.
+  double shortcut_room = 0.08;
   FaceTravelOptions face;           ///< after the shortcuts: the base turned toward its way
   RaiseClearanceOptions clearance;  ///< last: the base shifted away from obstacles it passes near
   int hand_goals = 4;               ///< goal configurations generated for a hand target

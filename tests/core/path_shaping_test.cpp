@@ -186,6 +186,34 @@ TEST(StraightenBase, ShortensOnlyWhatTheObstaclesAllow) {
   EXPECT_TRUE(c.ok) << c.violation;
 }
 
+// The same detour shortened whole: keeping room for the walk, no shortcut comes nearer the post
+// than min(room, what the detour kept); keeping none, they do.
+TEST(ShortcutPath, KeepsTheRoomItsStretchKept) {
+  auto detour = [](double x) {
+    return 0.6 * std::clamp((1.6 - std::abs(x - 1.6)) / 0.8, 0.0, 1.0);
+  };
+  const std::string post =
+      "environment:\n  - {name: post, box: [0.2, 0.2, 1.8], pose: {xyz: [1.6, 0, 0.9]}}\n";
+  for (const double room : {0.0, 0.1}) {
+    Strip p("shortcut_post", 3.2, 0, detour, post);
+    const double before = test::obstacleClearance(*p.cm, p.path.configurations);
+    ASSERT_GT(before, 0.1);
+    computeParameter(*p.scene.robot, p.path);
+    const double s_before = p.path.length();
+    std::mt19937_64 rng(1);
+    EXPECT_GE(shortcutPath(*p.mf, p.path.configurations, 300, room, rng, Termination(INFINITY)), 1);
+    computeParameter(*p.scene.robot, p.path);
+    EXPECT_LT(p.path.length(), s_before - 0.1);
+    const double after = test::obstacleClearance(*p.cm, p.path.configurations);
+    if (room > 0)
+      EXPECT_GE(after, room - 1e-9);
+    else
+      EXPECT_LT(after, 0.1);
+    const PathCheck c = p.check();
+    EXPECT_TRUE(c.ok) << c.violation;
+  }
+}
+
 // hrp2c's limbs: the chest, the head and each arm, a group each, named alike; no leg joint, and
 // not the hands, which the profile locks.
 TEST(StraightenLimbs, GroupsTheUpperBodyByLimb) {
