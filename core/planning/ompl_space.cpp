@@ -131,6 +131,10 @@ void ManifoldSampler::sampleUniform(ob::State* state) {
       if (a >= r.yaw_lo && a <= r.yaw_hi) yaw = a;
     }
     Eigen::VectorXd q = model::withBasePose(r.reference, x, y, yaw);
+    if (r.reference_to.size() == q.size()) {
+      const double t = 0.5 * (u(rng) + 1);
+      for (int i : upper_) q[i] += t * (r.reference_to[i] - q[i]);
+    }
     if (0.5 * (u(rng) + 1) < r.wide_share) {
       for (int i : upper_) q[i] = m.lower[i] + (m.upper[i] - m.lower[i]) * 0.5 * (u(rng) + 1);
       model::perturbJoints(m, q, leg_spread_, rng);

@@ -18,8 +18,11 @@ struct SamplingRegion {
   Eigen::Vector2d lo = Eigen::Vector2d(-5, -5), hi = Eigen::Vector2d(5, 5);  ///< base x-y
   double yaw_lo = -M_PI, yaw_hi = M_PI;  ///< base yaw, also required of valid states
   Eigen::VectorXd reference;             ///< joints are drawn around it (nq)
-  double joint_spread = 0.5;             ///< fraction of each joint's half-range (upper body)
-  double leg_spread = 0.1;               ///< the legs follow the constraints anyway
+  /// When set (nq), the upper body is drawn around a random point between reference and it: a
+  /// search between two roots of their own postures (an arm raised over a box, then lowered).
+  Eigen::VectorXd reference_to;
+  double joint_spread = 0.5;  ///< fraction of each joint's half-range (upper body)
+  double leg_spread = 0.1;    ///< the legs follow the constraints anyway
   /// Share of samples whose upper-body joints are drawn over their whole range instead: without
   /// them, postures far from the reference (a torso pitched to its limit to duck) are never drawn.
   double wide_share = 0.25;
@@ -51,6 +54,11 @@ class ConfigurationSpace : public ompl::base::RealVectorStateSpace {
   void setBaseBounds(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
     region_.lo = lo;
     region_.hi = hi;
+  }
+  /// Draws upper bodies between these two postures from now on (empty `to`: around `from`).
+  void setReferences(const Eigen::VectorXd& from, const Eigen::VectorXd& to) {
+    region_.reference = from;
+    region_.reference_to = to;
   }
   std::mt19937_64& rng() const { return rng_; }
 

@@ -120,8 +120,10 @@ std::vector<Passage> findPassages(Manifold& mf, const SamplingRegion& region,
     from = std::max(0, from - 1);
     to = std::min(n, to + 1);
     for (int d = 0; d < o.draws && !stop(); ++d) {
-      // Half the offsets near the line, half anywhere across the region (a bar from one wall).
-      const double lateral = d % 2 ? o.lateral_sigma * normal(rng) : 0.5 * width * (2 * u(rng) - 1);
+      // Half the offsets near the line, the first of them, half anywhere across the region (a
+      // bar from one wall): a passage as near the line as it can be, so legs are short.
+      const double lateral =
+          d % 2 == 0 ? o.lateral_sigma * normal(rng) : 0.5 * width * (2 * u(rng) - 1);
       const double yaw = heading + o.yaw_sigma * normal(rng);
       const Eigen::VectorXd base = slid(region.reference, from * step, lateral, yaw);
       if (!inRegion(base) || !inRegion(slid(base, to * step, lateral, yaw))) continue;

@@ -250,14 +250,19 @@ SlidingResult planSliding(const scene::Scene& sc, const collision::CollisionMode
   auto leg = [&](const Eigen::VectorXd& from, const std::vector<Eigen::VectorXd>& targets,
                  long leg_budget, std::vector<Eigen::VectorXd>& out, unsigned& nodes) {
     // A leg to a passage draws its bases near its two roots: a search over the whole region
-    // wanders, and its path with it.
+    // wanders, and its path with it. Its upper bodies are drawn between the roots' postures: a
+    // leg from arms raised over the boxes to arms down past the chest bar rarely met such
+    // postures drawn around the start's (corridor seeds 1-48: a search rooted in passages
+    // failed on 15, then on 7).
     if (leg_budget > 0) {
       const Eigen::Vector2d a = from.head<2>(), b = targets.front().head<2>();
       const Eigen::Vector2d pad = Eigen::Vector2d::Constant(options.passage_pad);
       space->setBaseBounds((a.cwiseMin(b) - pad).cwiseMax(region.lo),
                            (a.cwiseMax(b) + pad).cwiseMin(region.hi));
+      space->setReferences(from, targets.front());
     } else {
       space->setBaseBounds(region.lo, region.hi);
+      space->setReferences(region.reference, {});
     }
     auto pdef = std::make_shared<ob::ProblemDefinition>(si);
     ob::ScopedState<> s(space);

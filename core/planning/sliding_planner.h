@@ -56,7 +56,9 @@ struct SlidingOptions {
   /// Samples each leg of the search to or through a passage may take; 0: no passages, one
   /// search from start to goal.
   long passage_samples = 400;
-  double passage_pad = 0.5;  ///< m around a passage leg's two roots its bases are drawn in
+  /// m around a passage leg's two roots its bases are drawn in; its upper bodies are drawn
+  /// around a point between the roots' postures
+  double passage_pad = 0.5;
   /// The sample budget of the search for the walk's room rooted in passages (planScene runs it
   /// beside the plain one and takes it where that finds nothing).
   long passage_room_samples = 2000;

@@ -113,6 +113,38 @@ TEST(ManifoldSampler, DrawsYawsAroundTheHeading) {
   EXPECT_GT(far, 20);  // still every yaw: a passage may need the robot turned
 }
 
+// Between two postures (a search from an arm raised over a box to the arm down), the upper body
+// is drawn around a point between them: the raised arm's shoulder pitch then averages near its
+// middle, where drawn around the start alone it stays near the start's; every sample is on the
+// manifold, and an empty second posture draws around the first again.
+TEST(ManifoldSampler, DrawsUpperBodiesBetweenTwoPostures) {
+  Problem p("cluttered");
+  const model::RobotModel& m = *p.scene.robot;
+  Manifold mf(*p.cm, {{constraints::staticStability(m, p.scene.start_configuration), true}});
+  auto space = std::make_shared<ConfigurationSpace>(mf, regionOf(p.scene), 1);
+  const auto sampler = space->allocDefaultStateSampler();
+  ompl::base::ScopedState<> s(space);
+  const int shoulder = m.links[m.jointLink("LARM_JOINT0")].idx_q;
+  const Eigen::VectorXd from = p.scene.start_configuration;
+  Eigen::VectorXd to = from;
+  to[shoulder] = -2.5;
+  auto mean = [&] {
+    double sum = 0;
+    for (int i = 0; i < 200; ++i) {
+      sampler->sampleUniform(s.get());
+      const Eigen::VectorXd q = space->vec(s.get());
+      EXPECT_LE(mf.projector().residual(q), 1e-6);
+      sum += q[shoulder];
+    }
+    return sum / 200;
+  };
+  space->setReferences(from, to);
+  const double between = mean();
+  EXPECT_LT(between, 0.5 * (from[shoulder] + to[shoulder]) + 0.3);
+  space->setReferences(from, {});
+  EXPECT_GT(mean(), between + 0.6);
+}
+
 // OMPL's view of the stability constraints: the ambient Jacobian (free flyer as position and
 // quaternion numbers) against central differences, at random configurations near the manifold.
 TEST(OmplConstrained, StabilityJacobianMatchesFiniteDifferences) {
