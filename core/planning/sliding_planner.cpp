@@ -253,7 +253,7 @@ SlidingResult planSliding(const scene::Scene& sc, const collision::CollisionMode
     // wanders, and its path with it. Its upper bodies are drawn between the roots' postures: a
     // leg from arms raised over the boxes to arms down past the chest bar rarely met such
     // postures drawn around the start's (corridor seeds 1-48: a search rooted in passages
-    // failed on 15, then on 7).
+    // failed on 13, then on 7).
     if (leg_budget > 0) {
       const Eigen::Vector2d a = from.head<2>(), b = targets.front().head<2>();
       const Eigen::Vector2d pad = Eigen::Vector2d::Constant(options.passage_pad);
