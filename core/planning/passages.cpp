@@ -173,6 +173,29 @@ std::vector<Passage> findPassages(Manifold& mf, const SamplingRegion& region,
         }
         for (int i : groups[k]) q[i] = base[i] + hi * (drawn_q[i] - base[i]);
       }
+      // Then the base back toward the straight way, onto its line and then facing along it, as
+      // far as the slide still holds (all the way, or by bisection): a passage off the line (a
+      // bar across the way passes anywhere under it) lengthens the legs to and from it, and the
+      // walk steps sideways and turns for them.
+      double pulled = lateral, turned = yaw;
+      auto pull = [&](double& value, double toward, auto&& at) {
+        collision::Contact near;
+        auto holds = [&](double v) {
+          const auto [l, y] = at(v);
+          return slides(projected, from, to, l, y, near);
+        };
+        if (holds(toward)) {
+          value = toward;
+          return;
+        }
+        double fails = toward;
+        for (int it = 0; it < o.pull_steps; ++it) {
+          const double v = 0.5 * (fails + value);
+          (holds(v) ? value : fails) = v;
+        }
+      };
+      pull(pulled, 0.0, [&](double v) { return std::pair(v, turned); });
+      pull(turned, heading, [&](double v) { return std::pair(pulled, v); });
       // Then the base across the way and its yaw, a rigid move on the floor, toward room for
       // the walk's sway: the least distance with the robot also shifted `sway` to either side.
       auto room = [&](double lat, double yw) {
@@ -183,7 +206,7 @@ std::vector<Passage> findPassages(Manifold& mf, const SamplingRegion& region,
         return r;
       };
       const double want = need + o.extra_room;
-      double best_lateral = lateral, best_yaw = yaw, best = room(lateral, yaw);
+      double best_lateral = pulled, best_yaw = turned, best = room(pulled, turned);
       for (int it = 0; it < o.room_steps && best < want; ++it) {
         const double l = best_lateral + o.room_lateral_step * normal(rng);
         const double y = best_yaw + o.room_yaw_step * normal(rng);

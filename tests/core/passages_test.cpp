@@ -92,6 +92,21 @@ TEST(FindPassages, FindsNoneOnAnOpenFloorNorThroughAWall) {
   EXPECT_TRUE(wall.find(1).empty());
 }
 
+// A bar across the way at head height (the corridor's): any offset across passes under it, and the
+// passage is drawn near the straight line (within 3 sigma of lateral_sigma) with the chest bent,
+// so the legs to and from it stay short, for each of several seeds.
+TEST(FindPassages, DucksUnderABarNearTheStraightLine) {
+  Way w("passages_bar",
+        "environment:\n  - {name: bar, box: [0.06, 1.6, 0.06], pose: {xyz: [1.0, 0, 1.52]}}\n");
+  const int chest = w.scene.robot->links[w.scene.robot->jointLink("CHEST_JOINT1")].idx_q;
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    const std::vector<Passage> found = w.find(seed);
+    ASSERT_EQ(found.size(), 1u) << seed;
+    EXPECT_LT(std::abs(found[0].entrance[1]), 3 * PassageOptions{}.lateral_sigma) << seed;
+    EXPECT_GT(found[0].entrance[chest], w.scene.start_configuration[chest] + 0.05) << seed;
+  }
+}
+
 // Stage 1 rooted in the passage: solved with the room, through the passage, the path sound
 // under the independent check.
 TEST(FindPassages, RootsStageOneBetweenTheBoxes) {
