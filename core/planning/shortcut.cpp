@@ -21,8 +21,8 @@ bool pickStretch(int a, int n, std::mt19937_64& rng, int& i, int& j) {
   return j - i >= 2;
 }
 
-// min(room, clearance of path[k]): what a partial shortcut's moved configuration keeps from the
-// obstacles, measured when first needed and again once path[k] has moved.
+// min(room, clearance of path[k]): what a shortcut's configurations keep from the obstacles,
+// measured when first needed and again once path[k] has moved.
 class Floors {
  public:
   Floors(Manifold& mf, std::vector<Eigen::VectorXd>& path, double room)
@@ -46,6 +46,13 @@ class Floors {
     std::fill(floor_.begin() + i + 1, floor_.begin() + i + moved.size() - 1, -1.0);
     return true;
   }
+  // Puts `chain` (path[i] .. path[j]) in place of that stretch; the ends keep their floors.
+  void splice(int i, int j, const std::vector<Eigen::VectorXd>& chain) {
+    path_.erase(path_.begin() + i + 1, path_.begin() + j);
+    path_.insert(path_.begin() + i + 1, chain.begin() + 1, chain.end() - 1);
+    floor_.erase(floor_.begin() + i + 1, floor_.begin() + j);
+    floor_.insert(floor_.begin() + i + 1, chain.size() - 2, -1.0);
+  }
 
  private:
   Manifold& mf_;
@@ -61,11 +68,7 @@ int shortcutPath(Manifold& mf, std::vector<Eigen::VectorXd>& path, int attempts,
   const model::RobotModel& m = mf.robot();
   int taken = 0;
   std::vector<Eigen::VectorXd> chain;
-  std::vector<double> clear(path.size(), -1);  // min(room, clearance of path[k]), once measured
-  auto clearance = [&](int k) {
-    if (clear[k] < 0) clear[k] = mf.obstacleDistance(path[k], room);
-    return clear[k];
-  };
+  Floors floors(mf, path, room);
   for (int a = 0; a < attempts && !stop(); ++a) {
     const int n = static_cast<int>(path.size());
     if (n < 3) break;
@@ -80,20 +83,12 @@ int shortcutPath(Manifold& mf, std::vector<Eigen::VectorXd>& path, int attempts,
     // The walk keeps the room the stretch kept (up to `room`): a shortcut drawn taut along an
     // obstacle leaves the walk's sway none, and the walk is cut there.
     double floor = room;
-    for (int k = i; k <= j; ++k) floor = std::min(floor, clearance(k));
+    for (int k = i; k <= j; ++k) floor = std::min(floor, floors.at(k));
     bool roomy = true;
     for (size_t k = 1; k + 1 < chain.size() && roomy; ++k)
       roomy = mf.obstacleDistance(chain[k], floor) >= floor;
     if (!roomy) continue;
-    // chain runs path[i] .. path[j]: splice it in place of the stretch.
-    std::vector<Eigen::VectorXd> out(path.begin(), path.begin() + i);
-    out.insert(out.end(), chain.begin(), chain.end());
-    out.insert(out.end(), path.begin() + j + 1, path.end());
-    path = std::move(out);
-    std::vector<double> c(clear.begin(), clear.begin() + i);
-    c.insert(c.end(), chain.size(), -1.0);
-    c.insert(c.end(), clear.begin() + j + 1, clear.end());
-    clear = std::move(c);
+    floors.splice(i, j, chain);
     ++taken;
   }
   return taken;
