@@ -119,6 +119,11 @@ std::vector<Passage> findPassages(Manifold& mf, const SamplingRegion& region,
   for (auto [from, to] : blocked) {
     from = std::max(0, from - 1);
     to = std::min(n, to + 1);
+    // Posture q's slide at (lateral, yaw) starts and ends in the region.
+    auto endsIn = [&](const Eigen::VectorXd& q, double lateral, double yaw) {
+      return inRegion(slid(q, from * step, lateral, yaw)) &&
+             inRegion(slid(q, to * step, lateral, yaw));
+    };
     for (int d = 0; d < o.draws && !stop(); ++d) {
       // Half the offsets near the line, the first of them, half anywhere across the region (a
       // bar from one wall): a passage as near the line as it can be, so legs are short.
@@ -126,7 +131,7 @@ std::vector<Passage> findPassages(Manifold& mf, const SamplingRegion& region,
           d % 2 == 0 ? o.lateral_sigma * normal(rng) : 0.5 * width * (2 * u(rng) - 1);
       const double yaw = heading + o.yaw_sigma * normal(rng);
       const Eigen::VectorXd base = slid(region.reference, from * step, lateral, yaw);
-      if (!inRegion(base) || !inRegion(slid(base, to * step, lateral, yaw))) continue;
+      if (!endsIn(base, lateral, yaw)) continue;
       // The reference posture, with only the limbs that come too close drawn again.
       Eigen::VectorXd q = base, projected;
       std::vector<int> drawn(groups.size(), 0);
@@ -180,9 +185,9 @@ std::vector<Passage> findPassages(Manifold& mf, const SamplingRegion& region,
       double pulled = lateral, turned = yaw;
       auto pull = [&](double& value, double toward, auto&& at) {
         collision::Contact near;
-        auto holds = [&](double v) {
+        auto holds = [&](double v) {  // in the region too, as the drawn pose was
           const auto [l, y] = at(v);
-          return slides(projected, from, to, l, y, near);
+          return endsIn(projected, l, y) && slides(projected, from, to, l, y, near);
         };
         if (holds(toward)) {
           value = toward;
@@ -210,9 +215,7 @@ std::vector<Passage> findPassages(Manifold& mf, const SamplingRegion& region,
       for (int it = 0; it < o.room_steps && best < want; ++it) {
         const double l = best_lateral + o.room_lateral_step * normal(rng);
         const double y = best_yaw + o.room_yaw_step * normal(rng);
-        if (!inRegion(slid(projected, from * step, l, y)) ||
-            !inRegion(slid(projected, to * step, l, y)))
-          continue;
+        if (!endsIn(projected, l, y)) continue;
         if (const double r = room(l, y); r > best) {
           best = r;
           best_lateral = l;
