@@ -247,3 +247,41 @@ def write_glb(path, positions, normals, uvs, triangles, png):
         f.write(struct.pack("<III", 0x46546C67, 2, 12 + 8 + len(js) + 8 + len(blob)))
         f.write(struct.pack("<II", len(js), 0x4E4F534A) + js)
         f.write(struct.pack("<II", len(blob), 0x004E4942) + bytes(blob))
+
+
+def write_collada_nodes(path, parts, scale=0.01, color=(0.8, 0.8, 0.8), up_axis="Z_UP"):
+    """Several meshes in one COLLADA file, one node each, as CAD exports come: `parts` is a
+    list of (positions, triangles) in file units, each node's matrix scaling them by `scale`
+    (0.01: a file in centimetres)."""
+
+    def floats(rows):
+        return " ".join("%.6g" % v for row in rows for v in row)
+
+    geoms, nodes = [], []
+    s = scale
+    for k, (positions, triangles) in enumerate(parts):
+        n = len(positions)
+        idx = " ".join("%d" % i for tri in triangles for i in tri)
+        geoms.append(f"""<geometry id="g{k}"><mesh>
+<source id="p{k}"><float_array id="pa{k}" count="{3 * n}">{floats(positions)}</float_array>
+<technique_common><accessor source="#pa{k}" count="{n}" stride="3"><param name="X" type="float"/>
+<param name="Y" type="float"/><param name="Z" type="float"/></accessor></technique_common></source>
+<vertices id="v{k}"><input semantic="POSITION" source="#p{k}"/></vertices>
+<triangles material="m" count="{len(triangles)}"><input semantic="VERTEX" source="#v{k}" offset="0"/>
+<p>{idx}</p></triangles></mesh></geometry>""")
+        nodes.append(f"""<node id="part{k}"><matrix>{s} 0 0 0 0 {s} 0 0 0 0 {s} 0 0 0 0 1</matrix>
+<instance_geometry url="#g{k}"><bind_material><technique_common><instance_material symbol="m"
+target="#mat"/></technique_common></bind_material></instance_geometry></node>""")
+    xml = f"""<?xml version="1.0" encoding="utf-8"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+<asset><unit name="meter" meter="1"/><up_axis>{up_axis}</up_axis></asset>
+<library_effects><effect id="fx"><profile_COMMON><technique sid="t"><lambert>
+<diffuse><color>{color[0]:g} {color[1]:g} {color[2]:g} 1</color></diffuse></lambert></technique>
+</profile_COMMON></effect></library_effects>
+<library_materials><material id="mat"><instance_effect url="#fx"/></material></library_materials>
+<library_geometries>{"".join(geoms)}</library_geometries>
+<library_visual_scenes><visual_scene id="s">{"".join(nodes)}</visual_scene>
+</library_visual_scenes><scene><instance_visual_scene url="#s"/></scene></COLLADA>
+"""
+    with open(path, "w") as f:
+        f.write(xml)

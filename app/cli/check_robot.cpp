@@ -7,6 +7,7 @@
 #include "core/collision/queries.h"
 #include "core/constraints/stance.h"
 #include "core/io/format.h"
+#include "core/model/collision_proxy.h"
 #include "core/model/kinematics.h"
 
 namespace glissade::cli {
@@ -19,6 +20,24 @@ double lowestPoint(const model::RobotModel& robot, const model::RobotData& data,
   for (const auto& g : robot.links[link].collisions)
     for (const Eigen::Vector3d& p : g.points()) z = std::min(z, (data.oMl[link] * p).z());
   return z;
+}
+
+double volumeRatio(const model::CollisionProxySummary& p) {
+  return p.mesh_volume > 0 ? p.pieces_volume / p.mesh_volume : 0;
+}
+
+// One line per collision mesh: what the checks use in its place (profile collision_geometry).
+void printCollisionMeshes(const model::RobotModel& robot) {
+  std::cout << "collision geometry: " << model::collisionGeometryName(robot.collision_geometry);
+  if (robot.collision_proxies.empty()) {
+    std::cout << " (meshes as written)\n";
+    return;
+  }
+  std::cout << " (link, mesh triangles, convex pieces, pieces' volume / mesh volume)\n";
+  for (const auto& p : robot.collision_proxies)
+    std::cout << "  " << robot.links[p.link].name << ": " << p.triangles << " triangles, "
+              << (p.convex ? "convex, kept" : std::to_string(p.pieces) + " pieces") << ", ratio "
+              << io::fmt(volumeRatio(p), 2) << "\n";
 }
 
 int run(const std::string& profile, bool json) {
@@ -80,6 +99,17 @@ int run(const std::string& profile, bool json) {
                {"step_yaw", {g.step_yaw[0], g.step_yaw[1]}},
                {"zmp_edge", g.zmp_edge}};
   j["planner"] = {{"margin", robot->margin}, {"clearance", robot->clearance}};
+  j["collision_geometry"] = model::collisionGeometryName(robot->collision_geometry);
+  j["collision_meshes"] = nlohmann::json::array();
+  for (const auto& p : robot->collision_proxies)
+    j["collision_meshes"].push_back({{"link", robot->links[p.link].name},
+                                     {"mesh", p.uri},
+                                     {"triangles", p.triangles},
+                                     {"convex", p.convex},
+                                     {"pieces", p.pieces},
+                                     {"mesh_volume", p.mesh_volume},
+                                     {"pieces_volume", p.pieces_volume},
+                                     {"volume_ratio", volumeRatio(p)}});
   if (json) {
     printJson(j);
     return 0;
@@ -125,6 +155,7 @@ int run(const std::string& profile, bool json) {
             << "planner margins (scenes' planner: keys go over them): segments keep "
             << io::fmt(robot->margin * 1000) << " mm, stage 1 keeps "
             << io::fmt(robot->clearance * 1000) << " mm from the environment\n";
+  printCollisionMeshes(*robot);
   std::cout << "loaded in " << load_seconds << " s\n";
   return 0;
 }

@@ -1,11 +1,15 @@
 // glissade-cli verify: re-checks a planned sliding path or walk independently of the planner.
 #include <iostream>
+#include <limits>
 
 #include "app/cli/cli_util.h"
 #include "app/cli/commands.h"
+#include "core/collision/queries.h"
 #include "core/io/csv.h"
+#include "core/model/collision_proxy.h"
 #include "core/planning/path_check.h"
 #include "core/walk/walk_check.h"
+#include "core/model/kinematics.h"
 #include "core/walk/walk_csv.h"
 
 namespace glissade::cli {
@@ -70,12 +74,53 @@ int verifyWalk(const scene::Scene& s, const collision::CollisionModel& cm, const
   return reportFailure(file, c.ok, c.violation);
 }
 
-int run(const std::string& scene_path, const std::string& file, bool json) {
-  const scene::Scene s = scene::loadScene(scene_path);
+// The scene with the robot's collision meshes as the URDF writes them, in place of the convex
+// pieces its profile's collision_geometry made of them.
+scene::Scene withExactMeshes(scene::Scene s) {
+  auto robot = std::make_shared<model::RobotModel>(*s.robot);
+  model::applyCollisionGeometry(*robot, model::CollisionGeometry::Exact);
+  s.robot = std::move(robot);
+  return s;
+}
+
+// Least distance of the walk's samples to the room and between checked robot pairs, and where.
+collision::Contact closestApproach(const collision::CollisionModel& cm,
+                                   const walk::WalkTrajectory& w, double& at) {
+  model::RobotData rd(cm.robot());
+  collision::CollisionData cd(cm);
+  collision::Contact best;
+  best.distance = std::numeric_limits<double>::infinity();
+  for (const auto& sample : w.samples) {
+    model::forwardKinematics(cm.robot(), rd, sample.q);
+    collision::updatePlacements(cm, rd, cd);
+    const collision::Contact c = collision::minimumDistance(cm, cd, true, best.distance);
+    if (c.distance < best.distance && !c.first.empty()) {
+      best = c;
+      at = sample.t;
+    }
+  }
+  return best;
+}
+
+int run(const std::string& scene_path, const std::string& file, bool exact, bool json) {
+  const scene::Scene loaded = scene::loadScene(scene_path);
+  const scene::Scene s = exact ? withExactMeshes(loaded) : loaded;
+  if (exact && !json)
+    std::cout << "checking against the robot's collision meshes as written, not its "
+              << model::collisionGeometryName(loaded.robot->collision_geometry) << " pieces\n";
   const io::CsvTable table = io::CsvTable::read(file);
   const collision::CollisionModel cm(s.robot, s.obstacles);
   if (table.column("s") >= 0) return verifyPath(s, cm, file, json);
-  if (table.column("t") >= 0 && table.column("support") >= 0) return verifyWalk(s, cm, file, json);
+  if (table.column("t") >= 0 && table.column("support") >= 0) {
+    const int status = verifyWalk(s, cm, file, json);
+    if (exact && !json) {
+      double at = 0;
+      const collision::Contact c = closestApproach(cm, walk::readWalkCsv(*s.robot, file), at);
+      std::cout << file << ": closest approach to the exact meshes " << c.distance << " m ("
+                << c.first << " - " << c.second << ", t = " << at << " s)\n";
+    }
+    return status;
+  }
   throw std::runtime_error(file +
                            ": header: expected a sliding path (a column 's') or a walk (columns "
                            "'t' and 'support')");
@@ -93,8 +138,12 @@ Command addVerify(CLI::App& app) {
   sub->add_option("path", *file, "sliding_path.csv or walk.csv from plan")
       ->required()
       ->check(CLI::ExistingFile);
+  auto exact = std::make_shared<bool>(false);
+  sub->add_flag("--exact", *exact,
+                "Check against the robot's collision meshes as written, not their convex pieces "
+                "(collision_geometry), and say how close the walk comes");
   sub->add_flag("--json", *json, "Print JSON");
-  return {sub, [=] { return run(*scene, *file, *json); }};
+  return {sub, [=] { return run(*scene, *file, *exact, *json); }};
 }
 
 }  // namespace glissade::cli

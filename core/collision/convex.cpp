@@ -1,9 +1,9 @@
 #include "core/collision/convex.h"
 
+#include "core/model/mesh_parts.h"
+
 #include <algorithm>
 #include <array>
-#include <map>
-#include <numeric>
 
 namespace glissade::collision {
 
@@ -17,11 +17,6 @@ namespace {
 
 using Eigen::Vector3d;
 
-int findRoot(std::vector<int>& parent, int i) {
-  while (parent[i] != i) i = parent[i] = parent[parent[i]];
-  return i;
-}
-
 void finishPiece(ConvexPiece& p) {
   Eigen::AlignedBox3d box;
   for (const auto& v : p.vertices) box.extend(v);
@@ -32,40 +27,6 @@ void finishPiece(ConvexPiece& p) {
   p.points.resize(3, static_cast<Eigen::Index>(p.vertices.size()));
   for (size_t i = 0; i < p.vertices.size(); ++i)
     p.points.col(static_cast<Eigen::Index>(i)) = p.vertices[i];
-}
-
-// A component counts as convex when no vertex lies more than 0.5% of its size in front of the
-// plane of any face, nor outside any boundary edge within that face's plane (what makes a flat
-// polygon with a notch, such as a wall's face around a doorway, non-convex): tessellated round
-// shapes (non-planar quads) pass, an L-shape does not. Its hull then exceeds it by at most that
-// much, on the safe side.
-bool isConvex(const std::vector<Vector3d>& v, const std::vector<Eigen::Vector3i>& tris) {
-  Eigen::AlignedBox3d box;
-  for (const auto& p : v) box.extend(p);
-  const double eps = 5e-3 * std::max(box.diagonal().norm(), 1e-9);
-  std::map<std::pair<int, int>, int> uses;  // undirected edge -> triangles using it
-  for (const auto& t : tris)
-    for (int k = 0; k < 3; ++k) ++uses[std::minmax(t[k], t[(k + 1) % 3])];
-  auto allBehind = [&](const Vector3d& u, const Vector3d& origin) {
-    for (const auto& p : v)
-      if (u.dot(p - origin) > eps) return false;
-    return true;
-  };
-  for (const auto& t : tris) {
-    const Vector3d n = (v[t[1]] - v[t[0]]).cross(v[t[2]] - v[t[0]]);
-    if (n.norm() < 1e-14) continue;
-    // Either side of the face: files do not always wind their faces consistently.
-    if (!allBehind(n.normalized(), v[t[0]]) && !allBehind(-n.normalized(), v[t[0]])) return false;
-    for (int k = 0; k < 3; ++k) {
-      const int a = t[k], b = t[(k + 1) % 3], c = t[(k + 2) % 3];
-      if (uses[std::minmax(a, b)] != 1) continue;
-      // Outward in the face's plane: away from the triangle's third vertex.
-      Vector3d out = (v[b] - v[a]).cross(n);
-      if (out.dot(v[c] - v[a]) > 0) out = -out;
-      if (out.norm() > 1e-14 && !allBehind(out.normalized(), v[a])) return false;
-    }
-  }
-  return true;
 }
 
 // A non-convex component up to this many triangles becomes one piece per triangle, exact for
@@ -105,74 +66,21 @@ std::vector<ConvexPiece> convexPieces(const model::Geometry& g) {
       break;
     }
     case model::Geometry::Shape::Mesh: {
-      const auto& m = *g.mesh;
-      const int nv = static_cast<int>(m.positions.size());
-      // Files repeat a position for each face that uses it (per-face normals, STL): weld them
-      // so that faces connect and GJK's support scans each point once. Exporters leave
-      // near-duplicates (a pole written as a ring of points 1e-7 m apart): points closer than
-      // 1e-5 of the mesh's size are one, looked up in the neighbouring grid cells.
-      Eigen::AlignedBox3f box;
-      for (const auto& x : m.positions) box.extend(x);
-      const double tol = std::max(1e-5 * static_cast<double>(box.diagonal().norm()), 1e-12);
-      std::vector<int> weld(nv);
-      std::map<std::array<long long, 3>, std::vector<int>> grid;
-      for (int i = 0; i < nv; ++i) {
-        const Eigen::Vector3d x = m.positions[i].cast<double>();
-        const std::array<long long, 3> c{std::llround(x.x() / tol), std::llround(x.y() / tol),
-                                         std::llround(x.z() / tol)};
-        weld[i] = i;
-        for (long long dx = -1; dx <= 1 && weld[i] == i; ++dx)
-          for (long long dy = -1; dy <= 1 && weld[i] == i; ++dy)
-            for (long long dz = -1; dz <= 1 && weld[i] == i; ++dz) {
-              auto it = grid.find({c[0] + dx, c[1] + dy, c[2] + dz});
-              if (it == grid.end()) continue;
-              for (int j : it->second)
-                if ((m.positions[j].cast<double>() - x).norm() <= tol) {
-                  weld[i] = j;
-                  break;
-                }
-            }
-        if (weld[i] == i) grid[c].push_back(i);
-      }
-      std::vector<Eigen::Vector3i> welded;
-      for (const auto& t : m.triangles) welded.emplace_back(weld[t[0]], weld[t[1]], weld[t[2]]);
-      std::vector<int> parent(nv);
-      std::iota(parent.begin(), parent.end(), 0);
-      for (const auto& t : welded) {
-        parent[findRoot(parent, t[1])] = findRoot(parent, t[0]);
-        parent[findRoot(parent, t[2])] = findRoot(parent, t[0]);
-      }
-      std::vector<int> piece_of(nv, -1), local(nv, -1);
-      std::vector<std::vector<Eigen::Vector3i>> tris;
-      for (int i = 0; i < nv; ++i) {
-        if (weld[i] != i) continue;
-        const int r = findRoot(parent, i);
-        if (piece_of[r] < 0) {
-          piece_of[r] = static_cast<int>(out.size());
-          out.emplace_back();
-          tris.emplace_back();
+      for (model::MeshPart& part : model::meshParts(*g.mesh, g.scale)) {
+        const bool convex = model::isConvex(part);
+        if (convex || part.triangles.size() > kMaxTrianglePieces) {
+          ConvexPiece p;
+          p.exact = convex;
+          p.vertices = std::move(part.vertices);
+          out.push_back(std::move(p));
+          continue;
         }
-        ConvexPiece& p = out[piece_of[r]];
-        local[i] = static_cast<int>(p.vertices.size());
-        p.vertices.push_back(m.positions[i].cast<double>().cwiseProduct(g.scale));
-      }
-      for (const auto& t : welded)
-        tris[piece_of[findRoot(parent, t[0])]].emplace_back(local[t[0]], local[t[1]], local[t[2]]);
-      const size_t components = out.size();
-      for (size_t k = 0; k < components; ++k) {
-        out[k].exact = isConvex(out[k].vertices, tris[k]);
-        if (out[k].exact || tris[k].size() > kMaxTrianglePieces) continue;
-        for (const auto& t : tris[k]) {
+        for (const auto& t : part.triangles) {
           ConvexPiece tri;
-          for (int i = 0; i < 3; ++i) tri.vertices.push_back(out[k].vertices[t[i]]);
+          for (int i = 0; i < 3; ++i) tri.vertices.push_back(part.vertices[t[i]]);
           out.push_back(std::move(tri));
         }
-        out[k].vertices.clear();  // replaced by its triangles, removed below
       }
-      // Lone vertices without triangles are not part of the surface.
-      out.erase(std::remove_if(out.begin(), out.end(),
-                               [](const ConvexPiece& p) { return p.vertices.size() < 3; }),
-                out.end());
       break;
     }
   }

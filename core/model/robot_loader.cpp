@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "core/model/collision_proxy.h"
 #include "core/model/configuration.h"
 #include "core/model/gait.h"
 #include "core/model/kinematics.h"
@@ -86,7 +87,7 @@ RobotModelPtr loadRobot(const std::string& profile_path) {
   const YAML::Node& y = r.root();
   r.onlyKeys(y, "",
              {"name", "urdf", "srdf", "packages", "feet", "hands", "half_sitting", "locked_joints",
-              "disable_collisions", "walk"});
+              "disable_collisions", "collision_geometry", "walk"});
   const fs::path dir = fs::path(profile_path).parent_path();
   auto rel = [&](const std::string& p) {
     return fs::path(p).is_absolute() ? p : (dir / p).lexically_normal().string();
@@ -190,6 +191,13 @@ RobotModelPtr loadRobot(const std::string& profile_path) {
     if (m->half_sitting[i] < m->lower[i] - 1e-9 || m->half_sitting[i] > m->upper[i] + 1e-9)
       throw LoadError(profile_path + ": half-sitting value of joint '" + m->q_names[i] +
                       "' is outside its limits");
+  try {
+    applyCollisionGeometry(*m, parseCollisionGeometry(r.optional(y, "collision_geometry")
+                                                          ? r.string(y, "collision_geometry")
+                                                          : "decomposition"));
+  } catch (const std::invalid_argument&) {
+    r.fail(y["collision_geometry"], "collision_geometry", "exact, hull or decomposition");
+  }
   placeOnFloor(*m);
   m->gait = derivedGait(*m);
   if (auto w = r.optional(y, "walk")) {

@@ -53,7 +53,8 @@ struct Link {
   Eigen::Vector3d com = Eigen::Vector3d::Zero();      ///< centre of mass, link frame
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  ///< about the com, link axes
   std::vector<Geometry> visuals;
-  std::vector<Geometry> collisions;
+  std::vector<Geometry> collisions;  ///< what collision checks use (collision_geometry)
+  std::vector<Geometry> urdf_collisions;  ///< as the URDF writes them, when collisions differ
   int nq() const { return joint_type == JointType::FreeFlyer ? 7 : (idx_q < 0 ? 0 : 1); }
   int nv() const { return joint_type == JointType::FreeFlyer ? 6 : (idx_v < 0 ? 0 : 1); }
 };
@@ -66,6 +67,25 @@ struct Frame {
 };
 
 /// A foot of the humanoid profile: the sole rectangle lies in the link's x-y plane.
+/// What a robot link's collision mesh becomes before collision checking (profile key
+/// collision_geometry). Convex pieces contain the mesh, so a certificate for them holds for it.
+enum class CollisionGeometry {
+  Exact,          ///< the mesh as written
+  Hull,           ///< one convex hull per mesh
+  Decomposition,  ///< the hull where it is tight, else a few hulls of parts of the mesh
+};
+
+/// What one collision mesh of a link became (collision_geometry): for check-robot's report.
+struct CollisionProxySummary {
+  int link = -1;
+  std::string uri;           ///< the mesh as the URDF names it
+  size_t triangles = 0;      ///< of the mesh
+  int pieces = 1;            ///< convex pieces it became (1: its hull, or itself when convex)
+  double mesh_volume = 0;    ///< enclosed volume (estimated on a grid when the mesh is open)
+  double pieces_volume = 0;  ///< summed volumes of the pieces
+  bool convex = false;       ///< the mesh was convex already and is kept as it is
+};
+
 struct Foot {
   int link = -1;
   int frame = -1;  ///< frame at the sole centre, link-aligned
@@ -112,6 +132,9 @@ struct RobotModel {
   /// every certified segment keeps, and the room stage 1 leaves the walk's sway (0: the margin).
   double margin = 1e-3;
   double clearance = 0;
+  /// Profile key collision_geometry, and what each link's collision meshes became (link order).
+  CollisionGeometry collision_geometry = CollisionGeometry::Exact;
+  std::vector<CollisionProxySummary> collision_proxies;
 
   int linkIndex(const std::string& link_name) const;    ///< -1 if absent
   int jointLink(const std::string& joint_name) const;   ///< link of the joint, -1 if absent
