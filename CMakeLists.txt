@@ -32,10 +32,43 @@ pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
 
 set(GLISSADE_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
+# The version and the commit it was configured at, for --version ("unknown" outside git).
+execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+  OUTPUT_VARIABLE GLISSADE_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT GLISSADE_COMMIT)
+  set(GLISSADE_COMMIT unknown)
+endif()
+add_library(glissade_version INTERFACE)
+target_compile_definitions(glissade_version INTERFACE GLISSADE_VERSION="${PROJECT_VERSION}"
+  GLISSADE_COMMIT="${GLISSADE_COMMIT}")
+
 add_subdirectory(core)
 add_subdirectory(render)
 add_subdirectory(widgets)
 add_subdirectory(app)
+
+include(GNUInstallDirs)
+# Scenes name their robots as ../resources/robots/..., so both keep that layout under share/.
+install(DIRECTORY scenes DESTINATION ${CMAKE_INSTALL_DATADIR}/glissade)
+install(DIRECTORY resources/robots DESTINATION ${CMAKE_INSTALL_DATADIR}/glissade/resources)
+install(FILES resources/glissade.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
+install(FILES resources/icons/glissade.svg
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
+
+# cpack -G DEB in the build folder: glissade_VERSION_amd64.deb, its library packages found
+# by dpkg-shlibdeps.
+set(CPACK_PACKAGE_NAME glissade)
+set(CPACK_PACKAGE_VENDOR Glissade)
+set(CPACK_PACKAGE_CONTACT "Glissade developers <glissade@example.org>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Whole-body walking motion planner for humanoid robots")
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "qt6-qpa-plugins")
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "ffmpeg")
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+include(CPack)
 
 if(GLISSADE_FUZZ)
   add_subdirectory(tests/fuzz)

@@ -6,7 +6,22 @@
 int main(int argc, char** argv) {
   CLI::App app{"Glissade: whole-body walking motions for humanoid robots (headless)"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "glissade-cli 0.1.0");
+  app.set_version_flag("--version", std::string("glissade-cli ") + GLISSADE_VERSION + " (" +
+                                        GLISSADE_COMMIT + ")");
+  // A mistake on the command line: the error, then the usage of the command it was for, once.
+  app.failure_message([](const CLI::App* top, const CLI::Error& e) {
+    const CLI::App* cmd = top;
+    std::string name = "glissade-cli";
+    while (!cmd->get_subcommands().empty()) {
+      cmd = cmd->get_subcommands().front();
+      name += " " + cmd->get_name();
+    }
+    std::string usage = cmd->help();
+    usage = usage.substr(usage.find("Usage:") + 7);  // "NAME [OPTIONS] ..."
+    usage = usage.substr(usage.find(' '), usage.find('\n') - usage.find(' '));
+    return "glissade-cli: " + std::string(e.what()) + "\nUsage: " + name + usage + "\nSee '" +
+           name + " --help'.\n";
+  });
   const std::vector<glissade::cli::Command> commands = {
       glissade::cli::addCheckRobot(app),  glissade::cli::addCheckScene(app),
       glissade::cli::addPlan(app),        glissade::cli::addVerify(app),

@@ -7,4 +7,5 @@ target_link_libraries(glissade_gui PUBLIC glissade_widgets glissade_offscreen gl
   glissade_planning glissade_scene glissade_io nlohmann_json::nlohmann_json
   PRIVATE glissade_warnings)
 add_executable(glissade main.cpp)
-target_link_libraries(glissade PRIVATE glissade_gui glissade_warnings)
+target_link_libraries(glissade PRIVATE glissade_gui glissade_version glissade_warnings)
+install(TARGETS glissade RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
   QApplication app(argc, argv);
   QApplication::setApplicationName("glissade");
   QApplication::setOrganizationName("Glissade");
-  QApplication::setApplicationVersion("0.1.0");
+  QApplication::setApplicationVersion(GLISSADE_VERSION " (" GLISSADE_COMMIT ")");
   QCommandLineParser p;
   p.setApplicationDescription("Glissade: whole-body walking motions for humanoid robots");
   p.addHelpOption();
