@@ -6,7 +6,7 @@
 
 namespace glissade::model {
 
-/// Loads a humanoid from its YAML profile (see README, "Robot profiles"): the URDF with a
+/// Loads a humanoid from its YAML profile (see docs/robots.md): the URDF with a
 /// free-flyer root, the SRDF if named, feet, hands, half-sitting, locked joints and disabled
 /// collision pairs. Throws LoadError naming the file, the key and what was expected.
 RobotModelPtr loadRobot(const std::string& profile_path);

@@ -84,7 +84,7 @@ struct Scene {
   WalkParameters walk;
 };
 
-/// Loads a scene file (see README, "Scenes"). Throws LoadError naming the file, the key and
+/// Loads a scene file (see docs/scenes.md). Throws LoadError naming the file, the key and
 /// what was expected.
 Scene loadScene(const std::string& path);
 

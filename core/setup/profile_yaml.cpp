@@ -1,5 +1,4 @@
-// The commented YAML that setup-robot writes (the format loadRobot reads; README, "Robot
-// profiles").
+// The commented YAML that setup-robot writes (the format loadRobot reads; docs/robots.md).
 #include <filesystem>
 #include <sstream>
 
@@ -45,6 +44,10 @@ std::string profileYaml(const RobotProposal& p, const std::string& profile_path)
   y << "name: " << p.name << "\n";
   y << "urdf: " << relative(p.urdf_path, dir) << "\n";
   if (!p.srdf_path.empty()) y << "srdf: " << relative(p.srdf_path, dir) << "\n";
+  y << "# Collision meshes as the checks use them: decomposition (each non-convex mesh becomes its\n"
+       "# convex hull, or a few hulls where one is too loose), hull, or exact (the meshes as\n"
+       "# written, much slower). check-robot lists what each mesh became.\n"
+       "collision_geometry: decomposition\n";
   y << "# Feet: the two lowest leg ends; each sole is the bottom face of its collision geometry\n"
        "# (centre and [length, width] in the foot link's frame).\nfeet:\n";
   const char* sides[2] = {"left", "right"};

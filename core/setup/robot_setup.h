@@ -31,7 +31,7 @@ struct HandProposal {
 
 using LinkPair = std::pair<std::string, std::string>;
 
-/// A robot profile proposed from a URDF alone (see README, "setup-robot").
+/// A robot profile proposed from a URDF alone (see docs/robots.md).
 struct RobotProposal {
   std::string name;
   std::string urdf_path;
