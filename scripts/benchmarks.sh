@@ -39,8 +39,7 @@ for s in scenes:
         f("median_walk_speed"), f("median_cuts"), f("median_sideways_distance")))
 print("\nScenes: `scenes/*.yaml`. `kestrel_*` and `osprey_*` are the same rooms with the other")
 print("robots; Osprey's collision meshes are dense and non-convex (see robots.md). The corridor")
-print("(`cluttered`) is left out for Kestrel and Osprey: their shoulders do not pass its boxes in")
-print("the scene's time budget.")
+print("(`cluttered`) is left out for Kestrel and Osprey: their stage 1 times out there.")
 PY
 mv docs/benchmarks.md.tmp docs/benchmarks.md
 rm -rf "$out"

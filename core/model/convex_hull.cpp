@@ -1,6 +1,7 @@
 #include "core/model/convex_hull.h"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cstdio>
 #include <map>
 
