@@ -1,5 +1,6 @@
 #include "core/collision/convex.h"
 
+#include "core/model/convex_hull.h"
 #include "core/model/mesh_parts.h"
 
 #include <algorithm>
@@ -27,6 +28,34 @@ void finishPiece(ConvexPiece& p) {
   p.points.resize(3, static_cast<Eigen::Index>(p.vertices.size()));
   for (size_t i = 0; i < p.vertices.size(); ++i)
     p.points.col(static_cast<Eigen::Index>(i)) = p.vertices[i];
+}
+
+// Hulls of more vertices than this are searched by hill climbing rather than by a scan.
+constexpr size_t kClimbFrom = 32;
+
+std::vector<std::vector<int>> hullNeighbours(const model::Mesh& hull) {
+  std::vector<std::vector<int>> out(hull.positions.size());
+  auto link = [&](int a, int b) {
+    if (std::find(out[a].begin(), out[a].end(), b) == out[a].end()) out[a].push_back(b);
+  };
+  for (const auto& t : hull.triangles)
+    for (int k = 0; k < 3; ++k) {
+      link(t[k], t[(k + 1) % 3]);
+      link(t[(k + 1) % 3], t[k]);
+    }
+  return out;
+}
+
+// Keeps only a convex piece's hull vertices (the support of a point set is on its hull) and
+// their hull edges, for the hill-climbing search.
+void climbHull(ConvexPiece& p) {
+  const model::ConvexHull hull = model::convexHull(p.vertices);
+  if (hull.triangles.empty()) return;
+  model::Mesh m;
+  for (const auto& v : hull.vertices) m.positions.push_back(v.cast<float>());
+  m.triangles = hull.triangles;
+  p.vertices = hull.vertices;
+  p.neighbours = hullNeighbours(m);
 }
 
 // A non-convex component up to this many triangles becomes one piece per triangle, exact for
@@ -66,12 +95,22 @@ std::vector<ConvexPiece> convexPieces(const model::Geometry& g) {
       break;
     }
     case model::Geometry::Shape::Mesh: {
+      if (!g.pieces.empty()) {  // a collision proxy: its pieces are qhull's hulls
+        for (const auto& piece : g.pieces) {
+          ConvexPiece p;
+          for (const auto& x : piece->positions) p.vertices.push_back(x.cast<double>());
+          if (p.vertices.size() > kClimbFrom) p.neighbours = hullNeighbours(*piece);
+          out.push_back(std::move(p));
+        }
+        break;
+      }
       for (model::MeshPart& part : model::meshParts(*g.mesh, g.scale)) {
         const bool convex = model::isConvex(part);
         if (convex || part.triangles.size() > kMaxTrianglePieces) {
           ConvexPiece p;
           p.exact = convex;
           p.vertices = std::move(part.vertices);
+          if (convex && p.vertices.size() > kClimbFrom) climbHull(p);
           out.push_back(std::move(p));
           continue;
         }
@@ -185,8 +224,28 @@ bool closestOnTetrahedron(const Simplex& in, Vector3d& v, Simplex& s) {
 
 Vector3d support(const ConvexPiece& p, const Eigen::Isometry3d& pose, const Vector3d& dir) {
   const Vector3d local = pose.linear().transpose() * dir;
+  if (!p.neighbours.empty()) {
+    // Climb the hull's edges to a vertex no neighbour beats: on a convex polytope, the highest.
+    int best = 0;
+    double top = local.dot(p.vertices[0]);
+    for (bool moved = true; moved;) {
+      moved = false;
+      for (int n : p.neighbours[best]) {
+        const double d = local.dot(p.vertices[n]);
+        if (d > top) {
+          top = d;
+          best = n;
+          moved = true;
+          break;
+        }
+      }
+    }
+    return pose * p.vertices[best];
+  }
+  thread_local Eigen::RowVectorXd dots;  // no allocation per call once it has grown
+  dots.noalias() = local.transpose() * p.points;
   Eigen::Index best = 0;
-  (local.transpose() * p.points).maxCoeff(&best);
+  dots.maxCoeff(&best);
   return pose * p.vertices[best];
 }
 

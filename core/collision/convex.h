@@ -15,6 +15,9 @@ struct ConvexPiece {
   double radius = 0;                                 ///< bounding sphere radius (sweep included)
   bool exact = true;        ///< false when the hull is larger than the shape (a non-convex part)
   Eigen::Matrix3Xd points;  ///< the vertices as columns, for GJK's vectorised support search
+  /// Per vertex, its neighbours along the hull's edges, for a hill-climbing support search
+  /// (only for exact hulls, where a local maximum is the global one); empty: scan them all.
+  std::vector<std::vector<int>> neighbours;
 
   /// Moves the piece by a rigid transform (vertices, points and bounding sphere).
   void transform(const Eigen::Isometry3d& m);

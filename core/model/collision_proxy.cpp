@@ -203,10 +203,26 @@ std::shared_ptr<const Mesh> hullMesh(const ConvexHull& hull, const std::string& 
   return m;
 }
 
+// All pieces in one mesh (for drawing, FCL and bounding spheres), each keeping its vertices.
+std::shared_ptr<const Mesh> unionMesh(const std::vector<std::shared_ptr<const Mesh>>& pieces,
+                                      const std::string& path) {
+  auto m = std::make_shared<Mesh>();
+  for (const auto& p : pieces) {
+    const int base = static_cast<int>(m->positions.size());
+    m->positions.insert(m->positions.end(), p->positions.begin(), p->positions.end());
+    m->normals.insert(m->normals.end(), p->normals.begin(), p->normals.end());
+    for (const auto& t : p->triangles) m->triangles.push_back(t + Eigen::Vector3i::Constant(base));
+  }
+  m->path = path;
+  return m;
+}
+
 struct Proxies {
   std::vector<std::shared_ptr<const Mesh>> meshes;  ///< empty: keep the mesh as it is
+  std::shared_ptr<const Mesh> all;                  ///< the pieces in one mesh
   CollisionProxySummary summary;
 };
+
 
 Proxies buildProxies(const Mesh& mesh, const Vector3d& scale, CollisionGeometry mode) {
   Proxies out;
@@ -245,6 +261,7 @@ Proxies buildProxies(const Mesh& mesh, const Vector3d& scale, CollisionGeometry 
     out.meshes.push_back(hullMesh(hulls[k], mesh.path + "#piece" + std::to_string(k)));
   }
   out.summary.pieces = static_cast<int>(out.meshes.size());
+  out.all = unionMesh(out.meshes, mesh.path + "#pieces");
   return out;
 }
 
@@ -291,23 +308,21 @@ const char* collisionGeometryName(CollisionGeometry mode) {
   return "decomposition";
 }
 
-std::vector<Geometry> collisionProxies(const Geometry& g, CollisionGeometry mode,
-                                       CollisionProxySummary* summary) {
-  if (g.shape != Geometry::Shape::Mesh || !g.mesh) return {g};
-  Proxies p = mode == CollisionGeometry::Exact ? Proxies{} : cachedProxies(g.mesh, g.scale, mode);
+Geometry collisionProxy(const Geometry& g, CollisionGeometry mode,
+                        CollisionProxySummary* summary) {
+  if (g.shape != Geometry::Shape::Mesh || !g.mesh) return g;
+  const Proxies p =
+      mode == CollisionGeometry::Exact ? Proxies{} : cachedProxies(g.mesh, g.scale, mode);
   if (summary) {
     *summary = p.summary;
     summary->uri = g.uri;
   }
-  if (p.meshes.empty()) return {g};
-  std::vector<Geometry> out;
-  for (auto& mesh : p.meshes) {
-    Geometry piece = g;
-    piece.mesh = std::move(mesh);
-    piece.scale = Vector3d::Ones();
-    out.push_back(std::move(piece));
-  }
-  return out;
+  if (p.meshes.empty()) return g;
+  Geometry proxy = g;
+  proxy.mesh = p.all;
+  proxy.pieces = p.meshes;
+  proxy.scale = Vector3d::Ones();
+  return proxy;
 }
 
 void applyCollisionGeometry(RobotModel& m, CollisionGeometry mode) {
@@ -319,7 +334,7 @@ void applyCollisionGeometry(RobotModel& m, CollisionGeometry mode) {
     std::vector<Geometry> proxies;
     for (const auto& g : link.urdf_collisions) {
       CollisionProxySummary s;
-      for (auto& p : collisionProxies(g, mode, &s)) proxies.push_back(std::move(p));
+      proxies.push_back(collisionProxy(g, mode, &s));
       if (g.shape != Geometry::Shape::Mesh || mode == CollisionGeometry::Exact) continue;
       s.link = static_cast<int>(l);
       m.collision_proxies.push_back(std::move(s));

@@ -15,12 +15,12 @@ const char* collisionGeometryName(CollisionGeometry mode);
 constexpr double kHullRatio = 1.5;
 constexpr int kMaxPieces = 8;
 
-/// The convex proxies of one collision geometry: itself for a primitive, a convex mesh or
-/// Exact; else one mesh geometry per convex piece (origin kept, scale applied), each piece the
-/// hull of a part of the mesh and all of them together containing every point of its surface.
-/// `summary`, when given, is filled for a mesh.
-std::vector<Geometry> collisionProxies(const Geometry& g, CollisionGeometry mode,
-                                       CollisionProxySummary* summary = nullptr);
+/// The convex proxy of one collision geometry: itself for a primitive, a convex mesh or Exact;
+/// else a mesh geometry (origin kept, scale applied) whose `pieces` are convex meshes, each the
+/// hull of a part of the mesh, together containing every point of its surface, and whose mesh
+/// is all of them. `summary`, when given, is filled for a mesh.
+Geometry collisionProxy(const Geometry& g, CollisionGeometry mode,
+                        CollisionProxySummary* summary = nullptr);
 
 /// Sets every link's collision geometries to the proxies of those the URDF wrote (kept in
 /// urdf_collisions), and records the summaries. Applied again, it starts from the URDF's.

@@ -21,6 +21,8 @@ struct Geometry {
   Eigen::Vector3d size =
       Eigen::Vector3d::Zero();       ///< box: sides; cylinder: (r, length, 0); sphere: (r, 0, 0)
   std::shared_ptr<const Mesh> mesh;  ///< Shape::Mesh only
+  /// A collision proxy's convex pieces (collision_geometry), mesh holding them all; empty else.
+  std::vector<std::shared_ptr<const Mesh>> pieces;
   Eigen::Vector3d scale = Eigen::Vector3d::Ones();           ///< mesh scale
   std::string uri;                                           ///< mesh URI as written in the file
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  ///< placement in the link frame

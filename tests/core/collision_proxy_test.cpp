@@ -27,7 +27,7 @@ bool insidePiece(const Mesh& piece, const Vector3d& x, double tol) {
 }
 
 // Every vertex, edge midpoint and centroid of the mesh's triangles lies in some piece.
-void expectContained(const Geometry& g, const std::vector<Geometry>& pieces) {
+void expectContained(const Geometry& g, const Geometry& proxy) {
   const double tol = 1e-5;  // the pieces are stored as floats
   int checked = 0;
   for (const auto& t : g.mesh->triangles) {
@@ -36,7 +36,7 @@ void expectContained(const Geometry& g, const std::vector<Geometry>& pieces) {
     for (const Vector3d& x : {p[0], p[1], p[2], Vector3d(0.5 * (p[0] + p[1])),
                               Vector3d(0.5 * (p[1] + p[2])), Vector3d((p[0] + p[1] + p[2]) / 3)}) {
       bool in = false;
-      for (const auto& piece : pieces) in = in || insidePiece(*piece.mesh, x, tol);
+      for (const auto& piece : proxy.pieces) in = in || insidePiece(*piece, x, tol);
       ASSERT_TRUE(in) << g.uri << ": point (" << x.transpose() << ") outside every piece";
       ++checked;
     }
@@ -83,9 +83,10 @@ TEST_F(OspreyProxies, DecompositionsAndHullsContainTheirMeshes) {
     for (const auto& g : meshCollisions(*robot_, link))
       for (auto mode : {CollisionGeometry::Hull, CollisionGeometry::Decomposition}) {
         SCOPED_TRACE(std::string(link) + " " + collisionGeometryName(mode));
-        const std::vector<Geometry> pieces = collisionProxies(g, mode);
-        if (pieces.size() == 1 && pieces[0].mesh == g.mesh) continue;  // convex: kept
-        expectContained(g, pieces);
+        const Geometry proxy = collisionProxy(g, mode);
+        if (proxy.mesh == g.mesh) continue;  // convex: kept
+        ASSERT_FALSE(proxy.pieces.empty());
+        expectContained(g, proxy);
       }
 }
 
@@ -109,16 +110,20 @@ TEST_F(OspreyProxies, NonConvexMeshesAreDecomposedAndConvexOnesKept) {
   // The pelvis's U: a few pieces much tighter than its single hull.
   const Geometry pelvis = meshCollisions(*robot_, "pelvis").at(0);
   CollisionProxySummary hull, pieces;
-  collisionProxies(pelvis, CollisionGeometry::Hull, &hull);
-  collisionProxies(pelvis, CollisionGeometry::Decomposition, &pieces);
+  collisionProxy(pelvis, CollisionGeometry::Hull, &hull);
+  collisionProxy(pelvis, CollisionGeometry::Decomposition, &pieces);
   EXPECT_GT(hull.pieces_volume / hull.mesh_volume, kHullRatio);
   EXPECT_GT(pieces.pieces, 1);
   EXPECT_LT(pieces.pieces_volume, 0.8 * hull.pieces_volume);
-  // What the checks use: the pieces, one convex mesh each.
+  // What the checks use: one geometry holding the pieces, each one convex mesh.
   const auto& used = robot_->links[robot_->linkIndex("pelvis")].collisions;
-  ASSERT_EQ(static_cast<int>(used.size()), pieces.pieces);
-  for (const auto& g : used)
-    for (const auto& part : meshParts(*g.mesh, g.scale)) EXPECT_TRUE(isConvex(part));
+  ASSERT_EQ(used.size(), 1u);
+  ASSERT_EQ(static_cast<int>(used[0].pieces.size()), pieces.pieces);
+  for (const auto& piece : used[0].pieces) {
+    const std::vector<MeshPart> parts = meshParts(*piece, Vector3d::Ones());
+    ASSERT_EQ(parts.size(), 1u);
+    EXPECT_TRUE(isConvex(parts[0]));
+  }
 }
 
 TEST(CollisionProxies, ShippedRobotsConvexMeshesAreKeptAsWritten) {
