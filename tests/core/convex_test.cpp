@@ -27,6 +27,47 @@ model::Geometry box(const Eigen::Vector3d& size) {
   return g;
 }
 
+// A tessellated ellipsoid (many vertices, some not on its hull): a convex mesh.
+model::Geometry ellipsoid(int rings, int segments) {
+  auto mesh = std::make_shared<model::Mesh>();
+  for (int i = 0; i <= rings; ++i)
+    for (int j = 0; j < segments; ++j) {
+      const double u = M_PI * i / rings, v = 2 * M_PI * j / segments;
+      mesh->positions.emplace_back(0.2 * std::sin(u) * std::cos(v), 0.1 * std::sin(u) * std::sin(v),
+                                   0.3 * std::cos(u));
+    }
+  for (int i = 0; i < rings; ++i)
+    for (int j = 0; j < segments; ++j) {
+      const int a = i * segments + j, b = i * segments + (j + 1) % segments;
+      mesh->triangles.emplace_back(a, b, b + segments);
+      mesh->triangles.emplace_back(a, b + segments, a + segments);
+    }
+  model::Geometry g;
+  g.shape = model::Geometry::Shape::Mesh;
+  g.mesh = mesh;
+  return g;
+}
+
+// The hill-climbing support search on a large hull gives the distances a scan of every vertex
+// gives (within GJK's tolerance), at random poses near and far.
+TEST(Convex, HillClimbingSupportMatchesTheScan) {
+  const auto climbing = convexPieces(ellipsoid(16, 24));
+  ASSERT_EQ(climbing.size(), 1u);
+  ASSERT_FALSE(climbing[0].neighbours.empty());
+  ConvexPiece scanning = climbing[0];
+  scanning.neighbours.clear();
+  const auto probe = convexPieces(box({0.05, 0.3, 0.02}));
+  std::mt19937_64 rng(11);
+  int near = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const Eigen::Isometry3d pa = randomPose(rng, 0.1), pb = randomPose(rng, 0.5);
+    const double d = convexDistance(climbing[0], pa, probe[0], pb);
+    EXPECT_NEAR(d, convexDistance(scanning, pa, probe[0], pb), 2e-5);
+    near += d < 0.05;
+  }
+  EXPECT_GT(near, 10);
+}
+
 // Sphere against box: distance from the centre to the box, minus the radius.
 TEST(Convex, SphereBoxMatchesTheClosedForm) {
   std::mt19937_64 rng(3);
