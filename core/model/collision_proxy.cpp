@@ -7,8 +7,8 @@
 #include <map>
 #include <mutex>
 #include <optional>
-#include <tuple>
 #include <stdexcept>
+#include <tuple>
 
 #include "core/model/convex_hull.h"
 #include "core/model/mesh_parts.h"
@@ -52,8 +52,8 @@ Occupancy occupancy(const MeshPart& part, double closed_volume) {
   const auto& v = part.vertices;
   for (const auto& t : part.triangles) {
     const Vector3d a = v[t[0]], ab = v[t[1]] - a, ac = v[t[2]] - a;
-    const int steps = static_cast<int>(
-        std::ceil(std::max({ab.norm(), ac.norm(), (ab - ac).norm()}) / (0.5 * h)));
+    const int steps =
+        static_cast<int>(std::ceil(std::max({ab.norm(), ac.norm(), (ab - ac).norm()}) / (0.5 * h)));
     for (int i = 0; i <= steps; ++i)
       for (int j = 0; i + j <= steps; ++j) mark(a + ab * i / steps + ac * j / steps);
   }
@@ -223,7 +223,6 @@ struct Proxies {
   CollisionProxySummary summary;
 };
 
-
 Proxies buildProxies(const Mesh& mesh, const Vector3d& scale, CollisionGeometry mode) {
   Proxies out;
   out.summary.triangles = mesh.triangles.size();
@@ -308,8 +307,7 @@ const char* collisionGeometryName(CollisionGeometry mode) {
   return "decomposition";
 }
 
-Geometry collisionProxy(const Geometry& g, CollisionGeometry mode,
-                        CollisionProxySummary* summary) {
+Geometry collisionProxy(const Geometry& g, CollisionGeometry mode, CollisionProxySummary* summary) {
   if (g.shape != Geometry::Shape::Mesh || !g.mesh) return g;
   const Proxies p =
       mode == CollisionGeometry::Exact ? Proxies{} : cachedProxies(g.mesh, g.scale, mode);

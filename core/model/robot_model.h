@@ -55,7 +55,7 @@ struct Link {
   Eigen::Vector3d com = Eigen::Vector3d::Zero();      ///< centre of mass, link frame
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  ///< about the com, link axes
   std::vector<Geometry> visuals;
-  std::vector<Geometry> collisions;  ///< what collision checks use (collision_geometry)
+  std::vector<Geometry> collisions;       ///< what collision checks use (collision_geometry)
   std::vector<Geometry> urdf_collisions;  ///< as the URDF writes them, when collisions differ
   int nq() const { return joint_type == JointType::FreeFlyer ? 7 : (idx_q < 0 ? 0 : 1); }
   int nv() const { return joint_type == JointType::FreeFlyer ? 6 : (idx_v < 0 ? 0 : 1); }

@@ -18,8 +18,8 @@ using Eigen::Vector3d;
 bool insidePiece(const Mesh& piece, const Vector3d& x, double tol) {
   for (const auto& t : piece.triangles) {
     const Vector3d a = piece.positions[t[0]].cast<double>();
-    const Vector3d n = (piece.positions[t[1]].cast<double>() - a)
-                           .cross(piece.positions[t[2]].cast<double>() - a);
+    const Vector3d n =
+        (piece.positions[t[1]].cast<double>() - a).cross(piece.positions[t[2]].cast<double>() - a);
     if (n.norm() < 1e-14) continue;
     if (n.normalized().dot(x - a) > tol) return false;
   }
@@ -58,7 +58,8 @@ TEST(ConvexHull, OfACubeHasItsVolumeAndOfAFlatSetContainsIt) {
   EXPECT_EQ(h.triangles.size(), 12u);
   // Outward winding: the centre is behind every face.
   for (const auto& t : h.triangles) {
-    const Vector3d n = (h.vertices[t[1]] - h.vertices[t[0]]).cross(h.vertices[t[2]] - h.vertices[t[0]]);
+    const Vector3d n =
+        (h.vertices[t[1]] - h.vertices[t[0]]).cross(h.vertices[t[2]] - h.vertices[t[0]]);
     EXPECT_LT(n.dot(Vector3d(0.5, 0.5, 0.5) - h.vertices[t[0]]), 0);
   }
   const std::vector<Vector3d> square = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}};
