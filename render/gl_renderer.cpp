@@ -255,13 +255,17 @@ struct GlRenderer::Impl {
   void updateBatches(const std::vector<const DrawMesh*>& statics) {
     const std::uint64_t signature = batchSignature(statics);
     if (signature == batch_signature) return;
-    for (const MeshBatch& b : batches) release(b.mesh.get());
-    batches = batchMeshes(statics);
+    for (const MeshBatch& b : batches) {
+      release(b.mesh.get());
+      for (const auto& level : b.coarser) release(level.mesh.get());
+    }
+    batches = batchMeshes(statics, 4.f, lod_pixels > 0);
     batch_signature = signature;
   }
 
   std::vector<MeshBatch> batches;
   std::uint64_t batch_signature = 0;
+  float lod_pixels = 0;
   RenderStats stats;
 };
 
@@ -296,6 +300,11 @@ GlRenderer::~GlRenderer() {
   gl.DeleteVertexArrays(1, &impl_->line_vao);
   gl.DeleteProgram(impl_->mesh_program);
   gl.DeleteProgram(impl_->line_program);
+}
+
+void GlRenderer::setLevelOfDetail(float pixels) {
+  if ((pixels > 0) != (impl_->lod_pixels > 0)) impl_->batch_signature = 0;  // levels to make
+  impl_->lod_pixels = pixels;
 }
 
 const RenderStats& GlRenderer::stats() const {
@@ -364,8 +373,11 @@ void GlRenderer::draw(const DrawList& list, const Camera& camera, int width, int
   for (const MeshBatch& b : im.batches) order.emplace_back(b.bounds.exteriorDistance(eye), &b);
   std::sort(order.begin(), order.end(),
             [](const auto& a, const auto& b) { return a.first < b.first; });
+  const float pixels_per_radian =
+      0.5f * static_cast<float>(height) / std::tan(static_cast<float>(camera.fov_y * M_PI / 360));
   for (const auto& [distance, b] : order)
-    drawMesh(b->mesh, Eigen::Matrix4f::Identity(), Eigen::Vector4f::Ones(), b->texture, false);
+    drawMesh(b->meshFor(distance, pixels_per_radian, im.lod_pixels), Eigen::Matrix4f::Identity(),
+             Eigen::Vector4f::Ones(), b->texture, false);
   for (const DrawMesh& d : list.meshes)
     if (d.pick < 0 && d.color.w() >= 1) drawMesh(d.mesh, d.model, d.color, d.texture, d.tinted);
   // Translucent meshes (a simulated robot over the planned one) last, blended over the rest

@@ -16,6 +16,10 @@ struct RenderStats {
   int culled = 0;
 };
 
+/// The level of detail interactive views draw with (GlRenderer::setLevelOfDetail): half a
+/// pixel keeps thin parts (a lamp's stem, a chair's tubes) that a pixel's error would drop.
+constexpr float kInteractiveLevelOfDetail = 0.5f;
+
 /// Looks a GL function up by name (OSMesaGetProcAddress, QOpenGLContext::getProcAddress, ...).
 using GetProcAddress = std::function<void*(const char*)>;
 
@@ -45,6 +49,9 @@ class GlRenderer {
   std::vector<std::uint8_t> image(const DrawList& list, const Camera& camera, int width, int height,
                                   int samples = 4);
   const RenderStats& stats() const;
+  /// Draws the scene's merged objects with simplified levels where their error covers at
+  /// most `pixels` on screen (MeshBatch::meshFor); 0, the default, draws full detail.
+  void setLevelOfDetail(float pixels);
 
  private:
   struct Impl;

@@ -13,6 +13,8 @@ class OffscreenView {
   OffscreenView();
   std::vector<std::uint8_t> image(const DrawList& list, const Camera& camera, int width,
                                   int height);
+  /// GlRenderer::setLevelOfDetail: 0, the default, renders full detail.
+  void setLevelOfDetail(float pixels) { renderer_.setLevelOfDetail(pixels); }
 
  private:
   OsmesaContext context_;

@@ -9,7 +9,7 @@ PACKAGES=(
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   liburdfdom-dev liburdfdom-headers-dev libassimp-dev
   qt6-base-dev libqt6opengl6-dev qt6-charts-dev qt6-svg-dev qt6-qpa-plugins
-  libosmesa6-dev libgl-dev libgl1-mesa-dri libglx-mesa0 libpng-dev libjpeg62-turbo-dev libstb-dev
+  libosmesa6-dev libgl-dev libgl1-mesa-dri libglx-mesa0 libpng-dev libjpeg62-turbo-dev libstb-dev libmeshoptimizer-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libmujoco-dev libqhull-dev
   libgtest-dev libgmock-dev libbenchmark-dev

@@ -88,6 +88,8 @@ void Viewport::initializeGL() {
     QOpenGLContext* ctx = context();
     renderer_ = std::make_unique<render::GlRenderer>(
         [ctx](const char* name) { return reinterpret_cast<void*>(ctx->getProcAddress(name)); });
+    // Interactive frames: far objects simplified (headless renders keep full detail).
+    renderer_->setLevelOfDetail(render::kInteractiveLevelOfDetail);
   } catch (const std::exception& e) {
     gl_error_ = QString::fromStdString(e.what());
   }

@@ -22,6 +22,7 @@ struct RenderArgs {
   std::optional<long> frame;
   std::vector<double> eye, target;
   std::string camera = "default";
+  float lod = 0;
 };
 
 render::Overlays parseOverlays(const std::string& list) {
@@ -61,6 +62,7 @@ int run(const RenderArgs& a) {
   }
   o.overlays = parseOverlays(a.overlays);
   o.view = a.camera;
+  o.lod_pixels = a.lod;
   render::namedView(o.view, Eigen::AlignedBox3d(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones()),
                     1);  // an unknown name fails before any work
   Eigen::VectorXd q = s.start_configuration;
@@ -108,6 +110,10 @@ Command addRender(CLI::App& app) {
   sub->add_option("--size", a->size, "Image size WxH (default 1280x720)");
   sub->add_option("--overlays", a->overlays,
                   "Comma-separated: com, zmp, footprints, support, path, ghosts, goal, none");
+  sub->add_option("--lod", a->lod,
+                  "Draw far objects simplified, within this many pixels of full detail (default 0: "
+                  "full detail)")
+      ->check(CLI::NonNegativeNumber);
   sub->add_option("--out", a->out, "PNG file")->required()->check(outputFile());
   return {sub, [=] { return run(*a); }};
 }

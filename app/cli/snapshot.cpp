@@ -12,6 +12,7 @@ void writeSnapshot(const scene::Scene& s, const Eigen::VectorXd& q, const render
       o.camera ? *o.camera
                : render::namedView(o.view, box, static_cast<double>(o.width) / o.height);
   render::OffscreenView view;
+  view.setLevelOfDetail(o.lod_pixels);
   render::writePng(png, o.width, o.height, view.image(list, camera, o.width, o.height));
 }
 

@@ -18,6 +18,7 @@ struct SnapshotOptions {
   std::optional<render::Camera> camera;  ///< else the named view of the whole scene
   std::string view = "default";
   render::Overlays overlays;
+  float lod_pixels = 0;  ///< levels of detail within this many pixels (0: full detail)
 };
 
 /// Renders the scene with the robot at q, the goal, the path and the walk's overlays at time t

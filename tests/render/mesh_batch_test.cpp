@@ -87,3 +87,62 @@ TEST(MeshBatch, BoxesOutsideTheViewAreCulledAndInsideKept) {
 
 }  // namespace
 }  // namespace glissade::render
+
+namespace glissade::render {
+namespace {
+
+// A finely tessellated sphere (80 x 160 quads), its own object.
+DrawMesh denseSphere() {
+  auto m = std::make_shared<model::Mesh>();
+  const int nu = 80, nv = 160;
+  for (int i = 0; i <= nu; ++i)
+    for (int j = 0; j < nv; ++j) {
+      const float u = static_cast<float>(M_PI) * i / nu, v = 2 * static_cast<float>(M_PI) * j / nv;
+      const Eigen::Vector3f n(std::sin(u) * std::cos(v), std::sin(u) * std::sin(v), std::cos(u));
+      m->positions.push_back(0.5f * n);
+      m->normals.push_back(n);
+    }
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nv; ++j) {
+      const int a = i * nv + j, b = i * nv + (j + 1) % nv;
+      m->triangles.emplace_back(a, b, b + nv);
+      m->triangles.emplace_back(a, b + nv, a + nv);
+    }
+  DrawMesh d;
+  d.mesh = m;
+  d.pick = 0;
+  return d;
+}
+
+TEST(MeshBatch, LevelsGetCoarserAndAreChosenByTheirErrorOnScreen) {
+  const DrawMesh sphere = denseSphere();
+  const std::vector<MeshBatch> plain = batchMeshes({&sphere}, 4.f);
+  ASSERT_EQ(plain.size(), 1u);
+  EXPECT_TRUE(plain[0].coarser.empty());
+  const std::vector<MeshBatch> batches = batchMeshes({&sphere}, 4.f, true);
+  ASSERT_EQ(batches.size(), 1u);
+  const MeshBatch& b = batches[0];
+  ASSERT_GE(b.coarser.size(), 3u);
+  size_t triangles = b.mesh->triangles.size();
+  float error = 0;
+  for (const auto& level : b.coarser) {
+    EXPECT_LE(level.mesh->triangles.size(), 0.8 * triangles);
+    EXPECT_GE(level.error, error);
+    triangles = level.mesh->triangles.size();
+    error = level.error;
+    // Simplification moves no vertex: each one is on the sphere, normals kept.
+    for (const auto& p : level.mesh->positions) EXPECT_NEAR(p.norm(), 0.5f, 1e-5f);
+    EXPECT_EQ(level.mesh->normals.size(), level.mesh->positions.size());
+  }
+  const float ppr = 800;                                // pixels per radian
+  EXPECT_EQ(b.meshFor(0, ppr, 1).get(), b.mesh.get());  // the eye inside the bounds
+  EXPECT_EQ(b.meshFor(5, ppr, 0).get(), b.mesh.get());  // levels off
+  EXPECT_EQ(b.meshFor(1e6f, ppr, 1).get(), b.coarser.back().mesh.get());
+  // Where the first level's error covers 0.9 px and the second's more than one, the first.
+  const float d = b.coarser[0].error * ppr / 0.9f;
+  ASSERT_GT(b.coarser[1].error * ppr / d, 1.f);
+  EXPECT_EQ(b.meshFor(d, ppr, 1).get(), b.coarser[0].mesh.get());
+}
+
+}  // namespace
+}  // namespace glissade::render

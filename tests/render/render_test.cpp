@@ -6,6 +6,7 @@
 #include "core/scene/scene.h"
 #include "render/gl_renderer.h"
 #include "render/osmesa_context.h"
+#include "render/scene_draw.h"
 #include "test_util.h"
 
 namespace glissade::render {
@@ -152,6 +153,48 @@ TEST(GlRenderer, DrawsAReplayTranslucentBesideThePlannedRobot) {
   EXPECT_LT(std::abs(head.x() - head.z()), 30) << head.transpose();
   EXPECT_EQ(replay.at(0.5), 0u);
   EXPECT_EQ(replay.at(7), 1u);
+}
+
+}  // namespace
+}  // namespace glissade::render
+
+namespace glissade::render {
+namespace {
+
+constexpr double kMaxDifferingShare = 0.02;
+
+// Levels of detail on a room of curved furniture (scenes/lounge.yaml, 540k triangles), at the
+// app's setting: far fewer triangles, and at most 2 % of the frame's pixels changed.
+TEST(GlRenderer, LevelsOfDetailDrawFewerTrianglesAndAlmostTheSameFrame) {
+  const scene::Scene s = scene::loadScene(test::sourcePath("scenes/lounge.yaml"));
+  Eigen::AlignedBox3d box;
+  const DrawList list = sceneDrawList(s, s.start_configuration, {}, Overlays{}, &box);
+  const int w = 1280, h = 720;  // the size of the app's view and of headless stills
+  const Camera c = namedView("default", box, static_cast<double>(w) / h);
+  OsmesaContext context;
+  GlRenderer renderer(context.procAddress());
+  const std::vector<std::uint8_t> full = renderer.image(list, c, w, h, 1);
+  const long full_triangles = renderer.stats().triangles;
+  renderer.setLevelOfDetail(kInteractiveLevelOfDetail);
+  const std::vector<std::uint8_t> lod = renderer.image(list, c, w, h, 1);
+  const long lod_triangles = renderer.stats().triangles;
+  EXPECT_GT(full_triangles, 500000);
+  EXPECT_LT(lod_triangles, full_triangles / 3);
+  int differ = 0, drawn = 0;
+  const Eigen::Vector3i bg = (list.background.head<3>() * 255).array().round().cast<int>();
+  for (int i = 0; i < w * h; ++i) {
+    int d = 0, b = 0;
+    for (int k = 0; k < 3; ++k) {
+      d = std::max(d, std::abs(int(full[4 * i + k]) - int(lod[4 * i + k])));
+      b = std::max(b, std::abs(int(full[4 * i + k]) - bg[k]));
+    }
+    differ += d > 24;
+    drawn += b > 8;
+  }
+  EXPECT_GT(drawn, w * h / 20);  // the room is in the frame
+  EXPECT_LT(differ, kMaxDifferingShare * w * h) << differ << " of " << w * h << " pixels differ";
+  std::printf("levels of detail: %ld -> %ld triangles, %d of %d pixels differ by > 24/255\n",
+              full_triangles, lod_triangles, differ, w * h);
 }
 
 }  // namespace
