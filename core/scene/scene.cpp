@@ -2,9 +2,11 @@
 
 #include <cmath>
 #include <filesystem>
+#include <stdexcept>
 
 #include "core/constraints/stance.h"
 #include "core/io/format.h"
+#include "core/model/collision_proxy.h"
 #include "core/model/configuration.h"
 #include "core/model/kinematics.h"
 #include "core/model/lie.h"
@@ -101,7 +103,8 @@ void addUrdfObjects(const std::string& file, const ObjectSpec& spec, int index, 
   for (size_t l = 0; l < env.links.size(); ++l) {
     const Eigen::Isometry3d pose = spec.pose * d.oMl[l];
     const std::string name = spec.name + "/" + env.links[l].name;
-    for (const auto& g : env.links[l].collisions) s.obstacles.push_back({name, g, pose * g.origin});
+    for (const auto& g : env.links[l].collisions)
+      s.obstacles.push_back({name, model::collisionProxy(g, spec.collision), pose * g.origin});
     for (const auto& g : env.links[l].visuals)
       s.visuals.push_back({name, g, pose * g.origin, index});
   }
@@ -172,7 +175,7 @@ void rebuildEnvironment(Scene& s) {
         throw glissade::LoadError(what + "mesh " + e.what());
       }
     }
-    s.obstacles.push_back({spec.name, g, spec.pose});
+    s.obstacles.push_back({spec.name, model::collisionProxy(g, spec.collision), spec.pose});
     s.visuals.push_back({spec.name, g, spec.pose, index});
   }
 }
@@ -206,7 +209,7 @@ Scene loadScene(const std::string& path) {
       const std::string key = "environment[" + std::to_string(i) + "]";
       r.onlyKeys(o, key,
                  {"name", "urdf", "joints", "box", "cylinder", "sphere", "mesh", "scale", "pose",
-                  "color"});
+                  "color", "collision"});
       ObjectSpec spec;
       spec.name = r.optional(o, "name") ? r.string(o, "name") : "object" + std::to_string(i);
       spec.pose = readPose(r, o, "pose");
@@ -240,6 +243,13 @@ Scene loadScene(const std::string& path) {
         r.fail(o, key, "positive dimensions");
       if (r.optional(o, "color"))
         g.color = r.vector(o, "color", 4, 0, 1, "RGBA components in [0, 1]").cast<float>();
+      if (r.optional(o, "collision")) {
+        try {
+          spec.collision = model::parseCollisionGeometry(r.string(o, "collision"));
+        } catch (const std::invalid_argument&) {
+          r.fail(o["collision"], key + ".collision", "exact, hull or decomposition");
+        }
+      }
       s.objects.push_back(spec);
     }
   }

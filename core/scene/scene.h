@@ -25,6 +25,9 @@ struct ObjectSpec {
   std::map<std::string, double> joints;  ///< URDF joint values (drawers, doors); others 0
   model::Geometry geometry;              ///< for a primitive or a mesh (uri relative to scene)
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  /// What its meshes become for collision checks (key collision): as written by default, as a
+  /// table's hull would fill the space under it; hull or decomposition where the user asks.
+  model::CollisionGeometry collision = model::CollisionGeometry::Exact;
 };
 
 struct BasePose {

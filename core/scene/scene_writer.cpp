@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/io/atomic_file.h"
+#include "core/model/collision_proxy.h"
 #include "core/model/lie.h"
 
 namespace fs = std::filesystem;
@@ -121,6 +122,8 @@ std::string sceneYaml(const Scene& s, const std::string& target) {
         << numf(g.color[2]) << ", " << numf(g.color[3]) << "]\n";
     }
     y << "    pose: " << pose(o.pose) << "\n";
+    if (o.collision != model::CollisionGeometry::Exact)
+      y << "    collision: " << model::collisionGeometryName(o.collision) << "\n";
   }
   if (s.start.kind == Goal::Kind::kConfiguration)
     y << "start: { configuration: " << columns(*s.robot, s.start.configuration) << " }\n";

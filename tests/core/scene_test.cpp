@@ -228,3 +228,40 @@ TEST(SceneEdit, MovedAndAddedObjectsRebuildTheEnvironment) {
 
 }  // namespace
 }  // namespace glissade::scene
+
+namespace glissade::scene {
+namespace {
+
+// An object's collision key: its mesh checked as its hull, written back by saveScene; a bad
+// value names the key.
+TEST(Scene, AnObjectMayAskForItsMeshesAsHulls) {
+  const std::string dir = test::tempDir("scene_collision");
+  const std::string mesh = test::sourcePath("resources/robots/osprey/meshes/pelvis.dae");
+  auto write = [&](const std::string& value) {
+    return test::writeFile(dir + "/s.yaml",
+                           "robot: " + test::robotProfile() +
+                               "\nenvironment:\n  - { name: u, mesh: " + mesh +
+                               ", pose: { xyz: [2, 0, 1] }, collision: " + value +
+                               " }\nstart: { base: [0, 0, 0] }\ngoal: { base: [1, 0, 0] }\n");
+  };
+  const Scene exact = loadScene(write("exact"));
+  const Scene hull = loadScene(write("hull"));
+  ASSERT_EQ(hull.obstacles.size(), 1u);
+  EXPECT_TRUE(exact.obstacles[0].geometry.pieces.empty());
+  ASSERT_EQ(hull.obstacles[0].geometry.pieces.size(), 1u);
+  EXPECT_EQ(hull.objects[0].collision, model::CollisionGeometry::Hull);
+  // What is drawn stays the mesh as written.
+  EXPECT_EQ(hull.visuals[0].geometry.mesh, exact.obstacles[0].geometry.mesh);
+  saveScene(hull, dir + "/saved.yaml");
+  EXPECT_EQ(loadScene(dir + "/saved.yaml").objects[0].collision, model::CollisionGeometry::Hull);
+  try {
+    loadScene(write("convex"));
+    FAIL() << "expected a LoadError";
+  } catch (const LoadError& e) {
+    EXPECT_NE(std::string(e.what()).find("environment[0].collision"), std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace glissade::scene
