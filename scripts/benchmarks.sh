@@ -7,7 +7,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 trials=${1:-20}
 cli=build/app/cli/glissade-cli
-scenes=(chairs cluttered apartment kestrel_chairs kestrel_apartment osprey_chairs osprey_apartment)
+scenes=(chairs cluttered apartment lounge kestrel_chairs kestrel_apartment osprey_chairs osprey_apartment)
 out=$(mktemp -d)
 start=$SECONDS
 for s in "${scenes[@]}"; do
@@ -39,7 +39,8 @@ for s in scenes:
         f("median_walk_speed"), f("median_cuts"), f("median_sideways_distance")))
 print("\nScenes: `scenes/*.yaml`. `kestrel_*` and `osprey_*` are the same rooms with the other")
 print("robots; Osprey's collision meshes are dense and non-convex (see robots.md). The corridor")
-print("(`cluttered`) is left out for Kestrel and Osprey: their stage 1 times out there.")
+print("(`cluttered`) is left out for Kestrel and Osprey: their heads, 1.65 m up, do not pass under")
+print("its head bar (1.49 m) with the CoM at its half-sitting height; without the bar they plan.")
 PY
 mv docs/benchmarks.md.tmp docs/benchmarks.md
 rm -rf "$out"
