@@ -36,8 +36,10 @@ void printCollisionMeshes(const model::RobotModel& robot) {
   std::cout << " (link, mesh triangles, convex pieces, pieces' volume / mesh volume)\n";
   for (const auto& p : robot.collision_proxies)
     std::cout << "  " << robot.links[p.link].name << ": " << p.triangles << " triangles, "
-              << (p.convex ? "convex, kept" : std::to_string(p.pieces) + " pieces") << ", ratio "
-              << io::fmt(volumeRatio(p), 2) << "\n";
+              << (p.convex        ? "convex, kept"
+                  : p.pieces == 0 ? "no hull found, kept as written"
+                                  : std::to_string(p.pieces) + " pieces")
+              << ", ratio " << io::fmt(volumeRatio(p), 2) << "\n";
 }
 
 int run(const std::string& profile, bool json) {

@@ -1,10 +1,10 @@
 #include "core/collision/convex.h"
 
-#include "core/model/convex_hull.h"
-#include "core/model/mesh_parts.h"
-
 #include <algorithm>
 #include <array>
+
+#include "core/model/convex_hull.h"
+#include "core/model/mesh_parts.h"
 
 namespace glissade::collision {
 
@@ -33,12 +33,13 @@ void finishPiece(ConvexPiece& p) {
 // Hulls of more vertices than this are searched by hill climbing rather than by a scan.
 constexpr size_t kClimbFrom = 32;
 
-std::vector<std::vector<int>> hullNeighbours(const model::Mesh& hull) {
-  std::vector<std::vector<int>> out(hull.positions.size());
+std::vector<std::vector<int>> hullNeighbours(size_t vertices,
+                                             const std::vector<Eigen::Vector3i>& triangles) {
+  std::vector<std::vector<int>> out(vertices);
   auto link = [&](int a, int b) {
     if (std::find(out[a].begin(), out[a].end(), b) == out[a].end()) out[a].push_back(b);
   };
-  for (const auto& t : hull.triangles)
+  for (const auto& t : triangles)
     for (int k = 0; k < 3; ++k) {
       link(t[k], t[(k + 1) % 3]);
       link(t[(k + 1) % 3], t[k]);
@@ -51,11 +52,8 @@ std::vector<std::vector<int>> hullNeighbours(const model::Mesh& hull) {
 void climbHull(ConvexPiece& p) {
   const model::ConvexHull hull = model::convexHull(p.vertices);
   if (hull.triangles.empty()) return;
-  model::Mesh m;
-  for (const auto& v : hull.vertices) m.positions.push_back(v.cast<float>());
-  m.triangles = hull.triangles;
   p.vertices = hull.vertices;
-  p.neighbours = hullNeighbours(m);
+  p.neighbours = hullNeighbours(hull.vertices.size(), hull.triangles);
 }
 
 // A non-convex component up to this many triangles becomes one piece per triangle, exact for
@@ -99,7 +97,8 @@ std::vector<ConvexPiece> convexPieces(const model::Geometry& g) {
         for (const auto& piece : g.pieces) {
           ConvexPiece p;
           for (const auto& x : piece->positions) p.vertices.push_back(x.cast<double>());
-          if (p.vertices.size() > kClimbFrom) p.neighbours = hullNeighbours(*piece);
+          if (p.vertices.size() > kClimbFrom)
+            p.neighbours = hullNeighbours(p.vertices.size(), piece->triangles);
           out.push_back(std::move(p));
         }
         break;

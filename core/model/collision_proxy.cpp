@@ -255,6 +255,12 @@ Proxies buildProxies(const Mesh& mesh, const Vector3d& scale, CollisionGeometry 
     return out;
   }
   if (mode == CollisionGeometry::Hull) hulls = {convexHull(all)};
+  // Where qhull found no hull (a degenerate part), the mesh is checked as written.
+  if (std::any_of(hulls.begin(), hulls.end(),
+                  [](const ConvexHull& h) { return h.triangles.empty(); })) {
+    out.summary.pieces = 0;
+    return out;
+  }
   for (size_t k = 0; k < hulls.size(); ++k) {
     out.summary.pieces_volume += hulls[k].volume;
     out.meshes.push_back(hullMesh(hulls[k], mesh.path + "#piece" + std::to_string(k)));

@@ -80,9 +80,9 @@ enum class CollisionGeometry {
 /// What one collision mesh of a link became (collision_geometry): for check-robot's report.
 struct CollisionProxySummary {
   int link = -1;
-  std::string uri;           ///< the mesh as the URDF names it
-  size_t triangles = 0;      ///< of the mesh
-  int pieces = 1;            ///< convex pieces it became (1: its hull, or itself when convex)
+  std::string uri;       ///< the mesh as the URDF names it
+  size_t triangles = 0;  ///< of the mesh
+  int pieces = 1;  ///< convex pieces it became (1: its hull, or itself when convex; 0: no hull)
   double mesh_volume = 0;    ///< enclosed volume (estimated on a grid when the mesh is open)
   double pieces_volume = 0;  ///< summed volumes of the pieces
   bool convex = false;       ///< the mesh was convex already and is kept as it is
