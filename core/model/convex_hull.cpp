@@ -18,16 +18,12 @@ constexpr double kThickness = 2.5e-4;  // half the thickness given to a flat set
 // Adds copies of the points shifted along the normal of their best-fit plane when the set is
 // flatter than kThickness: qhull rejects a flat initial simplex.
 std::vector<Eigen::Vector3d> thickened(const std::vector<Eigen::Vector3d>& points) {
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (const auto& p : points) mean += p;
-  mean /= static_cast<double>(points.size());
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (const auto& p : points) cov += (p - mean) * (p - mean).transpose();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+  Eigen::Vector3d mean;
+  const Eigen::Matrix3d axes = principalAxes(points, mean);
   std::vector<Eigen::Vector3d> out = points;
   // Thin along the smallest axis, or along the two smallest for a line or a point.
   for (int axis = 0; axis < 2; ++axis) {
-    const Eigen::Vector3d n = eig.eigenvectors().col(axis);
+    const Eigen::Vector3d n = axes.col(axis);
     double lo = 0, hi = 0;
     for (const auto& p : points) {
       lo = std::min(lo, n.dot(p - mean));
@@ -44,6 +40,15 @@ std::vector<Eigen::Vector3d> thickened(const std::vector<Eigen::Vector3d>& point
 }
 
 }  // namespace
+
+Eigen::Matrix3d principalAxes(const std::vector<Eigen::Vector3d>& points, Eigen::Vector3d& mean) {
+  mean = Eigen::Vector3d::Zero();
+  for (const auto& p : points) mean += p;
+  mean /= static_cast<double>(points.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const auto& p : points) cov += (p - mean) * (p - mean).transpose();
+  return Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(cov).eigenvectors();
+}
 
 ConvexHull convexHull(const std::vector<Eigen::Vector3d>& input) {
   ConvexHull hull;
@@ -78,8 +83,7 @@ ConvexHull convexHull(const std::vector<Eigen::Vector3d>& input) {
       if (ids.size() != 3) continue;
       Eigen::Vector3i t(ids[0], ids[1], ids[2]);
       const Eigen::Vector3d& a = hull.vertices[t[0]];
-      const Eigen::Vector3d n =
-          (hull.vertices[t[1]] - a).cross(hull.vertices[t[2]] - a);
+      const Eigen::Vector3d n = (hull.vertices[t[1]] - a).cross(hull.vertices[t[2]] - a);
       if (n.dot(Eigen::Vector3d(facet->normal[0], facet->normal[1], facet->normal[2])) < 0)
         std::swap(t[1], t[2]);
       hull.triangles.push_back(t);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/collision/convex.h"
+#include "core/model/convex_hull.h"
 
 namespace glissade::sim {
 
@@ -49,13 +50,8 @@ std::string pose(const Eigen::Isometry3d& m) {
 // MuJoCo builds a mesh's hull with qhull, which rejects flat point sets: a flat piece (a
 // triangle of a non-convex mesh, a wall's face) gets half a millimetre of thickness each side.
 std::vector<Eigen::Vector3d> solidPoints(std::vector<Eigen::Vector3d> pts) {
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (const auto& p : pts) mean += p;
-  mean /= static_cast<double>(pts.size());
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (const auto& p : pts) cov += (p - mean) * (p - mean).transpose();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
-  const Eigen::Vector3d n = es.eigenvectors().col(0);
+  Eigen::Vector3d mean;
+  const Eigen::Vector3d n = model::principalAxes(pts, mean).col(0);
   double thickness = 0;
   for (const auto& p : pts) thickness = std::max(thickness, std::abs(n.dot(p - mean)));
   if (pts.size() >= 4 && thickness > 1e-4) return pts;
