@@ -11,43 +11,13 @@
 #include <fstream>
 #include <functional>
 #include <map>
-#include <regex>
-#include <set>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "cli_run.h"
 #include "test_util.h"
 
 namespace {
-
-struct CliRun {
-  int code;
-  std::string out;
-  std::string err;
-};
-
-// Plans in tests stop after a number of samples, not seconds, so that their verdict is the same
-// on a sanitized build ten times slower.
-const std::string kByWork = " --timeout 1000000 --max-samples 50000";
-
-CliRun run(const std::string& args, const std::string& env = "") {
-  // ctest runs tests in parallel processes: one stderr file per process and call.
-  static int calls = 0;
-  const std::string err_file =
-      (std::filesystem::temp_directory_path() /
-       ("glissade_cli_" + std::to_string(getpid()) + "_" + std::to_string(calls++) + ".err"))
-          .string();
-  const std::string cmd = env + std::string(GLISSADE_CLI) + " " + args + " 2>" + err_file;
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
-  const int status = pclose(p);
-  std::ifstream e(err_file);
-  std::string err((std::istreambuf_iterator<char>(e)), std::istreambuf_iterator<char>());
-  std::filesystem::remove(err_file);
-  return {WEXITSTATUS(status), out, err};
-}
 
 // The shipped robot from the origin to (goal_x, 0) past one environment object.
 std::string sceneWithObject(const std::string& path, const std::string& object, double goal_x) {
@@ -593,57 +563,3 @@ TEST(Cli, InterruptedPlanLeavesThePreviousOutputs) {
 }
 
 }  // namespace
-
-// Words of `text` that start with "--" (options as --help lists them).
-std::set<std::string> longOptions(const std::string& text) {
-  std::set<std::string> out;
-  const std::regex option("(^|[ ,])(--[a-z][a-z0-9-]*)");
-  for (std::sregex_iterator it(text.begin(), text.end(), option), end; it != end; ++it)
-    out.insert((*it)[2]);
-  return out;
-}
-
-TEST(Cli, DocsNameEveryCommandAndOption) {
-  std::ifstream in(glissade::test::sourcePath("docs/cli.md"));
-  const std::string doc((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  ASSERT_FALSE(doc.empty());
-  const CliRun top = run("--help");
-  ASSERT_EQ(top.code, 0);
-  const std::string list = top.out.substr(top.out.find("Subcommands:"));
-  std::istringstream lines(list);
-  std::string line;
-  std::getline(lines, line);
-  int commands = 0;
-  while (std::getline(lines, line)) {
-    std::istringstream words(line);
-    std::string cmd;
-    if (!(words >> cmd)) continue;
-    ++commands;
-    // The command's section: from its heading to the next one.
-    const std::string heading = "### `" + cmd + "`";
-    const size_t at = doc.find(heading);
-    ASSERT_NE(at, std::string::npos) << "docs/cli.md has no section " << heading
-                                     << " (run scripts/cli_reference.sh)";
-    const std::string section = doc.substr(at, doc.find("\n### ", at + 1) - at);
-    const CliRun help = run(cmd + " --help");
-    ASSERT_EQ(help.code, 0) << cmd;
-    for (const std::string& option : longOptions(help.out))
-      EXPECT_NE(section.find(option), std::string::npos)
-          << "docs/cli.md does not document " << cmd << " " << option
-          << " (run scripts/cli_reference.sh)";
-  }
-  EXPECT_GE(commands, 12);
-}
-
-TEST(Cli, AMistakeOnTheCommandLinePrintsTheErrorAndTheUsageOnce) {
-  const CliRun r = run("plan");
-  EXPECT_EQ(r.code, 1);
-  EXPECT_NE(r.err.find("glissade-cli: scene is required"), std::string::npos) << r.err;
-  const size_t usage = r.err.find("Usage: glissade-cli plan [OPTIONS] scene");
-  EXPECT_NE(usage, std::string::npos) << r.err;
-  EXPECT_EQ(r.err.find("Usage:", usage + 1), std::string::npos) << r.err;
-  EXPECT_EQ(r.err.find("Run with --help"), std::string::npos) << r.err;
-  const CliRun v = run("--version");
-  EXPECT_EQ(v.code, 0);
-  EXPECT_EQ(v.out.rfind("glissade-cli 0.1.0 (", 0), 0u) << v.out;
-}
