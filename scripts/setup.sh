@@ -13,7 +13,7 @@ PACKAGES=(
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libmujoco-dev libqhull-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  xvfb xauth ffmpeg fonts-dejavu-core
+  xvfb xauth ffmpeg fonts-dejavu-core python3
 )
 
 missing=()

@@ -43,7 +43,8 @@ if(GLISSADE_BUILD_TESTS)
   glissade_test(render_tests render/render_test.cpp render/picking_test.cpp
     render/texture_test.cpp render/mesh_batch_test.cpp render/planar_simplify_test.cpp)
   target_link_libraries(render_tests PRIVATE glissade_offscreen PkgConfig::STB)
-  glissade_test(scene_tests COST 10 core/scene_test.cpp app/cli_test.cpp app/cli_docs_test.cpp)
+  glissade_test(scene_tests COST 10 core/scene_test.cpp app/cli_test.cpp app/cli_docs_test.cpp
+    app/corpus_test.cpp)
   add_dependencies(scene_tests glissade-cli)
   add_subdirectory(fuzz)
 endif()

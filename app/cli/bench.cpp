@@ -9,6 +9,7 @@
 #include "app/cli/cancel_latency.h"
 #include "app/cli/cli_util.h"
 #include "app/cli/commands.h"
+#include "app/cli/corpus_bench.h"
 #include "app/cli/simulate.h"
 #include "core/planning/sliding_planner.h"
 #include "core/walk/baselines.h"
@@ -30,6 +31,9 @@ struct BenchArgs {
   sim::SimOptions sim;
   std::vector<std::string> methods;  // --methods; empty: --planner's search alone
   bool table = false;
+  CorpusArgs corpus;  // --corpus, --merge
+  std::string shard;
+  bool trials_given = false;  // a corpus runs seed 1 alone unless --trials says otherwise
 };
 
 // One way of planning: Glissade with a stage-1 search, or a baseline.
@@ -141,7 +145,20 @@ void printTable(const std::map<std::string, std::map<std::string, Trials>>& tabl
     }
 }
 
+int runOnCorpus(const BenchArgs& a) {
+  CorpusArgs c = a.corpus;
+  if (!a.shard.empty()) parseShard(a.shard, c);
+  c.trials = a.trials_given ? a.trials : 1;
+  c.timeout = a.timeout;
+  c.max_samples = a.max_samples;
+  c.options = a.options;
+  c.json = a.json;
+  return c.merge.empty() ? runCorpus(c) : runMerge(c);
+}
+
 int run(const BenchArgs& a) {
+  if (!a.corpus.corpus.empty() || !a.corpus.merge.empty()) return runOnCorpus(a);
+  if (a.scenes.empty()) throw std::runtime_error("bench: expected scene files, --corpus or --merge");
   if (a.cancels > 0) return runCancels(a);
   const bool walk = a.stage == "all";
   const std::atomic<bool>* interrupted = catchInterrupts();
@@ -290,11 +307,12 @@ int run(const BenchArgs& a) {
 Command addBench(CLI::App& app) {
   auto* sub = app.add_subcommand("bench", "Plan each scene for seeds 1..N and print statistics");
   auto a = std::make_shared<BenchArgs>();
-  sub->add_option("scenes", a->scenes, "Scene files (YAML)")->required()->check(CLI::ExistingFile);
+  sub->add_option("scenes", a->scenes, "Scene files (YAML)")->check(CLI::ExistingFile);
   addPlannerOption(sub, a->options.search);
   sub->add_option("--stage", a->stage, "Stages to run: all (default) or sliding")
       ->check(CLI::IsMember({"all", "sliding"}));
-  sub->add_option("--trials", a->trials, "Seeds 1..N (default 10)")->check(CLI::PositiveNumber);
+  auto* trials = sub->add_option("--trials", a->trials, "Seeds 1..N (default 10; a corpus: 1)")
+                     ->check(CLI::PositiveNumber);
   sub->add_option("--timeout", a->timeout, "Seconds per trial (default: the scene's)")
       ->check(CLI::PositiveNumber);
   sub->add_option("--max-samples", a->max_samples,
@@ -312,7 +330,26 @@ Command addBench(CLI::App& app) {
   sub->add_flag("--simulate", a->simulate, "Also replay each walk in MuJoCo");
   addSimulationOptions(sub, a->sim);
   sub->add_flag("--json", a->json, "Print JSON");
-  return {sub, [=] { return run(*a); }};
+  auto* corpus = sub->add_option("--corpus", a->corpus.corpus,
+                                 "Instead: every scene of a corpus folder (scripts/make_corpus.py), "
+                                 "seeds 1..--trials (default 10), verified; prints percentiles")
+                     ->check(CLI::ExistingDirectory);
+  sub->add_option("--half", a->corpus.half, "With --corpus: dev, held or all (default)")
+      ->check(CLI::IsMember({"dev", "held", "all"}))
+      ->needs(corpus);
+  sub->add_option("--shard", a->shard, "With --corpus: run the K-th of N parts (K/N)")
+      ->needs(corpus);
+  sub->add_option("--jsonl", a->corpus.jsonl, "With --corpus: write one JSON line per trial here")
+      ->check(outputFile())
+      ->needs(corpus);
+  sub->add_option("--merge", a->corpus.merge,
+                  "Instead: the table of earlier --jsonl files (shards) together")
+      ->check(CLI::ExistingFile)
+      ->excludes(corpus);
+  return {sub, [=] {
+            a->trials_given = trials->count() > 0;
+            return run(*a);
+          }};
 }
 
 }  // namespace glissade::cli

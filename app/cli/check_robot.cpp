@@ -1,4 +1,5 @@
 // glissade-cli check-robot: loads a robot profile and reports what a user must know about it.
+#include <algorithm>
 #include <iostream>
 #include <limits>
 
@@ -20,6 +21,46 @@ double lowestPoint(const model::RobotModel& robot, const model::RobotData& data,
   for (const auto& g : robot.links[link].collisions)
     for (const Eigen::Vector3d& p : g.points()) z = std::min(z, (data.oMl[link] * p).z());
   return z;
+}
+
+// The links of each hand's arm: the subtree below where its chain leaves the other hand's.
+std::vector<bool> armLinks(const model::RobotModel& robot) {
+  std::vector<bool> arm(robot.links.size(), false);
+  if (robot.hands.size() < 2) return arm;
+  for (size_t h = 0; h < 2; ++h) {
+    const int other = robot.hands[1 - h].link;
+    auto holds = [&](int l) {
+      const auto& sub = robot.subtree[l];
+      return std::find(sub.begin(), sub.end(), other) != sub.end();
+    };
+    int top = robot.hands[h].link;
+    while (robot.links[top].parent >= 0 && !holds(robot.links[top].parent))
+      top = robot.links[top].parent;
+    for (int l : robot.subtree[top]) arm[l] = true;
+  }
+  return arm;
+}
+
+// The half-sitting robot's box (collision shapes, base at the origin), and its width without the
+// arms: what a scene generator needs to know of the room the robot takes.
+nlohmann::json extent(const model::RobotModel& robot, const model::RobotData& data) {
+  Eigen::AlignedBox3d all, body;
+  const std::vector<bool> arm = armLinks(robot);
+  const Eigen::Vector3d base = robot.half_sitting.head<3>();
+  for (size_t l = 0; l < robot.links.size(); ++l)
+    for (const auto& g : robot.links[l].collisions)
+      for (const Eigen::Vector3d& p : g.points()) {
+        Eigen::Vector3d w = data.oMl[l] * p;
+        w.head<2>() -= base.head<2>();
+        all.extend(w);
+        if (!arm[l]) body.extend(w);
+      }
+  auto v = [](const Eigen::Vector3d& x) { return nlohmann::json{x.x(), x.y(), x.z()}; };
+  return {{"min", v(all.min())},
+          {"max", v(all.max())},
+          {"height", all.max().z()},
+          {"width", all.sizes().y()},
+          {"body_width", body.isEmpty() ? all.sizes().y() : body.sizes().y()}};
 }
 
 double volumeRatio(const model::CollisionProxySummary& p) {
@@ -66,6 +107,7 @@ int run(const std::string& profile, bool json) {
   j["com"] = {com.x(), com.y(), com.z()};
   j["com_height"] = com.z();
   j["base_height"] = robot->half_sitting[2];
+  j["extent"] = extent(*robot, data);
   const char* sides[2] = {"left", "right"};
   for (int s = 0; s < 2; ++s) {
     const auto& foot = robot->feet[s];
@@ -122,6 +164,9 @@ int run(const std::string& profile, bool json) {
             << robot->half_sitting[2]
             << " m, lowest foot points z = " << j["feet"]["left"]["lowest_z"] << " (left), "
             << j["feet"]["right"]["lowest_z"] << " (right)\n"
+            << "half-sitting extent: " << io::fmt(j["extent"]["height"].get<double>(), 3)
+            << " m high, " << io::fmt(j["extent"]["width"].get<double>(), 3) << " m wide, "
+            << io::fmt(j["extent"]["body_width"].get<double>(), 3) << " m without the arms\n"
             << "self-collision pairs checked: " << cmodel.selfPairs().size() << "\n";
   const auto mm = [](double m) { return io::fmt(m * 1000, 3) + " mm"; };
   std::cout << "published half-sitting: soles at z = " << mm(stance.sole_height[0]) << ", "
