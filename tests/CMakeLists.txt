@@ -33,7 +33,7 @@ if(GLISSADE_BUILD_TESTS)
   glissade_test(setup_tests core/setup_test.cpp)
   target_link_libraries(setup_tests PRIVATE glissade_setup glissade_constraints)
   glissade_test(planning_tests core/planning_test.cpp core/path_shaping_test.cpp
-    core/passages_test.cpp)
+    core/passages_test.cpp core/walk_time_test.cpp)
   target_link_libraries(planning_tests PRIVATE glissade_planning)
   glissade_test(walk_tests COST 20 core/walk_test.cpp core/walk_planner_test.cpp core/walk_quality_test.cpp
     core/baselines_test.cpp)

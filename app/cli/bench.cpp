@@ -158,7 +158,8 @@ int runOnCorpus(const BenchArgs& a) {
 
 int run(const BenchArgs& a) {
   if (!a.corpus.corpus.empty() || !a.corpus.merge.empty()) return runOnCorpus(a);
-  if (a.scenes.empty()) throw std::runtime_error("bench: expected scene files, --corpus or --merge");
+  if (a.scenes.empty())
+    throw std::runtime_error("bench: expected scene files, --corpus or --merge");
   if (a.cancels > 0) return runCancels(a);
   const bool walk = a.stage == "all";
   const std::atomic<bool>* interrupted = catchInterrupts();
@@ -330,10 +331,11 @@ Command addBench(CLI::App& app) {
   sub->add_flag("--simulate", a->simulate, "Also replay each walk in MuJoCo");
   addSimulationOptions(sub, a->sim);
   sub->add_flag("--json", a->json, "Print JSON");
-  auto* corpus = sub->add_option("--corpus", a->corpus.corpus,
-                                 "Instead: every scene of a corpus folder (scripts/make_corpus.py), "
-                                 "seeds 1..--trials (default 10), verified; prints percentiles")
-                     ->check(CLI::ExistingDirectory);
+  auto* corpus =
+      sub->add_option("--corpus", a->corpus.corpus,
+                      "Instead: every scene of a corpus folder (scripts/make_corpus.py), "
+                      "seeds 1..--trials (default 10), verified; prints percentiles")
+          ->check(CLI::ExistingDirectory);
   sub->add_option("--half", a->corpus.half, "With --corpus: dev, held or all (default)")
       ->check(CLI::IsMember({"dev", "held", "all"}))
       ->needs(corpus);

@@ -21,8 +21,8 @@ namespace fs = std::filesystem;
 void parseShard(const std::string& text, CorpusArgs& a) {
   int k = 0, n = 0;
   char slash = 0, extra = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d%c", &k, &slash, &n, &extra) != 3 || slash != '/' ||
-      n < 1 || k < 1 || k > n)
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &k, &slash, &n, &extra) != 3 || slash != '/' || n < 1 ||
+      k < 1 || k > n)
     throw std::runtime_error("--shard: '" + text + "': expected K/N with 1 <= K <= N");
   a.shard = k;
   a.shards = n;
@@ -34,8 +34,11 @@ namespace {
 std::vector<nlohmann::json> selectScenes(const CorpusArgs& a) {
   const fs::path manifest = fs::path(a.corpus) / "corpus.json";
   std::ifstream in(manifest);
-  if (!in) throw std::runtime_error(manifest.string() + ": cannot read (write it with "
-                                    "scripts/make_corpus.py --out " + a.corpus + ")");
+  if (!in)
+    throw std::runtime_error(manifest.string() +
+                             ": cannot read (write it with "
+                             "scripts/make_corpus.py --out " +
+                             a.corpus + ")");
   nlohmann::json m;
   try {
     m = nlohmann::json::parse(in);
@@ -60,9 +63,12 @@ double gaitSpeed(const scene::WalkParameters& w) {
 
 nlohmann::json trial(const nlohmann::json& entry, const CorpusArgs& a, unsigned seed) {
   const std::string file = (fs::path(a.corpus) / entry["file"].get<std::string>()).string();
-  nlohmann::json j{{"scene", entry["file"]},   {"kind", entry.value("kind", "")},
-                   {"robot", entry.value("robot", "")}, {"half", entry.value("half", "")},
-                   {"feasible", entry.value("feasible", true)}, {"seed", seed}};
+  nlohmann::json j{{"scene", entry["file"]},
+                   {"kind", entry.value("kind", "")},
+                   {"robot", entry.value("robot", "")},
+                   {"half", entry.value("half", "")},
+                   {"feasible", entry.value("feasible", true)},
+                   {"seed", seed}};
   scene::Scene s = scene::loadScene(file);
   s.planner.seed = seed;
   if (a.timeout) s.planner.timeout = *a.timeout;
@@ -90,6 +96,8 @@ nlohmann::json trial(const nlohmann::json& entry, const CorpusArgs& a, unsigned 
   j["straight_distance"] = q.straight_distance;
   j["base_path_length"] = q.base_path_length;
   j["pace"] = q.walk_speed / gaitSpeed(s.walk);
+  // Along the base's own way: what a corridor that turns or a U-turn leaves of the pace.
+  j["path_pace"] = q.base_path_length / w.trajectory.duration() / gaitSpeed(s.walk);
   j["sideways_share"] = q.base_path_length > 0 ? q.sideways_distance / q.base_path_length : 0;
   j["stops"] = q.stops;
   j["cuts"] = w.cuts;
@@ -112,15 +120,17 @@ nlohmann::json group(const std::vector<const nlohmann::json*>& trials) {
     if (!t->value("solved", false)) continue;
     ++solved;
     verified += t->value("verified", false);
-    for (const char* k : {"pace", "sideways_share", "stops", "stage1_seconds", "stage2_seconds",
-                          "total_seconds"})
+    for (const char* k : {"pace", "path_pace", "sideways_share", "stops", "stage1_seconds",
+                          "stage2_seconds", "total_seconds"})
       v[k].push_back((*t)[k].get<double>());
   }
   auto num = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); };
   nlohmann::json g{{"trials", trials.size()}, {"solved", solved}, {"verified", verified}};
   g["success"] = trials.empty() ? nlohmann::json() : nlohmann::json(double(solved) / trials.size());
   for (const char* k : {"pace", "stage1_seconds", "stage2_seconds", "total_seconds"})
-    for (int p : {10, 50, 90}) g[std::string(k) + "_p" + std::to_string(p)] = num(percentile(v[k], p));
+    for (int p : {10, 50, 90})
+      g[std::string(k) + "_p" + std::to_string(p)] = num(percentile(v[k], p));
+  g["path_pace_p50"] = num(percentile(v["path_pace"], 50));
   g["sideways_share_p50"] = num(percentile(v["sideways_share"], 50));
   g["stops_p50"] = num(percentile(v["stops"], 50));
   return g;
@@ -149,9 +159,9 @@ nlohmann::json corpusSummary(const std::vector<nlohmann::json>& trials) {
 }
 
 void printCorpusTable(const nlohmann::json& summary) {
-  std::printf("%-20s %7s %7s %6s %6s %6s %6s %6s %6s %7s %7s %7s %7s %7s %7s\n", "group",
-              "solved", "of", "pace10", "pace50", "pace90", "side50", "stops", "sound", "s1 50",
-              "s1 90", "s2 50", "s2 90", "all 50", "all 90");
+  std::printf("%-20s %7s %7s %6s %6s %6s %6s %6s %6s %6s %7s %7s %7s %7s %7s %7s\n", "group",
+              "solved", "of", "pace10", "pace50", "pace90", "way50", "side50", "stops", "sound",
+              "s1 50", "s1 90", "s2 50", "s2 90", "all 50", "all 90");
   auto f = [&](const nlohmann::json& g, const char* k) {
     return g[k].is_null() ? NAN : g[k].get<double>();
   };
@@ -161,12 +171,14 @@ void printCorpusTable(const nlohmann::json& summary) {
   for (const auto& name : order) {
     if (!summary.contains(name)) continue;
     const nlohmann::json& g = summary[name];
-    std::printf("%-20s %7d %7d %6.2f %6.2f %6.2f %5.0f%% %6.0f %6d %7.2f %7.2f %7.2f %7.2f %7.2f %7.2f\n",
-                name.c_str(), g["solved"].get<int>(), g["trials"].get<int>(), f(g, "pace_p10"),
-                f(g, "pace_p50"), f(g, "pace_p90"), 100 * f(g, "sideways_share_p50"),
-                f(g, "stops_p50"), g["verified"].get<int>(), f(g, "stage1_seconds_p50"),
-                f(g, "stage1_seconds_p90"), f(g, "stage2_seconds_p50"), f(g, "stage2_seconds_p90"),
-                f(g, "total_seconds_p50"), f(g, "total_seconds_p90"));
+    std::printf(
+        "%-20s %7d %7d %6.2f %6.2f %6.2f %6.2f %5.0f%% %6.0f %6d %7.2f %7.2f %7.2f %7.2f %7.2f "
+        "%7.2f\n",
+        name.c_str(), g["solved"].get<int>(), g["trials"].get<int>(), f(g, "pace_p10"),
+        f(g, "pace_p50"), f(g, "pace_p90"), f(g, "path_pace_p50"), 100 * f(g, "sideways_share_p50"),
+        f(g, "stops_p50"), g["verified"].get<int>(), f(g, "stage1_seconds_p50"),
+        f(g, "stage1_seconds_p90"), f(g, "stage2_seconds_p50"), f(g, "stage2_seconds_p90"),
+        f(g, "total_seconds_p50"), f(g, "total_seconds_p90"));
   }
 }
 
@@ -220,7 +232,8 @@ int runMerge(const CorpusArgs& a) {
       try {
         lines.push_back(nlohmann::json::parse(line));
       } catch (const std::exception&) {
-        throw std::runtime_error(file + ":" + std::to_string(n) + ": expected one JSON object a line");
+        throw std::runtime_error(file + ":" + std::to_string(n) +
+                                 ": expected one JSON object a line");
       }
       if (!lines.back().is_object() || !lines.back().contains("solved"))
         throw std::runtime_error(file + ":" + std::to_string(n) +

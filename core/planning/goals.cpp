@@ -1,11 +1,13 @@
 #include "core/planning/goals.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/constraints/stability.h"
 #include "core/io/format.h"
 #include "core/model/configuration.h"
 #include "core/planning/sliding_planner.h"
+#include "core/planning/walk_time.h"
 
 namespace glissade::planning {
 
@@ -14,6 +16,8 @@ namespace {
 using io::fmt;
 
 using scene::Goal;
+
+constexpr double kApproachSigma = 0.6;  // rad around the way from the start to the target
 
 GoalSet single(Manifold& mf, Eigen::VectorXd q, const std::string& what) {
   GoalSet out;
@@ -55,7 +59,8 @@ constraints::Projector naturalPosture(const model::RobotModelPtr& robot,
 }
 
 GoalSet handGoals(const scene::Scene& sc, const Eigen::VectorXd& start, Manifold& mf, int count,
-                  int attempts, double spread, std::mt19937_64& rng, const Termination& stop) {
+                  int attempts, double spread, std::mt19937_64& rng, const Termination& stop,
+                  double heading_share) {
   const model::RobotModel& m = mf.robot();
   const Goal& g = sc.goal;
   GoalSet out;
@@ -71,6 +76,8 @@ GoalSet handGoals(const scene::Scene& sc, const Eigen::VectorXd& start, Manifold
   Manifold reach(mf.collisionModel(), levels, mf.options());
   constraints::Projector natural = naturalPosture(sc.robot, reach.projector());
   std::uniform_real_distribution<double> u(-1, 1);
+  std::normal_distribution<double> normal(0, 1);
+  const double approach = std::atan2(g.position.y() - start[1], g.position.x() - start[0]);
   const Eigen::VectorXd spreads = Eigen::VectorXd::Constant(m.nq, spread);
   double best = std::numeric_limits<double>::infinity();
   std::string best_name, last_contact;
@@ -85,8 +92,12 @@ GoalSet handGoals(const scene::Scene& sc, const Eigen::VectorXd& start, Manifold
        i < attempts && static_cast<int>(out.configurations.size() + unsettled.size()) < count;
        ++i) {
     if (stop()) break;
-    // Stand 0.25-0.6 m from the target, roughly facing it; the projection settles the rest.
-    const double dir = M_PI * u(rng), r = 0.425 + 0.175 * u(rng);
+    // Stand 0.25-0.6 m from the target, roughly facing it; the projection settles the rest. Most
+    // stand on the start's side, facing the way there: a walk that arrives facing its goal
+    // turns least (walk_time.h).
+    const double dir = 0.5 * (u(rng) + 1) < heading_share ? approach + kApproachSigma * normal(rng)
+                                                          : M_PI * u(rng);
+    const double r = 0.425 + 0.175 * u(rng);
     const double x = g.position.x() - r * std::cos(dir), y = g.position.y() - r * std::sin(dir);
     Eigen::VectorXd q = model::withBasePose(start, x, y, dir + 0.6 * u(rng));
     model::perturbJoints(m, q, spreads, rng);
@@ -126,6 +137,11 @@ GoalSet handGoals(const scene::Scene& sc, const Eigen::VectorXd& start, Manifold
   // Random postures only where none settled: the search reaches any of the goals.
   if (out.configurations.empty()) out.configurations = std::move(unsettled);
   out.ok = !out.configurations.empty();
+  const WalkRates rates = walkRates(sc.walk);
+  std::stable_sort(out.configurations.begin(), out.configurations.end(),
+                   [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+                     return directWalkTime(rates, start, a) < directWalkTime(rates, start, b);
+                   });
   const std::string target = "hand target (" + fmt(g.position.x()) + ", " + fmt(g.position.y()) +
                              ", " + fmt(g.position.z()) + ") for hand '" + g.hand + "'";
   if (out.ok) return out;
@@ -140,7 +156,8 @@ GoalSet handGoals(const scene::Scene& sc, const Eigen::VectorXd& start, Manifold
 }  // namespace
 
 GoalSet makeGoals(const scene::Scene& sc, const Eigen::VectorXd& start, Manifold& mf, int count,
-                  int attempts, double spread, std::mt19937_64& rng, const Termination& stop) {
+                  int attempts, double spread, std::mt19937_64& rng, const Termination& stop,
+                  double heading_share) {
   switch (sc.goal.kind) {
     case Goal::Kind::kBase:
       return single(mf,
@@ -149,7 +166,7 @@ GoalSet makeGoals(const scene::Scene& sc, const Eigen::VectorXd& start, Manifold
     case Goal::Kind::kConfiguration:
       return single(mf, sc.goal.configuration, "goal configuration");
     case Goal::Kind::kHand:
-      return handGoals(sc, start, mf, count, attempts, spread, rng, stop);
+      return handGoals(sc, start, mf, count, attempts, spread, rng, stop, heading_share);
   }
   return {};
 }

@@ -21,6 +21,6 @@ struct GoalSet {
 /// the hand task below them (both required).
 GoalSet makeGoals(const scene::Scene& scene, const Eigen::VectorXd& start, Manifold& manifold,
                   int count, int attempts, double joint_spread, std::mt19937_64& rng,
-                  const Termination& stop);
+                  const Termination& stop, double heading_share = 0);
 
 }  // namespace glissade::planning

@@ -187,7 +187,7 @@ SlidingResult planSliding(const scene::Scene& sc, const collision::CollisionMode
 
   std::mt19937_64 rng(sc.planner.seed);
   GoalSet goals = makeGoals(sc, res.start, mf, options.hand_goals, options.hand_goal_attempts,
-                            options.joint_spread, rng, stop);
+                            options.joint_spread, rng, stop, options.heading_share);
   if (!goals.ok) {
     if (stop())
       return finish(stop.cancelled() ? Status::kCancelled : Status::kTimeout,

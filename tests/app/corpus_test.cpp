@@ -13,8 +13,8 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path makeCorpus(const std::string& name, int count) {
-  const fs::path dir = fs::temp_directory_path() / ("glissade_corpus_" + name + "_" +
-                                                    std::to_string(getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("glissade_corpus_" + name + "_" + std::to_string(getpid()));
   fs::remove_all(dir);
   const std::string cmd = "python3 " + std::string(GLISSADE_SOURCE_DIR) +
                           "/scripts/make_corpus.py --out " + dir.string() + " --count " +
@@ -91,17 +91,16 @@ TEST(Corpus, ShardsMergedGiveTheUnshardedTable) {
 }
 
 TEST(Corpus, BadShardAndMergeInputNameWhatWasExpected) {
-  const CliRun shard = run("bench --corpus " + std::string(GLISSADE_SOURCE_DIR) +
-                           "/scenes --shard 3/2");
+  const CliRun shard =
+      run("bench --corpus " + std::string(GLISSADE_SOURCE_DIR) + "/scenes --shard 3/2");
   EXPECT_NE(shard.code, 0);
   EXPECT_NE(shard.err.find("expected K/N with 1 <= K <= N"), std::string::npos) << shard.err;
-  const fs::path bad = fs::temp_directory_path() / ("glissade_bad_" + std::to_string(getpid()) +
-                                                    ".jsonl");
+  const fs::path bad =
+      fs::temp_directory_path() / ("glissade_bad_" + std::to_string(getpid()) + ".jsonl");
   std::ofstream(bad) << "{\"solved\": true}\nnot json\n";
   const CliRun merge = run("bench --merge " + bad.string());
   EXPECT_NE(merge.code, 0);
-  EXPECT_NE(merge.err.find(bad.string() + ":2: expected one JSON object a line"),
-            std::string::npos)
+  EXPECT_NE(merge.err.find(bad.string() + ":2: expected one JSON object a line"), std::string::npos)
       << merge.err;
   fs::remove(bad);
 }

@@ -72,13 +72,13 @@ TEST(WalkPlanner, WalksThroughAGeneratedBuildingOfOverAHundredLinks) {
   EXPECT_TRUE(c.ok) << c.violation;
 }
 
-// Apartment seed 3 planned with no clearance: the sliding path hugs an edge and the walk's sway
-// meets it even at the shortest strides. Stage 1 is planned again keeping 5 mm, and that walk
+// The cluttered corridor, seed 11, planned with no clearance: the sliding path hugs an edge and
+// the walk's sway meets it even at the shortest strides. Stage 1 is planned again keeping 5 mm, and that walk
 // is sound. (Another seed may be needed here if the planner's draws change.) The path is left
 // hugging the edge here; raiseClearance moves it off, and then the first walk is sound.
 TEST(ScenePlanner, PlansStageOneAgainWithMoreRoomWhenTheWalkCollides) {
-  scene::Scene sc = scene::loadScene(test::sourcePath("scenes/apartment.yaml"));
-  sc.planner.seed = 3;
+  scene::Scene sc = scene::loadScene(test::sourcePath("scenes/cluttered.yaml"));
+  sc.planner.seed = 11;
   sc.planner.max_samples = 50000;
   sc.planner.clearance = 0;
   const collision::CollisionModel cm(sc.robot, sc.obstacles);
@@ -94,7 +94,7 @@ TEST(ScenePlanner, PlansStageOneAgainWithMoreRoomWhenTheWalkCollides) {
   EXPECT_GT(p.stage1_seconds, p.sliding.seconds);  // both attempts counted
   const WalkCheck c = checkWalk(sc, cm, p.walk->trajectory);
   EXPECT_TRUE(c.ok) << c.violation;
-  EXPECT_EQ(p.report(3)["replans"], 1);
+  EXPECT_EQ(p.report(11)["replans"], 1);
   o.clearance.enabled = true;
   const ScenePlan q = planScene(sc, cm, true, stop, o);
   ASSERT_TRUE(q.ok(true)) << q.walk->message;
