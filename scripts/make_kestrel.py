@@ -14,6 +14,7 @@ import math
 import os
 
 from asset_formats import write_collada, write_jpeg
+from effort_limits import effort
 from robot_shapes import Mesh, app, mul, rot, rounded_slab, superquadric
 
 OUT = os.path.join(os.path.dirname(__file__), "..", "resources", "robots", "kestrel")
@@ -223,6 +224,22 @@ def collision_xml(col):
             % (PKG, col[0]))
 
 
+# Effort limits by joint role (scripts/effort_limits.py); the leg is 0.81 m (check-robot). A
+# finger takes the smallest drive TALOS has, a wrist's.
+LEG = 0.81
+ROLES = {"torso_yaw": "torso", "torso_pitch": "torso", "shoulder_pitch": "shoulder_1",
+         "shoulder_roll": "shoulder_2", "shoulder_yaw": "shoulder_3", "wrist_yaw": "wrist_1",
+         "wrist_pitch": "wrist_2"}
+
+
+def effort_of(joint):
+    role = joint[2:] if joint[:2] in ("l_", "r_") else joint
+    role = ROLES.get(role, role)
+    if any(f in role for f in ("index", "middle", "thumb")):
+        role = "wrist_1"
+    return effort(role, sum(l["mass"] for l in links), LEG)
+
+
 def joint_xml(l):
     """The joint to a link's parent (none for the root), as URDF lines."""
     if l["parent"] is None:
@@ -231,8 +248,8 @@ def joint_xml(l):
            % (l["joint"], l["kind"], l["parent"], l["name"]),
            '    <origin xyz="%s" rpy="0 0 0"/>' % f3(l["xyz"])]
     if l["kind"] != "fixed":
-        out.append('    <axis xyz="%s"/><limit lower="%.4f" upper="%.4f" effort="80" '
-                   'velocity="5"/>' % (f3(l["axis"]), *l["lim"]))
+        out.append('    <axis xyz="%s"/><limit lower="%.4f" upper="%.4f" effort="%g" '
+                   'velocity="5"/>' % (f3(l["axis"]), *l["lim"], effort_of(l["joint"])))
     if l["mimic"]:
         out.append('    <mimic joint="%s" multiplier="%g" offset="0"/>' % l["mimic"])
     out.append("  </joint>")
@@ -276,6 +293,9 @@ hands:
   right: {{ link: r_hand, point: [0.0, 0.0, -0.10] }}
   left:  {{ link: l_hand, point: [0.0, 0.0, -0.10] }}
 locked_joints: [r_index_proximal, l_index_proximal]
+# The URDF's efforts are TALOS's published ones scaled to this robot (scripts/effort_limits.py):
+# verify fails a walk that needs more, and simulate clamps at them.
+effort_limits: published
 half_sitting:
 {half}
 disable_collisions:

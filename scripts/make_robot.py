@@ -12,7 +12,18 @@ import os
 OUT = os.path.join(os.path.dirname(__file__), "..", "resources", "robots", "hrp2c")
 D = math.radians
 
+from effort_limits import effort
 from robot_shapes import Mesh, app, mul, rot, rounded_slab, superquadric
+
+# Effort limits by joint role (scripts/effort_limits.py); legs 0.30 + 0.30 m to the ankle and
+# 0.105 m to the sole.
+LEG = 0.705
+ROLES = {"LEG_JOINT0": "hip_yaw", "LEG_JOINT1": "hip_roll", "LEG_JOINT2": "hip_pitch",
+         "LEG_JOINT3": "knee", "LEG_JOINT4": "ankle_pitch", "LEG_JOINT5": "ankle_roll",
+         "CHEST_JOINT0": "torso", "CHEST_JOINT1": "torso", "HEAD_JOINT0": "neck_yaw",
+         "HEAD_JOINT1": "neck_pitch", "ARM_JOINT0": "shoulder_1", "ARM_JOINT1": "shoulder_2",
+         "ARM_JOINT2": "shoulder_3", "ARM_JOINT3": "elbow", "ARM_JOINT4": "wrist_1",
+         "ARM_JOINT5": "wrist_2", "ARM_JOINT6": "wrist_3"}
 
 # ---------------------------------------------------------------- robot description
 WHITE, GREY, BLUE, DARK = "white", "grey", "blue", "dark"
@@ -173,7 +184,9 @@ for l in links:
         lines.append('  <joint name="%s" type="revolute"><parent link="%s"/><child link="%s"/>'
                      % (l["joint"], l["parent"], l["name"]))
         lines.append('    <origin xyz="%s"/><axis xyz="%s"/>' % (f3(l["xyz"]), f3(l["axis"])))
-        lines.append('    <limit lower="%.4f" upper="%.4f" effort="150" velocity="4"/></joint>' % l["lim"])
+        lines.append('    <limit lower="%.4f" upper="%.4f" effort="%g" velocity="4"/></joint>'
+                     % (l["lim"] + (effort(ROLES[l["joint"][1:] if l["joint"][0] in "LR" else
+                                                  l["joint"]], mass, LEG),)))
 lines.append("</robot>")
 with open(os.path.join(OUT, "urdf", "hrp2c.urdf"), "w") as out:
     out.write("\n".join(lines) + "\n")

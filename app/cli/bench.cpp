@@ -238,9 +238,13 @@ int run(const BenchArgs& a) {
         else if (sr.fell)
           std::cerr << s.name << " seed " << seed << ": simulation: fell at " << sr.fell_at
                     << " s\n";
-        else
+        else if (!sr.contacts.empty())
           std::cerr << s.name << " seed " << seed << ": simulation: touched "
                     << sr.contacts.front().obstacle << " with " << sr.contacts.front().link << "\n";
+        else if (const sim::JointTorque* t = sr.saturation())
+          std::cerr << s.name << " seed " << seed << ": simulation: " << t->joint
+                    << " saturated for " << t->saturated << " s from t = " << t->saturated_at
+                    << " s\n";
         cop_rms.push_back(sr.cop_zmp_rms);
         cop_max.push_back(sr.cop_zmp_max);
         slip.push_back(sr.max_slip);

@@ -136,9 +136,7 @@ int run(const PlanArgs& a) {
   }
   if (report.contains("simulation") && !report["simulation"]["ok"].get<bool>()) {
     std::cerr << "glissade-cli: " << a.scene << ": the walk was planned, but in simulation "
-              << (report["simulation"]["fell"].get<bool>() ? "the robot fell"
-                                                           : "the robot touched an obstacle")
-              << "\n";
+              << sim::simulationFailure(report["simulation"]) << "\n";
     return 1;
   }
   return 0;

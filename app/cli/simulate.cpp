@@ -23,7 +23,12 @@ void addSimulationOptions(CLI::App* sub, sim::SimOptions& o) {
   sub->add_option("--armature", o.armature,
                   "Rotor inertia reflected at every joint, kg m^2 (default 0.3)")
       ->check(CLI::NonNegativeNumber);
-  sub->add_flag("--saturate", o.saturate, "Clamp joint torques to the URDF effort limits");
+  sub->add_flag(
+      "--no-limits", [&o](std::int64_t) { o.limits = false; },
+      "Apply the torques the servos ask for whole, even past published effort limits");
+  sub->add_flag("--saturate", o.saturate,
+                "Clamp joint torques at the URDF effort limits even where the profile calls them "
+                "placeholders");
   sub->add_option("--hold", o.hold, "Seconds simulated after the walk ends (default 1)")
       ->check(CLI::NonNegativeNumber);
 }
@@ -70,9 +75,8 @@ int run(const SimulateArgs& a) {
     std::cout << sim::simulationSummary(j) << "wrote " << (out.empty() ? "." : out)
               << "/simulation.csv, simulation.json\n";
   if (!j["ok"].get<bool>()) {
-    std::cerr << "glissade-cli: " << a.walk << ": "
-              << (j["fell"].get<bool>() ? "the robot fell" : "the robot touched an obstacle")
-              << " in simulation\n";
+    std::cerr << "glissade-cli: " << a.walk << ": in simulation, " << sim::simulationFailure(j)
+              << "\n";
     return 1;
   }
   return 0;

@@ -1,4 +1,6 @@
 // glissade-cli verify: re-checks a planned sliding path or walk independently of the planner.
+#include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <limits>
 
@@ -7,9 +9,9 @@
 #include "core/collision/queries.h"
 #include "core/io/csv.h"
 #include "core/model/collision_proxy.h"
+#include "core/model/kinematics.h"
 #include "core/planning/path_check.h"
 #include "core/walk/walk_check.h"
-#include "core/model/kinematics.h"
 #include "core/walk/walk_csv.h"
 
 namespace glissade::cli {
@@ -44,6 +46,33 @@ int verifyPath(const scene::Scene& s, const collision::CollisionModel& cm, const
   return reportFailure(file, c.ok, c.violation);
 }
 
+nlohmann::json torquesJson(const std::vector<walk::TorquePeak>& peaks) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& p : peaks)
+    out.push_back({{"joint", p.joint},
+                   {"peak", p.peak},
+                   {"limit", std::isfinite(p.limit) ? nlohmann::json(p.limit) : nlohmann::json()},
+                   {"ratio", p.ratio()},
+                   {"at", p.at}});
+  return out;
+}
+
+// The joints nearest their limits, and what the limits are worth.
+void printTorques(const model::RobotModel& m, const std::vector<walk::TorquePeak>& peaks) {
+  std::cout << "joint torques, peak against effort limit ("
+            << (m.effort_limits_published ? "published"
+                                          : "placeholders, not held: profile effort_limits")
+            << "):\n";
+  for (size_t i = 0; i < peaks.size() && i < 8; ++i) {
+    char line[160];
+    std::snprintf(line, sizeof line, "  %-16s %7.1f / %6.1f N m (%3.0f %%) at t = %.2f s\n",
+                  peaks[i].joint.c_str(), peaks[i].peak, peaks[i].limit, 100 * peaks[i].ratio(),
+                  peaks[i].at);
+    std::cout << line;
+  }
+  if (peaks.size() > 8) std::cout << "  and " << peaks.size() - 8 << " more, lower (--json)\n";
+}
+
 int verifyWalk(const scene::Scene& s, const collision::CollisionModel& cm, const std::string& file,
                bool json) {
   const walk::WalkTrajectory w = walk::readWalkCsv(*s.robot, file);
@@ -64,6 +93,8 @@ int verifyWalk(const scene::Scene& s, const collision::CollisionModel& cm, const
     j["violation"] = c.ok ? nlohmann::json() : nlohmann::json(c.violation);
     j["at"] = c.ok ? nlohmann::json() : nlohmann::json(c.at);
     j["min_zmp_margin"] = c.ok ? nlohmann::json(c.min_zmp_margin) : nlohmann::json();
+    j["torques"] = torquesJson(c.torques);
+    j["effort_limits"] = s.robot->effort_limits_published ? "published" : "placeholder";
     printJson(j);
   } else if (c.ok) {
     std::cout << file << ": sound: " << w.samples.size() << " samples (" << w.duration() << " s), "
@@ -71,6 +102,7 @@ int verifyWalk(const scene::Scene& s, const collision::CollisionModel& cm, const
               << c.max_contact << ", CoM height within " << c.max_com_height << " m, waist within "
               << c.max_waist << " rad, min multibody ZMP margin " << c.min_zmp_margin << " m\n";
   }
+  if (!json && !c.torques.empty()) printTorques(*s.robot, c.torques);
   return reportFailure(file, c.ok, c.violation);
 }
 

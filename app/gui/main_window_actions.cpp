@@ -254,8 +254,7 @@ void MainWindow::simulationDone(std::shared_ptr<const SimOutcome> out) {
   for (const QString& line : QString::fromStdString(sim::simulationSummary(out->json)).split('\n'))
     if (!line.isEmpty()) log("simulation: " + line.trimmed());
   if (!out->result.ok())
-    reportError("in simulation the robot " +
-                QString(out->result.fell ? "fell" : "touched an obstacle"));
+    reportError("in simulation, " + QString::fromStdString(sim::simulationFailure(out->json)));
   refreshView();
   emit simulationFinished(out->result.ok());
 }

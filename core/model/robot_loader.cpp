@@ -87,7 +87,7 @@ RobotModelPtr loadRobot(const std::string& profile_path) {
   const YAML::Node& y = r.root();
   r.onlyKeys(y, "",
              {"name", "urdf", "srdf", "packages", "feet", "hands", "half_sitting", "locked_joints",
-              "disable_collisions", "collision_geometry", "walk"});
+              "disable_collisions", "collision_geometry", "effort_limits", "walk"});
   const fs::path dir = fs::path(profile_path).parent_path();
   auto rel = [&](const std::string& p) {
     return fs::path(p).is_absolute() ? p : (dir / p).lexically_normal().string();
@@ -197,6 +197,12 @@ RobotModelPtr loadRobot(const std::string& profile_path) {
                                                           : "decomposition"));
   } catch (const std::invalid_argument&) {
     r.fail(y["collision_geometry"], "collision_geometry", "exact, hull or decomposition");
+  }
+  if (r.optional(y, "effort_limits")) {
+    const std::string e = r.string(y, "effort_limits");
+    if (e != "published" && e != "placeholder")
+      r.fail(y["effort_limits"], "effort_limits", "published or placeholder");
+    m->effort_limits_published = e == "published";
   }
   placeOnFloor(*m);
   m->gait = derivedGait(*m);

@@ -118,6 +118,9 @@ struct RobotModel {
   Eigen::VectorXd upper;             ///< (nq)
   Eigen::VectorXd velocity_limit;    ///< (nv)
   Eigen::VectorXd effort_limit;      ///< (nv) URDF <limit effort>, inf where absent or 0
+  /// Profile key effort_limits: published (the motors' real limits: a walk that needs more
+  /// fails verify, simulate clamps at them) or placeholder (the default: reported, not held).
+  bool effort_limits_published = false;
   std::vector<std::string> q_names;  ///< configuration column names (nq)
   /// Per link: links root..itself whose joint moves (has a dof or mimics one).
   std::vector<std::vector<int>> supports;

@@ -48,6 +48,10 @@ std::string profileYaml(const RobotProposal& p, const std::string& profile_path)
        "# convex hull, or a few hulls where one is too loose), hull, or exact (the meshes as\n"
        "# written, much slower). check-robot lists what each mesh became.\n"
        "collision_geometry: decomposition\n";
+  y << "# What the URDF's <limit effort> values are worth: placeholder (reported by verify and\n"
+       "# simulate, not held) or published (the motors' real limits: verify fails a walk that\n"
+       "# needs more, simulate clamps at them). Say published once you have checked them.\n"
+       "effort_limits: placeholder\n";
   y << "# Feet: the two lowest leg ends; each sole is the bottom face of its collision geometry\n"
        "# (centre and [length, width] in the foot link's frame).\nfeet:\n";
   const char* sides[2] = {"left", "right"};

@@ -13,7 +13,7 @@ struct PlannedMotion {
   std::vector<Eigen::VectorXd> torque;      ///< (m->nv) joint torques that produce the motion
 };
 
-/// Inverse dynamics of the plan: tau = M(q) qdd + c(q, qd) - sum J_f^T w_f, where the sole wrenches
+/// Inverse dynamics of the plan (mj_inverse): tau = M(q) qdd + c(q, qd) - sum J_f^T w_f, where the sole wrenches
 /// w_f carry what the floating base needs (the first six rows, which no motor drives). In single
 /// support the stance wrench is that alone; in double support it is shared by the weighted least
 /// norm that gives each sole the share the planned ZMP implies (alpha for the left sole, from

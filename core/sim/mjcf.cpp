@@ -96,7 +96,8 @@ void writeGeometry(Writer& w, std::ostringstream& out, const Geometry& g,
   }
 }
 
-void writeBody(Writer& w, const model::RobotModel& m, int l, std::ostringstream& out) {
+void writeBody(Writer& w, const model::RobotModel& m, int l, std::ostringstream& out,
+               const WorldOptions& o) {
   const model::Link& link = m.links[l];
   out << "<body name=\"" << link.name << "\" " << pose(link.placement) << ">\n";
   if (link.joint_type == JointType::FreeFlyer) {
@@ -108,7 +109,7 @@ void writeBody(Writer& w, const model::RobotModel& m, int l, std::ostringstream&
         << vec(link.axis) << '"';
     if (std::isfinite(lo) && std::isfinite(hi))
       out << " limited=\"true\" range=\"" << lo << ' ' << hi << '"';
-    out << "/>\n";
+    out << " armature=\"" << jointArmature(m, l, o) << "\"/>\n";
     if (link.mimic >= 0)
       w.equality << "<joint joint1=\"" << link.joint_name << "\" joint2=\""
                  << m.links[link.mimic].joint_name << "\" polycoef=\"" << link.offset << ' '
@@ -143,11 +144,21 @@ void writeBody(Writer& w, const model::RobotModel& m, int l, std::ostringstream&
         << vec(f.sole_center + kHalfThickness * Eigen::Vector3d::UnitZ()) << "\" contype=\""
         << kFloorBit << "\" conaffinity=\"0\"/>\n";
   }
-  for (int c : w.children[l]) writeBody(w, m, c, out);
+  for (int c : w.children[l]) writeBody(w, m, c, out, o);
   out << "</body>\n";
 }
 
 }  // namespace
+
+double jointArmature(const model::RobotModel& m, int l, const WorldOptions& o) {
+  const int v = m.jointDriver(l).first;
+  if (v < 0 || m.effort_limit.size() != m.nv || !std::isfinite(m.effort_limit[v]))
+    return o.armature;
+  double strongest = 0;
+  for (int i = m.free_flyer ? 6 : 0; i < m.nv; ++i)
+    if (std::isfinite(m.effort_limit[i])) strongest = std::max(strongest, m.effort_limit[i]);
+  return strongest > 0 ? o.armature * m.effort_limit[v] / strongest : o.armature;
+}
 
 std::string soleGeomName(int side) {
   return side == 0 ? "sole_left" : "sole_right";
@@ -167,7 +178,7 @@ std::string buildMjcf(const model::RobotModel& m, const std::vector<collision::O
   for (size_t i = 0; i < obstacles.size(); ++i)
     writeGeometry(w, w.world, obstacles[i].geometry, obstacles[i].pose,
                   "obstacle_" + std::to_string(i) + "_", obstacle_contact);
-  writeBody(w, m, 0, w.world);
+  writeBody(w, m, 0, w.world, o);
 
   std::ostringstream x;
   x.precision(10);

@@ -17,6 +17,12 @@ struct WorldOptions {
   double armature = 0.3;
 };
 
+/// The rotor inertia reflected at joint `link` (kg m^2): o.armature for the robot's strongest
+/// joint, less in proportion to its effort limit for a smaller one (a rotor's inertia grows with
+/// its torque: a 3 N m wrist drive reflects a hundredth of a knee's). o.armature for all where
+/// the URDF gives no limits.
+double jointArmature(const model::RobotModel& robot, int link, const WorldOptions& o);
+
 /// MuJoCo names of what the builder writes, so the simulator can find them in the compiled model.
 std::string soleGeomName(int side);  ///< "sole_left", "sole_right"
 /// The obstacle index of a geom name the builder wrote ("obstacle_3_0": obstacle 3, piece 0),

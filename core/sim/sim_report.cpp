@@ -33,6 +33,7 @@ nlohmann::json simulationJson(const SimResult& r, const SimOptions& o) {
     nlohmann::json j{{"joint", t.joint}, {"peak", t.peak}};
     j["limit"] = std::isfinite(t.limit) ? nlohmann::json(t.limit) : nlohmann::json();
     j["ratio"] = std::isfinite(t.limit) ? nlohmann::json(t.peak / t.limit) : nlohmann::json();
+    j["saturated_seconds"] = t.saturated;
     torques.push_back(j);
   }
   const auto [ratio, joint] = r.maxTorqueRatio();
@@ -52,6 +53,7 @@ nlohmann::json simulationJson(const SimResult& r, const SimOptions& o) {
                    {"max_torque_ratio", ratio},
                    {"max_torque_joint", joint},
                    {"over_limit", over},
+                   {"clamped", r.clamped},
                    {"torques", torques},
                    {"options",
                     {{"friction", o.friction},
@@ -60,11 +62,18 @@ nlohmann::json simulationJson(const SimResult& r, const SimOptions& o) {
                      {"servo_hz", o.servo_hz},
                      {"damping_ratio", o.damping_ratio},
                      {"feedforward", o.feedforward},
+                     {"limits", o.limits},
                      {"saturate", o.saturate},
+                     {"spike", o.spike},
                      {"hold", o.hold},
                      {"fall_height", o.fall_height},
                      {"fall_tilt", o.fall_tilt}}}};
   j["fell_at"] = r.fell ? nlohmann::json(r.fell_at) : nlohmann::json();
+  if (const JointTorque* t = r.saturation())
+    j["saturation"] = {{"joint", t->joint},
+                       {"seconds", t->saturated},
+                       {"at", t->saturated_at},
+                       {"limit", t->limit}};
   return j;
 }
 
@@ -98,7 +107,13 @@ std::string simulationSummary(const nlohmann::json& j) {
     << "  peak torque " << j["max_torque_ratio"].get<double>() * 100 << " % of its limit ("
     << j["max_torque_joint"].get<std::string>() << ")";
   if (!j["over_limit"].empty()) s << "; over the limit: " << j["over_limit"].size() << " joints";
-  s << "\n";
+  s << (j.value("clamped", false) ? ", clamped at the limits" : ", not clamped") << "\n";
+  if (j.contains("saturation"))
+    s << "  saturated: " << j["saturation"]["joint"].get<std::string>() << " held at its "
+      << j["saturation"]["limit"].get<double>() << " N m for "
+      << j["saturation"]["seconds"].get<double>() * 1000
+      << " ms from t = " << j["saturation"]["at"].get<double>() << " s, longer than a "
+      << j["options"]["spike"].get<double>() * 1000 << " ms spike\n";
   for (const auto& c : j["obstacle_contacts"])
     s << "  touched " << c["obstacle"].get<std::string>() << " with "
       << c["link"].get<std::string>() << " at t = " << c["t"].get<double>() << " s\n";
@@ -106,6 +121,15 @@ std::string simulationSummary(const nlohmann::json& j) {
     << j["wall_seconds"].get<double>() << " s (" << j["realtime_factor"].get<double>()
     << "x real time)\n";
   return s.str();
+}
+
+std::string simulationFailure(const nlohmann::json& j) {
+  if (j["fell"].get<bool>()) return "the robot fell";
+  if (j.contains("saturation"))
+    return j["saturation"]["joint"].get<std::string>() + " stayed at its effort limit for " +
+           std::to_string(static_cast<int>(1000 * j["saturation"]["seconds"].get<double>())) +
+           " ms";
+  return "the robot touched an obstacle";
 }
 
 }  // namespace glissade::sim

@@ -18,6 +18,9 @@ nlohmann::json simulationJson(const SimResult& r, const SimOptions& o);
 
 /// simulation.json as a few lines: the verdict, the errors, the contacts, the torques, the speed.
 std::string simulationSummary(const nlohmann::json& j);
+/// Why simulation.json's walk is not ok, in a few words: it fell, a joint stayed saturated, or
+/// it touched an obstacle.
+std::string simulationFailure(const nlohmann::json& j);
 
 /// Reads simulation.csv's t, configuration and (where present) CoP columns. Throws
 /// LoadError naming the file, line and column.

@@ -45,7 +45,7 @@ void servoGains(const MjWorld& w, const Eigen::VectorXd& q0, const SimOptions& o
     for (int k : r.subtree[l]) inside[k] = true, outside[k] = false;
     double I = axisInertia(r, data, static_cast<int>(l), inside);
     if (legs[l]) I = std::max(I, axisInertia(r, data, static_cast<int>(l), outside));
-    I += o.armature;
+    I += jointArmature(r, static_cast<int>(l), o);
     const int dof = w.dof_of_link[l];
     kp[dof] = I * omega * omega;
     kd[dof] = 2 * o.damping_ratio * I * omega;
@@ -118,6 +118,14 @@ std::pair<double, std::string> SimResult::maxTorqueRatio() const {
   return best;
 }
 
+const JointTorque* SimResult::saturation() const {
+  if (!clamped) return nullptr;
+  const JointTorque* worst = nullptr;
+  for (const auto& t : torques)
+    if (t.saturated > spike && (!worst || t.saturated > worst->saturated)) worst = &t;
+  return worst;
+}
+
 SimResult simulateWalk(const model::RobotModel& robot,
                        const std::vector<collision::Obstacle>& obstacles,
                        const walk::WalkTrajectory& walk, const SimOptions& o,
@@ -140,6 +148,8 @@ SimResult simulateWalk(const model::RobotModel& robot,
   for (int i = 0; i < m->nv; ++i) m->dof_damping[i] = kd[i];
 
   SimResult out;
+  out.clamped = o.saturate || (o.limits && robot.effort_limits_published);
+  out.spike = o.spike;
   std::vector<std::pair<int, double>> drives;  // (dof, effort limit) of each actuated joint
   for (size_t l = 0; l < robot.links.size(); ++l) {
     const model::Link& link = robot.links[l];
@@ -159,8 +169,9 @@ SimResult simulateWalk(const model::RobotModel& robot,
   const long steps = static_cast<long>((walk.duration() + o.hold) / o.timestep);
   const double weight = robot.totalMass() * 9.81;
   std::map<std::pair<int, int>, size_t> touched;
+  std::vector<double> over(drives.size(), 0.0);  // time each joint has asked over its limit
   std::array<bool, 2> anchored = {false, false};
-  std::array<Eigen::Vector2d, 2> anchor;
+  std::array<Eigen::Vector2d, 2> anchor = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
   double sq = 0;
   long counted = 0;
   for (long step = 0; step < steps; ++step) {
@@ -176,9 +187,18 @@ SimResult simulateWalk(const model::RobotModel& robot,
       const double ff = (1 - f) * plan.torque[k][dof] + f * plan.torque[k1][dof];
       // MuJoCo adds the damping's -kd v itself.
       const double tau = ff + kp[dof] * (q_ref - d->qpos[a]) + kd[dof] * v_ref;
-      out.torques[j].peak = std::max(out.torques[j].peak, std::abs(tau - kd[dof] * d->qvel[dof]));
-      d->qfrc_applied[dof] =
-          o.saturate ? std::clamp(tau, -drives[j].second, drives[j].second) : tau;
+      JointTorque& jt = out.torques[j];
+      const double asked = std::abs(tau - kd[dof] * d->qvel[dof]);
+      jt.peak = std::max(jt.peak, asked);
+      over[j] = asked > drives[j].second ? over[j] + o.timestep : 0.0;
+      if (over[j] > jt.saturated) {
+        jt.saturated = over[j];
+        jt.saturated_at = t0 + d->time - over[j] + o.timestep;
+      }
+      // The motor gives the applied force less MuJoCo's damping (-kd v, the servo's D term):
+      // that sum is what the limit bounds.
+      const double limit = drives[j].second, damping = kd[dof] * d->qvel[dof];
+      d->qfrc_applied[dof] = out.clamped ? std::clamp(tau, damping - limit, damping + limit) : tau;
     }
     mj_step(m, d);
     if (d->warning[mjWARN_BADQACC].number > 0) {

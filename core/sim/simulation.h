@@ -27,9 +27,15 @@ struct SimOptions : WorldOptions {
   double servo_hz = 2;
   double damping_ratio = 1;
   bool feedforward = true;  ///< add the planned motion's inverse-dynamics torques
-  /// Clamp each joint's torque to its URDF effort limit (a motor that saturates); off, the
-  /// torques are applied whole and their peaks reported against the limits.
+  /// Clamp each joint's torque at its URDF effort limit (a motor that saturates) where the
+  /// profile publishes them (effort_limits: published); `saturate` clamps placeholders too.
+  /// Unclamped, the torques are applied whole and their peaks reported against the limits.
+  bool limits = true;
   bool saturate = false;
+  /// A clamped walk fails when a joint asks for more than its limit for longer than this (s):
+  /// 20 ms, the touch-down impact's length at 1 ms steps (a harmonic drive's compliance and
+  /// the motor's short-time rating take it); longer, the motor stalls where the plan needs it.
+  double spike = 0.02;
   double hold = 1.0;  ///< s simulated after the walk ends, holding its last posture
   /// Fallen: the base this far below its planned height (m), or its vertical axis this far from
   /// the planned one (rad).
@@ -47,6 +53,8 @@ struct JointTorque {
   std::string joint;
   double peak = 0;  ///< largest |torque| the servo asked for (N m or N)
   double limit = std::numeric_limits<double>::infinity();  ///< URDF effort
+  double saturated = 0;     ///< longest stretch asking more than the limit (s)
+  double saturated_at = 0;  ///< when that stretch began (walk time)
 };
 
 struct SimSample {
@@ -75,7 +83,11 @@ struct SimResult {
   std::vector<SimSample> samples;           ///< one per planned sample
   /// The largest peak / limit ratio and its joint.
   std::pair<double, std::string> maxTorqueRatio() const;
-  bool ok() const { return !fell && contacts.empty(); }
+  bool clamped = false;  ///< torques were clamped at the limits (SimOptions limits, saturate)
+  double spike = 0;      ///< SimOptions spike
+  /// The joint that stayed over its limit longest, when clamped and longer than the spike.
+  const JointTorque* saturation() const;
+  bool ok() const { return !fell && contacts.empty() && saturation() == nullptr; }
 };
 
 /// Replays a walk in MuJoCo (Todorov et al. 2012): the robot from buildMjcf starts at rest in

@@ -137,6 +137,14 @@ WalkCheck checkWalk(const scene::Scene& sc, const collision::CollisionModel& cm,
                          fmtd(-margin) + " m outside the support polygon (" +
                          supportName(samples[k].support) + ")");
   }
+  res.torques = torquePeaks(m, walk, walkTorques(m, walk));
+  if (m.effort_limits_published && !res.torques.empty() && res.torques.front().ratio() > 1) {
+    const TorquePeak& p = res.torques.front();
+    const auto k = static_cast<size_t>(std::lround(p.at / walk.dt));
+    return fail(std::min(k, samples.size() - 1),
+                "joint " + p.joint + " needs " + fmtd(p.peak) + " N m, over its " + fmtd(p.limit) +
+                    " N m effort limit (profile effort_limits: published)");
+  }
   return res;
 }
 

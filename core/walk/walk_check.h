@@ -2,6 +2,7 @@
 #include <string>
 
 #include "core/scene/scene.h"
+#include "core/walk/joint_torques.h"
 #include "core/walk/walk_trajectory.h"
 
 namespace glissade::walk {
@@ -23,13 +24,16 @@ struct WalkCheck {
   long samples = 0;       ///< configurations checked for collisions
   double max_slip = 0, max_contact = 0, max_com_height = 0, max_waist = 0;
   double min_zmp_margin = 0;  ///< multibody ZMP recomputed from the configurations
+  /// Each joint's peak torque by inverse dynamics (joint_torques.h), highest share of its limit
+  /// first; over a published limit (profile effort_limits) is a violation.
+  std::vector<TorquePeak> torques;
 };
 
 /// Re-checks a walk from its configurations, times and support labels alone: it starts at the
 /// scene's start and ends at its goal; dense collision checks (FCL) between samples, joint
 /// limits; supporting soles flat on the floor and not slipping; CoM height constant; waist
 /// vertical; the multibody ZMP inside the support polygon of the supporting soles (their poses
-/// by forward kinematics).
+/// by forward kinematics); joint torques within the effort limits when the profile publishes them.
 WalkCheck checkWalk(const scene::Scene& scene, const collision::CollisionModel& cm,
                     const WalkTrajectory& walk, const WalkCheckOptions& options = {});
 

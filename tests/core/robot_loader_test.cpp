@@ -175,6 +175,17 @@ TEST_F(BadProfile, WrongShapesAndKeysAreExplained) {
               HasSubstr("a name, not a list or map"));
 }
 
+// effort_limits says what the URDF's efforts are worth: placeholders unless it says published.
+TEST_F(BadProfile, EffortLimitsArePlaceholdersUnlessPublished) {
+  EXPECT_FALSE(loadRobot(profile("ok.urdf"))->effort_limits_published);
+  EXPECT_FALSE(
+      loadRobot(profile("ok.urdf", "effort_limits: placeholder\n"))->effort_limits_published);
+  EXPECT_TRUE(loadRobot(profile("ok.urdf", "effort_limits: published\n"))->effort_limits_published);
+  const std::string e = loadError(profile("ok.urdf", "effort_limits: real\n"));
+  EXPECT_THAT(e, HasSubstr("effort_limits"));
+  EXPECT_THAT(e, HasSubstr("published or placeholder"));
+}
+
 // A URDF's numbers must describe a possible robot: finite poses, masses that are not negative,
 // inertias with non-negative principal moments, positive shapes, finite limits.
 TEST_F(BadProfile, ImpossibleUrdfNumbersAreNamed) {

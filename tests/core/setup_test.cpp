@@ -83,6 +83,9 @@ TEST(SetupRobot, WrittenProfileLoadsOnTheStanceWithoutSelfCollision) {
   const model::RobotModelPtr m = constraints::loadRobotOnStance(path, &stance);
   EXPECT_FALSE(stance.failed);
   EXPECT_LT(stance.com_offset, 1e-5);
+  // A proposal cannot know what the URDF's efforts are worth: it says so, and holds none.
+  EXPECT_NE(profileYaml(p, path).find("effort_limits: placeholder"), std::string::npos);
+  EXPECT_FALSE(m->effort_limits_published);
   model::RobotData d(*m);
   model::forwardKinematics(*m, d, m->half_sitting);
   for (int s : {model::kLeft, model::kRight}) {

@@ -4,8 +4,10 @@
 #include "core/model/configuration.h"
 #include "core/model/kinematics.h"
 #include "core/model/robot_data.h"
+#include "core/sim/feedforward.h"
 #include "core/sim/mj_world.h"
 #include "core/sim/simulation.h"
+#include "core/walk/joint_torques.h"
 #include "core/walk/multibody_zmp.h"
 #include "core/walk/walk_generator.h"
 #include "walk_fixtures.h"
@@ -111,6 +113,66 @@ TEST_F(SimulatedWalk, AtTheGaitsPaceItStaysUpWithItsCopOnThePlannedZmp) {
   const Eigen::VectorXd& end = walk_->samples.back().q;
   EXPECT_LT((r.samples.back().q.head<2>() - end.head<2>()).norm(), 0.03);
   EXPECT_GT(end[0], 0.5);
+}
+
+// Our Newton-Euler torques (walk/joint_torques.h) against MuJoCo's mj_inverse on the same
+// trajectory with the same sole wrenches (sim/feedforward.h), every actuated joint: within 3 % of
+// the joint's peak, or 0.5 N m for a joint that barely works. No armature: ours has none.
+void expectTorquesAsMuJoCo(const model::RobotModel& m, const walk::WalkTrajectory& walk) {
+  sim::WorldOptions wo;
+  wo.armature = 0;
+  MjWorld w(m, {}, wo);
+  std::vector<Eigen::VectorXd> qs;
+  for (const auto& s : walk.samples) qs.push_back(s.q);
+  const sim::PlannedMotion mj =
+      sim::plannedMotion(w, walk, walk::multibodyZmp(m, qs, walk.dt), true);
+  const std::vector<Eigen::VectorXd> ours = walk::walkTorques(m, walk);
+  int compared = 0;
+  double worst = 0;
+  for (size_t l = 0; l < m.links.size(); ++l) {
+    const int v = m.links[l].idx_v, dof = w.dof_of_link[l];
+    if (v < 0 || dof < 0 || m.links[l].joint_type == model::JointType::FreeFlyer) continue;
+    double peak = 0, err = 0;
+    for (size_t k = 0; k < ours.size(); ++k) {
+      peak = std::max(peak, std::abs(mj.torque[k][dof]));
+      err = std::max(err, std::abs(ours[k][v] - mj.torque[k][dof]));
+    }
+    EXPECT_LE(err, std::max(0.03 * peak, 0.5)) << m.links[l].joint_name << " peak " << peak;
+    worst = std::max(worst, peak);
+    ++compared;
+  }
+  EXPECT_EQ(compared, m.actuatedJoints());
+  EXPECT_GT(worst, 20);  // the legs carry the robot
+}
+
+TEST(JointTorques, StandingAsMuJoCo) {
+  const model::RobotModelPtr m = model::loadRobot(robotProfile());
+  expectTorquesAsMuJoCo(*m, standing(m->halfSittingAt(0, 0, 0), 1));
+}
+
+TEST_F(SimulatedWalk, ItsTorquesAreMuJoCosInverseDynamics) {
+  expectTorquesAsMuJoCo(*sp_->m, *walk_);
+}
+
+// Published limits too low for the walk: clamped, the knees cannot carry it, and the verdict
+// names the joint that stayed saturated; --no-limits applies the torques whole.
+TEST_F(SimulatedWalk, PublishedLimitsAreHeldAndALongSaturationFails) {
+  model::RobotModel weak = *sp_->m;
+  weak.effort_limits_published = true;
+  weak.effort_limit *= 0.25;
+  sim::SimOptions o;
+  o.hold = 0;
+  const sim::SimResult held = sim::simulateWalk(weak, {}, *walk_, o);
+  EXPECT_TRUE(held.clamped);
+  ASSERT_NE(held.saturation(), nullptr);
+  EXPECT_GT(held.saturation()->saturated, o.spike);
+  EXPECT_FALSE(held.ok());
+  o.limits = false;
+  const sim::SimResult whole = sim::simulateWalk(weak, {}, *walk_, o);
+  EXPECT_FALSE(whole.clamped);
+  EXPECT_EQ(whole.saturation(), nullptr);
+  EXPECT_TRUE(whole.ok());
+  EXPECT_GT(whole.maxTorqueRatio().first, 1);
 }
 
 TEST_F(SimulatedWalk, CompressedInTimeItFalls) {

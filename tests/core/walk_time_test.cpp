@@ -59,7 +59,8 @@ TEST(WalkTime, DirectWalkTurnsToFaceAFarGoalAndSidestepsANearOne) {
 // the open, reachable from every side.
 TEST(HandGoals, StandOnTheStartsSideAndComeInWalkingTimeOrder) {
   const std::string dir = test::tempDir("hand_goals");
-  const std::string file = test::writeFile(dir + "/crate.yaml", "robot: " + test::robotProfile() + R"(
+  const std::string file =
+      test::writeFile(dir + "/crate.yaml", "robot: " + test::robotProfile() + R"(
 environment:
   - { name: crate, box: [0.4, 0.4, 0.7], pose: { xyz: [1.0, 0.0, 0.35] } }
 start: { base: [-1.5, 0.0, 0.0] }
@@ -74,15 +75,16 @@ planner: { bounds: [-2.5, -2.5, 2.5, 2.5] }
   const Eigen::Vector2d toward = (sc.start_configuration.head<2>() - target).normalized();
   auto facing = [&](double share) {
     std::mt19937_64 rng(7);
-    const GoalSet g = makeGoals(sc, sc.start_configuration, mf, 8, 400, 0.5, rng,
-                                Termination(INFINITY), share);
+    const GoalSet g =
+        makeGoals(sc, sc.start_configuration, mf, 8, 400, 0.5, rng, Termination(INFINITY), share);
     EXPECT_TRUE(g.ok) << g.message;
     double sum = 0;
     for (size_t k = 0; k < g.configurations.size(); ++k) {
       sum += (g.configurations[k].head<2>() - target).normalized().dot(toward);
-      if (k > 0)
+      if (k > 0) {
         EXPECT_LE(directWalkTime(r, sc.start_configuration, g.configurations[k - 1]),
                   directWalkTime(r, sc.start_configuration, g.configurations[k]));
+      }
     }
     return sum / g.configurations.size();
   };

@@ -10,6 +10,10 @@ hands:
   right: { link: RARM_LINK5, point: [0.0, 0.0, -0.10] }
   left:  { link: LARM_LINK5, point: [0.0, 0.0, -0.10] }
 locked_joints: [RARM_JOINT6, LARM_JOINT6]
+# The URDF's efforts are TALOS's published ones scaled to this robot (scripts/effort_limits.py),
+# but held as placeholders: ducking under the corridor's head bar asks up to 92 N m of the chest
+# pitch against its 48 N m. verify and simulate report the peaks against them.
+effort_limits: placeholder
 # HRP-2's own gait (../shared/FACTS.md: the sliding-path animator's footprint limits, jrl-walkgen's
 # steps). A profile without these keys gets values scaled from its leg length, feet and CoM
 # height (`check-robot` prints them): here they would be x +-0.197 m, height 0.049 m, 0.747 + 0.101 s.

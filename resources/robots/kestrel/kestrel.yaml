@@ -12,6 +12,9 @@ hands:
   right: { link: r_hand, point: [0.0, 0.0, -0.10] }
   left:  { link: l_hand, point: [0.0, 0.0, -0.10] }
 locked_joints: [r_index_proximal, l_index_proximal]
+# The URDF's efforts are TALOS's published ones scaled to this robot (scripts/effort_limits.py):
+# verify fails a walk that needs more, and simulate clamps at them.
+effort_limits: published
 half_sitting:
   torso_pitch: 0
   l_hip_pitch: -0.4

@@ -17,14 +17,14 @@
   </link>
   <joint name="LLEG_JOINT0" type="revolute"><parent link="BODY"/><child link="LLEG_LINK0"/>
     <origin xyz="0 0.095 0"/><axis xyz="0 0 1"/>
-    <limit lower="-0.5236" upper="0.7854" effort="150" velocity="4"/></joint>
+    <limit lower="-0.5236" upper="0.7854" effort="61.4" velocity="4"/></joint>
   <link name="LLEG_LINK1">
     <inertial><origin xyz="0 0 0"/><mass value="0.9"/>
       <inertia ixx="0.0015" iyy="0.0015" izz="0.0015" ixy="0" ixz="0" iyz="0"/></inertial>
   </link>
   <joint name="LLEG_JOINT1" type="revolute"><parent link="LLEG_LINK0"/><child link="LLEG_LINK1"/>
     <origin xyz="0 0 0"/><axis xyz="1 0 0"/>
-    <limit lower="-0.3491" upper="0.6109" effort="150" velocity="4"/></joint>
+    <limit lower="-0.3491" upper="0.6109" effort="98.2" velocity="4"/></joint>
   <link name="LLEG_LINK2">
     <inertial><origin xyz="0 0 -0.13"/><mass value="4"/>
       <inertia ixx="0.039767" iyy="0.040667" izz="0.012167" ixy="0" ixz="0" iyz="0"/></inertial>
@@ -34,7 +34,7 @@
   </link>
   <joint name="LLEG_JOINT2" type="revolute"><parent link="LLEG_LINK1"/><child link="LLEG_LINK2"/>
     <origin xyz="0 0 0"/><axis xyz="0 1 0"/>
-    <limit lower="-2.1817" upper="0.7330" effort="150" velocity="4"/></joint>
+    <limit lower="-2.1817" upper="0.7330" effort="98.2" velocity="4"/></joint>
   <link name="LLEG_LINK3">
     <inertial><origin xyz="0 0 -0.14"/><mass value="2.2"/>
       <inertia ixx="0.023412" iyy="0.023833" izz="0.0048583" ixy="0" ixz="0" iyz="0"/></inertial>
@@ -44,14 +44,14 @@
   </link>
   <joint name="LLEG_JOINT3" type="revolute"><parent link="LLEG_LINK2"/><child link="LLEG_LINK3"/>
     <origin xyz="0 0 -0.3"/><axis xyz="0 1 0"/>
-    <limit lower="-0.0349" upper="2.6180" effort="150" velocity="4"/></joint>
+    <limit lower="-0.0349" upper="2.6180" effort="184.1" velocity="4"/></joint>
   <link name="LLEG_LINK4">
     <inertial><origin xyz="0 0 0"/><mass value="0.4"/>
       <inertia ixx="0.00042667" iyy="0.00042667" izz="0.00042667" ixy="0" ixz="0" iyz="0"/></inertial>
   </link>
   <joint name="LLEG_JOINT4" type="revolute"><parent link="LLEG_LINK3"/><child link="LLEG_LINK4"/>
     <origin xyz="0 0 -0.3"/><axis xyz="0 1 0"/>
-    <limit lower="-1.3090" upper="0.7330" effort="150" velocity="4"/></joint>
+    <limit lower="-1.3090" upper="0.7330" effort="98.2" velocity="4"/></joint>
   <link name="LLEG_LINK5">
     <inertial><origin xyz="0.01 0 -0.07"/><mass value="1.3"/>
       <inertia ixx="0.0032067" iyy="0.0073233" izz="0.0083633" ixy="0" ixz="0" iyz="0"/></inertial>
@@ -61,21 +61,21 @@
   </link>
   <joint name="LLEG_JOINT5" type="revolute"><parent link="LLEG_LINK4"/><child link="LLEG_LINK5"/>
     <origin xyz="0 0 0"/><axis xyz="1 0 0"/>
-    <limit lower="-0.3491" upper="0.6109" effort="150" velocity="4"/></joint>
+    <limit lower="-0.3491" upper="0.6109" effort="61.4" velocity="4"/></joint>
   <link name="RLEG_LINK0">
     <inertial><origin xyz="0 0 0"/><mass value="0.9"/>
       <inertia ixx="0.0015" iyy="0.0015" izz="0.0015" ixy="0" ixz="0" iyz="0"/></inertial>
   </link>
   <joint name="RLEG_JOINT0" type="revolute"><parent link="BODY"/><child link="RLEG_LINK0"/>
     <origin xyz="0 -0.095 0"/><axis xyz="0 0 1"/>
-    <limit lower="-0.7854" upper="0.5236" effort="150" velocity="4"/></joint>
+    <limit lower="-0.7854" upper="0.5236" effort="61.4" velocity="4"/></joint>
   <link name="RLEG_LINK1">
     <inertial><origin xyz="0 0 0"/><mass value="0.9"/>
       <inertia ixx="0.0015" iyy="0.0015" izz="0.0015" ixy="0" ixz="0" iyz="0"/></inertial>
   </link>
   <joint name="RLEG_JOINT1" type="revolute"><parent link="RLEG_LINK0"/><child link="RLEG_LINK1"/>
     <origin xyz="0 0 0"/><axis xyz="1 0 0"/>
-    <limit lower="-0.6109" upper="0.3491" effort="150" velocity="4"/></joint>
+    <limit lower="-0.6109" upper="0.3491" effort="98.2" velocity="4"/></joint>
   <link name="RLEG_LINK2">
     <inertial><origin xyz="0 0 -0.13"/><mass value="4"/>
       <inertia ixx="0.039767" iyy="0.040667" izz="0.012167" ixy="0" ixz="0" iyz="0"/></inertial>
@@ -85,7 +85,7 @@
   </link>
   <joint name="RLEG_JOINT2" type="revolute"><parent link="RLEG_LINK1"/><child link="RLEG_LINK2"/>
     <origin xyz="0 0 0"/><axis xyz="0 1 0"/>
-    <limit lower="-2.1817" upper="0.7330" effort="150" velocity="4"/></joint>
+    <limit lower="-2.1817" upper="0.7330" effort="98.2" velocity="4"/></joint>
   <link name="RLEG_LINK3">
     <inertial><origin xyz="0 0 -0.14"/><mass value="2.2"/>
       <inertia ixx="0.023412" iyy="0.023833" izz="0.0048583" ixy="0" ixz="0" iyz="0"/></inertial>
@@ -95,14 +95,14 @@
   </link>
   <joint name="RLEG_JOINT3" type="revolute"><parent link="RLEG_LINK2"/><child link="RLEG_LINK3"/>
     <origin xyz="0 0 -0.3"/><axis xyz="0 1 0"/>
-    <limit lower="-0.0349" upper="2.6180" effort="150" velocity="4"/></joint>
+    <limit lower="-0.0349" upper="2.6180" effort="184.1" velocity="4"/></joint>
   <link name="RLEG_LINK4">
     <inertial><origin xyz="0 0 0"/><mass value="0.4"/>
       <inertia ixx="0.00042667" iyy="0.00042667" izz="0.00042667" ixy="0" ixz="0" iyz="0"/></inertial>
   </link>
   <joint name="RLEG_JOINT4" type="revolute"><parent link="RLEG_LINK3"/><child link="RLEG_LINK4"/>
     <origin xyz="0 0 -0.3"/><axis xyz="0 1 0"/>
-    <limit lower="-1.3090" upper="0.7330" effort="150" velocity="4"/></joint>
+    <limit lower="-1.3090" upper="0.7330" effort="98.2" velocity="4"/></joint>
   <link name="RLEG_LINK5">
     <inertial><origin xyz="0.01 0 -0.07"/><mass value="1.3"/>
       <inertia ixx="0.0032067" iyy="0.0073233" izz="0.0083633" ixy="0" ixz="0" iyz="0"/></inertial>
@@ -112,14 +112,14 @@
   </link>
   <joint name="RLEG_JOINT5" type="revolute"><parent link="RLEG_LINK4"/><child link="RLEG_LINK5"/>
     <origin xyz="0 0 0"/><axis xyz="1 0 0"/>
-    <limit lower="-0.6109" upper="0.3491" effort="150" velocity="4"/></joint>
+    <limit lower="-0.6109" upper="0.3491" effort="61.4" velocity="4"/></joint>
   <link name="CHEST_LINK0">
     <inertial><origin xyz="0 0 0"/><mass value="0.6"/>
       <inertia ixx="0.001" iyy="0.001" izz="0.001" ixy="0" ixz="0" iyz="0"/></inertial>
   </link>
   <joint name="CHEST_JOINT0" type="revolute"><parent link="BODY"/><child link="CHEST_LINK0"/>
     <origin xyz="0 0 0.13"/><axis xyz="0 0 1"/>
-    <limit lower="-0.7854" upper="0.7854" effort="150" velocity="4"/></joint>
+    <limit lower="-0.7854" upper="0.7854" effort="47.9" velocity="4"/></joint>
   <link name="CHEST_LINK1">
     <inertial><origin xyz="-0.00759398 0 0.398549"/><mass value="17.5"/>
       <inertia ixx="0.40192" iyy="0.36458" izz="0.29983" ixy="0" ixz="0" iyz="0"/></inertial>
@@ -130,14 +130,14 @@
   </link>
   <joint name="CHEST_JOINT1" type="revolute"><parent link="CHEST_LINK0"/><child link="CHEST_LINK1"/>
     <origin xyz="0 0 0"/><axis xyz="0 1 0"/>
-    <limit lower="-0.0873" upper="1.0472" effort="150" velocity="4"/></joint>
+    <limit lower="-0.0873" upper="1.0472" effort="47.9" velocity="4"/></joint>
   <link name="HEAD_LINK0">
     <inertial><origin xyz="0 0 0"/><mass value="0.3"/>
       <inertia ixx="0.00018" iyy="0.00018" izz="0.00018" ixy="0" ixz="0" iyz="0"/></inertial>
   </link>
   <joint name="HEAD_JOINT0" type="revolute"><parent link="CHEST_LINK1"/><child link="HEAD_LINK0"/>
     <origin xyz="0 0 0.47"/><axis xyz="0 0 1"/>
-    <limit lower="-0.7854" upper="0.7854" effort="150" velocity="4"/></joint>
+    <limit lower="-0.7854" upper="0.7854" effort="2.5" velocity="4"/></joint>
   <link name="HEAD_LINK1">
     <inertial><origin xyz="0.01 0 0.12"/><mass value="2.4"/>
       <inertia ixx="0.018" iyy="0.01952" izz="0.01448" ixy="0" ixz="0" iyz="0"/></inertial>
@@ -147,7 +147,7 @@
   </link>
   <joint name="HEAD_JOINT1" type="revolute"><parent link="HEAD_LINK0"/><child link="HEAD_LINK1"/>
     <origin xyz="0 0 0"/><axis xyz="0 1 0"/>
-    <limit lower="-0.5236" upper="0.7854" effort="150" velocity="4"/></joint>
+    <limit lower="-0.5236" upper="0.7854" effort="4.9" velocity="4"/></joint>
   <link name="LARM_LINK0">
     <inertial><origin xyz="0 0 0"/><mass value="0.6"/>
       <inertia ixx="0.00144" iyy="0.00144" izz="0.00144" ixy="0" ixz="0" iyz="0"/></inertial>
@@ -156,14 +156,14 @@
   </link>
   <joint name="LARM_JOINT0" type="revolute"><parent link="CHEST_LINK1"/><child link="LARM_LINK0"/>
     <origin xyz="0 0.235 0.36"/><axis xyz="0 1 0"/>
-    <limit lower="-3.1416" upper="1.0472" effort="150" velocity="4"/></joint>
+    <limit lower="-3.1416" upper="1.0472" effort="27.4" velocity="4"/></joint>
   <link name="LARM_LINK1">
     <inertial><origin xyz="0 0 0"/><mass value="0.5"/>
       <inertia ixx="0.00053333" iyy="0.00053333" izz="0.00053333" ixy="0" ixz="0" iyz="0"/></inertial>
   </link>
   <joint name="LARM_JOINT1" type="revolute"><parent link="LARM_LINK0"/><child link="LARM_LINK1"/>
     <origin xyz="0 0 0"/><axis xyz="1 0 0"/>
-    <limit lower="-0.1745" upper="1.6581" effort="150" velocity="4"/></joint>
+    <limit lower="-0.1745" upper="1.6581" effort="13.7" velocity="4"/></joint>
   <link name="LARM_LINK2">
     <inertial><origin xyz="0 0 -0.12"/><mass value="1.7"/>
       <inertia ixx="0.012523" iyy="0.012523" izz="0.0028333" ixy="0" ixz="0" iyz="0"/></inertial>
@@ -172,7 +172,7 @@
   </link>
   <joint name="LARM_JOINT2" type="revolute"><parent link="LARM_LINK1"/><child link="LARM_LINK2"/>
     <origin xyz="0 0 0"/><axis xyz="0 0 1"/>
-    <limit lower="-1.5708" upper="1.5708" effort="150" velocity="4"/></joint>
+    <limit lower="-1.5708" upper="1.5708" effort="11" velocity="4"/></joint>
   <link name="LARM_LINK3">
     <inertial><origin xyz="0 0 -0.11"/><mass value="1.1"/>
       <inertia ixx="0.0069392" iyy="0.0069392" izz="0.001485" ixy="0" ixz="0" iyz="0"/></inertial>
@@ -182,14 +182,14 @@
   </link>
   <joint name="LARM_JOINT3" type="revolute"><parent link="LARM_LINK2"/><child link="LARM_LINK3"/>
     <origin xyz="0 0 -0.25"/><axis xyz="0 1 0"/>
-    <limit lower="-2.3562" upper="0.0349" effort="150" velocity="4"/></joint>
+    <limit lower="-2.3562" upper="0.0349" effort="11" velocity="4"/></joint>
   <link name="LARM_LINK4">
     <inertial><origin xyz="0 0 0"/><mass value="0.3"/>
       <inertia ixx="0.00018" iyy="0.00018" izz="0.00018" ixy="0" ixz="0" iyz="0"/></inertial>
   </link>
   <joint name="LARM_JOINT4" type="revolute"><parent link="LARM_LINK3"/><child link="LARM_LINK4"/>
     <origin xyz="0 0 -0.25"/><axis xyz="0 0 1"/>
-    <limit lower="-1.5708" upper="1.5708" effort="150" velocity="4"/></joint>
+    <limit lower="-1.5708" upper="1.5708" effort="1.8" velocity="4"/></joint>
   <link name="LARM_LINK5">
     <inertial><origin xyz="0 0 -0.06"/><mass value="0.5"/>
       <inertia ixx="0.0009375" iyy="0.00070417" izz="0.00044167" ixy="0" ixz="0" iyz="0"/></inertial>
@@ -198,7 +198,7 @@
   </link>
   <joint name="LARM_JOINT5" type="revolute"><parent link="LARM_LINK4"/><child link="LARM_LINK5"/>
     <origin xyz="0 0 0"/><axis xyz="0 1 0"/>
-    <limit lower="-1.5708" upper="1.5708" effort="150" velocity="4"/></joint>
+    <limit lower="-1.5708" upper="1.5708" effort="4.1" velocity="4"/></joint>
   <link name="LARM_LINK6">
     <inertial><origin xyz="0.035 0 -0.07"/><mass value="0.1"/>
       <inertia ixx="0.00011333" iyy="8.8133e-05" izz="3.48e-05" ixy="0" ixz="0" iyz="0"/></inertial>
@@ -207,7 +207,7 @@
   </link>
   <joint name="LARM_JOINT6" type="revolute"><parent link="LARM_LINK5"/><child link="LARM_LINK6"/>
     <origin xyz="0 0 -0.04"/><axis xyz="0 1 0"/>
-    <limit lower="-0.3491" upper="1.0472" effort="150" velocity="4"/></joint>
+    <limit lower="-0.3491" upper="1.0472" effort="4.1" velocity="4"/></joint>
   <link name="RARM_LINK0">
     <inertial><origin xyz="0 0 0"/><mass value="0.6"/>
       <inertia ixx="0.00144" iyy="0.00144" izz="0.00144" ixy="0" ixz="0" iyz="0"/></inertial>
@@ -216,14 +216,14 @@
   </link>
   <joint name="RARM_JOINT0" type="revolute"><parent link="CHEST_LINK1"/><child link="RARM_LINK0"/>
     <origin xyz="0 -0.235 0.36"/><axis xyz="0 1 0"/>
-    <limit lower="-3.1416" upper="1.0472" effort="150" velocity="4"/></joint>
+    <limit lower="-3.1416" upper="1.0472" effort="27.4" velocity="4"/></joint>
   <link name="RARM_LINK1">
     <inertial><origin xyz="0 0 0"/><mass value="0.5"/>
       <inertia ixx="0.00053333" iyy="0.00053333" izz="0.00053333" ixy="0" ixz="0" iyz="0"/></inertial>
   </link>
   <joint name="RARM_JOINT1" type="revolute"><parent link="RARM_LINK0"/><child link="RARM_LINK1"/>
     <origin xyz="0 0 0"/><axis xyz="1 0 0"/>
-    <limit lower="-1.6581" upper="0.1745" effort="150" velocity="4"/></joint>
+    <limit lower="-1.6581" upper="0.1745" effort="13.7" velocity="4"/></joint>
   <link name="RARM_LINK2">
     <inertial><origin xyz="0 0 -0.12"/><mass value="1.7"/>
       <inertia ixx="0.012523" iyy="0.012523" izz="0.0028333" ixy="0" ixz="0" iyz="0"/></inertial>
@@ -232,7 +232,7 @@
   </link>
   <joint name="RARM_JOINT2" type="revolute"><parent link="RARM_LINK1"/><child link="RARM_LINK2"/>
     <origin xyz="0 0 0"/><axis xyz="0 0 1"/>
-    <limit lower="-1.5708" upper="1.5708" effort="150" velocity="4"/></joint>
+    <limit lower="-1.5708" upper="1.5708" effort="11" velocity="4"/></joint>
   <link name="RARM_LINK3">
     <inertial><origin xyz="0 0 -0.11"/><mass value="1.1"/>
       <inertia ixx="0.0069392" iyy="0.0069392" izz="0.001485" ixy="0" ixz="0" iyz="0"/></inertial>
@@ -242,14 +242,14 @@
   </link>
   <joint name="RARM_JOINT3" type="revolute"><parent link="RARM_LINK2"/><child link="RARM_LINK3"/>
     <origin xyz="0 0 -0.25"/><axis xyz="0 1 0"/>
-    <limit lower="-2.3562" upper="0.0349" effort="150" velocity="4"/></joint>
+    <limit lower="-2.3562" upper="0.0349" effort="11" velocity="4"/></joint>
   <link name="RARM_LINK4">
     <inertial><origin xyz="0 0 0"/><mass value="0.3"/>
       <inertia ixx="0.00018" iyy="0.00018" izz="0.00018" ixy="0" ixz="0" iyz="0"/></inertial>
   </link>
   <joint name="RARM_JOINT4" type="revolute"><parent link="RARM_LINK3"/><child link="RARM_LINK4"/>
     <origin xyz="0 0 -0.25"/><axis xyz="0 0 1"/>
-    <limit lower="-1.5708" upper="1.5708" effort="150" velocity="4"/></joint>
+    <limit lower="-1.5708" upper="1.5708" effort="1.8" velocity="4"/></joint>
   <link name="RARM_LINK5">
     <inertial><origin xyz="0 0 -0.06"/><mass value="0.5"/>
       <inertia ixx="0.0009375" iyy="0.00070417" izz="0.00044167" ixy="0" ixz="0" iyz="0"/></inertial>
@@ -258,7 +258,7 @@
   </link>
   <joint name="RARM_JOINT5" type="revolute"><parent link="RARM_LINK4"/><child link="RARM_LINK5"/>
     <origin xyz="0 0 0"/><axis xyz="0 1 0"/>
-    <limit lower="-1.5708" upper="1.5708" effort="150" velocity="4"/></joint>
+    <limit lower="-1.5708" upper="1.5708" effort="4.1" velocity="4"/></joint>
   <link name="RARM_LINK6">
     <inertial><origin xyz="0.035 0 -0.07"/><mass value="0.1"/>
       <inertia ixx="0.00011333" iyy="8.8133e-05" izz="3.48e-05" ixy="0" ixz="0" iyz="0"/></inertial>
@@ -267,5 +267,5 @@
   </link>
   <joint name="RARM_JOINT6" type="revolute"><parent link="RARM_LINK5"/><child link="RARM_LINK6"/>
     <origin xyz="0 0 -0.04"/><axis xyz="0 1 0"/>
-    <limit lower="-0.3491" upper="1.0472" effort="150" velocity="4"/></joint>
+    <limit lower="-0.3491" upper="1.0472" effort="4.1" velocity="4"/></joint>
 </robot>

@@ -14,7 +14,7 @@
   </link>
   <joint name="l_hip_yaw" type="revolute"><parent link="pelvis"/><child link="l_hip_yaw_link"/>
     <origin xyz="0 0.09 -0.06" rpy="0 0 0"/>
-    <axis xyz="0 0 1"/><limit lower="-0.5000" upper="0.8000" effort="80" velocity="5"/>
+    <axis xyz="0 0 1"/><limit lower="-0.5000" upper="0.8000" effort="75.2" velocity="5"/>
   </joint>
   <link name="l_hip_roll_link">
     <inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="1"/><inertia ixx="0.004" ixy="0" ixz="0" iyy="0.004" iyz="0" izz="0.004"/></inertial>
@@ -22,7 +22,7 @@
   </link>
   <joint name="l_hip_roll" type="revolute"><parent link="l_hip_yaw_link"/><child link="l_hip_roll_link"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
-    <axis xyz="1 0 0"/><limit lower="-0.3500" upper="0.6000" effort="80" velocity="5"/>
+    <axis xyz="1 0 0"/><limit lower="-0.3500" upper="0.6000" effort="120.4" velocity="5"/>
   </joint>
   <link name="l_thigh">
     <inertial><origin xyz="0 0 -0.16" rpy="0 0 0"/><mass value="5"/><inertia ixx="0.02" ixy="0" ixz="0" iyy="0.02" iyz="0" izz="0.02"/></inertial>
@@ -31,7 +31,7 @@
   </link>
   <joint name="l_hip_pitch" type="revolute"><parent link="l_hip_roll_link"/><child link="l_thigh"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
-    <axis xyz="0 1 0"/><limit lower="-2.2000" upper="0.7000" effort="80" velocity="5"/>
+    <axis xyz="0 1 0"/><limit lower="-2.2000" upper="0.7000" effort="120.4" velocity="5"/>
   </joint>
   <link name="l_shin">
     <inertial><origin xyz="0 0 -0.16" rpy="0 0 0"/><mass value="2.8"/><inertia ixx="0.0112" ixy="0" ixz="0" iyy="0.0112" iyz="0" izz="0.0112"/></inertial>
@@ -40,14 +40,14 @@
   </link>
   <joint name="l_knee" type="revolute"><parent link="l_thigh"/><child link="l_shin"/>
     <origin xyz="0 0 -0.36" rpy="0 0 0"/>
-    <axis xyz="0 1 0"/><limit lower="-0.0300" upper="2.6000" effort="80" velocity="5"/>
+    <axis xyz="0 1 0"/><limit lower="-0.0300" upper="2.6000" effort="225.7" velocity="5"/>
   </joint>
   <link name="l_ankle_link">
     <inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="0.4"/><inertia ixx="0.0016" ixy="0" ixz="0" iyy="0.0016" iyz="0" izz="0.0016"/></inertial>
   </link>
   <joint name="l_ankle_pitch" type="revolute"><parent link="l_shin"/><child link="l_ankle_link"/>
     <origin xyz="0 0 -0.36" rpy="0 0 0"/>
-    <axis xyz="0 1 0"/><limit lower="-1.3000" upper="0.7000" effort="80" velocity="5"/>
+    <axis xyz="0 1 0"/><limit lower="-1.3000" upper="0.7000" effort="120.4" velocity="5"/>
   </joint>
   <link name="l_foot">
     <inertial><origin xyz="0.01 0 -0.05" rpy="0 0 0"/><mass value="1.2"/><inertia ixx="0.0048" ixy="0" ixz="0" iyy="0.0048" iyz="0" izz="0.0048"/></inertial>
@@ -56,14 +56,14 @@
   </link>
   <joint name="l_ankle_roll" type="revolute"><parent link="l_ankle_link"/><child link="l_foot"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
-    <axis xyz="1 0 0"/><limit lower="-0.3500" upper="0.6000" effort="80" velocity="5"/>
+    <axis xyz="1 0 0"/><limit lower="-0.3500" upper="0.6000" effort="75.2" velocity="5"/>
   </joint>
   <link name="r_hip_yaw_link">
     <inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="1"/><inertia ixx="0.004" ixy="0" ixz="0" iyy="0.004" iyz="0" izz="0.004"/></inertial>
   </link>
   <joint name="r_hip_yaw" type="revolute"><parent link="pelvis"/><child link="r_hip_yaw_link"/>
     <origin xyz="0 -0.09 -0.06" rpy="0 0 0"/>
-    <axis xyz="0 0 1"/><limit lower="-0.8000" upper="0.5000" effort="80" velocity="5"/>
+    <axis xyz="0 0 1"/><limit lower="-0.8000" upper="0.5000" effort="75.2" velocity="5"/>
   </joint>
   <link name="r_hip_roll_link">
     <inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="1"/><inertia ixx="0.004" ixy="0" ixz="0" iyy="0.004" iyz="0" izz="0.004"/></inertial>
@@ -71,7 +71,7 @@
   </link>
   <joint name="r_hip_roll" type="revolute"><parent link="r_hip_yaw_link"/><child link="r_hip_roll_link"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
-    <axis xyz="1 0 0"/><limit lower="-0.6000" upper="0.3500" effort="80" velocity="5"/>
+    <axis xyz="1 0 0"/><limit lower="-0.6000" upper="0.3500" effort="120.4" velocity="5"/>
   </joint>
   <link name="r_thigh">
     <inertial><origin xyz="0 0 -0.16" rpy="0 0 0"/><mass value="5"/><inertia ixx="0.02" ixy="0" ixz="0" iyy="0.02" iyz="0" izz="0.02"/></inertial>
@@ -80,7 +80,7 @@
   </link>
   <joint name="r_hip_pitch" type="revolute"><parent link="r_hip_roll_link"/><child link="r_thigh"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
-    <axis xyz="0 1 0"/><limit lower="-2.2000" upper="0.7000" effort="80" velocity="5"/>
+    <axis xyz="0 1 0"/><limit lower="-2.2000" upper="0.7000" effort="120.4" velocity="5"/>
   </joint>
   <link name="r_shin">
     <inertial><origin xyz="0 0 -0.16" rpy="0 0 0"/><mass value="2.8"/><inertia ixx="0.0112" ixy="0" ixz="0" iyy="0.0112" iyz="0" izz="0.0112"/></inertial>
@@ -89,14 +89,14 @@
   </link>
   <joint name="r_knee" type="revolute"><parent link="r_thigh"/><child link="r_shin"/>
     <origin xyz="0 0 -0.36" rpy="0 0 0"/>
-    <axis xyz="0 1 0"/><limit lower="-0.0300" upper="2.6000" effort="80" velocity="5"/>
+    <axis xyz="0 1 0"/><limit lower="-0.0300" upper="2.6000" effort="225.7" velocity="5"/>
   </joint>
   <link name="r_ankle_link">
     <inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="0.4"/><inertia ixx="0.0016" ixy="0" ixz="0" iyy="0.0016" iyz="0" izz="0.0016"/></inertial>
   </link>
   <joint name="r_ankle_pitch" type="revolute"><parent link="r_shin"/><child link="r_ankle_link"/>
     <origin xyz="0 0 -0.36" rpy="0 0 0"/>
-    <axis xyz="0 1 0"/><limit lower="-1.3000" upper="0.7000" effort="80" velocity="5"/>
+    <axis xyz="0 1 0"/><limit lower="-1.3000" upper="0.7000" effort="120.4" velocity="5"/>
   </joint>
   <link name="r_foot">
     <inertial><origin xyz="0.01 0 -0.05" rpy="0 0 0"/><mass value="1.2"/><inertia ixx="0.0048" ixy="0" ixz="0" iyy="0.0048" iyz="0" izz="0.0048"/></inertial>
@@ -105,14 +105,14 @@
   </link>
   <joint name="r_ankle_roll" type="revolute"><parent link="r_ankle_link"/><child link="r_foot"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
-    <axis xyz="1 0 0"/><limit lower="-0.6000" upper="0.3500" effort="80" velocity="5"/>
+    <axis xyz="1 0 0"/><limit lower="-0.6000" upper="0.3500" effort="75.2" velocity="5"/>
   </joint>
   <link name="torso_yaw_link">
     <inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="0.8"/><inertia ixx="0.0032" ixy="0" ixz="0" iyy="0.0032" iyz="0" izz="0.0032"/></inertial>
   </link>
   <joint name="torso_yaw" type="revolute"><parent link="pelvis"/><child link="torso_yaw_link"/>
     <origin xyz="0 0 0.1" rpy="0 0 0"/>
-    <axis xyz="0 0 1"/><limit lower="-0.8000" upper="0.8000" effort="80" velocity="5"/>
+    <axis xyz="0 0 1"/><limit lower="-0.8000" upper="0.8000" effort="58.7" velocity="5"/>
   </joint>
   <link name="torso">
     <inertial><origin xyz="-0.0569571 0 0.39682" rpy="0 0 0"/><mass value="16"/><inertia ixx="0.064" ixy="0" ixz="0" iyy="0.064" iyz="0" izz="0.064"/></inertial>
@@ -121,7 +121,7 @@
   </link>
   <joint name="torso_pitch" type="revolute"><parent link="torso_yaw_link"/><child link="torso"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
-    <axis xyz="0 1 0"/><limit lower="-0.1000" upper="0.9000" effort="80" velocity="5"/>
+    <axis xyz="0 1 0"/><limit lower="-0.1000" upper="0.9000" effort="58.7" velocity="5"/>
   </joint>
   <link name="imu_link">
   </link>
@@ -140,7 +140,7 @@
   </link>
   <joint name="neck_yaw" type="revolute"><parent link="torso"/><child link="neck_link"/>
     <origin xyz="0 0 0.5" rpy="0 0 0"/>
-    <axis xyz="0 0 1"/><limit lower="-1.2000" upper="1.2000" effort="80" velocity="5"/>
+    <axis xyz="0 0 1"/><limit lower="-1.2000" upper="1.2000" effort="3" velocity="5"/>
   </joint>
   <link name="head">
     <inertial><origin xyz="0.01 0 0.11" rpy="0 0 0"/><mass value="2.8"/><inertia ixx="0.0112" ixy="0" ixz="0" iyy="0.0112" iyz="0" izz="0.0112"/></inertial>
@@ -149,7 +149,7 @@
   </link>
   <joint name="neck_pitch" type="revolute"><parent link="neck_link"/><child link="head"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
-    <axis xyz="0 1 0"/><limit lower="-0.5000" upper="0.7000" effort="80" velocity="5"/>
+    <axis xyz="0 1 0"/><limit lower="-0.5000" upper="0.7000" effort="6" velocity="5"/>
   </joint>
   <link name="l_shoulder_link">
     <inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="0.8"/><inertia ixx="0.0032" ixy="0" ixz="0" iyy="0.0032" iyz="0" izz="0.0032"/></inertial>
@@ -158,14 +158,14 @@
   </link>
   <joint name="l_shoulder_pitch" type="revolute"><parent link="torso"/><child link="l_shoulder_link"/>
     <origin xyz="0 0.2 0.4" rpy="0 0 0"/>
-    <axis xyz="0 1 0"/><limit lower="-3.0000" upper="1.2000" effort="80" velocity="5"/>
+    <axis xyz="0 1 0"/><limit lower="-3.0000" upper="1.2000" effort="33.6" velocity="5"/>
   </joint>
   <link name="l_upper_arm_roll_link">
     <inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="0.3"/><inertia ixx="0.0012" ixy="0" ixz="0" iyy="0.0012" iyz="0" izz="0.0012"/></inertial>
   </link>
   <joint name="l_shoulder_roll" type="revolute"><parent link="l_shoulder_link"/><child link="l_upper_arm_roll_link"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
-    <axis xyz="1 0 0"/><limit lower="-0.1500" upper="1.8000" effort="80" velocity="5"/>
+    <axis xyz="1 0 0"/><limit lower="-0.1500" upper="1.8000" effort="16.8" velocity="5"/>
   </joint>
   <link name="l_upper_arm">
     <inertial><origin xyz="0 0 -0.13" rpy="0 0 0"/><mass value="2"/><inertia ixx="0.008" ixy="0" ixz="0" iyy="0.008" iyz="0" izz="0.008"/></inertial>
@@ -174,7 +174,7 @@
   </link>
   <joint name="l_shoulder_yaw" type="revolute"><parent link="l_upper_arm_roll_link"/><child link="l_upper_arm"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
-    <axis xyz="0 0 1"/><limit lower="-1.6000" upper="1.6000" effort="80" velocity="5"/>
+    <axis xyz="0 0 1"/><limit lower="-1.6000" upper="1.6000" effort="13.4" velocity="5"/>
   </joint>
   <link name="l_forearm">
     <inertial><origin xyz="0 0 -0.12" rpy="0 0 0"/><mass value="1.2"/><inertia ixx="0.0048" ixy="0" ixz="0" iyy="0.0048" iyz="0" izz="0.0048"/></inertial>
@@ -183,14 +183,14 @@
   </link>
   <joint name="l_elbow" type="revolute"><parent link="l_upper_arm"/><child link="l_forearm"/>
     <origin xyz="0 0 -0.28" rpy="0 0 0"/>
-    <axis xyz="0 1 0"/><limit lower="-2.4000" upper="0.0300" effort="80" velocity="5"/>
+    <axis xyz="0 1 0"/><limit lower="-2.4000" upper="0.0300" effort="13.4" velocity="5"/>
   </joint>
   <link name="l_wrist_yaw_link">
     <inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="0.3"/><inertia ixx="0.0012" ixy="0" ixz="0" iyy="0.0012" iyz="0" izz="0.0012"/></inertial>
   </link>
   <joint name="l_wrist_yaw" type="revolute"><parent link="l_forearm"/><child link="l_wrist_yaw_link"/>
     <origin xyz="0 0 -0.26" rpy="0 0 0"/>
-    <axis xyz="0 0 1"/><limit lower="-1.6000" upper="1.6000" effort="80" velocity="5"/>
+    <axis xyz="0 0 1"/><limit lower="-1.6000" upper="1.6000" effort="2.3" velocity="5"/>
   </joint>
   <link name="l_hand">
     <inertial><origin xyz="0 0 -0.05" rpy="0 0 0"/><mass value="0.5"/><inertia ixx="0.002" ixy="0" ixz="0" iyy="0.002" iyz="0" izz="0.002"/></inertial>
@@ -199,7 +199,7 @@
   </link>
   <joint name="l_wrist_pitch" type="revolute"><parent link="l_wrist_yaw_link"/><child link="l_hand"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
-    <axis xyz="0 1 0"/><limit lower="-1.2000" upper="1.2000" effort="80" velocity="5"/>
+    <axis xyz="0 1 0"/><limit lower="-1.2000" upper="1.2000" effort="5" velocity="5"/>
   </joint>
   <link name="l_index_proximal_link">
     <inertial><origin xyz="0 0 -0.02" rpy="0 0 0"/><mass value="0.03"/><inertia ixx="0.00012" ixy="0" ixz="0" iyy="0.00012" iyz="0" izz="0.00012"/></inertial>
@@ -208,7 +208,7 @@
   </link>
   <joint name="l_index_proximal" type="revolute"><parent link="l_hand"/><child link="l_index_proximal_link"/>
     <origin xyz="0.012 0 -0.1" rpy="0 0 0"/>
-    <axis xyz="1 0 0"/><limit lower="0.0000" upper="1.4000" effort="80" velocity="5"/>
+    <axis xyz="1 0 0"/><limit lower="0.0000" upper="1.4000" effort="2.3" velocity="5"/>
   </joint>
   <link name="l_index_distal_link">
     <inertial><origin xyz="0 0 -0.02" rpy="0 0 0"/><mass value="0.02"/><inertia ixx="8e-05" ixy="0" ixz="0" iyy="8e-05" iyz="0" izz="8e-05"/></inertial>
@@ -217,7 +217,7 @@
   </link>
   <joint name="l_index_distal" type="revolute"><parent link="l_index_proximal_link"/><child link="l_index_distal_link"/>
     <origin xyz="0 0 -0.045" rpy="0 0 0"/>
-    <axis xyz="1 0 0"/><limit lower="0.0000" upper="1.4000" effort="80" velocity="5"/>
+    <axis xyz="1 0 0"/><limit lower="0.0000" upper="1.4000" effort="2.3" velocity="5"/>
     <mimic joint="l_index_proximal" multiplier="1" offset="0"/>
   </joint>
   <link name="l_middle_proximal_link">
@@ -227,7 +227,7 @@
   </link>
   <joint name="l_middle_proximal" type="revolute"><parent link="l_hand"/><child link="l_middle_proximal_link"/>
     <origin xyz="-0.012 0 -0.1" rpy="0 0 0"/>
-    <axis xyz="1 0 0"/><limit lower="0.0000" upper="1.4000" effort="80" velocity="5"/>
+    <axis xyz="1 0 0"/><limit lower="0.0000" upper="1.4000" effort="2.3" velocity="5"/>
     <mimic joint="l_index_proximal" multiplier="1" offset="0"/>
   </joint>
   <link name="l_middle_distal_link">
@@ -237,7 +237,7 @@
   </link>
   <joint name="l_middle_distal" type="revolute"><parent link="l_middle_proximal_link"/><child link="l_middle_distal_link"/>
     <origin xyz="0 0 -0.045" rpy="0 0 0"/>
-    <axis xyz="1 0 0"/><limit lower="0.0000" upper="1.4000" effort="80" velocity="5"/>
+    <axis xyz="1 0 0"/><limit lower="0.0000" upper="1.4000" effort="2.3" velocity="5"/>
     <mimic joint="l_index_proximal" multiplier="1" offset="0"/>
   </joint>
   <link name="l_thumb_proximal_link">
@@ -247,7 +247,7 @@
   </link>
   <joint name="l_thumb_proximal" type="revolute"><parent link="l_hand"/><child link="l_thumb_proximal_link"/>
     <origin xyz="0 -0.03 -0.05" rpy="0 0 0"/>
-    <axis xyz="1 0 0"/><limit lower="-1.2000" upper="1.2000" effort="80" velocity="5"/>
+    <axis xyz="1 0 0"/><limit lower="-1.2000" upper="1.2000" effort="2.3" velocity="5"/>
     <mimic joint="l_index_proximal" multiplier="-0.8" offset="0"/>
   </joint>
   <link name="r_shoulder_link">
@@ -257,14 +257,14 @@
   </link>
   <joint name="r_shoulder_pitch" type="revolute"><parent link="torso"/><child link="r_shoulder_link"/>
     <origin xyz="0 -0.2 0.4" rpy="0 0 0"/>
-    <axis xyz="0 1 0"/><limit lower="-3.0000" upper="1.2000" effort="80" velocity="5"/>
+    <axis xyz="0 1 0"/><limit lower="-3.0000" upper="1.2000" effort="33.6" velocity="5"/>
   </joint>
   <link name="r_upper_arm_roll_link">
     <inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="0.3"/><inertia ixx="0.0012" ixy="0" ixz="0" iyy="0.0012" iyz="0" izz="0.0012"/></inertial>
   </link>
   <joint name="r_shoulder_roll" type="revolute"><parent link="r_shoulder_link"/><child link="r_upper_arm_roll_link"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
-    <axis xyz="1 0 0"/><limit lower="-1.8000" upper="0.1500" effort="80" velocity="5"/>
+    <axis xyz="1 0 0"/><limit lower="-1.8000" upper="0.1500" effort="16.8" velocity="5"/>
   </joint>
   <link name="r_upper_arm">
     <inertial><origin xyz="0 0 -0.13" rpy="0 0 0"/><mass value="2"/><inertia ixx="0.008" ixy="0" ixz="0" iyy="0.008" iyz="0" izz="0.008"/></inertial>
@@ -273,7 +273,7 @@
   </link>
   <joint name="r_shoulder_yaw" type="revolute"><parent link="r_upper_arm_roll_link"/><child link="r_upper_arm"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
-    <axis xyz="0 0 1"/><limit lower="-1.6000" upper="1.6000" effort="80" velocity="5"/>
+    <axis xyz="0 0 1"/><limit lower="-1.6000" upper="1.6000" effort="13.4" velocity="5"/>
   </joint>
   <link name="r_forearm">
     <inertial><origin xyz="0 0 -0.12" rpy="0 0 0"/><mass value="1.2"/><inertia ixx="0.0048" ixy="0" ixz="0" iyy="0.0048" iyz="0" izz="0.0048"/></inertial>
@@ -282,14 +282,14 @@
   </link>
   <joint name="r_elbow" type="revolute"><parent link="r_upper_arm"/><child link="r_forearm"/>
     <origin xyz="0 0 -0.28" rpy="0 0 0"/>
-    <axis xyz="0 1 0"/><limit lower="-2.4000" upper="0.0300" effort="80" velocity="5"/>
+    <axis xyz="0 1 0"/><limit lower="-2.4000" upper="0.0300" effort="13.4" velocity="5"/>
   </joint>
   <link name="r_wrist_yaw_link">
     <inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="0.3"/><inertia ixx="0.0012" ixy="0" ixz="0" iyy="0.0012" iyz="0" izz="0.0012"/></inertial>
   </link>
   <joint name="r_wrist_yaw" type="revolute"><parent link="r_forearm"/><child link="r_wrist_yaw_link"/>
     <origin xyz="0 0 -0.26" rpy="0 0 0"/>
-    <axis xyz="0 0 1"/><limit lower="-1.6000" upper="1.6000" effort="80" velocity="5"/>
+    <axis xyz="0 0 1"/><limit lower="-1.6000" upper="1.6000" effort="2.3" velocity="5"/>
   </joint>
   <link name="r_hand">
     <inertial><origin xyz="0 0 -0.05" rpy="0 0 0"/><mass value="0.5"/><inertia ixx="0.002" ixy="0" ixz="0" iyy="0.002" iyz="0" izz="0.002"/></inertial>
@@ -298,7 +298,7 @@
   </link>
   <joint name="r_wrist_pitch" type="revolute"><parent link="r_wrist_yaw_link"/><child link="r_hand"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
-    <axis xyz="0 1 0"/><limit lower="-1.2000" upper="1.2000" effort="80" velocity="5"/>
+    <axis xyz="0 1 0"/><limit lower="-1.2000" upper="1.2000" effort="5" velocity="5"/>
   </joint>
   <link name="r_index_proximal_link">
     <inertial><origin xyz="0 0 -0.02" rpy="0 0 0"/><mass value="0.03"/><inertia ixx="0.00012" ixy="0" ixz="0" iyy="0.00012" iyz="0" izz="0.00012"/></inertial>
@@ -307,7 +307,7 @@
   </link>
   <joint name="r_index_proximal" type="revolute"><parent link="r_hand"/><child link="r_index_proximal_link"/>
     <origin xyz="0.012 0 -0.1" rpy="0 0 0"/>
-    <axis xyz="1 0 0"/><limit lower="-1.4000" upper="-0.0000" effort="80" velocity="5"/>
+    <axis xyz="1 0 0"/><limit lower="-1.4000" upper="-0.0000" effort="2.3" velocity="5"/>
   </joint>
   <link name="r_index_distal_link">
     <inertial><origin xyz="0 0 -0.02" rpy="0 0 0"/><mass value="0.02"/><inertia ixx="8e-05" ixy="0" ixz="0" iyy="8e-05" iyz="0" izz="8e-05"/></inertial>
@@ -316,7 +316,7 @@
   </link>
   <joint name="r_index_distal" type="revolute"><parent link="r_index_proximal_link"/><child link="r_index_distal_link"/>
     <origin xyz="0 0 -0.045" rpy="0 0 0"/>
-    <axis xyz="1 0 0"/><limit lower="-1.4000" upper="-0.0000" effort="80" velocity="5"/>
+    <axis xyz="1 0 0"/><limit lower="-1.4000" upper="-0.0000" effort="2.3" velocity="5"/>
     <mimic joint="r_index_proximal" multiplier="1" offset="0"/>
   </joint>
   <link name="r_middle_proximal_link">
@@ -326,7 +326,7 @@
   </link>
   <joint name="r_middle_proximal" type="revolute"><parent link="r_hand"/><child link="r_middle_proximal_link"/>
     <origin xyz="-0.012 0 -0.1" rpy="0 0 0"/>
-    <axis xyz="1 0 0"/><limit lower="-1.4000" upper="-0.0000" effort="80" velocity="5"/>
+    <axis xyz="1 0 0"/><limit lower="-1.4000" upper="-0.0000" effort="2.3" velocity="5"/>
     <mimic joint="r_index_proximal" multiplier="1" offset="0"/>
   </joint>
   <link name="r_middle_distal_link">
@@ -336,7 +336,7 @@
   </link>
   <joint name="r_middle_distal" type="revolute"><parent link="r_middle_proximal_link"/><child link="r_middle_distal_link"/>
     <origin xyz="0 0 -0.045" rpy="0 0 0"/>
-    <axis xyz="1 0 0"/><limit lower="-1.4000" upper="-0.0000" effort="80" velocity="5"/>
+    <axis xyz="1 0 0"/><limit lower="-1.4000" upper="-0.0000" effort="2.3" velocity="5"/>
     <mimic joint="r_index_proximal" multiplier="1" offset="0"/>
   </joint>
   <link name="r_thumb_proximal_link">
@@ -346,7 +346,7 @@
   </link>
   <joint name="r_thumb_proximal" type="revolute"><parent link="r_hand"/><child link="r_thumb_proximal_link"/>
     <origin xyz="0 0.03 -0.05" rpy="0 0 0"/>
-    <axis xyz="1 0 0"/><limit lower="-1.2000" upper="1.2000" effort="80" velocity="5"/>
+    <axis xyz="1 0 0"/><limit lower="-1.2000" upper="1.2000" effort="2.3" velocity="5"/>
     <mimic joint="r_index_proximal" multiplier="-0.8" offset="0"/>
   </joint>
 </robot>
