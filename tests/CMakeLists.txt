@@ -68,24 +68,29 @@ endif()
 # The desktop app with Qt Test, under a virtual X server where there is no display.
 if(GLISSADE_BUILD_TESTS AND GLISSADE_BUILD_GUI)
   find_package(Qt6 REQUIRED COMPONENTS Test)
-  add_executable(gui_tests gui/main_window_test.cpp)
-  set_target_properties(gui_tests PROPERTIES AUTOMOC ON)
-  target_link_libraries(gui_tests PRIVATE glissade_gui Qt6::Test glissade_test_util
-    glissade_warnings)
-  target_compile_definitions(gui_tests PRIVATE GLISSADE_APP="$<TARGET_FILE:glissade>")
-  add_dependencies(gui_tests glissade)
   find_program(XVFB_RUN xvfb-run)
-  if(XVFB_RUN)
-    add_test(NAME gui_tests COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1080x24"
-      $<TARGET_FILE:gui_tests>)
-  else()
-    add_test(NAME gui_tests COMMAND gui_tests)
-  endif()
-  # Qt Test's own watchdog (5 min a function) would judge a sanitized build by its speed.
-  # LSan is off in this one process tree: Qt's D-Bus connection leaks 1 KB inside libdbus at
-  # exit, through frames LSan cannot unwind (no frame pointers), so no suppression can name it;
-  # every other test keeps leak detection (tests/sanitizers/lsan.supp).
-  set_tests_properties(gui_tests PROPERTIES TIMEOUT 2400 COST 100
-    ENVIRONMENT "QTEST_FUNCTION_TIMEOUT=1800000"
-    ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::detect_leaks=0")
+  # gui_test(name source): a Qt Test executable run under xvfb-run where there is one.
+  function(gui_test name source)
+    add_executable(${name} ${source})
+    set_target_properties(${name} PROPERTIES AUTOMOC ON)
+    target_link_libraries(${name} PRIVATE glissade_gui Qt6::Test glissade_test_util
+      glissade_warnings)
+    target_compile_definitions(${name} PRIVATE GLISSADE_APP="$<TARGET_FILE:glissade>")
+    add_dependencies(${name} glissade)
+    if(XVFB_RUN)
+      add_test(NAME ${name} COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1080x24"
+        $<TARGET_FILE:${name}>)
+    else()
+      add_test(NAME ${name} COMMAND ${name})
+    endif()
+    # Qt Test's own watchdog (5 min a function) would judge a sanitized build by its speed.
+    # LSan is off in this one process tree: Qt's D-Bus connection leaks 1 KB inside libdbus at
+    # exit, through frames LSan cannot unwind (no frame pointers), so no suppression can name
+    # it; every other test keeps leak detection (tests/sanitizers/lsan.supp).
+    set_tests_properties(${name} PROPERTIES TIMEOUT 2400 COST 100
+      ENVIRONMENT "QTEST_FUNCTION_TIMEOUT=1800000"
+      ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::detect_leaks=0")
+  endfunction()
+  gui_test(gui_tests gui/main_window_test.cpp)
+  gui_test(gui_usability_tests gui/usability_test.cpp)
 endif()

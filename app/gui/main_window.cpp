@@ -90,7 +90,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
           });
   connect(&sim_runner_, &SimRunner::finished, this, &MainWindow::simulationDone);
   connect(&sim_runner_, &SimRunner::progress, this, [this](double share) {
-    status_->setText(QString("Simulating: %1 %").arg(100 * share, 0, 'f', 0));
+    if (sim_runner_.running())  // a report queued before the end does not outlive the verdict
+      status_->setText(QString("Simulating: %1 %").arg(100 * share, 0, 'f', 0));
   });
   auto* fps_timer = new QTimer(this);
   connect(fps_timer, &QTimer::timeout, this, [this] {
@@ -168,8 +169,11 @@ void MainWindow::buildMenus() {
   QMenu* file = menuBar()->addMenu("&File");
   file->addAction("&Open...", QKeySequence::Open, this, [this] {
     if (!maybeSave()) return;
-    const QString f = QFileDialog::getOpenFileName(this, "Open scene", {}, "Scenes (*.yaml *.yml)");
-    if (!f.isEmpty()) openScene(f);
+    const QString f =
+        QFileDialog::getOpenFileName(this, "Open scene", lastFolder(), "Scenes (*.yaml *.yml)");
+    if (f.isEmpty()) return;
+    rememberFolder(f);
+    openScene(f);
   });
   recent_menu_ = file->addMenu("Open &Recent");
   connect(recent_menu_, &QMenu::aboutToShow, this, [this] {
@@ -185,25 +189,35 @@ void MainWindow::buildMenus() {
   file->addAction("Save &As...", QKeySequence::SaveAs, this, [this] {
     const QString f =
         QFileDialog::getSaveFileName(this, "Save scene as", doc_.file(), "Scenes (*.yaml)");
-    if (!f.isEmpty()) saveScene(f);
+    if (f.isEmpty()) return;
+    rememberFolder(f);
+    saveScene(QFileInfo(f).suffix().isEmpty() ? f + ".yaml" : f);
   });
   file->addAction("Open Robot &Profile...", this, [this] {
     const QString f =
-        QFileDialog::getOpenFileName(this, "Open robot profile", {}, "Profiles (*.yaml)");
+        QFileDialog::getOpenFileName(this, "Open robot profile", lastFolder(), "Profiles (*.yaml)");
     if (!f.isEmpty()) openRobotProfile(f);
   });
   file->addSeparator();
   QMenu* exp = file->addMenu("&Export");
-  auto exportAction = [&](const QString& name, const QString& filter, auto fn) {
-    exp->addAction(name, this, [this, name, filter, fn] {
-      const QString f = QFileDialog::getSaveFileName(this, name, {}, filter);
-      if (!f.isEmpty()) (this->*fn)(f);
+  // Each export starts where the user last saved, and a name typed without its extension gets it.
+  auto exportAction = [&](const QString& name, const QString& suffix, auto fn) {
+    QAction* a = exp->addAction(name, this, [this, name, suffix, fn] {
+      QString f = QFileDialog::getSaveFileName(this, name, lastFolder(),
+                                               suffix.toUpper() + " (*." + suffix + ")");
+      if (f.isEmpty()) return;
+      if (QFileInfo(f).suffix().isEmpty()) f += "." + suffix;
+      rememberFolder(f);
+      (this->*fn)(f);
     });
+    a->setObjectName("export " + name);
+    return a;
   };
-  exportAction("Walk CSV...", "CSV (*.csv)", &MainWindow::exportWalkCsv);
-  exportAction("Report JSON...", "JSON (*.json)", &MainWindow::exportReport);
-  exportAction("Screenshot...", "PNG (*.png)", &MainWindow::exportScreenshot);
-  exportAction("Video...", "MP4 (*.mp4)", &MainWindow::exportVideo);
+  export_walk_ = exportAction("Walk CSV...", "csv", &MainWindow::exportWalkCsv);
+  export_report_ = exportAction("Report JSON...", "json", &MainWindow::exportReport);
+  exportAction("Screenshot...", "png", &MainWindow::exportScreenshot);
+  export_video_ = exportAction("Video...", "mp4", &MainWindow::exportVideo);
+  updateExports();
   file->addSeparator();
   file->addAction("&Quit", QKeySequence::Quit, this, &QWidget::close);
 
@@ -218,7 +232,7 @@ void MainWindow::buildMenus() {
   edit->addAction("Add &Cylinder", this,
                   [this] { addPrimitive(model::Geometry::Shape::Cylinder); });
   edit->addAction("Add &Mesh...", this, [this] {
-    const QString f = QFileDialog::getOpenFileName(this, "Add mesh", {},
+    const QString f = QFileDialog::getOpenFileName(this, "Add mesh", lastFolder(),
                                                    "Meshes (*.obj *.stl *.dae *.ply *.gltf *.glb)");
     if (!f.isEmpty()) addMesh(f);
   });
@@ -270,9 +284,12 @@ void MainWindow::buildMenus() {
   };
   for (const ToolEntry& t :
        {ToolEntry{"Select", Tool::kSelect, "Select and move objects (drag the gizmo)"},
-        {"Set Start", Tool::kStart, "Press on the floor for the start, drag for its heading"},
-        {"Set Goal", Tool::kGoal, "Press on the floor for the goal, drag for its heading"},
-        {"Hand Target", Tool::kHand, "Click a surface for the hand target; drag it in 3D"}}) {
+        {"Set Start", Tool::kStart,
+         "Press on the floor for the start, drag for its heading (Shift: keep the tool)"},
+        {"Set Goal", Tool::kGoal,
+         "Press on the floor for the goal, drag for its heading (Shift: keep the tool)"},
+        {"Hand Target", Tool::kHand,
+         "Click a surface for the hand target; drag it in 3D (Shift: keep the tool)"}}) {
     QAction* a = tools_->addAction(t.name);
     a->setCheckable(true);
     a->setChecked(t.tool == Tool::kSelect);
@@ -318,6 +335,31 @@ void MainWindow::setTool(Tool t) {
   viewport_->setTool(tools[static_cast<int>(t)]);
   tools_->actions()[static_cast<int>(t)]->setChecked(true);
   refreshView();
+}
+
+QString MainWindow::statusText() const {
+  return status_->text();
+}
+
+QString MainWindow::lastFolder() const {
+  const QString f = QSettings().value("lastFolder").toString();
+  return !f.isEmpty() ? f : doc_.isOpen() ? QFileInfo(doc_.file()).absolutePath() : QString();
+}
+
+void MainWindow::rememberFolder(const QString& file) {
+  QSettings().setValue("lastFolder", QFileInfo(file).absolutePath());
+}
+
+void MainWindow::updateExports() {
+  if (!export_walk_) return;
+  const bool walk = outcome_ && outcome_->ok();
+  export_walk_->setEnabled(walk);
+  export_video_->setEnabled(walk);
+  export_report_->setEnabled(!last_report_.is_null());
+}
+
+void MainWindow::toolUsed(Qt::KeyboardModifiers modifiers) {
+  if (!(modifiers & Qt::ShiftModifier)) setTool(Tool::kSelect);
 }
 
 void MainWindow::selectObject(int index) {
@@ -472,6 +514,9 @@ void MainWindow::sceneChanged() {
     outcome_.reset();
     for (auto* p : plots_) p->clear();
     log("scene changed: the plan was cleared");
+    status_->setText("The scene changed: the plan was cleared. Press Plan (Ctrl+R) for a new one.");
+    last_report_ = nlohmann::json();
+    updateExports();
   }
   if (selected_ >= static_cast<int>(doc_.scene().objects.size())) selected_ = -1;
   setSource(Source::kStart);

@@ -94,6 +94,10 @@ class MainWindow : public QMainWindow, public ToolHost {
   std::optional<render::Gizmo> gizmo() const override;
   void setActiveHandle(render::GizmoHandle h) override;
   void reportError(const QString& what) override;
+  void toolUsed(Qt::KeyboardModifiers modifiers) override;
+  /// What the status bar says of the plan on screen.
+  QString statusText() const;
+  Tool tool() const { return tool_; }
 
  signals:
   void planFinished(bool ok);
@@ -140,6 +144,13 @@ class MainWindow : public QMainWindow, public ToolHost {
   QAction* plan_action_;
   QAction* cancel_action_;
   QAction* simulate_action_;
+  /// Export items that need a plan are enabled only with one.
+  void updateExports();
+  QString lastFolder() const;  ///< where file dialogs start: the last folder chosen
+  void rememberFolder(const QString& file);
+  QAction* export_walk_ = nullptr;
+  QAction* export_report_ = nullptr;
+  QAction* export_video_ = nullptr;
   QAction* frame_log_action_;
   QActionGroup* tools_;
   QMenu* recent_menu_;

@@ -50,7 +50,9 @@ bool MainWindow::openScene(const QString& path) {
   fit_pending_ = true;
   addRecent(QFileInfo(path).absoluteFilePath());
   log("opened " + path);
-  status_->setText("Opened " + path + ": set a goal (Plan > Set Goal) and press Plan (Ctrl+R).");
+  status_->setText("Opened " + QFileInfo(path).fileName() +
+                   ": press Plan (Ctrl+R), or move the goal first (Plan > Set Goal).");
+  updateExports();
   refreshView();
   return true;
 }
@@ -192,7 +194,12 @@ void MainWindow::planDone(std::shared_ptr<const PlanOutcome> out) {
   progress_->hide();
   const QString summary = out->summary();
   last_report_ = out->report;  // failures are reported too
-  if (out->ok()) {
+  if (out->cancelled()) {
+    outcome_.reset();
+    setSource(Source::kStart);
+    log("cancelled");
+    status_->setText("Cancelled: no plan on screen. Press Plan (Ctrl+R) to plan again.");
+  } else if (out->ok()) {
     outcome_ = out;
     const widgets::WalkSeries series =
         widgets::walkSeries(out->walk->trajectory, *out->scene.robot);
@@ -206,6 +213,7 @@ void MainWindow::planDone(std::shared_ptr<const PlanOutcome> out) {
     setSource(outcome_ ? Source::kPath : Source::kStart);
     reportError(summary);
   }
+  updateExports();
   emit planFinished(out->ok());
 }
 
@@ -233,6 +241,7 @@ void MainWindow::simulationDone(std::shared_ptr<const SimOutcome> out) {
   if (!runner_.running()) progress_->hide();
   if (out->plan != outcome_ || out->stopped) {  // replanned or edited meanwhile
     log("simulation stopped");
+    if (!runner_.running()) status_->setText("Simulation stopped: the plan it replayed is gone.");
     emit simulationFinished(false);
     return;
   }
@@ -255,6 +264,10 @@ void MainWindow::simulationDone(std::shared_ptr<const SimOutcome> out) {
     if (!line.isEmpty()) log("simulation: " + line.trimmed());
   if (!out->result.ok())
     reportError("in simulation, " + QString::fromStdString(sim::simulationFailure(out->json)));
+  else
+    status_->setText("Simulated in MuJoCo: " +
+                     QString::fromStdString(sim::simulationSummary(out->json)).section('\n', 0, 0) +
+                     ", " + outcome_->summary());
   refreshView();
   emit simulationFinished(out->result.ok());
 }

@@ -20,6 +20,11 @@ struct PlanOutcome {
   nlohmann::json report;
   bool ok() const { return walk && walk->ok; }
   bool slidingOk() const { return sliding.status == planning::Status::kSolved; }
+  /// Cancel was pressed: not an error, only nothing to show.
+  bool cancelled() const {
+    return sliding.status == planning::Status::kCancelled ||
+           (walk && walk->status == planning::Status::kCancelled);
+  }
   /// "solved ..." or the failure's status and message.
   QString summary() const;
 };

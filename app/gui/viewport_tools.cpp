@@ -54,8 +54,9 @@ void SelectTool::release(const QPointF&) {
   host_.setActiveHandle(handle_);
 }
 
-bool PoseTool::press(const QPointF& pos, Qt::KeyboardModifiers) {
+bool PoseTool::press(const QPointF& pos, Qt::KeyboardModifiers modifiers) {
   if (!render::hitPlane(host_.viewport().rayAt(pos), 0, anchor_)) return false;
+  modifiers_ = modifiers;
   merge_ = host_.document().newMergeId();
   set(pos, false);
   return true;
@@ -78,7 +79,8 @@ void PoseTool::set(const QPointF& pos, bool turn) {
   tryEdit(host_, s, goal_ ? "Set goal" : "Set start", merge_);
 }
 
-bool HandTargetTool::press(const QPointF& pos, Qt::KeyboardModifiers) {
+bool HandTargetTool::press(const QPointF& pos, Qt::KeyboardModifiers modifiers) {
+  modifiers_ = modifiers;
   widgets::Viewport& v = host_.viewport();
   const render::Ray ray = v.rayAt(pos);
   merge_ = host_.document().newMergeId();

@@ -19,6 +19,9 @@ class ToolHost {
   virtual std::optional<render::Gizmo> gizmo() const = 0;
   virtual void setActiveHandle(render::GizmoHandle h) = 0;
   virtual void reportError(const QString& what) = 0;
+  /// A tool's edit is done (the button released): the window goes back to Select, unless the
+  /// press held Shift.
+  virtual void toolUsed(Qt::KeyboardModifiers modifiers) = 0;
 };
 
 /// Left click selects the object under the cursor; dragging the selection's gizmo moves it
@@ -46,11 +49,13 @@ class PoseTool : public widgets::ViewportTool {
   PoseTool(ToolHost& host, bool goal) : host_(host), goal_(goal) {}
   bool press(const QPointF& pos, Qt::KeyboardModifiers modifiers) override;
   void drag(const QPointF& pos) override;
+  void release(const QPointF&) override { host_.toolUsed(modifiers_); }
 
  private:
   void set(const QPointF& pos, bool turn);
   ToolHost& host_;
   bool goal_;
+  Qt::KeyboardModifiers modifiers_;
   Eigen::Vector3d anchor_ = Eigen::Vector3d::Zero();
   int merge_ = -1;
 };
@@ -62,10 +67,12 @@ class HandTargetTool : public widgets::ViewportTool {
   explicit HandTargetTool(ToolHost& host) : host_(host) {}
   bool press(const QPointF& pos, Qt::KeyboardModifiers modifiers) override;
   void drag(const QPointF& pos) override;
+  void release(const QPointF&) override { host_.toolUsed(modifiers_); }
 
  private:
   void setTarget(const Eigen::Vector3d& p);
   ToolHost& host_;
+  Qt::KeyboardModifiers modifiers_;
   Eigen::Vector3d plane_point_, plane_normal_;
   int merge_ = -1;
 };

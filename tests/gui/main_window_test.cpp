@@ -14,6 +14,7 @@
 #include "app/gui/main_window.h"
 #include "core/model/kinematics.h"
 #include "core/scene/scene_writer.h"
+#include "gui_helpers.h"
 #include "render/picking.h"
 #include "widgets/timeline.h"
 #include "widgets/viewport.h"
@@ -25,13 +26,8 @@ namespace scene = glissade::scene;
 
 namespace {
 
-QString scenePath(const char* name) {
-  return QString(GLISSADE_SOURCE_DIR) + "/scenes/" + name + ".yaml";
-}
-
-QPoint pixelOf(MainWindow& w, const Eigen::Vector3d& p) {
-  return w.viewport().project(p).toPoint();
-}
+using gui_test::pixelOf;
+using gui_test::scenePath;
 
 // Pixels of the image that differ from the viewport's background.
 int nonBackground(const QImage& im) {
@@ -60,42 +56,14 @@ class MainWindowTest : public QObject {
  private:
   std::unique_ptr<MainWindow> w_;
 
-  void open(const char* name) {
-    QVERIFY(w_->openScene(scenePath(name)));
-    // Plans here are bounded by work, not by the scene's timeout, so that a sanitized build,
-    // ten times slower, reaches the same verdicts; set as a user would, then taken as saved.
-    glissade::gui::SceneState st = w_->document().state();
-    st.planner.timeout = 1e6;
-    st.planner.max_samples = 50000;
-    st.planner.seed = 2;  // a quick seed on every shipped scene
-    w_->document().edit(st, "test: plan by work");
-    w_->document().undoStack()->setClean();
-    QCoreApplication::processEvents();
-  }
-  // Drags with the left button from a to b in the viewport.
-  void drag(const QPoint& a, const QPoint& b) {
-    QWidget* v = &w_->viewport();
-    QTest::mousePress(v, Qt::LeftButton, {}, a);
-    for (int k = 1; k <= 5; ++k) QTest::mouseMove(v, a + (b - a) * k / 5);
-    QTest::mouseRelease(v, Qt::LeftButton, {}, b);
-  }
-  bool planAndWait() {
-    QSignalSpy done(w_.get(), &MainWindow::planFinished);
-    w_->plan();
-    if (!done.wait(1800000)) return false;  // a hang detector; plans are bounded by samples
-    return done.takeFirst().at(0).toBool();
-  }
+  void open(const char* name) { QVERIFY(gui_test::open(*w_, name)); }
+  void drag(const QPoint& a, const QPoint& b) { gui_test::drag(*w_, a, b); }
+  bool planAndWait() { return gui_test::planAndWait(*w_); }
 
  private slots:
   void initTestCase() { QStandardPaths::setTestModeEnabled(true); }  // recent files apart
 
-  void init() {
-    w_ = std::make_unique<MainWindow>();
-    w_->setInteractive(false);
-    w_->resize(1280, 800);
-    w_->show();
-    QVERIFY(QTest::qWaitForWindowExposed(w_.get()));
-  }
+  void init() { QVERIFY((w_ = gui_test::shownWindow())); }
   void cleanup() { w_.reset(); }
 
   void opensEachSceneAndDrawsIt() {
@@ -213,6 +181,7 @@ class MainWindowTest : public QObject {
     const QPoint ball = pixelOf(*w_, p0);
     const auto on = w_->viewport().pickAt(ball);
     QVERIFY(on && on->pick == render::kPickHandTarget);
+    w_->setTool(MainWindow::Tool::kHand);  // the click's tool went back to Select
     drag(ball, ball + QPoint(0, -40));
     const Eigen::Vector3d moved = w_->document().scene().goal.position - p0;
     QVERIFY(moved.norm() > 0.1);

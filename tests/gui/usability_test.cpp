@@ -1,0 +1,95 @@
+// The app as a newcomer meets it (issue 40), driven by real mouse and key events under a real X
+// server: what the status bar says, what a tool does after its click, what the menus offer.
+#include <QAction>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QUndoStack>
+#include <QtTest/QtTest>
+
+#include "app/gui/main_window.h"
+#include "gui_helpers.h"
+
+using glissade::gui::MainWindow;
+using gui_test::pixelOf;
+
+class UsabilityTest : public QObject {
+  Q_OBJECT
+  std::unique_ptr<MainWindow> w_;
+
+  QAction* action(const QString& name) { return w_->findChild<QAction*>(name); }
+  // A goal set with the Set Goal tool, holding `mods`.
+  void setGoal(const Eigen::Vector3d& at, Qt::KeyboardModifiers mods = {}) {
+    w_->setTool(MainWindow::Tool::kGoal);
+    gui_test::drag(*w_, pixelOf(*w_, at), pixelOf(*w_, at + Eigen::Vector3d(0.5, 0, 0)), mods);
+  }
+
+ private slots:
+  void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+  void init() { QVERIFY((w_ = gui_test::shownWindow())); }
+  void cleanup() { w_.reset(); }
+
+  // Item 5: a tool falls back to Select after its one use; Shift keeps it.
+  void aToolGoesBackToSelectAfterItsClick() {
+    QVERIFY(gui_test::open(*w_, "chairs"));
+    setGoal({-0.5, 0, 0});
+    QCOMPARE(static_cast<int>(w_->tool()), static_cast<int>(MainWindow::Tool::kSelect));
+    QVERIFY(action("tool Select")->isChecked());
+    setGoal({-0.4, 0, 0}, Qt::ShiftModifier);
+    QCOMPARE(static_cast<int>(w_->tool()), static_cast<int>(MainWindow::Tool::kGoal));
+    // A stray click now selects, it does not move the goal.
+    const double x = w_->document().scene().goal.base.x;
+    w_->setTool(MainWindow::Tool::kSelect);
+    QTest::mouseClick(&w_->viewport(), Qt::LeftButton, {}, pixelOf(*w_, {0.8, 0.2, 0}));
+    QCOMPARE(w_->document().scene().goal.base.x, x);
+  }
+
+  // Items 6 and 8: the status bar tells the state of the plan on screen; exports need a plan.
+  void theStatusBarAndTheExportsFollowThePlan() {
+    QVERIFY(gui_test::open(*w_, "chairs"));
+    QVERIFY(!w_->statusText().contains("set a goal"));  // the scene has one
+    QVERIFY(!action("export Walk CSV...")->isEnabled());
+    QVERIFY(!action("export Video...")->isEnabled());
+    QVERIFY(!action("export Report JSON...")->isEnabled());
+    QVERIFY(action("export Screenshot...")->isEnabled());
+    setGoal({-0.5, 0, 0});
+    QVERIFY(gui_test::planAndWait(*w_));
+    QVERIFY(w_->statusText().startsWith("solved"));
+    QVERIFY(action("export Walk CSV...")->isEnabled());
+    QVERIFY(action("export Report JSON...")->isEnabled());
+    setGoal({-0.45, 0, 0});  // an edit: the plan on screen is gone, and the bar says so
+    QVERIFY(w_->statusText().contains("scene changed"));
+    QVERIFY(!action("export Walk CSV...")->isEnabled());
+  }
+
+  // Item 6: Esc cancels a plan, and that is not an error.
+  void escCancelsAndIsNotAnError() {
+    QVERIFY(gui_test::open(*w_, "cluttered"));
+    QSignalSpy done(w_.get(), &MainWindow::planFinished);
+    w_->plan();
+    w_->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(w_.get()));
+    QTest::keyClick(w_.get(), Qt::Key_Escape);
+    QVERIFY(done.wait(1800000));
+    QCOMPARE(done.takeFirst().at(0).toBool(), false);
+    QVERIFY2(w_->statusText().startsWith("Cancelled"), qPrintable(w_->statusText()));
+    QVERIFY(!w_->logText().contains("error:"));
+  }
+
+  // Item 1: after Plan > Simulate the status bar gives the verdict, not "Simulating: 98 %".
+  void theSimulationsVerdictStaysInTheStatusBar() {
+    QVERIFY(gui_test::open(*w_, "chairs"));
+    setGoal({-0.5, 0, 0});
+    QVERIFY(gui_test::planAndWait(*w_));
+    QSignalSpy simulated(w_.get(), &MainWindow::simulationFinished);
+    w_->simulate();
+    QVERIFY(simulated.wait(600000));
+    QVERIFY(simulated.takeFirst().at(0).toBool());
+    QVERIFY2(!w_->statusText().contains("Simulating"), qPrintable(w_->statusText()));
+    QVERIFY(w_->statusText().contains("stayed up"));
+    QTest::qWait(300);  // a late progress report must not bring the old text back
+    QVERIFY(!w_->statusText().contains("Simulating"));
+  }
+};
+
+QTEST_MAIN(UsabilityTest)
+#include "usability_test.moc"
