@@ -3,9 +3,11 @@
 #include <QComboBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QMouseEvent>
 #include <QSignalBlocker>
 #include <QSlider>
 #include <QStyle>
+#include <QStyleOptionSlider>
 #include <QToolButton>
 #include <algorithm>
 
@@ -13,7 +15,29 @@ namespace glissade::widgets {
 
 namespace {
 constexpr int kSliderSteps = 10000;
-}
+
+// A click on the track jumps to that time, as a media player's does (QSlider pages toward it).
+class JumpSlider : public QSlider {
+ public:
+  using QSlider::QSlider;
+
+ protected:
+  void mousePressEvent(QMouseEvent* e) override {
+    if (e->button() == Qt::LeftButton) {
+      QStyleOptionSlider o;
+      initStyleOption(&o);
+      const QRect handle =
+          style()->subControlRect(QStyle::CC_Slider, &o, QStyle::SC_SliderHandle, this);
+      if (!handle.contains(e->pos())) {
+        const int span = width() - handle.width();
+        setValue(QStyle::sliderValueFromPosition(minimum(), maximum(),
+                                                 e->pos().x() - handle.width() / 2, span));
+      }
+    }
+    QSlider::mousePressEvent(e);
+  }
+};
+}  // namespace
 
 Timeline::Timeline(QWidget* parent) : QWidget(parent) {
   auto* row = new QHBoxLayout(this);
@@ -24,15 +48,18 @@ Timeline::Timeline(QWidget* parent) : QWidget(parent) {
     auto* b = new QToolButton;
     b->setIcon(style()->standardIcon(icon));
     b->setToolTip(tip);
+    b->setObjectName(tip);
     connect(b, &QToolButton::clicked, this, slot);
     row->addWidget(b);
     return b;
   };
   row->addWidget(source_);
-  button(QStyle::SP_MediaSkipBackward, "Back one frame", [this] { stepFrames(-1); });
+  button(QStyle::SP_MediaSkipBackward, "To the start (Home)", [this] { setTime(0); });
+  button(QStyle::SP_ArrowLeft, "Back one frame (Left)", [this] { stepFrames(-1); });
   play_ = button(QStyle::SP_MediaPlay, "Play / pause (Space)", [this] { togglePlay(); });
-  button(QStyle::SP_MediaSkipForward, "Forward one frame", [this] { stepFrames(1); });
-  slider_ = new QSlider(Qt::Horizontal);
+  button(QStyle::SP_ArrowRight, "Forward one frame (Right)", [this] { stepFrames(1); });
+  button(QStyle::SP_MediaSkipForward, "To the end (End)", [this] { setTime(duration_); });
+  slider_ = new JumpSlider(Qt::Horizontal);
   slider_->setRange(0, kSliderSteps);
   slider_->setToolTip("Scrub");
   connect(slider_, &QSlider::valueChanged, this,

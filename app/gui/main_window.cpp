@@ -320,9 +320,17 @@ void MainWindow::buildMenus() {
   auto* forward = new QAction("Frame Forward", this);
   forward->setShortcut(Qt::Key_Right);
   connect(forward, &QAction::triggered, timeline_, [this] { timeline_->stepFrames(1); });
+  auto* home = new QAction("To the Start", this);
+  home->setShortcut(Qt::Key_Home);
+  connect(home, &QAction::triggered, timeline_, [this] { timeline_->setTime(0); });
+  auto* end = new QAction("To the End", this);
+  end->setShortcut(Qt::Key_End);
+  connect(end, &QAction::triggered, timeline_,
+          [this] { timeline_->setTime(timeline_->duration()); });
   // Over the viewport and the timeline only: the tree and the spin boxes keep their keys.
-  for (QAction* a : {play, back, forward}) a->setShortcutContext(Qt::WidgetWithChildrenShortcut);
-  centralWidget()->addActions({play, back, forward});
+  for (QAction* a : {play, back, forward, home, end})
+    a->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+  centralWidget()->addActions({play, back, forward, home, end});
 }
 
 void MainWindow::setFrameLog(bool on) {

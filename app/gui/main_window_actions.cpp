@@ -154,7 +154,11 @@ void MainWindow::duplicateSelected() {
 }
 
 void MainWindow::deleteSelected() {
-  if (selected_ < 0) return;
+  if (selected_ < 0) {
+    status_->setText(
+        "Nothing to delete: select an object (the robot, its start and its goal stay).");
+    return;
+  }
   SceneState s = doc_.state();
   const QString name = QString::fromStdString(s.objects[selected_].name);
   s.objects.erase(s.objects.begin() + selected_);

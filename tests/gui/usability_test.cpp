@@ -2,12 +2,17 @@
 // server: what the status bar says, what a tool does after its click, what the menus offer.
 #include <QAction>
 #include <QSignalSpy>
+#include <QSlider>
 #include <QStandardPaths>
+#include <QToolButton>
 #include <QUndoStack>
 #include <QtTest/QtTest>
 
 #include "app/gui/main_window.h"
 #include "gui_helpers.h"
+#include "widgets/timeline.h"
+
+namespace widgets = glissade::widgets;
 
 using glissade::gui::MainWindow;
 using gui_test::pixelOf;
@@ -73,6 +78,42 @@ class UsabilityTest : public QObject {
     QCOMPARE(done.takeFirst().at(0).toBool(), false);
     QVERIFY2(w_->statusText().startsWith("Cancelled"), qPrintable(w_->statusText()));
     QVERIFY(!w_->logText().contains("error:"));
+  }
+
+  // Item 7: Home and End over the view go to the ends; the buttons say what they do; a click
+  // on the slider's track jumps there.
+  void theTimelineGoesWhereItSays() {
+    QVERIFY(gui_test::open(*w_, "chairs"));
+    setGoal({-0.5, 0, 0});
+    QVERIFY(gui_test::planAndWait(*w_));
+    widgets::Timeline* t = w_->timeline();
+    w_->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(w_.get()));
+    w_->viewport().setFocus();
+    QTest::keyClick(&w_->viewport(), Qt::Key_End);
+    QCOMPARE(t->time(), t->duration());
+    QTest::keyClick(&w_->viewport(), Qt::Key_Home);
+    QCOMPARE(t->time(), 0.0);
+    QVERIFY(t->findChild<QToolButton*>("To the end (End)"));
+    t->findChild<QToolButton*>("To the end (End)")->click();
+    QCOMPARE(t->time(), t->duration());
+    t->findChild<QToolButton*>("Back one frame (Left)")->click();
+    QVERIFY(std::abs(t->time() - (t->duration() - 1.0 / 30)) < 1e-9);
+    auto* slider = t->findChild<QSlider*>();
+    QTest::mouseClick(slider, Qt::LeftButton, {},
+                      QPoint(slider->width() / 4, slider->height() / 2));
+    QVERIFY2(std::abs(t->time() / t->duration() - 0.25) < 0.05,
+             qPrintable(QString::number(t->time() / t->duration())));
+  }
+
+  // Item 12: Delete with nothing deletable selected says so.
+  void deleteWithoutAnObjectSaysWhy() {
+    QVERIFY(gui_test::open(*w_, "chairs"));
+    w_->selectObject(-1);
+    const size_t objects = w_->document().scene().objects.size();
+    w_->deleteSelected();
+    QCOMPARE(w_->document().scene().objects.size(), objects);
+    QVERIFY(w_->statusText().startsWith("Nothing to delete"));
   }
 
   // Item 1: after Plan > Simulate the status bar gives the verdict, not "Simulating: 98 %".
