@@ -122,7 +122,8 @@ nlohmann::json group(const std::vector<const nlohmann::json*>& trials) {
     verified += t->value("verified", false);
     for (const char* k : {"pace", "path_pace", "sideways_share", "stops", "stage1_seconds",
                           "stage2_seconds", "total_seconds"})
-      v[k].push_back((*t)[k].get<double>());
+      if (const auto it = t->find(k); it != t->end() && it->is_number())
+        v[k].push_back(it->get<double>());  // lines of older runs may lack a key
   }
   auto num = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); };
   nlohmann::json g{{"trials", trials.size()}, {"solved", solved}, {"verified", verified}};

@@ -102,5 +102,10 @@ TEST(Corpus, BadShardAndMergeInputNameWhatWasExpected) {
   EXPECT_NE(merge.code, 0);
   EXPECT_NE(merge.err.find(bad.string() + ":2: expected one JSON object a line"), std::string::npos)
       << merge.err;
+  // A line of an older run, without the keys added since, still merges.
+  std::ofstream(bad) << "{\"solved\": true, \"verified\": true, \"pace\": 0.5}\n";
+  const CliRun old = run("bench --json --merge " + bad.string());
+  ASSERT_EQ(old.code, 0) << old.err;
+  EXPECT_EQ(nlohmann::json::parse(old.out)["feasible"]["solved"], 1);
   fs::remove(bad);
 }
