@@ -61,7 +61,9 @@ double gaitSpeed(const scene::WalkParameters& w) {
   return w.step_x[1] / (w.single_support + w.double_support);
 }
 
-nlohmann::json trial(const nlohmann::json& entry, const CorpusArgs& a, unsigned seed) {
+// One trial's line; none when an interrupt stopped it.
+std::optional<nlohmann::json> trial(const nlohmann::json& entry, const CorpusArgs& a,
+                                    unsigned seed) {
   const std::string file = (fs::path(a.corpus) / entry["file"].get<std::string>()).string();
   nlohmann::json j{{"scene", entry["file"]},
                    {"kind", entry.value("kind", "")},
@@ -76,7 +78,7 @@ nlohmann::json trial(const nlohmann::json& entry, const CorpusArgs& a, unsigned 
   const collision::CollisionModel cm(s.robot, s.obstacles);
   const planning::Termination stop(s.planner.timeout, catchInterrupts());
   const walk::ScenePlan plan = walk::planScene(s, cm, true, stop, a.options);
-  if (stop.cancelled()) throw std::runtime_error("interrupted");
+  if (stop.cancelled()) return std::nullopt;
   j["stage1_seconds"] = plan.stage1_seconds;
   j["stage2_seconds"] = plan.stage2_seconds;
   j["total_seconds"] = plan.stage1_seconds + plan.stage2_seconds;
@@ -202,13 +204,9 @@ int runCorpus(const CorpusArgs& a) {
   std::vector<nlohmann::json> lines;
   for (const auto& entry : scenes)
     for (int seed = 1; seed <= a.trials; ++seed) {
-      nlohmann::json t;
-      try {
-        t = trial(entry, a, static_cast<unsigned>(seed));
-      } catch (const std::exception& e) {
-        if (std::string(e.what()) == "interrupted") return interruptedExitCode();
-        throw;
-      }
+      std::optional<nlohmann::json> line = trial(entry, a, static_cast<unsigned>(seed));
+      if (!line) return interruptedExitCode();
+      nlohmann::json& t = *line;
       if (!t["solved"].get<bool>())
         std::cerr << t["scene"].get<std::string>() << " seed " << seed << ": "
                   << t["status"].get<std::string>() << ": " << t["message"].get<std::string>()

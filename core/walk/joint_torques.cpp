@@ -70,13 +70,17 @@ double leftSoleShare(Support support, const Eigen::Vector2d& zmp, const Eigen::V
 }
 
 std::vector<Eigen::VectorXd> walkTorques(const model::RobotModel& m, const WalkTrajectory& walk) {
+  std::vector<Eigen::VectorXd> qs;
+  for (const auto& s : walk.samples) qs.push_back(s.q);
+  return walkTorques(m, walk, multibodyZmp(m, qs, walk.dt));
+}
+
+std::vector<Eigen::VectorXd> walkTorques(const model::RobotModel& m, const WalkTrajectory& walk,
+                                         const std::vector<Eigen::Vector2d>& zmp) {
   const size_t n = walk.samples.size(), nl = m.links.size();
   std::vector<Eigen::VectorXd> out(n, Eigen::VectorXd::Zero(m.nv));
   if (n < 3) return out;
   const Poses p = poses(m, walk);
-  std::vector<Eigen::VectorXd> qs;
-  for (const auto& s : walk.samples) qs.push_back(s.q);
-  const std::vector<Eigen::Vector2d> zmp = multibodyZmp(m, qs, walk.dt);
   const double dt = walk.dt;
   for (size_t k = 0; k < n; ++k) {
     // Central differences; an end sample takes its neighbour's motion.

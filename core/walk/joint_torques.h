@@ -23,6 +23,9 @@ double leftSoleShare(Support support, const Eigen::Vector2d& zmp, const Eigen::V
 /// master, by its multiplier (virtual work). Per sample: (nv) generalized forces; the free flyer's
 /// rows are what the floor could not supply (zero up to round-off).
 std::vector<Eigen::VectorXd> walkTorques(const model::RobotModel& m, const WalkTrajectory& walk);
+/// The same, given the walk's multibody ZMP (multibody_zmp.h) at every sample.
+std::vector<Eigen::VectorXd> walkTorques(const model::RobotModel& m, const WalkTrajectory& walk,
+                                         const std::vector<Eigen::Vector2d>& zmp);
 
 /// The largest |torque| one joint needs along the walk, and when.
 struct TorquePeak {

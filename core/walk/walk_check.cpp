@@ -137,7 +137,7 @@ WalkCheck checkWalk(const scene::Scene& sc, const collision::CollisionModel& cm,
                          fmtd(-margin) + " m outside the support polygon (" +
                          supportName(samples[k].support) + ")");
   }
-  res.torques = torquePeaks(m, walk, walkTorques(m, walk));
+  res.torques = torquePeaks(m, walk, walkTorques(m, walk, zmp));
   if (m.effort_limits_published && !res.torques.empty() && res.torques.front().ratio() > 1) {
     const TorquePeak& p = res.torques.front();
     const auto k = static_cast<size_t>(std::lround(p.at / walk.dt));
