@@ -10,6 +10,7 @@
 #include "core/io/format.h"
 #include "core/model/collision_proxy.h"
 #include "core/model/kinematics.h"
+#include "core/model/step_over.h"
 
 namespace glissade::cli {
 
@@ -142,6 +143,14 @@ int run(const std::string& profile, bool json) {
                {"step_y", {g.step_y[0], g.step_y[1]}},
                {"step_yaw", {g.step_yaw[0], g.step_yaw[1]}},
                {"zmp_edge", g.zmp_edge}};
+  const model::StepOver so = model::measureStepOver(*robot);
+  j["step_over"] = {{"lift", so.lift},           {"height", so.height},
+                    {"clearance", so.clearance}, {"margin", so.margin},
+                    {"drop", so.drop},           {"crossing", nlohmann::json::array()}};
+  for (size_t i = 0; i < so.lifts.size(); ++i)
+    j["step_over"]["crossing"].push_back({{"lift", so.lifts[i]},
+                                          {"reach", so.reaches[i]},
+                                          {"depth", so.depth(so.lifts[i] - so.clearance)}});
   j["planner"] = {{"margin", robot->margin}, {"clearance", robot->clearance}};
   j["collision_geometry"] = model::collisionGeometryName(robot->collision_geometry);
   j["collision_meshes"] = nlohmann::json::array();
@@ -167,6 +176,9 @@ int run(const std::string& profile, bool json) {
             << "half-sitting extent: " << io::fmt(j["extent"]["height"].get<double>(), 3)
             << " m high, " << io::fmt(j["extent"]["width"].get<double>(), 3) << " m wide, "
             << io::fmt(j["extent"]["body_width"].get<double>(), 3) << " m without the arms\n"
+            << "steps over: up to " << io::fmt(so.height, 3) << " m high (the sole lifts "
+            << io::fmt(so.lift, 3) << " m); " << io::fmt(so.depth(0.05), 3)
+            << " m deep at 5 cm high, " << io::fmt(so.depth(0.1), 3) << " m at 10 cm\n"
             << "self-collision pairs checked: " << cmodel.selfPairs().size() << "\n";
   const auto mm = [](double m) { return io::fmt(m * 1000, 3) + " mm"; };
   std::cout << "published half-sitting: soles at z = " << mm(stance.sole_height[0]) << ", "

@@ -48,6 +48,13 @@ std::string YamlReader::string(const YAML::Node& node, const std::string& key) c
   return n.as<std::string>();
 }
 
+bool YamlReader::boolean(const YAML::Node& node, const std::string& key) const {
+  YAML::Node n = required(node, key);
+  bool b = false;
+  if (!n.IsScalar() || !YAML::convert<bool>::decode(n, b)) fail(n, key, "true or false");
+  return b;
+}
+
 std::string YamlReader::scalar(const YAML::Node& node, const std::string& where) const {
   if (!node.IsScalar()) fail(node, where, "a name, not a list or map");
   return node.Scalar();

@@ -23,6 +23,8 @@ class YamlReader {
   /// node[key], failing when missing.
   YAML::Node required(const YAML::Node& node, const std::string& key) const;
   std::string string(const YAML::Node& node, const std::string& key) const;
+  /// true or false (YAML's spellings of them), failing otherwise.
+  bool boolean(const YAML::Node& node, const std::string& key) const;
   /// A scalar node's text (a map key, a list item), failing on a list or map.
   std::string scalar(const YAML::Node& node, const std::string& where) const;
   /// A finite number: NaN and infinities fail, naming the key.

@@ -12,6 +12,7 @@
 #include "core/io/format.h"
 #include "core/model/configuration.h"
 #include "core/model/kinematics.h"
+#include "core/model/step_over.h"
 #include "core/walk/footsteps.h"
 
 namespace glissade::walk {
@@ -64,22 +65,6 @@ scene::BasePose basePoseOn(const Stance& st, const Footprint& f) {
 
 double angleDiff(double a, double b) {
   return std::remainder(a - b, 2 * M_PI);
-}
-
-// The foot's links and those of the two joints above it: the lower leg.
-std::vector<bool> lowerLeg(const model::RobotModel& m, int side) {
-  std::vector<bool> in(m.links.size(), false);
-  int joints = 0;
-  for (int l = m.feet[side].link; l >= 0 && joints < 3; l = m.links[l].parent) {
-    in[l] = true;
-    if (m.links[l].idx_v >= 0 || m.links[l].mimic >= 0) ++joints;
-  }
-  // Fixed links hanging off those (a sole plate, a toe) belong to them.
-  for (size_t l = 0; l < m.links.size(); ++l)
-    if (m.links[l].parent >= 0 && in[m.links[l].parent] &&
-        m.links[l].joint_type == model::JointType::Fixed)
-      in[l] = true;
-  return in;
 }
 
 }  // namespace
@@ -157,7 +142,8 @@ ScenePlan planFootsteps(const scene::Scene& s, const collision::CollisionModel& 
   const model::RobotModel& m = *s.robot;
   const Stance stance = halfSittingStance(m);
   const FootstepLimits limits = footstepLimits(m, s.walk);
-  const std::array<std::vector<bool>, 2> leg = {lowerLeg(m, 0), lowerLeg(m, 1)};
+  const std::array<std::vector<bool>, 2> leg = {model::lowerLeg(m, model::kLeft),
+                                                model::lowerLeg(m, model::kRight)};
   model::RobotData rd(m);
   collision::CollisionData cd(whole_body);
   const double margin = std::max(s.planner.margin, s.planner.clearance);

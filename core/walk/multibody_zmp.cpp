@@ -63,43 +63,7 @@ std::vector<Eigen::Vector2d> supportPolygon(const WalkSample& s, const Eigen::Ve
       continue;
     for (const Eigen::Vector2d& c : s.feet[side].corners(sole)) pts.push_back(c);
   }
-  // Andrew's monotone chain.
-  std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) {
-    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
-  });
-  auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-    return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
-  };
-  std::vector<Eigen::Vector2d> h(2 * pts.size());
-  size_t k = 0;
-  for (size_t i = 0; i < pts.size(); ++i) {
-    while (k >= 2 && cross(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
-    h[k++] = pts[i];
-  }
-  for (size_t i = pts.size() - 1, t = k + 1; i-- > 0;) {
-    while (k >= t && cross(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
-    h[k++] = pts[i];
-  }
-  h.resize(k > 0 ? k - 1 : 0);
-  return h;
-}
-
-double polygonMargin(const std::vector<Eigen::Vector2d>& hull, const Eigen::Vector2d& p) {
-  double inside = std::numeric_limits<double>::infinity();
-  bool out = false;
-  double outside = std::numeric_limits<double>::infinity();
-  for (size_t i = 0; i < hull.size(); ++i) {
-    const Eigen::Vector2d& a = hull[i];
-    const Eigen::Vector2d& b = hull[(i + 1) % hull.size()];
-    const Eigen::Vector2d e = b - a;
-    const Eigen::Vector2d normal(e.y(), -e.x());  // outward for a counter-clockwise hull
-    const double side = normal.normalized().dot(p - a);
-    if (side > 0) out = true;
-    inside = std::min(inside, -side);
-    const double t = std::clamp((p - a).dot(e) / e.squaredNorm(), 0.0, 1.0);
-    outside = std::min(outside, (a + t * e - p).norm());
-  }
-  return out ? -outside : inside;
+  return model::convexHull2d(std::move(pts));
 }
 
 std::pair<double, size_t> minZmpMargin(const model::RobotModel& m, const WalkTrajectory& traj) {

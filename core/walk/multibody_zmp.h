@@ -2,6 +2,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "core/model/polygon.h"
 #include "core/model/robot_model.h"
 #include "core/walk/walk_trajectory.h"
 
@@ -19,8 +20,7 @@ std::vector<Eigen::Vector2d> multibodyZmp(const model::RobotModel& m,
 /// support, the stance sole otherwise.
 std::vector<Eigen::Vector2d> supportPolygon(const WalkSample& s, const Eigen::Vector2d& sole);
 
-/// Signed distance from p to the polygon's boundary: positive inside.
-double polygonMargin(const std::vector<Eigen::Vector2d>& hull, const Eigen::Vector2d& p);
+using model::polygonMargin;
 
 /// The smallest support-polygon margin of the samples' multibody ZMP (their `zmp`), and its
 /// sample.
