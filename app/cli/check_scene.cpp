@@ -84,6 +84,9 @@ int run(const std::string& path, bool json, const std::string& out) {
   j["goal_valid"] = goal.valid;
   j["goal_collisions"] = contactsJson(goal.contacts);
   j["load_seconds"] = load_seconds;
+  j["steppable"] = nlohmann::json::array();
+  for (const auto& o : s.obstacles)
+    if (o.steppable) j["steppable"].push_back(o.name);
   if (!out.empty()) writeFileAtomic(out, j.dump(2) + "\n");
   if (json) {
     printJson(j);
@@ -95,6 +98,11 @@ int run(const std::string& path, bool json, const std::string& out) {
               << start.closest.distance << " m (" << start.closest.first << " to "
               << start.closest.second << ")\n"
               << "goal (" << goal_kind << "): " << (goal.valid ? "valid" : goal.message) << "\n";
+    if (!j["steppable"].empty())
+      std::cout << "stepped over (up to " << s.step_over.height
+                << " m high): " << j["steppable"].size() << " objects, "
+                << j["steppable"].front().get<std::string>()
+                << (j["steppable"].size() > 1 ? ", ..." : "") << "\n";
   }
   if (!start.valid) {
     std::cerr << "glissade-cli: " << path << ": start " << start.message << "\n";

@@ -7,10 +7,13 @@
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/collision_object.h>
 
+#include <algorithm>
+#include <array>
 #include <map>
 #include <mutex>
 
 #include "core/model/robot_loader.h"
+#include "core/model/step_over.h"
 
 namespace glissade::collision {
 
@@ -169,6 +172,35 @@ CollisionModel::CollisionModel(model::RobotModelPtr robot, std::vector<Obstacle>
 }
 
 CollisionModel::~CollisionModel() = default;
+
+std::unique_ptr<CollisionModel> CollisionModel::steppingOver() const {
+  const auto steppable = [](const Obstacle& o) { return o.steppable; };
+  if (std::none_of(obstacles_.begin(), obstacles_.end(), steppable)) return nullptr;
+  std::unique_ptr<CollisionModel> c(new CollisionModel);
+  c->robot_ = robot_;
+  c->geometries_ = geometries_;
+  c->obstacles_ = obstacles_;
+  c->obstacle_objects_ = obstacle_objects_;
+  c->obstacle_boxes_ = obstacle_boxes_;
+  c->obstacle_pieces_ = obstacle_pieces_;
+  c->obstacle_convex_ = obstacle_convex_;
+  c->self_pairs_ = self_pairs_;
+  c->self_levers_ = self_levers_;
+  // The obstacles' objects are shared, read only, by both broadphases.
+  c->broadphase_ = std::make_unique<fcl::DynamicAABBTreeCollisionManagerd>();
+  for (const auto& o : obstacle_objects_) c->broadphase_->registerObject(o.get());
+  c->broadphase_->setup();
+  const std::array<std::vector<bool>, 2> legs = {model::lowerLeg(*robot_, model::kLeft),
+                                                 model::lowerLeg(*robot_, model::kRight)};
+  c->skip_.assign(geometries_.size() * obstacles_.size(), false);
+  for (size_t g = 0; g < geometries_.size(); ++g) {
+    const int l = geometries_[g].link;
+    if (!legs[0][l] && !legs[1][l]) continue;
+    for (size_t k = 0; k < obstacles_.size(); ++k)
+      c->skip_[g * obstacles_.size() + k] = obstacles_[k].steppable;
+  }
+  return c;
+}
 
 size_t CollisionModel::obstacleTriangles() const {
   size_t n = 0;

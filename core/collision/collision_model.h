@@ -29,6 +29,9 @@ struct Obstacle {
   std::string name;
   model::Geometry geometry;  ///< origin is ignored: pose places it
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  /// Low and shallow enough for a foot to step over (scene key steppable, else by its size):
+  /// stage 1 lets the lower legs pass through it, stage 2 steps over it.
+  bool steppable = false;
 };
 
 /// One collision shape of the robot.
@@ -76,6 +79,14 @@ class CollisionModel {
   const fcl::BroadPhaseCollisionManager<double>& broadphase() const { return *broadphase_; }
   /// Total triangles of the environment (primitives count 0).
   size_t obstacleTriangles() const;
+  /// This model with the robot's lower legs (model::lowerLeg) not checked against the
+  /// steppable obstacles: stage 1's, whose soles slide where the walk's feet will step over.
+  /// Null when no obstacle is steppable.
+  std::unique_ptr<CollisionModel> steppingOver() const;
+  /// True when robot geometry g is not checked against obstacle k (steppingOver's models).
+  bool skips(int g, int k) const {
+    return !skip_.empty() && skip_[static_cast<size_t>(g) * obstacles_.size() + k];
+  }
 
  private:
   model::RobotModelPtr robot_;
@@ -88,6 +99,8 @@ class CollisionModel {
   std::vector<std::pair<int, int>> self_pairs_;
   std::vector<std::vector<std::pair<int, double>>> self_levers_;
   std::unique_ptr<fcl::BroadPhaseCollisionManager<double>> broadphase_;
+  std::vector<bool> skip_;  ///< per (geometry, obstacle), row-major; empty: none skipped
+  CollisionModel() = default;
 };
 
 /// A geometry's FCL shape (BVH with OBBRSS for meshes, scale applied) in an object at the

@@ -42,15 +42,16 @@ struct BroadphaseQuery {
 
 bool collideCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* user) {
   auto* q = static_cast<BroadphaseQuery*>(user);
+  // The robot's own object carries no user data; the obstacle carries its index.
+  const fcl::CollisionObjectd* obstacle = o1 == q->cdata->objects[q->geometry].get() ? o2 : o1;
+  const auto k = reinterpret_cast<size_t>(obstacle->getUserData());
+  if (q->model->skips(q->geometry, static_cast<int>(k))) return false;
   ++q->cdata->queries;
   fcl::CollisionRequestd request;
   fcl::CollisionResultd result;
   if (fcl::collide(o1, o2, request, result) == 0) return false;
   q->hit = true;
   if (!q->contacts) return true;  // stop at the first contact
-  // The robot's own object carries no user data; the obstacle carries its index.
-  const fcl::CollisionObjectd* obstacle = o1 == q->cdata->objects[q->geometry].get() ? o2 : o1;
-  const auto k = reinterpret_cast<size_t>(obstacle->getUserData());
   q->contacts->push_back({q->model->robot().links[q->model->geometries()[q->geometry].link].name,
                           q->model->obstacles()[k].name, false, 0.0});
   return false;
@@ -148,7 +149,8 @@ Contact minimumDistance(const CollisionModel& model, CollisionData& cdata, bool 
   for (size_t g = 0; g < gs.size(); ++g) {
     for (size_t k = 0; k < model.obstacles().size(); ++k) {
       const int gi = static_cast<int>(g), ki = static_cast<int>(k);
-      if (obstacleDistanceLowerBound(model, cdata, gi, ki) >= best.distance) continue;
+      if (model.skips(gi, ki) || obstacleDistanceLowerBound(model, cdata, gi, ki) >= best.distance)
+        continue;
       const double d = obstacleDistance(model, cdata, gi, ki);
       if (d < best.distance) best = {links[gs[g].link].name, model.obstacles()[k].name, false, d};
     }

@@ -49,7 +49,8 @@ SegmentCheckResult checkTrajectory(const CollisionModel& model, model::RobotData
   std::vector<Pair> pairs;
   for (size_t g = 0; g < gs.size(); ++g)
     for (size_t k = 0; k < model.obstacles().size(); ++k)
-      pairs.push_back({static_cast<int>(g), static_cast<int>(k), false, -1});
+      if (!model.skips(static_cast<int>(g), static_cast<int>(k)))
+        pairs.push_back({static_cast<int>(g), static_cast<int>(k), false, -1});
   if (options.check_self)
     for (size_t i = 0; i < model.selfPairs().size(); ++i)
       pairs.push_back(

@@ -31,6 +31,7 @@ nlohmann::json slidingReport(const SlidingResult& r, unsigned seed) {
                 {"limb_shortcuts", s.limb_shortcuts},
                 {"base_shortcuts", s.base_shortcuts},
                 {"turned", s.turned},
+                {"squared", s.squared},
                 {"cleared", s.cleared},
                 {"passages_found", s.passages_found},
                 {"passages_joined", s.passages_joined},

@@ -15,6 +15,7 @@
 #include "core/io/format.h"
 #include "core/model/configuration.h"
 #include "core/model/kinematics.h"
+#include "core/planning/floor_way.h"
 #include "core/planning/goals.h"
 #include "core/planning/ompl_constrained.h"
 #include "core/planning/ompl_space.h"
@@ -22,6 +23,7 @@
 #include "core/planning/path_check.h"
 #include "core/planning/reach.h"
 #include "core/planning/shortcut.h"
+#include "core/planning/square_crossings.h"
 
 namespace glissade::planning {
 
@@ -196,6 +198,8 @@ SlidingResult planSliding(const scene::Scene& sc, const collision::CollisionMode
   }
   res.goals = goals.configurations;
   res.stats.goals = static_cast<int>(res.goals.size());
+  if (const FloorWay way = floorWay(sc, cm, res.start, res.goals); !way.open)
+    return finish(Status::kFailed, way.message);
 
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   SamplingRegion region;
@@ -384,6 +388,7 @@ SlidingResult planSliding(const scene::Scene& sc, const collision::CollisionMode
   res.stats.base_shortcut_seconds = since(t_base);
   const auto t2 = std::chrono::steady_clock::now();
   res.stats.turned = faceTravel(mf, dense, options.face, stop);
+  res.stats.squared = squareCrossings(mf, dense, options.crossing_approach, stop);
   res.stats.turn_seconds = since(t2);
   const auto t3 = std::chrono::steady_clock::now();
   res.stats.cleared = raiseClearance(mf, dense, options.clearance, stop);

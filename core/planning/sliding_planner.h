@@ -40,7 +40,10 @@ struct SlidingOptions {
   double shortcut_room = 0.08;
   FaceTravelOptions face;           ///< after the shortcuts: the base turned toward its way
   RaiseClearanceOptions clearance;  ///< last: the base shifted away from obstacles it passes near
-  int hand_goals = 4;               ///< goal configurations generated for a hand target
+  /// Between those: crossings of what the feet step over made square, the base straight from
+  /// this far before the obstacle to as far past it (m): both soles, a length each, clear of it.
+  double crossing_approach = 0.35;
+  int hand_goals = 4;  ///< goal configurations generated for a hand target
   int hand_goal_attempts = 400;
   double joint_spread = 0.5;  ///< sampler: upper-body joints around the start (half-range share)
   /// Share of samples whose base yaw is drawn around the way from the start to the goals (normal,
@@ -73,6 +76,7 @@ struct SlidingStats {
   int limb_shortcuts = 0;             ///< partial shortcuts of one limb accepted (straightenLimbs)
   int base_shortcuts = 0;             ///< partial shortcuts of the base accepted
   int turned = 0;                     ///< configurations turned toward the way (faceTravel)
+  int squared = 0;          ///< crossings of what the feet step over made square (squareCrossings)
   int passages_found = 0;   ///< passages of the straight way given a posture (findPassages)
   int passages_joined = 0;  ///< of them, those the path goes through
   int cleared = 0;          ///< configurations shifted away from obstacles (raiseClearance)

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "core/collision/floor_outline.h"
 #include "core/constraints/stance.h"
 #include "core/io/format.h"
 #include "core/model/collision_proxy.h"
@@ -150,6 +151,17 @@ std::string relativePath(const std::string& file, const std::string& dir) {
   return rel.empty() ? abs.string() : rel.generic_string();
 }
 
+namespace {
+
+// The object's obstacles (from `first` on) as its steppable key says, else by their size.
+void markSteppable(Scene& s, const ObjectSpec& spec, size_t first) {
+  for (size_t k = first; k < s.obstacles.size(); ++k)
+    s.obstacles[k].steppable = spec.steppable.value_or(
+        collision::steppableBySize(collision::floorOutline(s.obstacles[k]), s.step_over));
+}
+
+}  // namespace
+
 void rebuildEnvironment(Scene& s) {
   s.visuals.clear();
   s.obstacles.clear();
@@ -160,11 +172,13 @@ void rebuildEnvironment(Scene& s) {
     const std::string what =
         s.path + ": environment[" + std::to_string(i) + "] '" + spec.name + "': ";
     if (!spec.urdf.empty()) {
+      const size_t first = s.obstacles.size();
       try {
         addUrdfObjects(sceneRelative(s, spec.urdf), spec, index, s);
       } catch (const LoadError& e) {
         throw glissade::LoadError(what + e.what());
       }
+      markSteppable(s, spec, first);
       continue;
     }
     Geometry& g = spec.geometry;
@@ -176,6 +190,7 @@ void rebuildEnvironment(Scene& s) {
       }
     }
     s.obstacles.push_back({spec.name, model::collisionProxy(g, spec.collision), spec.pose});
+    markSteppable(s, spec, s.obstacles.size() - 1);
     s.visuals.push_back({spec.name, g, spec.pose, index});
   }
 }
@@ -209,7 +224,7 @@ Scene loadScene(const std::string& path) {
       const std::string key = "environment[" + std::to_string(i) + "]";
       r.onlyKeys(o, key,
                  {"name", "urdf", "joints", "box", "cylinder", "sphere", "mesh", "scale", "pose",
-                  "color", "collision"});
+                  "color", "collision", "steppable"});
       ObjectSpec spec;
       spec.name = r.optional(o, "name") ? r.string(o, "name") : "object" + std::to_string(i);
       spec.pose = readPose(r, o, "pose");
@@ -250,9 +265,11 @@ Scene loadScene(const std::string& path) {
           r.fail(o["collision"], key + ".collision", "exact, hull or decomposition");
         }
       }
+      if (r.optional(o, "steppable")) spec.steppable = r.boolean(o, "steppable");
       s.objects.push_back(spec);
     }
   }
+  s.step_over = model::measureStepOver(*s.robot);
   rebuildEnvironment(s);
 
   const YAML::Node start = r.required(y, "start");

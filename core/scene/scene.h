@@ -7,6 +7,7 @@
 
 #include "core/collision/collision_model.h"
 #include "core/model/robot_model.h"
+#include "core/model/step_over.h"
 
 namespace glissade::scene {
 
@@ -28,6 +29,9 @@ struct ObjectSpec {
   /// What its meshes become for collision checks (key collision): as written by default, as a
   /// table's hull would fill the space under it; hull or decomposition where the user asks.
   model::CollisionGeometry collision = model::CollisionGeometry::Exact;
+  /// Key steppable: whether the feet may step over it; unset, its size decides
+  /// (collision::steppableBySize with the robot's StepOver).
+  std::optional<bool> steppable;
 };
 
 struct BasePose {
@@ -77,6 +81,7 @@ struct Scene {
   std::string name;
   std::string robot_profile;  ///< as written in the file (relative to it)
   model::RobotModelPtr robot;
+  model::StepOver step_over;  ///< what the robot's legs step over (measured on loading)
   std::vector<ObjectSpec> objects;
   std::vector<VisualItem> visuals;
   std::vector<collision::Obstacle> obstacles;

@@ -124,6 +124,7 @@ std::string sceneYaml(const Scene& s, const std::string& target) {
     y << "    pose: " << pose(o.pose) << "\n";
     if (o.collision != model::CollisionGeometry::Exact)
       y << "    collision: " << model::collisionGeometryName(o.collision) << "\n";
+    if (o.steppable) y << "    steppable: " << (*o.steppable ? "true" : "false") << "\n";
   }
   if (s.start.kind == Goal::Kind::kConfiguration)
     y << "start: { configuration: " << columns(*s.robot, s.start.configuration) << " }\n";

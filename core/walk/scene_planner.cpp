@@ -33,6 +33,10 @@ ScenePlan planScene(const scene::Scene& scene, const collision::CollisionModel& 
     p->samples = 0;
     p->stage = 1;
   }
+  // Stage 1 lets the lower legs pass through what the feet step over; the walk is certified
+  // against everything.
+  const std::unique_ptr<collision::CollisionModel> stepping = cm.steppingOver();
+  const collision::CollisionModel& sliding_cm = stepping ? *stepping : cm;
   double seconds1 = 0, seconds2 = 0;  // of the attempts before
   // Stage 2 on a sliding path that took `seconds` (of the clock) to find.
   auto walkOn = [&](const scene::Scene& sc, const planning::SlidingOptions& o,
@@ -51,7 +55,7 @@ ScenePlan planScene(const scene::Scene& scene, const collision::CollisionModel& 
     return p;
   };
   auto attempt = [&](const scene::Scene& sc, const planning::SlidingOptions& o) {
-    planning::SlidingResult r = planning::planSliding(sc, cm, o, stop);
+    planning::SlidingResult r = planning::planSliding(sc, sliding_cm, o, stop);
     const double seconds = r.seconds;
     return walkOn(sc, o, std::move(r), seconds);
   };
@@ -91,8 +95,8 @@ ScenePlan planScene(const scene::Scene& scene, const collision::CollisionModel& 
     if (options.search_beside && std::thread::hardware_concurrency() > 1)
       worker = std::thread([&] {
         try {
-          beside =
-              planning::planSliding(beside_scene, cm, beside_options, stop.orDropped(&dropped));
+          beside = planning::planSliding(beside_scene, sliding_cm, beside_options,
+                                         stop.orDropped(&dropped));
         } catch (...) {
           beside_error = std::current_exception();
         }
@@ -106,13 +110,13 @@ ScenePlan planScene(const scene::Scene& scene, const collision::CollisionModel& 
         worker.join();
       }
     } join{worker, dropped};
-    planning::SlidingResult r = planning::planSliding(roomy, cm, plain, stop);
+    planning::SlidingResult r = planning::planSliding(roomy, sliding_cm, plain, stop);
     dropped = r.status == planning::Status::kSolved;
     if (worker.joinable()) {
       worker.join();
       if (!dropped && beside_error) std::rethrow_exception(beside_error);
     } else if (!dropped && rooted && !stop()) {
-      beside = planning::planSliding(beside_scene, cm, beside_options, stop);  // one core
+      beside = planning::planSliding(beside_scene, sliding_cm, beside_options, stop);  // one core
     }
     if (!dropped && beside) {
       if (!rooted)

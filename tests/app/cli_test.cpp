@@ -280,7 +280,7 @@ TEST(Cli, PlanThenVerifyAWalk) {
   std::ifstream steps(dir + "/footsteps.csv");
   std::string steps_header;
   std::getline(steps, steps_header);
-  EXPECT_EQ(steps_header, "step,foot,x,y,yaw,s,t_lift,t_land,height");
+  EXPECT_EQ(steps_header, "step,foot,x,y,yaw,s,t_lift,t_land,height,rise");
 
   // The paper's figures, offscreen.
   const CliRun plots = run("plot " + dir);
@@ -525,15 +525,16 @@ std::map<std::string, std::string> filesIn(const std::string& dir) {
 // signal cancels planning like the app's Cancel, and nothing is written.
 TEST(Cli, InterruptedPlanLeavesThePreviousOutputs) {
   const std::string dir = glissade::test::tempDir("cli_interrupt");
-  // A goal walled in on every side: the search can never finish on its own.
+  // A goal walled in on every side from the knees up: the floor under the walls leaves the
+  // feet a way (no early failure), and the search can never finish on its own.
   const std::string pen = glissade::test::writeFile(
       dir + "/pen.yaml",
       "robot: " + glissade::test::robotProfile() +
           "\nenvironment:\n"
-          "  - {name: n, box: [1.2, 0.1, 2], pose: {xyz: [2, 0.6, 1]}}\n"
-          "  - {name: s, box: [1.2, 0.1, 2], pose: {xyz: [2, -0.6, 1]}}\n"
-          "  - {name: e, box: [0.1, 1.2, 2], pose: {xyz: [2.6, 0, 1]}}\n"
-          "  - {name: w, box: [0.1, 1.2, 2], pose: {xyz: [1.4, 0, 1]}}\n"
+          "  - {name: n, box: [1.2, 0.1, 1.5], pose: {xyz: [2, 0.6, 1.25]}}\n"
+          "  - {name: s, box: [1.2, 0.1, 1.5], pose: {xyz: [2, -0.6, 1.25]}}\n"
+          "  - {name: e, box: [0.1, 1.2, 1.5], pose: {xyz: [2.6, 0, 1.25]}}\n"
+          "  - {name: w, box: [0.1, 1.2, 1.5], pose: {xyz: [1.4, 0, 1.25]}}\n"
           "start: {base: [0, 0, 0]}\ngoal: {base: [2, 0, 0]}\nplanner: {timeout: 1000000}\n");
   const std::string out = dir + "/out";
   ASSERT_EQ(
