@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Writes a corpus of planning problems: rooms people have, for each shipped robot.
 
-    scripts/make_corpus.py --out corpus [--count 200] [--seed 1] [--cli build/app/cli/glissade-cli]
+    scripts/make_corpus.py --out corpus [--count 200] [--floor-count 36] [--seed 1]
+        [--cli build/app/cli/glissade-cli]
 
 Scene k (1..count) is drawn from its own seed, so a scene never changes when --count does.
 Scenes come in blocks of 16, every kind of room for both robots; odd blocks form the development
@@ -10,7 +11,12 @@ Each scene is marked feasible or not by a check made here, on a 2 cm floor grid:
 wide as the robot's body without its arms plus 15 cm, from the start to the goal (or to within
 reach of a hand target), around everything whose underside is lower than the robot can duck
 (8 % of its height). It is a check of the room, not a proof: corpus.json says which it is.
-The robots' sizes come from `glissade-cli check-robot --json` (its `extent`).
+After them come --floor-count scenes with things on the floor to step over (a sill in a
+doorway, a cable protector across a corridor, a board or a crate across a passage), in blocks
+of 6 alternating between the halves; the check then also passes over what the robot's legs
+cross in one step (`step_over` of check-robot: no higher than its height, no deeper than the
+depth it crosses at that height), the generator drawing some too high or too deep on purpose.
+The robots' sizes come from `glissade-cli check-robot --json` (its `extent` and `step_over`).
 """
 import argparse
 import json
@@ -24,6 +30,7 @@ from collections import deque
 ROBOTS = ["resources/robots/hrp2c/hrp2c.yaml", "resources/robots/kestrel/kestrel.yaml"]
 KINDS = ["gap", "doorway", "l_corridor", "u_corridor", "beams", "furnished", "hand_table",
          "hand_shelf"]
+FLOOR_KINDS = ["sill", "cable", "floor_board"]
 WALL_T, WALL_H = 0.1, 2.2
 CELL = 0.02
 DUCK = 0.08        # share of its height a robot can duck by bending its knees
@@ -40,6 +47,9 @@ class Box:
 
     def bottom(self):
         return self.center[2] - self.size[2] / 2
+
+    def top(self):
+        return self.center[2] + self.size[2] / 2
 
     def yaml(self):
         c = [round(v, 4) for v in self.center]
@@ -300,11 +310,66 @@ def hand_shelf(room, dims):
     start_and_goal(room, -L / 2, -W / 2, L / 2, W / 2, dims, goal=False)
 
 
+def corridor_with(room, dims, across):
+    """A straight corridor 1.1-1.6 m wide with `across(x, w)` laid across it at x."""
+    rng = room.rng
+    L, w = rng.uniform(4.0, 5.0), rng.uniform(1.1, 1.6)
+    room.walls(-L / 2, -w / 2, L / 2, w / 2)
+    across(rng.uniform(-0.6, 0.6), w)
+    room.start = [-L / 2 + 0.6, rng.uniform(-0.1, 0.1), rng.uniform(-0.2, 0.2)]
+    room.goal = [L / 2 - 0.6, rng.uniform(-0.1, 0.1), rng.uniform(-0.2, 0.2)]
+
+
+def sill(room, dims):
+    """A doorway 0.9-1.1 m wide in a wall across the room, a sill across its floor."""
+    rng = room.rng
+    L, W = rng.uniform(4.0, 5.0), rng.uniform(2.4, 3.2)
+    room.walls(-L / 2, -W / 2, L / 2, W / 2)
+    d, x = rng.uniform(0.9, 1.1), rng.uniform(-0.4, 0.4)
+    c = rng.uniform(-W / 2 + 0.4 + d / 2, W / 2 - 0.4 - d / 2)
+    room.add("wall", [x, (c + d / 2 + W / 2) / 2, WALL_H / 2], [WALL_T, W / 2 - c - d / 2, WALL_H],
+             color="wall")
+    room.add("wall", [x, (c - d / 2 - W / 2) / 2, WALL_H / 2], [WALL_T, c - d / 2 + W / 2, WALL_H],
+             color="wall")
+    h, deep = rng.uniform(0.015, 0.05), rng.uniform(0.05, 0.12)
+    room.add("sill", [x, c, h / 2], [deep, d, h])
+    room.start = [-L / 2 + 0.7, rng.uniform(-W / 2 + 0.6, W / 2 - 0.6), rng.uniform(-0.4, 0.4)]
+    room.goal = [L / 2 - 0.7, rng.uniform(-W / 2 + 0.6, W / 2 - 0.6), rng.uniform(-0.4, 0.4)]
+
+
+def cable(room, dims):
+    def across(x, w):
+        h, deep = room.rng.uniform(0.02, 0.06), room.rng.uniform(0.05, 0.13)
+        room.add("cable_protector", [x, 0, h / 2], [deep, w, h], room.rng.uniform(-0.2, 0.2),
+                 color="metal")
+    corridor_with(room, dims, across)
+
+
+def floor_board(room, dims):
+    def across(x, w):  # a board, or now and then a crate too high to step over
+        h = room.rng.choice([0.03, 0.04, 0.05, 0.08, 0.25])
+        deep = room.rng.uniform(0.06, 0.2)
+        room.add("board", [x, 0, h / 2], [deep, w, h], room.rng.uniform(-0.15, 0.15))
+    corridor_with(room, dims, across)
+
+
+def stepped_over(box, step_over):
+    """Whether the robot's feet cross the box in one step (check-robot's step_over)."""
+    top = box.top()
+    if top > step_over["height"]:
+        return False
+    for c in step_over["crossing"]:
+        if c["lift"] >= top + step_over["clearance"] - 1e-9:
+            return min(box.size[0], box.size[1]) <= c["depth"]
+    return False
+
+
 def feasible(room, dims):
     """A channel of the robot's body width (plus CHANNEL) from start to goal on the floor."""
     x0, y0, x1, y1 = room.bounds
     duck = dims["height"] * (1 - DUCK)
-    blocking = [b for b in room.boxes if b.bottom() < duck]
+    blocking = [b for b in room.boxes
+                if b.bottom() < duck and not stepped_over(b, dims["step_over"])]
     r = (dims["body_width"] + CHANNEL) / 2
     nx, ny = int((x1 - x0) / CELL) + 1, int((y1 - y0) / CELL) + 1
 
@@ -360,15 +425,17 @@ def write_scene(path, name, robot_rel, room, kind, check):
 
 
 def robot_dims(cli, profile):
-    out = subprocess.run([cli, "check-robot", profile, "--json"], check=True, capture_output=True,
-                         text=True).stdout
-    return json.loads(out)["extent"]
+    out = json.loads(subprocess.run([cli, "check-robot", profile, "--json"], check=True,
+                                    capture_output=True, text=True).stdout)
+    return dict(out["extent"], step_over=out["step_over"])
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", required=True)
     ap.add_argument("--count", type=int, default=200)
+    ap.add_argument("--floor-count", type=int, default=36,
+                    help="then this many scenes with things on the floor to step over")
     ap.add_argument("--seed", type=int, default=1, help="the corpus's seed; scene k draws from it and k")
     ap.add_argument("--cli", default="build/app/cli/glissade-cli")
     ap.add_argument("--robots", nargs="+", default=ROBOTS)
@@ -382,9 +449,12 @@ def main():
     profiles = list(dims)
     manifest = {"generator": "scripts/make_corpus.py", "seed": args.seed, "check": __doc__.strip(),
                 "robots": {os.path.relpath(p, root): d for p, d in dims.items()}, "scenes": []}
-    for k in range(1, args.count + 1):
+    for k in range(1, args.count + args.floor_count + 1):
         rng = random.Random(args.seed * 1_000_003 + k)
-        kind = KINDS[(k - 1) // 2 % len(KINDS)]
+        floor = k > args.count
+        kinds, i = (FLOOR_KINDS, k - args.count) if floor else (KINDS, k)
+        kind = kinds[(i - 1) // 2 % len(kinds)]
+        block = 2 * len(kinds)
         profile = profiles[(k - 1) % len(profiles)]
         room = Room(rng)
         globals()[kind](room, dims[profile])
@@ -397,7 +467,7 @@ def main():
         path = os.path.join(args.out, name + ".yaml")
         write_scene(path, name, os.path.relpath(profile, os.path.abspath(args.out)), room, kind, why)
         manifest["scenes"].append({"file": name + ".yaml", "kind": kind, "robot": robot_name,
-                                   "half": "dev" if (k - 1) // 16 % 2 == 0 else "held", "feasible": ok,
+                                   "half": "dev" if (i - 1) // block % 2 == 0 else "held", "feasible": ok,
                                    "check": why})
     with open(os.path.join(args.out, "corpus.json.tmp"), "w") as f:
         json.dump(manifest, f, indent=1)

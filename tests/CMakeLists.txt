@@ -36,10 +36,10 @@ if(GLISSADE_BUILD_TESTS)
     core/passages_test.cpp core/walk_time_test.cpp)
   target_link_libraries(planning_tests PRIVATE glissade_planning)
   glissade_test(walk_tests COST 20 core/walk_test.cpp core/walk_planner_test.cpp core/walk_quality_test.cpp
-    core/baselines_test.cpp)
+    core/baselines_test.cpp core/step_over_test.cpp)
   target_link_libraries(walk_tests PRIVATE glissade_walk)
   glissade_test(sim_tests core/sim_test.cpp)
-  target_link_libraries(sim_tests PRIVATE glissade_sim glissade_constraints)
+  target_link_libraries(sim_tests PRIVATE glissade_sim glissade_constraints glissade_walk)
   glissade_test(render_tests render/render_test.cpp render/picking_test.cpp
     render/texture_test.cpp render/mesh_batch_test.cpp render/planar_simplify_test.cpp)
   target_link_libraries(render_tests PRIVATE glissade_offscreen PkgConfig::STB)

@@ -93,6 +93,10 @@ int verifyWalk(const scene::Scene& s, const collision::CollisionModel& cm, const
     j["violation"] = c.ok ? nlohmann::json() : nlohmann::json(c.violation);
     j["at"] = c.ok ? nlohmann::json() : nlohmann::json(c.at);
     j["min_zmp_margin"] = c.ok ? nlohmann::json(c.min_zmp_margin) : nlohmann::json();
+    if (std::isfinite(c.step_over_clearance.distance))
+      j["step_over_clearance"] = {{"distance", c.step_over_clearance.distance},
+                                  {"link", c.step_over_clearance.first},
+                                  {"obstacle", c.step_over_clearance.second}};
     j["torques"] = torquesJson(c.torques);
     j["effort_limits"] = s.robot->effort_limits_published ? "published" : "placeholder";
     printJson(j);
@@ -101,6 +105,10 @@ int verifyWalk(const scene::Scene& s, const collision::CollisionModel& cm, const
               << c.samples << " collision checks; max slip " << c.max_slip << ", max sole lift "
               << c.max_contact << ", CoM height within " << c.max_com_height << " m, waist within "
               << c.max_waist << " rad, min multibody ZMP margin " << c.min_zmp_margin << " m\n";
+    if (std::isfinite(c.step_over_clearance.distance))
+      std::cout << "  stepping over: " << c.step_over_clearance.first << " passes "
+                << c.step_over_clearance.distance << " m from " << c.step_over_clearance.second
+                << " at its nearest\n";
   }
   if (!json && !c.torques.empty()) printTorques(*s.robot, c.torques);
   return reportFailure(file, c.ok, c.violation);

@@ -35,6 +35,25 @@ struct Recursion {
   std::vector<Span> spans;  // the pieces animated, in order, with their stride scales
   long samples_before = 0;  // made by an earlier pass (progress counts work, so it only grows)
 
+  // Where to cut [a, b]: its middle, or the nearest parameter to it where neither foot stands
+  // on what the feet step over (the pieces start and end there on both feet).
+  double cutBetween(double a, double b) const {
+    const double mid = 0.5 * (a + b);
+    const StepOvers& over = o.animation.step_overs;
+    if (over.empty()) return mid;
+    auto clear = [&](double s) {
+      const auto feet = footprintsAt(cm.robot(), path, s);
+      return over.blocking(feet[0], cm.robot().feet[0].sole_size) < 0 &&
+             over.blocking(feet[1], cm.robot().feet[1].sole_size) < 0;
+    };
+    const double step = 0.01, room = 0.5 * (b - a) - o.min_piece;
+    for (double d = 0; d <= room; d += step) {
+      if (clear(mid + d)) return mid + d;
+      if (clear(mid - d)) return mid - d;
+    }
+    return mid;
+  }
+
   // Animates [a, b] from q (the end of the walk so far) and appends it; false on failure.
   bool run(double a, double b, const Eigen::VectorXd& q, double scale, double hit) {
     if (stop()) {
@@ -168,7 +187,7 @@ struct Recursion {
     if (!can_cut) return run(a, b, q, shorter, where);
     ++out.cuts;
     if (planning::Progress* p = stop.progress()) p->cuts = out.cuts;
-    const double mid = 0.5 * (a + b);
+    const double mid = cutBetween(a, b);
     // A half that keeps the strides keeps the failure that shortened them, if it holds it.
     auto inside = [&](double lo, double hi) { return hit >= lo && hit <= hi ? hit : kNone; };
     if (!run(a, mid, q, where <= mid ? shorter : scale, where <= mid ? where : inside(a, mid)))
@@ -186,6 +205,8 @@ WalkResult animateSlidingPath(const collision::CollisionModel& cm,
                               const planning::Termination& stop) {
   WalkResult out;
   const model::RobotModel& m = cm.robot();
+  Algorithm1Options with_steps = o;
+  with_steps.animation.step_overs = stepOvers(cm);
   model::RobotData d(m);
   model::forwardKinematics(m, d, start);
   PreviewParameters pp;
@@ -195,7 +216,7 @@ WalkResult animateSlidingPath(const collision::CollisionModel& cm,
   Recursion r{cm,
               path,
               wp,
-              o,
+              with_steps,
               stop,
               computePreviewGains(pp),
               model::RobotData(m),

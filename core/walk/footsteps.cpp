@@ -1,8 +1,11 @@
 #include "core/walk/footsteps.h"
 
 #include <cmath>
+#include <limits>
 
+#include "core/io/format.h"
 #include "core/model/kinematics.h"
+#include "core/walk/step_overs.h"
 
 namespace glissade::walk {
 
@@ -118,44 +121,207 @@ std::array<Footprint, 2> footprintsAt(const model::RobotModel& m, const planning
 
 namespace {
 
-// Farthest parameter in [from, to] where the moving foot's path footprint stays allowed from
-// `stance`: scan the path's own configurations, then bisect the first violation.
-double farthestAllowed(const model::RobotModel& m, const planning::SlidingPath& path,
-                       const FootstepLimits& lim, const Footprint& stance, model::Side side,
-                       double from, double to) {
+// Where the moving foot may land: the farthest parameter in [from, to] whose footprint stays
+// allowed from `stance` and off what the feet step over; `blocked` when such an obstacle, not the
+// limits, stops it. A landing past an obstacle is a crossing: the limits still hold, but not the
+// stride's (the swing goes over it whatever its length).
+struct Landing {
+  double s = 0;
+  bool blocked = false;
+  double obstacle = 0;   ///< when blocked: where the obstacle begins (the first blocked parameter)
+  bool crossed = false;  ///< the landing lies past an obstacle
+};
+
+// A foot stopped by an obstacle that cannot come this much nearer (m) is at its edge.
+constexpr double kAtEdge = 0.01;
+
+Landing farthestAllowed(const model::RobotModel& m, const planning::SlidingPath& path,
+                        const FootstepLimits& lim, const Footprint& stance, model::Side side,
+                        double from, double to, const StepOvers& over) {
   const Footprint start = footprintsAt(m, path, from)[side];
-  auto ok = [&](double s) {
-    const Footprint f = footprintsAt(m, path, s)[side];
+  const Eigen::Vector2d sole = lim.sole;
+  auto within = [&](const Footprint& f, bool crossing) {
     constexpr double kRound = 1e-9;  // a stride exactly as long as the limit is allowed
     return lim.allows(stance, f) &&
-           std::hypot(f.x - start.x, f.y - start.y) <= lim.max_stride + kRound &&
-           std::abs(std::remainder(f.yaw - start.yaw, 2 * M_PI)) <= lim.max_turn + kRound;
+           (crossing ||
+            (std::hypot(f.x - start.x, f.y - start.y) <= lim.max_stride + kRound &&
+             std::abs(std::remainder(f.yaw - start.yaw, 2 * M_PI)) <= lim.max_turn + kRound));
   };
-  // The first parameter that is not allowed: one of the path's own, or `to`.
-  double good = from, bad = to;
-  bool blocked = false;
-  for (size_t i = 0; i < path.size() && !blocked; ++i) {
-    const double s = path.s[i];
-    if (s <= from) continue;
-    if (s >= to) break;
-    if (ok(s))
+  // Samples: the path's own configurations, every 1 cm of parameter where obstacles are to be
+  // stepped over (a long straight segment may cross one), and `to`.
+  std::vector<double> ss;
+  for (size_t i = 0; i < path.size(); ++i) {
+    if (path.s[i] <= from) continue;
+    if (path.s[i] >= to) break;
+    ss.push_back(path.s[i]);
+  }
+  ss.push_back(to);
+  if (!over.empty()) {
+    std::vector<double> fine;
+    double prev = from;
+    for (double s : ss) {
+      const int n = static_cast<int>(std::ceil((s - prev) / 0.01));
+      for (int k = 1; k < n; ++k) fine.push_back(prev + (s - prev) * k / n);
+      fine.push_back(s);
+      prev = s;
+    }
+    ss = std::move(fine);
+  }
+  // The landing is the last candidate (free and allowed) before the scan stops: at the first
+  // sample past the limits, or, with obstacles to step over, only at one past them ahead (a foot
+  // behind its limits, or on an obstacle, may land beyond).
+  auto overshoots = [&](const Footprint& f) {
+    return over.empty() ||
+           std::cos(stance.yaw) * (f.x - stance.x) + std::sin(stance.yaw) * (f.y - stance.y) >
+               lim.x_max;
+  };
+  bool crossed = false, good_crossed = false, pending = false, next_blocked = false;
+  double good = from, next = to;
+  for (double s : ss) {
+    const Footprint f = footprintsAt(m, path, s)[side];
+    const bool blocked = over.blocking(f, sole) >= 0;
+    crossed = crossed || blocked;
+    const bool allowed = within(f, crossed);
+    if (!blocked && allowed) {
       good = s;
-    else
-      bad = s, blocked = true;
+      good_crossed = crossed;
+      pending = false;
+      continue;
+    }
+    if (!pending) {
+      pending = true;
+      next = s;
+      next_blocked = blocked;
+    }
+    if (!blocked && !allowed && overshoots(f)) break;
   }
-  if (!blocked && ok(to)) return to;
+  if (!pending) return {good, false, to, good_crossed};
+  // Between the last candidate and the next sample; the crossing is the candidate's, as
+  // bisection does not step back over an obstacle.
   for (int k = 0; k < 40; ++k) {  // to 1e-12 of a segment: strides add up exactly
-    const double mid = 0.5 * (good + bad);
-    (ok(mid) ? good : bad) = mid;
+    const double mid = 0.5 * (good + next);
+    const Footprint f = footprintsAt(m, path, mid)[side];
+    (over.blocking(f, sole) < 0 && within(f, good_crossed) ? good : next) = mid;
   }
-  return good;
+  return {good, next_blocked, next, good_crossed};
+}
+
+// The nearest landing past the obstacle ahead of the moving foot that the legs reach: no farther
+// from the stance sole than their crossing step over its top (its lateral offset counted
+// against the gait's own, which the measured reach stands on), within the gait's lateral range
+// grown by kCrossingSide and turning at most kCrossingTurn (a long step that also turns
+// stretches the knee). s = -1 when there is none; `needed` is then the step it would take.
+constexpr double kCrossingSide = 0.05;  // m
+constexpr double kCrossingTurn = 0.15;  // rad
+
+struct CrossingLanding {
+  double s = -1;
+  int obstacle = -1;  ///< the one crossed
+  double needed = 0, reach = 0;
+};
+
+CrossingLanding crossingLanding(const model::RobotModel& m, const planning::SlidingPath& path,
+                                FootstepLimits lim, const Footprint& stance, model::Side side,
+                                double from, double to, const StepOvers& over) {
+  const double width = 0.5 * (std::abs(lim.y_min) + std::abs(lim.y_max));  // the gait's spacing
+  lim.y_min -= kCrossingSide;
+  lim.y_max += kCrossingSide;
+  lim.yaw_min = std::max(lim.yaw_min, -kCrossingTurn);
+  lim.yaw_max = std::min(lim.yaw_max, kCrossingTurn);
+  CrossingLanding out;
+  auto step = [&](const Footprint& f) {
+    const double c = std::cos(stance.yaw), sn = std::sin(stance.yaw);
+    const double rx = c * (f.x - stance.x) + sn * (f.y - stance.y);
+    const double ry = -sn * (f.x - stance.x) + c * (f.y - stance.y);
+    return std::hypot(rx, std::abs(ry) - width);
+  };
+  auto blocking = [&](double s) { return over.blocking(footprintsAt(m, path, s)[side], lim.sole); };
+  constexpr double kScan = 0.005;
+  for (int k = 0;; ++k) {
+    const double s = std::min(from + kScan * k, to);
+    if (const int b = blocking(s); b >= 0) {
+      if (out.obstacle < 0 || over.tops[b] > over.tops[out.obstacle]) out.obstacle = b;
+    } else if (out.obstacle >= 0) {
+      out.reach = over.legs.reach(over.tops[out.obstacle] + over.legs.clearance);
+      lim.x_max = std::max(lim.x_max, out.reach);
+      // The first free parameter past it, to the bisection's precision, then on along the path
+      // to the first landing the legs allow.
+      double lo = std::max(from, s - kScan), hi = s;
+      for (int j = 0; j < 30; ++j) {
+        const double mid = 0.5 * (lo + hi);
+        (blocking(mid) >= 0 ? lo : hi) = mid;
+      }
+      for (double at = hi;; at = std::min(to, at + kScan)) {
+        const Footprint f = footprintsAt(m, path, at)[side];
+        if (blocking(at) >= 0) return out;
+        out.needed = step(f);
+        if (out.needed > out.reach) return out;
+        if (lim.allows(stance, f)) {
+          out.s = at;
+          return out;
+        }
+        if (at >= to) return out;
+      }
+    }
+    if (s >= to) return out;
+  }
+}
+
+// A step over the obstacle ahead of the moving foot: the moving foot crosses, or the other where
+// it too stands at an obstacle's edge and its crossing lands less far ahead (an obstacle askew
+// lies nearer one foot). side -1: neither can.
+struct Crossing {
+  int side = -1;
+  double s = 0;
+  CrossingLanding failure;  ///< the moving foot's attempt, for the message when neither can
+};
+
+Crossing crossOver(const model::RobotModel& m, const planning::SlidingPath& path,
+                   const FootstepLimits& lim, const std::array<Footprint, 2>& feet,
+                   model::Side moving, double s_end, const StepOvers& over) {
+  Crossing best;
+  double shortest = std::numeric_limits<double>::infinity();
+  for (const model::Side side : {moving, moving == model::kLeft ? model::kRight : model::kLeft}) {
+    const Footprint& stance = feet[1 - side];
+    if (side != moving) {  // the other foot crosses only from its own obstacle's edge
+      const Landing l = farthestAllowed(m, path, lim, stance, side, feet[side].s, s_end, over);
+      const Footprint f = footprintsAt(m, path, l.s)[side];
+      if (!l.blocked || std::hypot(f.x - feet[side].x, f.y - feet[side].y) >= kAtEdge) continue;
+    }
+    const CrossingLanding l =
+        crossingLanding(m, path, lim, stance, side, feet[side].s, s_end, over);
+    if (side == moving) best.failure = l;
+    if (l.s < 0) continue;
+    const double c = l.s;
+    const Footprint f = footprintsAt(m, path, c)[side];
+    const double ahead =
+        std::cos(stance.yaw) * (f.x - stance.x) + std::sin(stance.yaw) * (f.y - stance.y);
+    if (ahead < shortest) shortest = ahead, best.side = side, best.s = c;
+  }
+  return best;
+}
+
+// Why no step crosses the obstacle ahead of the foot at s: which it is, how deep, and the step
+// it needs against the legs' reach over it.
+std::string crossingFailure(double s, const CrossingLanding& l, const StepOvers& over) {
+  if (l.obstacle < 0) return "no step crosses the obstacle ahead at s = " + io::fmt(s, 3);
+  std::string why = "no step crosses '" + over.names[l.obstacle] + "' at s = " + io::fmt(s, 3) +
+                    ": it is " + io::fmt(model::minimumWidth(over.outlines[l.obstacle]), 3) +
+                    " m deep and " + io::fmt(over.tops[l.obstacle], 3) + " m high; ";
+  if (l.needed > l.reach)
+    return why + "the step over it along the path would be " + io::fmt(l.needed, 3) +
+           " m, the legs reach " + io::fmt(l.reach, 3) + " m";
+  return why + "the path turns or sidesteps there more than a crossing step can";
 }
 
 }  // namespace
 
 std::vector<Footprint> placeFootsteps(const model::RobotModel& m, const planning::SlidingPath& path,
                                       double s_begin, double s_end, FootstepLimits nominal,
-                                      const StrideProfile& profile) {
+                                      const StrideProfile& profile, const StepOvers* over_or_null,
+                                      std::string* why) {
+  static const StepOvers kNothing;
+  const StepOvers& over = over_or_null ? *over_or_null : kNothing;
   nominal.sole = m.feet[model::kLeft].sole_size;
   FootstepLimits lim = scaledLimits(nominal, profile.at(s_begin));
   std::array<Footprint, 2> feet = footprintsAt(m, path, s_begin);
@@ -163,9 +329,9 @@ std::vector<Footprint> placeFootsteps(const model::RobotModel& m, const planning
   if (s_end <= s_begin) return out;
   // The foot that can go farther moves first.
   const double reach_r =
-      farthestAllowed(m, path, lim, feet[model::kLeft], model::kRight, s_begin, s_end);
+      farthestAllowed(m, path, lim, feet[model::kLeft], model::kRight, s_begin, s_end, over).s;
   const double reach_l =
-      farthestAllowed(m, path, lim, feet[model::kRight], model::kLeft, s_begin, s_end);
+      farthestAllowed(m, path, lim, feet[model::kRight], model::kLeft, s_begin, s_end, over).s;
   model::Side moving = reach_r >= reach_l ? model::kRight : model::kLeft;
   const double min_progress = 1e-6 * std::max(1.0, s_end - s_begin);
   int stalled = 0;
@@ -174,7 +340,9 @@ std::vector<Footprint> placeFootsteps(const model::RobotModel& m, const planning
     // The stride where the moving foot stands; it stops where shorter strides begin.
     lim = scaledLimits(nominal, profile.at(feet[moving].s));
     const double to = std::min(s_end, profile.nextDrop(feet[moving].s));
-    double s = farthestAllowed(m, path, lim, feet[stance], moving, feet[moving].s, to);
+    const Landing land =
+        farthestAllowed(m, path, lim, feet[stance], moving, feet[moving].s, to, over);
+    double s = land.s;
     // Greedy steps can corner the other foot where the path turns, which then shuffles on a
     // few millimetres a step. Shorten this one until the other foot can then come at least
     // alongside it; where even a step in place leaves it no such step, until it can advance
@@ -185,7 +353,7 @@ std::vector<Footprint> placeFootsteps(const model::RobotModel& m, const planning
     auto reach = [&](double at) {
       if (at >= s_end || feet[stance].s >= s_end) return std::numeric_limits<double>::infinity();
       const Footprint f = footprintsAt(m, path, at)[moving];
-      return farthestAllowed(m, path, other, f, stance, feet[stance].s, other_to);
+      return farthestAllowed(m, path, other, f, stance, feet[stance].s, other_to, over).s;
     };
     auto advances = [&](double, double r) { return r > feet[stance].s + min_progress; };
     auto keepsUp = [&](double at, double r) {
@@ -199,6 +367,25 @@ std::vector<Footprint> placeFootsteps(const model::RobotModel& m, const planning
       }
       s = lo;
     };
+    // Stopped short of an obstacle to step over: step over it.
+    const Footprint there = footprintsAt(m, path, s)[moving];
+    // (At its edge, or behind it with the other foot already past; a step that reaches past one
+    // crosses it as short as it can, coming alongside the other foot.)
+    if (land.crossed || (land.blocked && (std::hypot(there.x - feet[moving].x,
+                                                     there.y - feet[moving].y) < kAtEdge ||
+                                          feet[stance].s > land.obstacle))) {
+      const Crossing c = crossOver(m, path, lim, feet, moving, s_end, over);
+      if (c.side < 0) {
+        if (why) *why = crossingFailure(feet[moving].s, c.failure, over);
+        return {};
+      }
+      feet[c.side] = footprintsAt(m, path, c.s)[c.side];
+      out.push_back(feet[c.side]);
+      stalled = 0;
+      if (feet[0].s >= s_end && feet[1].s >= s_end) return out;
+      moving = c.side == model::kLeft ? model::kRight : model::kLeft;
+      continue;
+    }
     if (const double r = reach(s); !keepsUp(s, r)) {
       if (keepsUp(feet[moving].s, reach(feet[moving].s)))
         shortenUntil(keepsUp);
@@ -209,7 +396,8 @@ std::vector<Footprint> placeFootsteps(const model::RobotModel& m, const planning
     // the path's own stance there, as a piece's start does, and walk on from both feet.
     if (s - feet[moving].s < min_progress && feet[moving].s < feet[stance].s) {
       const Footprint alongside = footprintsAt(m, path, feet[stance].s)[moving];
-      if (lim.allows(feet[stance], alongside)) s = feet[stance].s;
+      if (lim.allows(feet[stance], alongside) && over.blocking(alongside, lim.sole) < 0)
+        s = feet[stance].s;
     }
     // A step in place is allowed once; two in a row means neither foot can advance (reaching
     // the end, however little, is progress).

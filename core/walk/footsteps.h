@@ -2,12 +2,15 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "core/model/robot_model.h"
 #include "core/planning/sliding_path.h"
 
 namespace glissade::walk {
+
+struct StepOvers;
 
 /// A sole on the floor: its centre (x, y), its yaw, and the sliding-path parameter it comes from.
 struct Footprint {
@@ -67,9 +70,13 @@ std::array<Footprint, 2> footprintsAt(const model::RobotModel& m, const planning
 /// farther. Empty when no step makes progress.
 /// With a stride profile, each step takes the scale where its moving foot stands, and lands
 /// no farther than where a shorter scale begins.
+/// Footprints keep off what the feet step over (`over`, when given): a foot stops short of such an
+/// obstacle, and once the other is alongside it crosses to the nearest landing past it, within
+/// the legs' crossing reach; where none is, the result is empty and `why` names the obstacle.
 std::vector<Footprint> placeFootsteps(const model::RobotModel& m, const planning::SlidingPath& path,
                                       double s_begin, double s_end, FootstepLimits limits,
-                                      const StrideProfile& profile = {});
+                                      const StrideProfile& profile = {},
+                                      const StepOvers* over = nullptr, std::string* why = nullptr);
 
 /// The limits of a gait's steps for the robot's soles (the larger of the two).
 FootstepLimits footstepLimits(const model::RobotModel& m, const model::Gait& gait);

@@ -1,5 +1,6 @@
 #include "core/walk/walk_check.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/collision/queries.h"
@@ -7,6 +8,7 @@
 #include "core/io/format.h"
 #include "core/model/configuration.h"
 #include "core/model/kinematics.h"
+#include "core/model/step_over.h"
 #include "core/planning/path_check.h"
 #include "core/planning/sliding_planner.h"
 #include "core/walk/multibody_zmp.h"
@@ -27,6 +29,24 @@ bool supports(Support s, int side) {
 double tilt(const Eigen::Isometry3d& frame) {
   const Eigen::Vector3d z = frame.linear().col(2);
   return std::atan2(z.head<2>().norm(), z.z());  // precise near 0, unlike acos
+}
+
+// The lower legs' (feet and shins') nearest approach to the steppable obstacles, after
+// updatePlacements; pairs known farther than `best` are skipped.
+void stepOverClearance(const collision::CollisionModel& cm, collision::CollisionData& cd,
+                       const std::array<std::vector<bool>, 2>& legs, collision::Contact& best) {
+  const auto& gs = cm.geometries();
+  for (size_t g = 0; g < gs.size(); ++g) {
+    if (!legs[0][gs[g].link] && !legs[1][gs[g].link]) continue;
+    for (size_t k = 0; k < cm.obstacles().size(); ++k) {
+      if (!cm.obstacles()[k].steppable) continue;
+      const int gi = static_cast<int>(g), ki = static_cast<int>(k);
+      if (collision::obstacleDistanceLowerBound(cm, cd, gi, ki) >= best.distance) continue;
+      const double d = collision::obstacleDistance(cm, cd, gi, ki);
+      if (d < best.distance)
+        best = {cm.robot().links[gs[g].link].name, cm.obstacles()[k].name, false, d};
+    }
+  }
 }
 
 }  // namespace
@@ -61,6 +81,11 @@ WalkCheck checkWalk(const scene::Scene& sc, const collision::CollisionModel& cm,
 
   collision::CollisionData cd(cm);
   std::vector<collision::Contact> contacts;
+  const bool stepping = std::any_of(cm.obstacles().begin(), cm.obstacles().end(),
+                                    [](const collision::Obstacle& ob) { return ob.steppable; });
+  const double sink = stepping ? sc.step_over.drop : 0;
+  const std::array<std::vector<bool>, 2> legs = {model::lowerLeg(m, model::kLeft),
+                                                 model::lowerLeg(m, model::kRight)};
   std::array<Eigen::Isometry3d, 2> anchor;  // each supporting sole where its support began
   double com_z0 = 0;
   std::vector<Eigen::VectorXd> qs;
@@ -78,8 +103,9 @@ WalkCheck checkWalk(const scene::Scene& sc, const collision::CollisionModel& cm,
     const double com_z = model::centerOfMass(m, rd).z();
     if (k == 0) com_z0 = com_z;
     res.max_com_height = std::max(res.max_com_height, std::abs(com_z - com_z0));
-    if (std::abs(com_z - com_z0) > o.com_height)
-      return fail(k, "CoM height " + fmtd(com_z) + " m, started at " + fmtd(com_z0));
+    if (com_z - com_z0 > o.com_height || com_z0 - com_z > o.com_height + sink)
+      return fail(k, "CoM height " + fmtd(com_z) + " m, started at " + fmtd(com_z0) +
+                         (stepping ? " (it may sink " + fmtd(sink) + " m stepping over)" : ""));
     const double waist = tilt(rd.oMl[0]);
     res.max_waist = std::max(res.max_waist, waist);
     if (waist > o.waist) return fail(k, "waist tilted " + fmtd(waist) + " rad from vertical");
@@ -118,6 +144,13 @@ WalkCheck checkWalk(const scene::Scene& sc, const collision::CollisionModel& cm,
       contacts.clear();
       if (collision::inCollision(cm, cd, &contacts))
         return fail(k, "collision " + planning::describeContacts(contacts));
+      if (!stepping) continue;
+      stepOverClearance(cm, cd, legs, res.step_over_clearance);
+      if (res.step_over_clearance.distance < o.step_over_clearance)
+        return fail(k, res.step_over_clearance.first + " passes " +
+                           fmtd(res.step_over_clearance.distance) + " m from " +
+                           res.step_over_clearance.second + ", which it steps over (at least " +
+                           fmtd(o.step_over_clearance) + " m)");
     }
   }
   // Multibody ZMP from the configurations alone, inside the soles' hull.

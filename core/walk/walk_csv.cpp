@@ -30,11 +30,11 @@ std::string walkCsv(const model::RobotModel& m, const WalkTrajectory& traj) {
 }
 
 std::string footstepsCsv(const WalkTrajectory& traj) {
-  std::string out = "step,foot,x,y,yaw,s,t_lift,t_land,height\n";
+  std::string out = "step,foot,x,y,yaw,s,t_lift,t_land,height,rise\n";
   for (size_t i = 0; i < traj.steps.size(); ++i) {
     const Step& st = traj.steps[i];
-    std::string row =
-        io::csvRow({st.to.x, st.to.y, st.to.yaw, st.to.s, st.t_lift, st.t_land, st.height});
+    std::string row = io::csvRow(
+        {st.to.x, st.to.y, st.to.yaw, st.to.s, st.t_lift, st.t_land, st.height, st.rise});
     out += std::to_string(i + 1) + "," + (st.to.side == model::kLeft ? "left," : "right,") + row +
            "\n";
   }

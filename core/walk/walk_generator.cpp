@@ -103,27 +103,62 @@ std::vector<Phase> buildTimeline(const model::RobotModel& m, std::array<Footprin
     if (short_steps)
       rock(zmp, o.rock_half_cycles % 2 == 1 ? mover : static_cast<model::Side>(1 - mover), true);
   }
+  // Steps over an obstacle: the top each passes over (-inf: none).
+  std::vector<double> over_top;
+  {
+    std::array<Footprint, 2> at = feet;
+    for (const Footprint& p : prints) {
+      over_top.push_back(o.step_overs.crossedTop(at[p.side], p, m.feet[p.side].sole_size));
+      at[p.side] = p;
+    }
+  }
+  auto crossing = [&](size_t i) { return i < prints.size() && std::isfinite(over_top[i]); };
   for (size_t i = 0; i < prints.size(); ++i) {
     const model::Side side = prints[i].side;
     const model::Side stance = side == model::kLeft ? model::kRight : model::kLeft;
     const double r = ratio[i];
     const Eigen::Vector2d c = zmpOn(stance, r);
-    const double transfer = i > 0         ? std::max(r, o.min_double_ratio) * wp.double_support
-                            : short_steps ? ramp
-                                          : o.start_time;
-    add(Support::kDouble, transfer, zmp, c, -1);
-    const double swing = std::max(r * wp.single_support, min_swing[i]);
-    steps.push_back({feet[side], prints[i], t, t + swing, r * wp.step_height});
-    add(standingOn(stance), swing, c, c, static_cast<int>(i));
+    // Over a crossing swing, toward the stance's inner edge (a long step's longer support sways
+    // the CoM out less) and toward the landing: its toe when the swing foot lands ahead of it,
+    // its heel when the swing foot comes from far behind to land alongside (its leg, stretched
+    // back, then lifts with a bent knee).
+    Eigen::Vector2d c_lean = c;
+    if (crossing(i)) {
+      const Eigen::Vector2d ahead(std::cos(feet[stance].yaw), std::sin(feet[stance].yaw));
+      const bool leading =
+          ahead.dot(centre(prints[i]) - centre(feet[stance])) > 0.5 * m.feet[stance].sole_size.x();
+      c_lean = zmpOn(stance, 0) + (leading ? 1 : -1) * o.step_overs.legs.lean * ahead;
+    }
+    double transfer = i > 0         ? std::max(r, o.min_double_ratio) * wp.double_support
+                      : short_steps ? ramp
+                                    : o.start_time;
+    // The weight moves farther onto and off a crossing step's long stance: more slowly.
+    if (crossing(i) || (i > 0 && crossing(i - 1)))
+      transfer = std::max(transfer, o.crossing_transfer * wp.double_support);
+    add(Support::kDouble, transfer, zmp, c_lean, -1);
+    double swing = std::max(r * wp.single_support, min_swing[i]);
+    Step step{feet[side], prints[i], t, t + swing, r * wp.step_height};
+    if (crossing(i)) {
+      swing = std::max(swing, o.crossing_time * wp.single_support);
+      step.t_land = t + swing;
+      step.height = std::max(step.height, over_top[i] + o.step_overs.legs.clearance);
+      step.rise = o.crossing_rise;
+    }
+    steps.push_back(step);
+    add(standingOn(stance), swing, c_lean, c_lean, static_cast<int>(i));
     feet[side] = prints[i];
-    zmp = c;
+    zmp = c_lean;
   }
   const Eigen::Vector2d mid = 0.5 * (centre(feet[0]) + centre(feet[1]));
   if (short_steps && !prints.empty()) {
     rock(zmp, prints.back().side, false);
     add(Support::kDouble, ramp + hold, zmp, mid, -1);
   } else {
-    add(Support::kDouble, prints.empty() ? dt : o.end_time, zmp, mid, -1);
+    const double end = prints.empty() ? dt
+                       : crossing(prints.size() - 1)
+                           ? std::max(o.end_time, o.crossing_transfer * wp.double_support)
+                           : o.end_time;
+    add(Support::kDouble, end, zmp, mid, -1);
   }
   add(Support::kDouble, o.settle, mid, mid, -1);
   return phases;
@@ -205,6 +240,30 @@ std::vector<size_t> sampleTimeline(const std::vector<Phase>& phases, std::array<
   return phase_of;
 }
 
+// The CoM height at each sample: z0, sunk by the legs' drop over the steps across obstacles
+// (bent knees reach farther), down over the `ramp` before and up over the one after. Crossings
+// whose ramps would meet sink as one, so the height stays smooth (C2) between them.
+std::vector<double> comHeights(const WalkTrajectory& traj, double z0, double drop, double ramp) {
+  std::vector<std::pair<double, double>> sunk;  // [from, to] at the full drop
+  for (const Step& st : traj.steps) {
+    if (st.rise <= 0) continue;
+    if (!sunk.empty() && st.t_lift - sunk.back().second < 2 * ramp)
+      sunk.back().second = st.t_land;
+    else
+      sunk.emplace_back(st.t_lift, st.t_land);
+  }
+  std::vector<double> z(traj.samples.size(), z0);
+  for (const auto& [from, to] : sunk)
+    for (size_t k = 0; k < z.size(); ++k) {
+      const double t = traj.samples[k].t;
+      const double share = t < from ? minimumJerk(1 - (from - t) / ramp)
+                           : t > to ? minimumJerk(1 - (t - to) / ramp)
+                                    : 1.0;
+      z[k] = std::min(z[k], z0 - drop * share);
+    }
+  return z;
+}
+
 // The paper's IK stack at one sample: (1) feet (and locked joints), (2) CoM x-y, (3) CoM height,
 // (4) waist vertical and facing the path's yaw (its corners rounded), all required and met by
 // the legs and the base alone: 18 equations in 18 unknowns, so the legs have no freedom left and
@@ -249,8 +308,8 @@ class WholeBody {
   // samples then cut after the last good one.
   bool solve(const planning::SlidingPath& path, const std::vector<Phase>& phases,
              const std::vector<size_t>& phase_of, const AxisTrajectory& cx,
-             const AxisTrajectory& cy, double com_z, const Eigen::VectorXd& q_start,
-             const SampleMonitor& monitor, PieceResult& res) const {
+             const AxisTrajectory& cy, const std::vector<double>& com_z,
+             const Eigen::VectorXd& q_start, const SampleMonitor& monitor, PieceResult& res) const {
     const model::RobotModel& m = *mp_;
     WalkTrajectory& traj = res.trajectory;
     const size_t n = traj.samples.size();
@@ -270,11 +329,10 @@ class WholeBody {
       std::array<Eigen::Isometry3d, 2> sole = {w.feet[0].pose(), w.feet[1].pose()};
       if (const Phase& p = phases[phase_of[k]]; p.step >= 0) {
         const Step& st = traj.steps[p.step];
-        sole[st.to.side] =
-            swingPose(st.from, st.to, st.height, (w.t - st.t_lift) / (st.t_land - st.t_lift));
+        sole[st.to.side] = swingPose(st, (w.t - st.t_lift) / (st.t_land - st.t_lift));
       }
       const Eigen::VectorXd posture = path.at(m, w.s);
-      ik.setLevels(ikStack(m, sole, {cx.c[k], cy.c[k]}, com_z, yaw[k], q_start, upper_v_));
+      ik.setLevels(ikStack(m, sole, {cx.c[k], cy.c[k]}, com_z[k], yaw[k], q_start, upper_v_));
       // Task (5): the upper body follows the path's posture through a first-order lag of about
       // five samples, which smooths the posture's own corners.
       for (int i : upper_q_) q[i] += o_.posture_gain * (posture[i] - q[i]);
@@ -364,10 +422,12 @@ PieceResult animatePiece(const model::RobotModelPtr& mp, const planning::Sliding
   traj.dt = gains.params.dt;
   StrideProfile strides = o.strides;
   if (strides.s.empty()) strides = {{0.0}, {o.step_scale}};
+  std::string why;
   const std::vector<Footprint> prints =
-      placeFootsteps(m, path, s_a, s_b, footstepLimits(m, wp), strides);
+      placeFootsteps(m, path, s_a, s_b, footstepLimits(m, wp), strides, &o.step_overs, &why);
   if (prints.empty() && s_b > s_a) {
-    res.message = "no footstep makes progress along the sliding path at s = " + fmt(s_a);
+    res.message =
+        why.empty() ? "no footstep makes progress along the sliding path at s = " + fmt(s_a) : why;
     return res;
   }
   model::RobotData d(m);
@@ -387,7 +447,9 @@ PieceResult animatePiece(const model::RobotModelPtr& mp, const planning::Sliding
   const AxisTrajectory cx = previewTrack(gains, zx, com0.x());
   const AxisTrajectory cy = previewTrack(gains, zy, com0.y());
   const WholeBody wb(mp, o);
-  if (!wb.solve(path, phases, phase_of, cx, cy, com0.z(), q_start, monitor, res)) return res;
+  const std::vector<double> com_z =
+      comHeights(traj, com0.z(), o.step_overs.legs.drop, o.crossing_transfer * wp.double_support);
+  if (!wb.solve(path, phases, phase_of, cx, cy, com_z, q_start, monitor, res)) return res;
   // As HRP-2's pattern generators do (Kajita et al. 2003, a second preview stage): where the
   // multibody ZMP strays toward the polygon's edge (the legs' and the upper body's own
   // dynamics, which the cart-table model leaves out), shift the preview's reference by the
@@ -414,7 +476,7 @@ PieceResult animatePiece(const model::RobotModelPtr& mp, const planning::Sliding
       zy[k] -= mb[k].y() - traj.samples[k].zmp_ref.y();
     }
     if (!wb.solve(path, phases, phase_of, previewTrack(gains, zx, com0.x()),
-                  previewTrack(gains, zy, com0.y()), com0.z(), q_start, monitor, res))
+                  previewTrack(gains, zy, com0.y()), com_z, q_start, monitor, res))
       return res;
   }
   res.ok = true;

@@ -5,6 +5,7 @@
 #include "core/planning/sliding_path.h"
 #include "core/scene/scene.h"
 #include "core/walk/preview_control.h"
+#include "core/walk/step_overs.h"
 #include "core/walk/walk_trajectory.h"
 
 namespace glissade::walk {
@@ -40,6 +41,13 @@ struct AnimationOptions {
   /// (a ZMP outside the polygon still fails the piece).
   double zmp_correction_below = 0.01;
   int zmp_corrections = 2;  ///< at most this many passes; a ZMP still outside fails the piece
+  /// What the feet step over: footsteps keep off it, and a swing over it lifts the sole over
+  /// its top, rising and falling in place (crossing_rise of the swing each), within a swing
+  /// crossing_time times the nominal and weight transfers crossing_transfer times theirs.
+  StepOvers step_overs;
+  double crossing_rise = 0.25;
+  double crossing_time = 1.0;
+  double crossing_transfer = 3;
 };
 
 struct PieceResult {

@@ -24,10 +24,12 @@ struct WalkSample {
   double s = 0;                   ///< sliding-path parameter the posture follows
 };
 
-/// One step: the swing foot's lift-off and touch-down.
+/// One step: the swing foot's lift-off and touch-down. A step over an obstacle (rise > 0)
+/// lifts the sole to `height` and lowers it in place, over `rise` of the swing each.
 struct Step {
   Footprint from, to;
   double t_lift = 0, t_land = 0, height = 0;
+  double rise = 0;
 };
 
 /// Max residual of each IK task over the samples.

@@ -12,13 +12,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path makeCorpus(const std::string& name, int count) {
+fs::path makeCorpus(const std::string& name, int count, int floor_count = 0) {
   const fs::path dir =
       fs::temp_directory_path() / ("glissade_corpus_" + name + "_" + std::to_string(getpid()));
   fs::remove_all(dir);
   const std::string cmd = "python3 " + std::string(GLISSADE_SOURCE_DIR) +
                           "/scripts/make_corpus.py --out " + dir.string() + " --count " +
-                          std::to_string(count) + " --cli " + GLISSADE_CLI + " >/dev/null";
+                          std::to_string(count) + " --floor-count " + std::to_string(floor_count) +
+                          " --cli " + GLISSADE_CLI + " >/dev/null";
   EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
   return dir;
 }
@@ -60,6 +61,32 @@ TEST(Corpus, GeneratorWritesLoadableScenesOfEveryKindForBothRobots) {
   EXPECT_EQ(robots, (std::set<std::string>{"hrp2c", "kestrel"}));
   fs::remove_all(a);
   fs::remove_all(b);
+}
+
+// The scenes with something on the floor: a block of 6, every kind for both robots; the
+// generator's feasibility (it passes over what the legs cross, from check-robot's step_over)
+// agrees with what the planner steps over (check-scene's steppable).
+TEST(Corpus, FloorScenesStepOverWhatTheRobotsLegsCross) {
+  const fs::path dir = makeCorpus("floor", 0, 12);
+  const nlohmann::json m = manifest(dir);
+  ASSERT_EQ(m["scenes"].size(), 12u);
+  std::set<std::string> kinds;
+  int feasible = 0;
+  for (size_t i = 0; i < m["scenes"].size(); ++i) {
+    const auto& s = m["scenes"][i];
+    kinds.insert(s["kind"]);
+    EXPECT_EQ(s["half"], i < 6 ? "dev" : "held");
+    const std::string file = (dir / s["file"].get<std::string>()).string();
+    const CliRun r = run("check-scene " + file + " --json");
+    ASSERT_FALSE(r.out.empty()) << file << ": " << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_TRUE(j["start_valid"].get<bool>()) << file;
+    feasible += s["feasible"].get<bool>();
+    EXPECT_EQ(s["feasible"].get<bool>(), !j["steppable"].empty()) << file << ": " << r.out;
+  }
+  EXPECT_EQ(kinds, (std::set<std::string>{"sill", "cable", "floor_board"}));
+  EXPECT_GT(feasible, 6);
+  fs::remove_all(dir);
 }
 
 // Two shards merged give the unsharded run's successes, paces and verdicts, trial by trial.

@@ -9,6 +9,7 @@
 #include "core/sim/simulation.h"
 #include "core/walk/joint_torques.h"
 #include "core/walk/multibody_zmp.h"
+#include "core/walk/scene_planner.h"
 #include "core/walk/walk_generator.h"
 #include "walk_fixtures.h"
 
@@ -203,6 +204,20 @@ TEST_F(SimulatedWalk, AnObstacleInTheWayIsTouchedAndNamed) {
   EXPECT_EQ(r.contacts.front().obstacle, "low_wall");
   EXPECT_NE(sp_->m->linkIndex(r.contacts.front().link), -1);
   EXPECT_FALSE(r.ok());
+}
+
+// A walk over the doorstep's sill, as MuJoCo plays it: the feet step over it without touching
+// it, and the robot stays up.
+TEST(SteppedOver, TheSillIsNotTouchedAndTheRobotStaysUp) {
+  const scene::Scene sc = scene::loadScene(sourcePath("scenes/doorstep.yaml"));
+  const collision::CollisionModel cm(sc.robot, sc.obstacles);
+  const walk::ScenePlan p = walk::planScene(sc, cm, true, planning::Termination(60));
+  ASSERT_TRUE(p.ok(true)) << p.sliding.message;
+  const sim::SimResult r = sim::simulateWalk(*sc.robot, sc.obstacles, p.walk->trajectory);
+  EXPECT_FALSE(r.fell);
+  EXPECT_TRUE(r.contacts.empty()) << r.contacts.front().link << " - "
+                                  << r.contacts.front().obstacle;
+  EXPECT_TRUE(r.ok());
 }
 
 }  // namespace
