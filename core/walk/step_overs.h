@@ -29,4 +29,25 @@ struct StepOvers {
 /// The steppable obstacles of a collision model, with the robot's measured StepOver.
 StepOvers stepOvers(const collision::CollisionModel& cm);
 
+/// A crossing step's landing on the sliding path (crossingLanding), or why there is none.
+struct CrossingLanding {
+  double s = -1;      ///< the landing's path parameter; -1: none
+  int obstacle = -1;  ///< the one crossed
+  double needed = 0;  ///< without a landing: the step it would take (m), against
+  double reach = 0;   ///< the legs' crossing reach over that obstacle's top
+};
+
+/// The nearest landing of `side`'s sole past the obstacle ahead of it on the path from
+/// parameter `from` (to `to`) that the legs reach from `stance`: no farther from the stance sole
+/// than their crossing step over its top (its lateral offset counted against the gait's own,
+/// which the measured reach stands on), within the limits' lateral range grown by 5 cm and
+/// turning at most 0.15 rad (a long step that also turns stretches the knee).
+CrossingLanding crossingLanding(const model::RobotModel& m, const planning::SlidingPath& path,
+                                FootstepLimits lim, const Footprint& stance, model::Side side,
+                                double from, double to, const StepOvers& over);
+
+/// Why no step crosses the obstacle ahead of a foot at path parameter s: which it is, how deep
+/// and high, and the step it needs against the legs' reach over it.
+std::string crossingFailure(double s, const CrossingLanding& l, const StepOvers& over);
+
 }  // namespace glissade::walk
