@@ -45,8 +45,9 @@ struct Grid {
   }
 };
 
-// Marks the cells whose whole square lies within `reach` of the hull (a point or segment hull
-// included) as blocked by obstacle k.
+// Marks the cells whose centre lies within `reach` of the hull (a point or segment hull
+// included) as blocked by obstacle k; the caller takes half a cell's diagonal off the reach, so
+// that every point of a blocked cell is that close.
 void block(Grid& g, const model::Polygon& hull, double reach, int k) {
   if (hull.empty()) return;
   Eigen::Vector2d lo = hull.front(), hi = hull.front();

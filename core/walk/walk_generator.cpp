@@ -44,6 +44,30 @@ double stepRatio(const Footprint& from, const Footprint& to, const FootstepLimit
   return std::clamp(r, o.min_ratio, 1.0);
 }
 
+// Per step, the top of the highest obstacle its swing passes over (-inf: none).
+std::vector<double> crossedTops(const model::RobotModel& m, std::array<Footprint, 2> at,
+                                const std::vector<Footprint>& prints, const StepOvers& over) {
+  std::vector<double> out;
+  for (const Footprint& p : prints) {
+    out.push_back(over.crossedTop(at[p.side], p, m.feet[p.side].sole_size));
+    at[p.side] = p;
+  }
+  return out;
+}
+
+// The ZMP over a crossing swing: at the stance's inner edge (`inner`: a long step's longer
+// support sways the CoM out less) and toward the landing, the stance's toe when the swing foot
+// lands ahead of it, its heel when it comes from far behind to land alongside (that leg,
+// stretched back, then lifts with a bent knee).
+Eigen::Vector2d crossingZmp(const Eigen::Vector2d& inner, const Footprint& stance,
+                            const Footprint& landing, const model::RobotModel& m,
+                            const StepOvers& over) {
+  const Eigen::Vector2d ahead(std::cos(stance.yaw), std::sin(stance.yaw));
+  const bool leading =
+      ahead.dot(centre(landing) - centre(stance)) > 0.5 * m.feet[stance.side].sole_size.x();
+  return inner + (leading ? 1 : -1) * over.legs.lean * ahead;
+}
+
 // Timeline: stand still, shift the weight onto the first stance foot, then single support and
 // double support per step, then back onto both feet and still. Fills steps. Short steps are
 // faster (the step rule), keep the ZMP nearer the inner sole edges and start and end with a
@@ -103,32 +127,15 @@ std::vector<Phase> buildTimeline(const model::RobotModel& m, std::array<Footprin
     if (short_steps)
       rock(zmp, o.rock_half_cycles % 2 == 1 ? mover : static_cast<model::Side>(1 - mover), true);
   }
-  // Steps over an obstacle: the top each passes over (-inf: none).
-  std::vector<double> over_top;
-  {
-    std::array<Footprint, 2> at = feet;
-    for (const Footprint& p : prints) {
-      over_top.push_back(o.step_overs.crossedTop(at[p.side], p, m.feet[p.side].sole_size));
-      at[p.side] = p;
-    }
-  }
+  const std::vector<double> over_top = crossedTops(m, feet, prints, o.step_overs);
   auto crossing = [&](size_t i) { return i < prints.size() && std::isfinite(over_top[i]); };
   for (size_t i = 0; i < prints.size(); ++i) {
     const model::Side side = prints[i].side;
     const model::Side stance = side == model::kLeft ? model::kRight : model::kLeft;
     const double r = ratio[i];
     const Eigen::Vector2d c = zmpOn(stance, r);
-    // Over a crossing swing, toward the stance's inner edge (a long step's longer support sways
-    // the CoM out less) and toward the landing: its toe when the swing foot lands ahead of it,
-    // its heel when the swing foot comes from far behind to land alongside (its leg, stretched
-    // back, then lifts with a bent knee).
-    Eigen::Vector2d c_lean = c;
-    if (crossing(i)) {
-      const Eigen::Vector2d ahead(std::cos(feet[stance].yaw), std::sin(feet[stance].yaw));
-      const bool leading =
-          ahead.dot(centre(prints[i]) - centre(feet[stance])) > 0.5 * m.feet[stance].sole_size.x();
-      c_lean = zmpOn(stance, 0) + (leading ? 1 : -1) * o.step_overs.legs.lean * ahead;
-    }
+    const Eigen::Vector2d c_lean =
+        crossing(i) ? crossingZmp(zmpOn(stance, 0), feet[stance], prints[i], m, o.step_overs) : c;
     double transfer = i > 0         ? std::max(r, o.min_double_ratio) * wp.double_support
                       : short_steps ? ramp
                                     : o.start_time;
