@@ -331,6 +331,15 @@ void MainWindow::buildMenus() {
   for (QAction* a : {play, back, forward, home, end})
     a->setShortcutContext(Qt::WidgetWithChildrenShortcut);
   centralWidget()->addActions({play, back, forward, home, end});
+  // A menu closed with Esc leaves the menu bar holding the keys, and Space would open the menu
+  // again: give them back to the view.
+  for (QAction* a : menuBar()->actions())
+    if (QMenu* m = a->menu())
+      connect(m, &QMenu::aboutToHide, this, [this] {
+        QTimer::singleShot(0, this, [this] {
+          if (menuBar()->hasFocus()) viewport_->setFocus();
+        });
+      });
 }
 
 void MainWindow::setFrameLog(bool on) {

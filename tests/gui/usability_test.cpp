@@ -1,6 +1,7 @@
 // The app as a newcomer meets it (issue 40), driven by real mouse and key events under a real X
 // server: what the status bar says, what a tool does after its click, what the menus offer.
 #include <QAction>
+#include <QMenuBar>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QStandardPaths>
@@ -114,6 +115,32 @@ class UsabilityTest : public QObject {
     w_->deleteSelected();
     QCOMPARE(w_->document().scene().objects.size(), objects);
     QVERIFY(w_->statusText().startsWith("Nothing to delete"));
+  }
+
+  // Item 9: a menu opened with the mouse and closed with Esc leaves Space to the timeline.
+  void spaceAfterAMenuClosedWithEscPlays() {
+    QVERIFY(gui_test::open(*w_, "chairs"));
+    setGoal({-0.5, 0, 0});
+    QVERIFY(gui_test::planAndWait(*w_));
+    w_->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(w_.get()));
+    w_->viewport().setFocus();
+    QMenuBar* bar = w_->menuBar();
+    QAction* planMenu = nullptr;
+    for (QAction* a : bar->actions())
+      if (a->text() == "&Plan") planMenu = a;
+    QVERIFY(planMenu);
+    QTest::mouseClick(bar, Qt::LeftButton, {}, bar->actionGeometry(planMenu).center());
+    QTRY_VERIFY(QApplication::activePopupWidget());
+    QTest::keyClick(QApplication::activePopupWidget(), Qt::Key_Escape);
+    QTRY_VERIFY(!QApplication::activePopupWidget());
+    QTest::qWait(50);
+    QWidget* focus = QApplication::focusWidget();
+    QVERIFY(focus);
+    QTest::keyClick(focus, Qt::Key_Space);
+    QTest::qWait(50);
+    QVERIFY2(!QApplication::activePopupWidget(), "Space opened the menu again");
+    QVERIFY(w_->timeline()->playing());
   }
 
   // Item 1: after Plan > Simulate the status bar gives the verdict, not "Simulating: 98 %".
