@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <iostream>
 #include <limits>
+#include <memory>
 
 #include "app/cli/cli_util.h"
 #include "app/cli/commands.h"
@@ -28,7 +29,9 @@ int verifyPath(const scene::Scene& s, const collision::CollisionModel& cm, const
                bool json) {
   const planning::SlidingPath path = planning::readSlidingPathCsv(*s.robot, file);
   const double t0 = now();
-  const planning::PathCheck c = planning::checkSlidingPath(s, cm, path);
+  // As stage 1 planned it: the feet and shins pass through what the walk steps over.
+  const std::unique_ptr<collision::CollisionModel> stepping = cm.steppingOver();
+  const planning::PathCheck c = planning::checkSlidingPath(s, stepping ? *stepping : cm, path);
   const double seconds = now() - t0;
   if (json) {
     nlohmann::json j{

@@ -92,6 +92,21 @@ TEST(Cli, BadInputExitsOneWithOneLine) {
   EXPECT_NE(g.err.find("pillar"), std::string::npos) << g.err;
 }
 
+// A sliding path over a sill passes its feet through it, as stage 1 planned it; verify checks
+// it so, and the walk against everything.
+TEST(Cli, VerifiesAPathAndAWalkOverWhatTheFeetStepOver) {
+  const std::string dir = glissade::test::tempDir("cli_step_over");
+  const std::string scene = glissade::test::sourcePath("scenes/doorstep.yaml");
+  ASSERT_EQ(run("plan " + scene + " --out " + dir + kByWork).code, 0);
+  const CliRun path = run("verify " + scene + " " + dir + "/sliding_path.csv");
+  EXPECT_EQ(path.code, 0) << path.err;
+  const CliRun walk = run("verify " + scene + " " + dir + "/walk.csv --json");
+  ASSERT_EQ(walk.code, 0) << walk.err;
+  const auto j = nlohmann::json::parse(walk.out);
+  EXPECT_GE(j["step_over_clearance"]["distance"].get<double>(), 0.02);
+  EXPECT_EQ(j["step_over_clearance"]["obstacle"], "sill");
+}
+
 TEST(Cli, PlanThenVerifyASlidingPath) {
   const std::string dir = glissade::test::tempDir("cli_plan");
   const std::string scene = glissade::test::sourcePath("scenes/chairs.yaml");
