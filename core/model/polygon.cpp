@@ -75,7 +75,8 @@ double polygonDistance(const Polygon& a, const Polygon& b) {
   return best;
 }
 
-double minimumWidth(const Polygon& hull) {
+double minimumWidth(const Polygon& hull, Eigen::Vector2d* normal) {
+  if (normal) *normal = Eigen::Vector2d::UnitX();
   if (hull.size() < 3) return 0;
   double best = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < hull.size(); ++i) {
@@ -84,7 +85,10 @@ double minimumWidth(const Polygon& hull) {
     double far = 0;
     for (const auto& p : hull)
       far = std::max(far, std::abs(e.x() * (p - a).y() - e.y() * (p - a).x()));
-    best = std::min(best, far);
+    if (far < best) {
+      best = far;
+      if (normal) *normal = Eigen::Vector2d(-e.y(), e.x());
+    }
   }
   return best;
 }

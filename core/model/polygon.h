@@ -17,7 +17,8 @@ double polygonMargin(const Polygon& hull, const Eigen::Vector2d& p);
 double polygonDistance(const Polygon& a, const Polygon& b);
 
 /// The polygon's smallest width: over its edges, the farthest vertex from the edge's line
-/// (rotating calipers: the narrowest strip holding it).
-double minimumWidth(const Polygon& hull);
+/// (rotating calipers: the narrowest strip holding it). With `normal`, also the unit normal of
+/// the edge that strip stands on, pointing into the polygon.
+double minimumWidth(const Polygon& hull, Eigen::Vector2d* normal = nullptr);
 
 }  // namespace glissade::model

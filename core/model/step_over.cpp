@@ -114,8 +114,6 @@ StepOver measureStepOver(const RobotModel& m) {
     const double trailing = farthest(up, -forward, 2.0, [&](const Eigen::Isometry3d& at) {
       return reachSole(m, d, qt, kLeft, at);
     });
-    // The trailing sole starts a sole's length and more behind the stance: below that, no
-    // crossing at this lift at all.
     s.lifts.push_back(h);
     s.reaches.push_back(kKept * std::min(leading, trailing));
   }

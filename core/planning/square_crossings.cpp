@@ -5,35 +5,18 @@
 
 #include "core/collision/floor_outline.h"
 #include "core/model/configuration.h"
+#include "core/model/polygon.h"
 
 namespace glissade::planning {
 
 namespace {
 
-// The outline's narrow direction (unit, normal to the edge its minimum width stands on) and
-// its centre.
-void narrowAxis(const model::Polygon& hull, Eigen::Vector2d& normal, Eigen::Vector2d& centre) {
-  double best = std::numeric_limits<double>::infinity();
-  normal = Eigen::Vector2d::UnitX();
-  centre = Eigen::Vector2d::Zero();
-  for (const auto& p : hull) centre += p / static_cast<double>(hull.size());
-  for (size_t i = 0; i < hull.size(); ++i) {
-    const Eigen::Vector2d e = (hull[(i + 1) % hull.size()] - hull[i]).normalized();
-    const Eigen::Vector2d n(-e.y(), e.x());
-    double lo = 0, hi = 0;
-    for (const auto& p : hull) {
-      lo = std::min(lo, n.dot(p - hull[i]));
-      hi = std::max(hi, n.dot(p - hull[i]));
-    }
-    if (hi - lo < best) best = hi - lo, normal = n;
-  }
-}
-
 // One crossing of the outline by path[a..b] made square; false when it cannot be.
 bool squareOne(Manifold& mf, std::vector<Eigen::VectorXd>& path, const model::Polygon& hull,
                double approach) {
-  Eigen::Vector2d n, c;
-  narrowAxis(hull, n, c);
+  Eigen::Vector2d n, c = Eigen::Vector2d::Zero();
+  model::minimumWidth(hull, &n);
+  for (const auto& p : hull) c += p / static_cast<double>(hull.size());
   double half = 0;
   for (const auto& p : hull) half = std::max(half, std::abs(n.dot(p - c)));
   const double reach = half + approach;
