@@ -206,7 +206,8 @@ WalkResult animateSlidingPath(const collision::CollisionModel& cm,
   WalkResult out;
   const model::RobotModel& m = cm.robot();
   Algorithm1Options with_steps = o;
-  with_steps.animation.step_overs = stepOvers(cm);
+  if (with_steps.animation.step_overs.empty())  // a caller may have them from the scene
+    with_steps.animation.step_overs = stepOvers(cm);
   model::RobotData d(m);
   model::forwardKinematics(m, d, start);
   PreviewParameters pp;

@@ -37,6 +37,9 @@ ScenePlan planScene(const scene::Scene& scene, const collision::CollisionModel& 
   // against everything.
   const std::unique_ptr<collision::CollisionModel> stepping = cm.steppingOver();
   const collision::CollisionModel& sliding_cm = stepping ? *stepping : cm;
+  // What the feet step over, with the legs the scene measured on loading.
+  WalkPlanOptions walk_options;
+  walk_options.algorithm.animation.step_overs = stepOvers(cm, &scene.step_over);
   double seconds1 = 0, seconds2 = 0;  // of the attempts before
   // Stage 2 on a sliding path that took `seconds` (of the clock) to find.
   auto walkOn = [&](const scene::Scene& sc, const planning::SlidingOptions& o,
@@ -47,7 +50,7 @@ ScenePlan planScene(const scene::Scene& scene, const collision::CollisionModel& 
     p.sliding = std::move(sliding);
     seconds1 += seconds;
     if (p.sliding.status == planning::Status::kSolved && walk_too) {
-      p.walk = planWalk(cm, p.sliding.path, p.sliding.start, sc.walk, {}, stop);
+      p.walk = planWalk(cm, p.sliding.path, p.sliding.start, sc.walk, walk_options, stop);
       seconds2 += p.walk->seconds;
     }
     p.stage1_seconds = seconds1;

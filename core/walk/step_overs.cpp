@@ -38,7 +38,7 @@ double StepOvers::crossedTop(const Footprint& from, const Footprint& to,
   return top;
 }
 
-StepOvers stepOvers(const collision::CollisionModel& cm) {
+StepOvers stepOvers(const collision::CollisionModel& cm, const model::StepOver* legs) {
   StepOvers out;
   for (const auto& o : cm.obstacles()) {
     if (!o.steppable) continue;
@@ -47,7 +47,7 @@ StepOvers stepOvers(const collision::CollisionModel& cm) {
     out.tops.push_back(f.top);
     out.names.push_back(o.name);
   }
-  if (!out.empty()) out.legs = model::measureStepOver(cm.robot());
+  if (!out.empty()) out.legs = legs ? *legs : model::measureStepOver(cm.robot());
   return out;
 }
 

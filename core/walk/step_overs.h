@@ -26,8 +26,9 @@ struct StepOvers {
   double crossedTop(const Footprint& from, const Footprint& to, const Eigen::Vector2d& sole) const;
 };
 
-/// The steppable obstacles of a collision model, with the robot's measured StepOver.
-StepOvers stepOvers(const collision::CollisionModel& cm);
+/// The steppable obstacles of a collision model, with what the robot's legs step over (`legs`,
+/// as scene::Scene::step_over measured it; measured here when not given).
+StepOvers stepOvers(const collision::CollisionModel& cm, const model::StepOver* legs = nullptr);
 
 /// A crossing step's landing on the sliding path (crossingLanding), or why there is none.
 struct CrossingLanding {
