@@ -24,7 +24,7 @@ endfunction()
 if(GLISSADE_BUILD_TESTS)
   glissade_test(model_tests
     core/kinematics_test.cpp core/configuration_test.cpp core/robot_loader_test.cpp
-    core/mesh_test.cpp core/mimic_test.cpp core/gait_test.cpp)
+    core/mesh_test.cpp core/mimic_test.cpp core/gait_test.cpp core/static_load_test.cpp)
   glissade_test(collision_tests core/collision_test.cpp core/collision_proxy_test.cpp core/convex_test.cpp
     core/segment_check_test.cpp)
   glissade_test(constraint_tests core/constraint_test.cpp core/projector_test.cpp

@@ -35,6 +35,10 @@ GoalSet single(Manifold& mf, Eigen::VectorXd q, const std::string& what) {
     out.message = what + " is too close: " + why;
     return out;
   }
+  if (const std::string why = mf.overloaded(q); !why.empty()) {
+    out.message = what + ": " + why;
+    return out;
+  }
   out.ok = true;
   out.configurations.push_back(q);
   return out;
@@ -82,6 +86,7 @@ GoalSet handGoals(const scene::Scene& sc, const Eigen::VectorXd& start, Manifold
   double best = std::numeric_limits<double>::infinity();
   std::string best_name, last_contact;
   int reached = 0;
+  bool overloads = false;  // a configuration failed for the load it puts on a joint
   std::vector<bool> free_joint = m.onFootChains();  // neither a leg nor the hand's chain
   for (int l = m.hands[hand].link; l >= 0; l = m.links[l].parent) free_joint[l] = true;
   for (size_t l = 0; l < m.links.size(); ++l)
@@ -116,6 +121,10 @@ GoalSet handGoals(const scene::Scene& sc, const Eigen::VectorXd& start, Manifold
       }
       std::string why;
       if (!reach.roomy(c, why)) last_contact = why;
+      if (why.empty() && !(why = reach.overloaded(c)).empty()) {
+        last_contact = why;
+        overloads = true;
+      }
       return why.empty();
     };
     // The random posture only seeds the search; what the hand task leaves free goes back to the
@@ -149,7 +158,8 @@ GoalSet handGoals(const scene::Scene& sc, const Eigen::VectorXd& start, Manifold
     out.message = target + " out of reach: best residual " + fmt(best) + " (" + best_name + ")";
   else
     out.message = target + ": all " + std::to_string(reached) +
-                  " stable configurations reaching it collide (last: " + last_contact + ")";
+                  " stable configurations reaching it collide" +
+                  (overloads ? " or overload a joint" : "") + " (last: " + last_contact + ")";
   return out;
 }
 

@@ -1,8 +1,11 @@
 #include "core/planning/manifold.h"
 
+#include <cmath>
+
 #include "core/io/format.h"
 #include "core/model/configuration.h"
 #include "core/model/kinematics.h"
+#include "core/model/static_load.h"
 
 namespace glissade::planning {
 
@@ -25,8 +28,40 @@ bool Manifold::valid(const Eigen::VectorXd& q) {
   ++stats_.state_checks;
   if (!model::withinLimits(robot(), q, 1e-9)) return false;
   model::forwardKinematics(robot(), rdata_, q);
+  if (!loadWithin()) return false;
   collision::updatePlacements(cm_, rdata_, cdata_);
   return !collision::inCollision(cm_, cdata_);
+}
+
+bool Manifold::loadWithin() {
+  if (!std::isfinite(options_.load_limit)) return true;
+  model::centerOfMass(robot(), rdata_);
+  return model::upperBodyLoadRatio(robot(), rdata_) <= options_.load_limit;
+}
+
+std::string Manifold::overloaded(const Eigen::VectorXd& q) {
+  if (!std::isfinite(options_.load_limit)) return {};
+  const model::RobotModel& m = robot();
+  model::forwardKinematics(m, rdata_, q);
+  model::centerOfMass(m, rdata_);
+  int dof = -1;
+  if (model::upperBodyLoadRatio(m, rdata_, &dof) <= options_.load_limit) return {};
+  const double tau = std::abs(model::upperBodyLoad(m, rdata_)[dof]);
+  std::string name = "dof " + std::to_string(dof);
+  for (const auto& l : m.links)
+    if (l.idx_v == dof) name = l.joint_name;
+  return name + " needs " + io::fmt(tau) + " N m to hold the upper body, over " +
+         io::fmt(100 * options_.load_limit) + " % of its " + io::fmt(m.effort_limit[dof]) +
+         " N m effort limit";
+}
+
+bool Manifold::carried(const std::vector<Eigen::VectorXd>& chain) {
+  if (!std::isfinite(options_.load_limit)) return true;
+  for (const auto& q : chain) {
+    model::forwardKinematics(robot(), rdata_, q);
+    if (!loadWithin()) return false;
+  }
+  return true;
 }
 
 std::vector<collision::Contact> Manifold::contacts(const Eigen::VectorXd& q) {
@@ -123,6 +158,7 @@ bool Manifold::certify(const std::vector<Eigen::VectorXd>& chain) {
   const size_t n = chain.size();
   for (size_t i = 1; i < n; ++i)
     if (!model::withinLimits(robot(), chain[i], 1e-9)) return false;
+  if (!carried(chain)) return false;
   // The middle segment first, then the middles of the halves and so on: a chain that collides
   // mostly does so away from its ends (they are valid), so a failure is met in a few checks.
   if (n < 2) return true;

@@ -17,6 +17,9 @@ struct ManifoldOptions {
   /// sliding path, which the walk itself then only needs to keep `margin` from.
   double obstacle_margin = 0;
   double tolerance = 1e-6;
+  /// Share of its effort limit an upper-body joint's static load may take (model/static_load.h;
+  /// inf: unbounded). The rest is the walk's: its accelerations add to the weight (issue 41).
+  double load_limit = std::numeric_limits<double>::infinity();
 };
 
 /// Counters of the work done (summed over a run).
@@ -44,8 +47,11 @@ class Manifold {
 
   /// Projects q in place; true on success.
   bool project(Eigen::VectorXd& q);
-  /// Joint limits and no collision (exact FCL test at this configuration).
+  /// Joint limits, the upper body's load within load_limit, and no collision (exact FCL test).
   bool valid(const Eigen::VectorXd& q);
+  /// The upper-body joint whose static load is over load_limit at q, with its torque and limit
+  /// ("torso_pitch needs 52 N m, over 85 % of its 58.7 N m effort limit"); empty when none is.
+  std::string overloaded(const Eigen::VectorXd& q);
   /// Every colliding pair at q.
   std::vector<collision::Contact> contacts(const Eigen::VectorXd& q);
   /// Smallest distance at q with its pair.
@@ -68,10 +74,14 @@ class Manifold {
             std::vector<Eigen::VectorXd>& chain);
   /// Certifies every segment of the chain collision-free (conservative advancement).
   bool certify(const std::vector<Eigen::VectorXd>& chain);
+  /// Every configuration of the chain within load_limit.
+  bool carried(const std::vector<Eigen::VectorXd>& chain);
   /// Certified segment check with the blocking pair.
   collision::SegmentCheckResult checkSegment(const Eigen::VectorXd& a, const Eigen::VectorXd& b);
 
  private:
+  bool loadWithin();  ///< at rdata_'s configuration (after forwardKinematics)
+
   const collision::CollisionModel& cm_;
   ManifoldOptions options_;
   constraints::Projector projector_;

@@ -100,6 +100,10 @@ bool checkStart(Manifold& mf, Eigen::VectorXd& q, double& moved, std::string& wh
     why = "start is in collision: " + describeContacts(c);
     return false;
   }
+  if (why = mf.overloaded(q); !why.empty()) {
+    why = "start: " + why;
+    return false;
+  }
   if (std::string close; !mf.roomy(q, close)) {
     why = "start is too close: " + close;
     return false;
@@ -173,6 +177,9 @@ SlidingResult planSliding(const scene::Scene& sc, const collision::CollisionMode
   ManifoldOptions mo = options.manifold;
   mo.margin = sc.planner.margin;
   mo.obstacle_margin = sc.planner.clearance;
+  // With published efforts, every configuration must be one the upper body's motors can hold
+  // still; the walk's accelerations on top are stage 2's to keep within them (slower steps).
+  if (m.effort_limits_published) mo.load_limit = std::min(mo.load_limit, 1.0);
   Manifold mf(cm, {{constraints::staticStability(m, res.start), true}}, mo);
   auto finish = [&](Status s, std::string message) {
     res.status = s;

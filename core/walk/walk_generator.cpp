@@ -7,6 +7,7 @@
 #include "core/io/format.h"
 #include "core/model/configuration.h"
 #include "core/model/kinematics.h"
+#include "core/walk/joint_torques.h"
 #include "core/walk/multibody_zmp.h"
 #include "core/walk/swing_foot.h"
 #include "core/walk/walk_in_place.h"
@@ -417,6 +418,29 @@ class WholeBody {
   std::vector<int> upper_q_, upper_v_;
 };
 
+// Published effort limits hold along the piece (issue 41): its joint torques by inverse
+// dynamics, as verify computes them. Else the piece fails at the first sample over a limit, and
+// Algorithm 1 walks it again with shorter, slower strides, which accelerate the body less.
+bool withinEfforts(const model::RobotModel& m, PieceResult& res) {
+  WalkTrajectory& traj = res.trajectory;
+  std::vector<Eigen::Vector2d> zmp;
+  zmp.reserve(traj.samples.size());
+  for (const auto& w : traj.samples) zmp.push_back(w.zmp);
+  const std::vector<Eigen::VectorXd> tau = walkTorques(m, traj, zmp);
+  for (size_t k = 0; k < tau.size(); ++k)
+    for (size_t l = 0; l < m.links.size(); ++l) {
+      const int dof = m.links[l].idx_v;
+      if (dof < 0 || m.links[l].joint_type == model::JointType::FreeFlyer) continue;
+      if (std::abs(tau[k][dof]) <= m.effort_limit[dof]) continue;
+      res.message = "joint " + m.links[l].joint_name + " needs " + fmt(std::abs(tau[k][dof])) +
+                    " N m at t = " + fmt(traj.samples[k].t) + " s, over its " +
+                    fmt(m.effort_limit[dof]) + " N m effort limit";
+      traj.samples.resize(k + 1);
+      return false;
+    }
+  return true;
+}
+
 }  // namespace
 
 PieceResult animatePiece(const model::RobotModelPtr& mp, const planning::SlidingPath& path,
@@ -486,6 +510,7 @@ PieceResult animatePiece(const model::RobotModelPtr& mp, const planning::Sliding
                   previewTrack(gains, zy, com0.y()), com_z, q_start, monitor, res))
       return res;
   }
+  if (m.effort_limits_published && !withinEfforts(m, res)) return res;
   res.ok = true;
   return res;
 }

@@ -77,3 +77,25 @@ TEST(CliTorques, VerifyHoldsAWalkToPublishedEffortLimits) {
   EXPECT_GT(j["torques"][0]["peak"].get<double>(), 0);
   EXPECT_EQ(j["effort_limits"], "published");
 }
+
+// Where the walk would need more than a joint's published effort, stage 2 walks that stretch
+// again with shorter, slower steps: with Kestrel's limits cut to 1 / 2.3 (its knee below what
+// the chairs' walk asks), the plan still succeeds, takes longer, and verify finds every joint
+// within its limit.
+TEST(CliTorques, StageTwoSlowsTheWalkWhereAJointWouldExceedItsLimit) {
+  const Weakened w = weakened(2.3);
+  const std::string strong = w.dir + "/strong", weak = w.dir + "/weak";
+  ASSERT_EQ(run("plan " + w.scene + " --out " + strong + kByWork).code, 0);
+  const CliRun planned = run("plan " + w.weak_scene + " --out " + weak + kByWork);
+  ASSERT_EQ(planned.code, 0) << planned.err;
+  const CliRun before = run("verify " + w.weak_scene + " " + strong + "/walk.csv");
+  EXPECT_EQ(before.code, 1) << "the unweakened walk should exceed the weakened limits";
+  const CliRun after = run("verify " + w.weak_scene + " " + weak + "/walk.csv --json");
+  ASSERT_EQ(after.code, 0) << after.err;
+  const nlohmann::json j = nlohmann::json::parse(after.out);
+  EXPECT_LE(j["torques"][0]["ratio"].get<double>(), 1);
+  const auto duration = [](const std::string& dir) {
+    return nlohmann::json::parse(slurp(dir + "/report.json"))["walk_duration"].get<double>();
+  };
+  EXPECT_GT(duration(weak), duration(strong));
+}

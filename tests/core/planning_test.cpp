@@ -245,6 +245,35 @@ TEST(SlidingPlanner, GoalInCollisionNamesThePair) {
   EXPECT_NE(r.message.find("chair"), std::string::npos) << r.message;
 }
 
+// With published effort limits, stage 1 keeps to configurations the upper body's motors hold
+// still: a goal bent forward further than the chest's motor carries is refused, naming the
+// joint, its torque and its limit.
+TEST(SlidingPlanner, KeepsTheUpperBodysStaticLoadWithinPublishedEfforts) {
+  Problem p("kestrel_chairs");
+  const model::RobotModel& m = *p.scene.robot;
+  ASSERT_TRUE(m.effort_limits_published);
+  const int pitch = m.jointLink("torso_pitch");
+  Eigen::VectorXd bent = m.halfSittingAt(0.6, 0, 0);
+  bent[m.links[pitch].idx_q] = m.upper[m.links[pitch].idx_q];
+  for (const char* arm : {"l_shoulder_pitch", "r_shoulder_pitch"})
+    bent[m.links[m.jointLink(arm)].idx_q] = m.lower[m.links[m.jointLink(arm)].idx_q];
+  p.scene.goal.kind = scene::Goal::Kind::kConfiguration;
+  p.scene.goal.configuration = bent;
+  const SlidingResult refused = p.plan();
+  EXPECT_EQ(refused.status, Status::kInvalidGoal);
+  EXPECT_NE(refused.message.find("torso_pitch needs"), std::string::npos) << refused.message;
+  EXPECT_NE(refused.message.find("58.7 N m effort limit"), std::string::npos) << refused.message;
+  // Without published limits the same goal is taken.
+  Problem free("kestrel_chairs");
+  auto robot = std::make_shared<model::RobotModel>(m);
+  robot->effort_limits_published = false;
+  free.scene.robot = robot;
+  free.cm = std::make_unique<collision::CollisionModel>(robot, free.scene.obstacles);
+  free.scene.goal = p.scene.goal;
+  free.scene.planner.max_samples = 1;
+  EXPECT_NE(free.plan().status, Status::kInvalidGoal);
+}
+
 TEST(SlidingPlanner, StartInCollisionNamesThePair) {
   Problem p("cluttered");
   p.scene.start_configuration = p.scene.robot->halfSittingAt(-0.6, 0, 0);  // head in the bar
