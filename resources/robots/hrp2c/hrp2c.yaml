@@ -11,8 +11,9 @@ hands:
   left:  { link: LARM_LINK5, point: [0.0, 0.0, -0.10] }
 locked_joints: [RARM_JOINT6, LARM_JOINT6]
 # The URDF's efforts are TALOS's published ones scaled to this robot (scripts/effort_limits.py),
-# but held as placeholders: ducking under the corridor's head bar asks up to 92 N m of the chest
-# pitch against its 48 N m. verify and simulate report the peaks against them.
+# not HRP-2's, so they are held as placeholders: verify and simulate report the peaks against
+# them. Planned without holding them, the chest pitch asks up to 66 N m between the chairs and
+# 92 N m ducking under the corridor's bar, against 48 N m. Set published to plan within them.
 effort_limits: placeholder
 # HRP-2's own gait (../shared/FACTS.md: the sliding-path animator's footprint limits, jrl-walkgen's
 # steps). A profile without these keys gets values scaled from its leg length, feet and CoM
