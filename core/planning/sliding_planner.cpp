@@ -125,7 +125,8 @@ bool densify(const ConfigurationSpace& cs, const std::vector<Eigen::VectorXd>& w
   return true;
 }
 
-// Residuals and clearance along the path.
+}  // namespace
+
 void measurePath(Manifold& mf, SlidingResult& res) {
   res.min_clearance.distance = std::numeric_limits<double>::infinity();
   for (const auto& q : res.path.configurations) {
@@ -136,7 +137,16 @@ void measurePath(Manifold& mf, SlidingResult& res) {
   }
 }
 
-}  // namespace
+ManifoldOptions slidingManifold(const scene::Scene& sc, const model::RobotModel& m,
+                                const SlidingOptions& options) {
+  ManifoldOptions mo = options.manifold;
+  mo.margin = sc.planner.margin;
+  mo.obstacle_margin = sc.planner.clearance;
+  // With published efforts, every configuration must be one the upper body's motors can hold
+  // still; the walk's accelerations on top are stage 2's to keep within them (slower steps).
+  if (m.effort_limits_published) mo.load_limit = std::min(mo.load_limit, 1.0);
+  return mo;
+}
 
 const char* searchName(Search s) {
   switch (s) {
@@ -174,13 +184,8 @@ SlidingResult planSliding(const scene::Scene& sc, const collision::CollisionMode
     p->samples = 0;
     p->stage = 1;
   }
-  ManifoldOptions mo = options.manifold;
-  mo.margin = sc.planner.margin;
-  mo.obstacle_margin = sc.planner.clearance;
-  // With published efforts, every configuration must be one the upper body's motors can hold
-  // still; the walk's accelerations on top are stage 2's to keep within them (slower steps).
-  if (m.effort_limits_published) mo.load_limit = std::min(mo.load_limit, 1.0);
-  Manifold mf(cm, {{constraints::staticStability(m, res.start), true}}, mo);
+  Manifold mf(cm, {{constraints::staticStability(m, res.start), true}},
+              slidingManifold(sc, m, options));
   auto finish = [&](Status s, std::string message) {
     res.status = s;
     res.message = std::move(message);

@@ -108,6 +108,13 @@ struct SlidingResult {
 SlidingResult planSliding(const scene::Scene& scene, const collision::CollisionModel& cm,
                           const SlidingOptions& options, const Termination& stop);
 
+/// The manifold stage 1 plans on for a scene: its margins and, with published effort limits,
+/// the upper body's static load held within them.
+ManifoldOptions slidingManifold(const scene::Scene& scene, const model::RobotModel& robot,
+                                const SlidingOptions& options);
+/// Fills the path's residuals, max_residual and min_clearance.
+void measurePath(Manifold& manifold, SlidingResult& result);
+
 /// Names the colliding pairs: "LARM_LINK3 - chair_left, ...".
 std::string describeContacts(const std::vector<collision::Contact>& contacts);
 

@@ -1,4 +1,5 @@
 #pragma once
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 
@@ -30,6 +31,13 @@ class Termination {
   bool operator()() const { return cancelled() || timedOut(); }
   /// Where the run reports its progress, or null.
   Progress* progress() const { return progress_; }
+  /// This one, with its deadline no later than `seconds` from now: a part of a run given part
+  /// of its time.
+  Termination within(double seconds) const {
+    Termination t = *this;
+    t.deadline_ = std::min(deadline_, deadlineAfter(seconds));
+    return t;
+  }
   /// This one, also stopped by `dropped`: for a search run beside another, dropped once that
   /// other one's result is taken.
   Termination orDropped(const std::atomic<bool>* dropped) const {
