@@ -33,10 +33,10 @@ if(GLISSADE_BUILD_TESTS)
   glissade_test(setup_tests core/setup_test.cpp)
   target_link_libraries(setup_tests PRIVATE glissade_setup glissade_constraints)
   glissade_test(planning_tests core/planning_test.cpp core/path_shaping_test.cpp
-    core/passages_test.cpp core/walk_time_test.cpp)
+    core/passages_test.cpp core/walk_time_test.cpp core/path_repair_test.cpp)
   target_link_libraries(planning_tests PRIVATE glissade_planning)
   glissade_test(walk_tests COST 20 core/walk_test.cpp core/walk_planner_test.cpp core/walk_quality_test.cpp
-    core/baselines_test.cpp core/step_over_test.cpp)
+    core/baselines_test.cpp core/step_over_test.cpp core/scene_replan_test.cpp)
   target_link_libraries(walk_tests PRIVATE glissade_walk)
   glissade_test(sim_tests core/sim_test.cpp)
   target_link_libraries(sim_tests PRIVATE glissade_sim glissade_constraints glissade_walk)

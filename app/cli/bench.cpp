@@ -10,6 +10,7 @@
 #include "app/cli/cli_util.h"
 #include "app/cli/commands.h"
 #include "app/cli/corpus_bench.h"
+#include "app/cli/edit_bench.h"
 #include "app/cli/simulate.h"
 #include "core/planning/sliding_planner.h"
 #include "core/walk/baselines.h"
@@ -26,6 +27,7 @@ struct BenchArgs {
   std::optional<double> timeout;
   std::optional<long> max_samples;
   int cancels = 0;
+  int edits = 0;
   bool json = false;
   bool simulate = false;
   sim::SimOptions sim;
@@ -100,6 +102,31 @@ int runCancels(const BenchArgs& a) {
   return 0;
 }
 
+// bench --edits: how long a plan takes to follow small edits of its scene.
+int runEdits(const BenchArgs& a) {
+  nlohmann::json out = nlohmann::json::array();
+  if (!a.json)
+    std::printf("%-10s %6s %10s %10s %10s %10s %9s %6s %7s %8s\n", "scene", "edits", "path med s",
+                "path p95 s", "walk med s", "walk p95 s", "repaired", "held", "failed", "unsound");
+  for (const auto& path : a.scenes) {
+    const nlohmann::json j = editLatency(path, a.edits);
+    out.push_back(j);
+    if (!a.json) {
+      std::printf("%-10s %6d %10.3f %10.3f %10.3f %10.3f %9d %6d %7d %8d\n",
+                  j["scene"].get<std::string>().c_str(), a.edits,
+                  j["edit_path_seconds_median"].get<double>(),
+                  j["edit_path_seconds_p95"].get<double>(),
+                  j["edit_walk_seconds_median"].get<double>(),
+                  j["edit_walk_seconds_p95"].get<double>(), j["repaired"].get<int>(),
+                  j["held"].get<int>(), j["failed"].get<int>(), j["unsound"].get<int>());
+      if (const auto f = j["last_failure"].get<std::string>(); !f.empty())
+        std::printf("  last failure: %s\n", f.c_str());
+    }
+  }
+  if (a.json) printJson(out.size() == 1 ? out[0] : out);
+  return 0;
+}
+
 // The paper's table (Dalibard et al. 2011, table I) for these methods, as Markdown: stage
 // times over the trials that solved that stage, and each method's stage-1 time over Glissade's
 // on the seeds both solved.
@@ -161,6 +188,7 @@ int run(const BenchArgs& a) {
   if (a.scenes.empty())
     throw std::runtime_error("bench: expected scene files, --corpus or --merge");
   if (a.cancels > 0) return runCancels(a);
+  if (a.edits > 0) return runEdits(a);
   const bool walk = a.stage == "all";
   const std::atomic<bool>* interrupted = catchInterrupts();
   nlohmann::json out = nlohmann::json::array();
@@ -325,6 +353,10 @@ Command addBench(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--cancels", a->cancels,
                   "Instead: press Cancel at N random moments of a plan, report the stop times")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--edits", a->edits,
+                  "Instead: plan once, then replan after N random small edits one after another "
+                  "(obstacles, goal, hand target); report the latencies")
       ->check(CLI::PositiveNumber);
   sub->add_option("--methods", a->methods,
                   "Compare these: glissade, ompl-projected, ompl-atlas, ompl-tangent, "

@@ -1,6 +1,8 @@
 #include "app/cli/cli_util.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <filesystem>
 #include <iostream>
@@ -82,6 +84,14 @@ void addPlannerOption(CLI::App* sub, planning::Search& search) {
          [&search](const std::string& name) { planning::searchFromName(name, search); },
          "Stage 1's search: glissade (default), ompl-projected, ompl-atlas, ompl-tangent")
       ->check(CLI::IsMember(names));
+}
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const double x = p / 100 * (v.size() - 1);
+  const size_t i = static_cast<size_t>(x);
+  return i + 1 < v.size() ? v[i] + (x - i) * (v[i + 1] - v[i]) : v.back();
 }
 
 }  // namespace glissade::cli

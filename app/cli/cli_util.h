@@ -3,6 +3,7 @@
 #include <atomic>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "core/io/atomic_file.h"
 #include "core/planning/sliding_planner.h"
@@ -16,6 +17,10 @@ void printJson(const nlohmann::json& j);
 
 /// Seconds since an arbitrary origin (steady clock).
 double now();
+
+/// The p-th percentile of v by linear interpolation between order statistics (numpy's
+/// default); NaN when v is empty.
+double percentile(std::vector<double> v, double p);
 
 /// --out FOLDER: refused at once when the path is an existing file (it is created if missing).
 CLI::Validator outputFolder();

@@ -106,15 +106,6 @@ std::optional<nlohmann::json> trial(const nlohmann::json& entry, const CorpusArg
   return j;
 }
 
-// Linear interpolation between order statistics (numpy's default); NaN when empty.
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const double x = p / 100 * (v.size() - 1);
-  const size_t i = static_cast<size_t>(x);
-  return i + 1 < v.size() ? v[i] + (x - i) * (v[i + 1] - v[i]) : v.back();
-}
-
 nlohmann::json group(const std::vector<const nlohmann::json*>& trials) {
   std::map<std::string, std::vector<double>> v;
   int solved = 0, verified = 0;

@@ -27,6 +27,12 @@ nlohmann::json ScenePlan::report(unsigned seed) const {
   return j;
 }
 
+WalkPlanOptions sceneWalkOptions(const scene::Scene& scene, const collision::CollisionModel& cm) {
+  WalkPlanOptions o;
+  o.algorithm.animation.step_overs = stepOvers(cm, &scene.step_over);
+  return o;
+}
+
 ScenePlan planScene(const scene::Scene& scene, const collision::CollisionModel& cm, bool walk_too,
                     const planning::Termination& stop, const planning::SlidingOptions& options) {
   if (planning::Progress* p = stop.progress()) {
@@ -37,9 +43,7 @@ ScenePlan planScene(const scene::Scene& scene, const collision::CollisionModel& 
   // against everything.
   const std::unique_ptr<collision::CollisionModel> stepping = cm.steppingOver();
   const collision::CollisionModel& sliding_cm = stepping ? *stepping : cm;
-  // What the feet step over, with the legs the scene measured on loading.
-  WalkPlanOptions walk_options;
-  walk_options.algorithm.animation.step_overs = stepOvers(cm, &scene.step_over);
+  const WalkPlanOptions walk_options = sceneWalkOptions(scene, cm);
   double seconds1 = 0, seconds2 = 0;  // of the attempts before
   // Stage 2 on a sliding path that took `seconds` (of the clock) to find.
   auto walkOn = [&](const scene::Scene& sc, const planning::SlidingOptions& o,

@@ -23,6 +23,9 @@ struct ScenePlan {
   nlohmann::json report(unsigned seed) const;
 };
 
+/// Stage 2's options for a scene: what the feet step over, with the legs the scene measured.
+WalkPlanOptions sceneWalkOptions(const scene::Scene& scene, const collision::CollisionModel& cm);
+
 /// Stage 1, then stage 2 when `walk_too`. Stage 1's clearance is the room left for the walk's
 /// sway around the sliding path. With Glissade's search, stage 1 first looks for a path keeping
 /// options.room, its yaws drawn around the way to the goal, within options.room_samples samples;

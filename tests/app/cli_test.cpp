@@ -202,6 +202,23 @@ TEST(Cli, BenchPrintsOneRowPerScene) {
   EXPECT_GT(j[0]["median_real_time_factor"].get<double>(), 1);
 }
 
+// bench --edits: a plan followed through small edits, each new walk verified in its scene;
+// the path comes before the walk, and the keys the issue names are there.
+TEST(Cli, BenchEditsReportsTheLatencyOfFollowingEdits) {
+  const CliRun r = run("bench " + glissade::test::sourcePath("scenes/chairs.yaml") +
+                       " --edits 4 --json" + kByWork);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["edits"], 4);
+  EXPECT_EQ(j["unsound"], 0);
+  EXPECT_EQ(j["repaired"].get<int>() + j["failed"].get<int>(), 4 - j["fell_back"].get<int>());
+  EXPECT_GT(j["edit_path_seconds_median"].get<double>(), 0);
+  EXPECT_LE(j["edit_path_seconds_median"].get<double>(),
+            j["edit_walk_seconds_median"].get<double>());
+  EXPECT_LE(j["edit_path_seconds_median"].get<double>(), j["edit_path_seconds_p95"].get<double>());
+  EXPECT_LE(j["edit_walk_seconds_median"].get<double>(), j["edit_walk_seconds_p95"].get<double>());
+}
+
 // Width and height from a PNG's IHDR chunk, or {0, 0} if the file is not a PNG.
 std::pair<int, int> pngSize(const std::string& file) {
   std::ifstream in(file, std::ios::binary);
