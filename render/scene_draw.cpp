@@ -1,8 +1,14 @@
 #include "render/scene_draw.h"
 
+#include <algorithm>
+
 #include "core/model/kinematics.h"
 
 namespace glissade::render {
+
+namespace {
+constexpr float kStaleAlpha = 0.3f;
+}  // namespace
 
 DrawList sceneDrawList(const scene::Scene& s, const Eigen::VectorXd& q, const SceneContent& c,
                        const Overlays& on, Eigen::AlignedBox3d* scene_box) {
@@ -10,13 +16,27 @@ DrawList sceneDrawList(const scene::Scene& s, const Eigen::VectorXd& q, const Sc
   addEnvironment(list, s);
   model::RobotData d(*s.robot);
   model::forwardKinematics(*s.robot, d, q);
+  const size_t robot_from = list.meshes.size();
   addRobot(list, *s.robot, d);
+  const size_t robot_to = list.meshes.size();
   if (scene_box) *scene_box = list.bounds;
   addFloorGrid(list, list.bounds);
   if (on.goal) addGoal(list, s);
+  const size_t meshes_from = list.meshes.size(), lines_from = list.lines.size();
   if (c.path) addSlidingPath(list, *s.robot, *c.path, on);
   if (c.walk) addWalkOverlays(list, *s.robot, *c.walk, c.t, on);
   if (c.replay && !c.replay->q.empty()) addReplay(list, *s.robot, *c.replay, c.t, on);
+  if (c.stale) {
+    // Meshes see-through, lines (drawn unlit, unblended) their colour most of the way to the
+    // background's.
+    for (size_t i = robot_from; i < robot_to; ++i) list.meshes[i].color.w() = kStaleAlpha;
+    for (size_t i = meshes_from; i < list.meshes.size(); ++i)
+      list.meshes[i].color.w() = std::min(list.meshes[i].color.w(), kStaleAlpha);
+    for (size_t i = lines_from; i < list.lines.size(); ++i) {
+      Eigen::Vector4f& c = list.lines[i].color;
+      c.head<3>() = kStaleAlpha * c.head<3>() + (1 - kStaleAlpha) * list.background.head<3>();
+    }
+  }
   return list;
 }
 

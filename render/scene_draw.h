@@ -12,6 +12,9 @@ struct SceneContent {
   const walk::WalkTrajectory* walk = nullptr;
   double t = 0;  ///< walk time of the overlays
   const Replay* replay = nullptr;
+  /// The plan was made for the scene before an edit (live mode, while its replan runs): the
+  /// robot and the plan's overlays are drawn faded toward the background.
+  bool stale = false;
 };
 
 /// The scene, the robot at q, the goal and the content's overlays (those switched on);

@@ -8,7 +8,8 @@
 #                              cancel it from another (Termination, Progress), stage 1's two
 #                              searches side by side (planScene) to the end, then the app's
 #                              functions that start our threads: the planning worker with its
-#                              progress and Cancel, and the video writer. The rest of the Qt
+#                              progress and Cancel, live replans while a drag goes on, and the
+#                              video writer. The rest of the Qt
 #                              suite is left out: Debian's Qt, glib and Mesa are not
 #                              instrumented (tsan.supp names the handovers inside them).
 #
@@ -45,4 +46,7 @@ ctest --test-dir "build-$kind" --output-on-failure --parallel "$(nproc)" --no-te
 if [ "$kind" = tsan ]; then
   QTEST_FUNCTION_TIMEOUT=1800000 xvfb-run -a -s "-screen 0 1920x1080x24" \
     build-tsan/tests/gui_tests plansScrubsAndTheRobotMoves goalInCollisionNamesThePairAndCancelStops
+  # Live mode: drags, replans and cancels from the UI thread while the worker plans.
+  QTEST_FUNCTION_TIMEOUT=1800000 xvfb-run -a -s "-screen 0 1920x1080x24" \
+    build-tsan/tests/gui_live_tests
 fi

@@ -78,6 +78,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(&doc_, &SceneDocument::fileChanged, this, &MainWindow::updateTitle);
   connect(doc_.undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
   connect(&runner_, &PlanRunner::finished, this, &MainWindow::planDone);
+  live_timer_.setSingleShot(true);
+  live_timer_.setInterval(30);  // a drag's moves in between come as one edit
+  connect(&live_timer_, &QTimer::timeout, this, &MainWindow::replanLive);
   connect(&runner_, &PlanRunner::progress, this,
           [this](int stage, long samples, int cuts, double seconds) {
             status_->setText(stage == 1 ? QString("Stage 1 (sliding path): %1 samples, %2 s")
@@ -308,7 +311,15 @@ void MainWindow::buildMenus() {
   cancel_action_->setEnabled(false);
   simulate_action_ = planm->addAction("Si&mulate", QKeySequence(Qt::CTRL | Qt::Key_M), this,
                                       &MainWindow::simulate);
-  bar->addActions({plan_action_, cancel_action_});
+  live_action_ = planm->addAction("&Live");
+  live_action_->setObjectName("plan Live");
+  live_action_->setCheckable(true);
+  live_action_->setChecked(QSettings().value("plan/live", true).toBool());
+  live_action_->setToolTip(
+      "Live: once a plan is on screen, every edit replans it, repairing what the edit broke");
+  connect(live_action_, &QAction::toggled, this,
+          [](bool on) { QSettings().setValue("plan/live", on); });
+  bar->addActions({plan_action_, cancel_action_, live_action_});
   bar->addSeparator();
   bar->addActions(over->actions());
   auto* play = new QAction("Play/Pause", this);
@@ -426,6 +437,7 @@ void MainWindow::drawScene() {
     return;
   }
   render::SceneContent content;
+  content.stale = stale_;
   if (outcome_ && outcome_->slidingOk()) content.path = &outcome_->sliding.path;
   if (outcome_ && outcome_->ok() && source_ == Source::kWalk) {
     content.walk = &outcome_->walk->trajectory;
@@ -525,19 +537,47 @@ void MainWindow::updateTitle() {
 }
 
 void MainWindow::sceneChanged() {
-  // A result belongs to the scene it was planned on.
-  if (outcome_) {
+  ++edit_;
+  if (live() && base_ && !loading_) {
+    // Live: the plan on screen stays, faded, until the replan for this edit arrives.
     clearSimulation();
-    outcome_.reset();
-    for (auto* p : plots_) p->clear();
-    log("scene changed: the plan was cleared");
-    status_->setText("The scene changed: the plan was cleared. Press Plan (Ctrl+R) for a new one.");
-    last_report_ = nlohmann::json();
-    updateExports();
+    stale_ = outcome_ != nullptr;
+    status_->setText("Replanning for the edit...");
+    if (runner_.running()) runner_.cancel();
+    live_timer_.start();
+  } else {
+    base_.reset();
+    // A result belongs to the scene it was planned on.
+    if (outcome_) {
+      clearSimulation();
+      outcome_.reset();
+      for (auto* p : plots_) p->clear();
+      log("scene changed: the plan was cleared");
+      status_->setText(
+          "The scene changed: the plan was cleared. Press Plan (Ctrl+R) for a new one.");
+      last_report_ = nlohmann::json();
+      updateExports();
+    }
+    setSource(Source::kStart);
   }
   if (selected_ >= static_cast<int>(doc_.scene().objects.size())) selected_ = -1;
-  setSource(Source::kStart);
+  refreshView();
   updateTitle();
+}
+
+bool MainWindow::live() const {
+  return live_action_ && live_action_->isChecked();
+}
+
+void MainWindow::replanLive() {
+  if (!doc_.isOpen() || !base_) return;
+  if (runner_.running()) {  // the stale replan is still stopping
+    live_timer_.start();
+    return;
+  }
+  runner_.start(doc_.scene(), edit_, base_);
+  cancel_action_->setEnabled(true);
+  progress_->show();
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {

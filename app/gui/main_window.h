@@ -1,6 +1,7 @@
 #pragma once
 #include <QMainWindow>
 #include <QMessageBox>
+#include <QTimer>
 #include <functional>
 #include <memory>
 
@@ -51,7 +52,13 @@ class MainWindow : public QMainWindow, public ToolHost {
   // Planning.
   void plan();
   void cancelPlan();
-  bool planning() const { return runner_.running(); }
+  bool planning() const { return runner_.running() || live_timer_.isActive() || plan_queued_; }
+  /// Plan > Live: once a plan is on screen, every edit replans it (repairing what it broke).
+  bool live() const;
+  /// Edits made to the document since the window opened; a plan carries the one it is for.
+  int editCount() const { return edit_; }
+  /// The plan on screen is for an earlier edit (live, while its replan runs).
+  bool stale() const { return stale_; }
   std::shared_ptr<const PlanOutcome> outcome() const { return outcome_; }
   /// Replays the walk in MuJoCo off the GUI thread (Plan > Simulate): its robot is drawn over
   /// the walk, its measured CoP joins the plots, its verdict goes to the log.
@@ -118,6 +125,7 @@ class MainWindow : public QMainWindow, public ToolHost {
   void updateTitle();
   void sceneChanged();
   void planDone(std::shared_ptr<const PlanOutcome> out);
+  void replanLive();
   void simulationDone(std::shared_ptr<const SimOutcome> out);
   /// Drops the simulation (a new plan, an edit): it belongs to the walk it replayed.
   void clearSimulation();
@@ -144,6 +152,12 @@ class MainWindow : public QMainWindow, public ToolHost {
   QAction* plan_action_;
   QAction* cancel_action_;
   QAction* simulate_action_;
+  QAction* live_action_ = nullptr;
+  QTimer live_timer_;
+  /// The last plan that succeeded since the scene was opened: what live replans repair.
+  std::shared_ptr<const PlanOutcome> base_;
+  int edit_ = 0;
+  bool stale_ = false, loading_ = false, plan_queued_ = false;
   /// Export items that need a plan are enabled only with one.
   void updateExports();
   QString lastFolder() const;  ///< where file dialogs start: the last folder chosen

@@ -41,8 +41,11 @@ std::string uniqueName(const scene::Scene& s, const std::string& base) {
 
 bool MainWindow::openScene(const QString& path) {
   try {
+    loading_ = true;  // another scene: nothing to repair
     doc_.load(path);
+    loading_ = false;
   } catch (const std::exception& e) {
+    loading_ = false;
     reportError(QString::fromStdString(e.what()));
     return false;
   }
@@ -167,7 +170,13 @@ void MainWindow::deleteSelected() {
 }
 
 void MainWindow::plan() {
-  if (!doc_.isOpen() || runner_.running()) return;
+  if (!doc_.isOpen()) return;
+  live_timer_.stop();
+  if (runner_.running()) {  // a live replan: it stops, and this plan starts after it
+    plan_queued_ = true;
+    runner_.cancel();
+    return;
+  }
   timeline_->pause();
   // The new plan replaces the old whatever its outcome: let the old go now, not at the peak of
   // the new one (a walk and its plot series are some 10 MB).
@@ -177,7 +186,8 @@ void MainWindow::plan() {
     for (auto* p : plots_) p->clear();
     setSource(Source::kStart);
   }
-  runner_.start(doc_.scene());
+  stale_ = false;
+  runner_.start(doc_.scene(), edit_);
   plan_action_->setEnabled(false);
   cancel_action_->setEnabled(true);
   progress_->show();
@@ -196,8 +206,18 @@ void MainWindow::planDone(std::shared_ptr<const PlanOutcome> out) {
   plan_action_->setEnabled(true);
   cancel_action_->setEnabled(false);
   progress_->hide();
+  if (plan_queued_) {
+    plan_queued_ = false;
+    plan();
+    return;
+  }
+  // Never shown for a scene other than the one on screen: a newer edit's replan follows.
+  if (out->edit != edit_) return;
+  const bool live_run = stale_ || out->repaired;
+  stale_ = false;
   const QString summary = out->summary();
   last_report_ = out->report;  // failures are reported too
+  if (out->ok()) base_ = out;
   if (out->cancelled()) {
     outcome_.reset();
     setSource(Source::kStart);
@@ -214,8 +234,15 @@ void MainWindow::planDone(std::shared_ptr<const PlanOutcome> out) {
   } else {
     // A sliding path without its walk is still worth watching.
     outcome_ = out->slidingOk() ? out : nullptr;
+    if (!outcome_)
+      for (auto* p : plots_) p->clear();
     setSource(outcome_ ? Source::kPath : Source::kStart);
-    reportError(summary);
+    if (live_run) {  // no dialog at every step of a drag: the status bar and the log say it
+      log("error: " + summary);
+      status_->setText("Live replan failed: " + summary);
+    } else {
+      reportError(summary);
+    }
   }
   updateExports();
   emit planFinished(out->ok());

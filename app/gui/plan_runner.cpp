@@ -2,12 +2,14 @@
 
 #include "core/planning/report.h"
 #include "core/walk/scene_planner.h"
+#include "core/walk/scene_replan.h"
 
 namespace glissade::gui {
 
 QString PlanOutcome::summary() const {
   if (ok())
-    return QString("solved: %1 (stage 1 %2 s, stage 2 %3 s)")
+    return QString("solved%1: %2 (stage 1 %3 s, stage 2 %4 s)")
+        .arg(repaired ? " (repaired after the edit)" : "")
         .arg(QString::fromStdString(walk->message))
         .arg(sliding.seconds, 0, 'f', 2)
         .arg(walk->seconds, 0, 'f', 2);
@@ -36,7 +38,7 @@ void PlanRunner::join() {
   if (worker_.joinable()) worker_.join();
 }
 
-bool PlanRunner::start(const scene::Scene& s) {
+bool PlanRunner::start(const scene::Scene& s, int edit, std::shared_ptr<const PlanOutcome> before) {
   if (running_) return false;
   join();
   running_ = true;
@@ -48,12 +50,25 @@ bool PlanRunner::start(const scene::Scene& s) {
   poll_.start();
   auto out = std::make_shared<PlanOutcome>();
   out->scene = s;
-  worker_ = std::thread([this, out] {
+  out->edit = edit;
+  worker_ = std::thread([this, out, before] {
     const scene::Scene& sc = out->scene;
     try {
       const collision::CollisionModel cm(sc.robot, sc.obstacles);
       const planning::Termination stop(sc.planner.timeout, &cancel_, &counters_);
-      walk::ScenePlan plan = walk::planScene(sc, cm, true, stop);
+      walk::ScenePlan plan;
+      if (before && before->slidingOk()) {
+        walk::ScenePlan was;
+        was.sliding = before->sliding;
+        was.walk = before->walk;
+        was.clearance = before->clearance;
+        walk::Replan r = walk::replanScene(sc, cm, was, stop);
+        plan = std::move(r.plan);
+        out->repaired = r.repaired;
+      } else {
+        plan = walk::planScene(sc, cm, true, stop);
+      }
+      out->clearance = plan.clearance;
       out->report = plan.report(sc.planner.seed);
       out->sliding = std::move(plan.sliding);
       out->walk = std::move(plan.walk);

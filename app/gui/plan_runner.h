@@ -18,6 +18,9 @@ struct PlanOutcome {
   planning::SlidingResult sliding;
   std::optional<walk::WalkPlan> walk;
   nlohmann::json report;
+  int edit = 0;           ///< the document's edit it was planned for (MainWindow's count)
+  double clearance = 0;   ///< what the sliding path keeps from the environment (ScenePlan's)
+  bool repaired = false;  ///< the plan before it repaired (live mode), not planned whole
   bool ok() const { return walk && walk->ok; }
   bool slidingOk() const { return sliding.status == planning::Status::kSolved; }
   /// Cancel was pressed: not an error, only nothing to show.
@@ -38,8 +41,11 @@ class PlanRunner : public QObject {
   ~PlanRunner() override;
 
   bool running() const { return running_; }
-  /// Starts planning a copy of the scene; false when a run is still going.
-  bool start(const scene::Scene& s);
+  /// Starts planning a copy of the scene, for the document's edit `edit`; with `before` (a plan
+  /// of the scene before that edit), by repairing it (walk::replanScene). False when a run is
+  /// still going.
+  bool start(const scene::Scene& s, int edit = 0,
+             std::shared_ptr<const PlanOutcome> before = nullptr);
   void cancel();
 
  signals:

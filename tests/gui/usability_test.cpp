@@ -31,7 +31,10 @@ class UsabilityTest : public QObject {
 
  private slots:
   void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
-  void init() { QVERIFY((w_ = gui_test::shownWindow())); }
+  void init() {
+    QVERIFY((w_ = gui_test::shownWindow()));
+    action("plan Live")->setChecked(true);  // the default; a test may turn it off
+  }
   void cleanup() { w_.reset(); }
 
   // Item 5: a tool falls back to Select after its one use; Shift keeps it.
@@ -62,7 +65,12 @@ class UsabilityTest : public QObject {
     QVERIFY(w_->statusText().startsWith("solved"));
     QVERIFY(action("export Walk CSV...")->isEnabled());
     QVERIFY(action("export Report JSON...")->isEnabled());
-    setGoal({-0.45, 0, 0});  // an edit: the plan on screen is gone, and the bar says so
+    // Live, an edit replans, and the bar says so; with Live off, the plan on screen is gone.
+    setGoal({-0.45, 0, 0});
+    QVERIFY(w_->statusText().startsWith("Replanning"));
+    QTRY_VERIFY_WITH_TIMEOUT(w_->statusText().startsWith("solved"), 30000);
+    action("plan Live")->setChecked(false);
+    setGoal({-0.4, 0, 0});
     QVERIFY(w_->statusText().contains("scene changed"));
     QVERIFY(!action("export Walk CSV...")->isEnabled());
   }

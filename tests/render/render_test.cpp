@@ -117,6 +117,47 @@ TEST(GlRenderer, DrawsAnOverlayLineInItsColour) {
   EXPECT_LT(px.z(), 100);  // orange, not the pale background
 }
 
+// A plan made before an edit (live mode, replanning) is drawn faded: the robot's head and the
+// sliding path's line come out nearer the background than in the same frame of a current plan.
+TEST(GlRenderer, DrawsAStalePlanFadedTowardTheBackground) {
+  const scene::Scene s = scene::loadScene(test::sourcePath("scenes/chairs.yaml"));
+  planning::SlidingPath path;
+  for (double x : {-1.2, 0.0, 1.2}) path.configurations.push_back(s.robot->halfSittingAt(x, 0, 0));
+  planning::computeParameter(*s.robot, path);
+  SceneContent content;
+  content.path = &path;
+  Camera c;
+  c.eye = {1.5, -3, 1.2};
+  c.target = {-1.2, 0, 0.75};
+  OsmesaContext context;
+  GlRenderer renderer(context.procAddress());
+  Rendered fresh, stale;
+  fresh.rgba =
+      renderer.image(sceneDrawList(s, s.start_configuration, content, {}), c, fresh.w, fresh.h);
+  content.stale = true;
+  const DrawList faded = sceneDrawList(s, s.start_configuration, content, {});
+  stale.rgba = renderer.image(faded, c, stale.w, stale.h);
+  const Eigen::Vector3i bg = (faded.background.head<3>() * 255).array().round().cast<int>();
+  model::RobotData d(*s.robot);
+  model::forwardKinematics(*s.robot, d, s.start_configuration);
+  const Eigen::Vector3d head = d.oMl[s.robot->linkIndex("HEAD_LINK1")].translation();
+  const Eigen::Vector3d px = c.project(head, fresh.w, fresh.h);
+  const int was = (fresh.at(px) - bg).cwiseAbs().maxCoeff();
+  EXPECT_GT(was, 20);
+  EXPECT_LT((stale.at(px) - bg).cwiseAbs().maxCoeff(), 0.6 * was);
+  // The path's line: its colour in the current plan's frame, none of it in the stale one's.
+  const Eigen::Vector3i line = (colors::kPath.head<3>() * 255).array().round().cast<int>();
+  auto count = [&](const Rendered& r) {
+    int n = 0;
+    for (int y = 0; y < r.h; ++y)
+      for (int x = 0; x < r.w; ++x)
+        n += (r.at(Eigen::Vector3d(x, y, 0)) - line).cwiseAbs().maxCoeff() < 30;
+    return n;
+  };
+  EXPECT_GT(count(fresh), 20);
+  EXPECT_EQ(count(stale), 0);
+}
+
 // A replay drawn over the plan: where it stands apart it shows in its own orange, blended with
 // what is behind it (translucent); where the planned robot stands, the plan shows through.
 TEST(GlRenderer, DrawsAReplayTranslucentBesideThePlannedRobot) {
