@@ -30,8 +30,11 @@ Replan replanScene(const scene::Scene& edited, const collision::CollisionModel& 
     ScenePlan& p = out.plan;
     p.search = before.search;
     p.clearance = sc.planner.clearance;
+    // The repair gets a share of the time: where the edit closed the stretch's way, the whole
+    // scene may still have another.
     p.sliding = planning::repairSliding(sc, stepping ? *stepping : cm, before.sliding.path, options,
-                                        stop, &out.replanned);
+                                        stop.within(kRepairShare * edited.planner.timeout),
+                                        &out.replanned);
     out.path_seconds = since(t0);
     p.stage1_seconds = out.path_seconds;
     if (p.sliding.status == planning::Status::kSolved) {
