@@ -245,6 +245,24 @@ void addGoal(DrawList& list, const scene::Scene& scene) {
   list.lines.push_back(std::move(marker));
 }
 
+void addPlannerBounds(DrawList& list, const scene::Scene& scene) {
+  const Eigen::Vector2d lo = scene.planner.bounds_lo, hi = scene.planner.bounds_hi;
+  if (!((hi - lo).array() > 0).all() || (hi - lo).maxCoeff() > 1e3) return;
+  DrawLines dashes;
+  dashes.color = colors::kBounds;
+  const Eigen::Vector2d corner[] = {lo, {hi.x(), lo.y()}, hi, {lo.x(), hi.y()}};
+  for (int k = 0; k < 4; ++k) {
+    const Eigen::Vector2d a = corner[k], b = corner[(k + 1) % 4];
+    const int n = std::max(1, static_cast<int>((b - a).norm() / 0.2));  // 10 cm dash, 10 cm gap
+    for (int i = 0; i < n; ++i) {
+      const Eigen::Vector2d p = a + (b - a) * i / n, q = a + (b - a) * (i + 0.5) / n;
+      dashes.points.emplace_back(p.x(), p.y(), 0.003);
+      dashes.points.emplace_back(q.x(), q.y(), 0.003);
+    }
+  }
+  list.lines.push_back(std::move(dashes));
+}
+
 size_t sampleAt(const walk::WalkTrajectory& walk, double t) {
   if (walk.samples.empty()) return 0;
   const double t0 = walk.samples.front().t;

@@ -59,6 +59,7 @@ const Eigen::Vector4f kSupport(0.1f, 0.1f, 0.1f, 1.f);
 const Eigen::Vector4f kPath(0.2f, 0.2f, 0.6f, 1.f);
 const Eigen::Vector4f kGhost(0.62f, 0.7f, 0.88f, 1.f);
 const Eigen::Vector4f kGoal(0.1f, 0.6f, 0.3f, 1.f);
+const Eigen::Vector4f kBounds(0.45f, 0.5f, 0.6f, 1.f);
 const Eigen::Vector4f kReplay(1.0f, 0.45f, 0.1f, 0.45f);  ///< translucent: the plan shows through
 const Eigen::Vector4f kCop(0.8f, 0.05f, 0.45f, 1.f);
 }  // namespace colors
@@ -102,6 +103,8 @@ void addSlidingPath(DrawList& list, const model::RobotModel& m, const planning::
                     const Overlays& on, int ghosts = 5);
 /// The goal: a ring with an arrow on the floor for a base pose, a ball for a hand target.
 void addGoal(DrawList& list, const scene::Scene& scene);
+/// planner.bounds, where stage 1 draws its bases: a dashed rectangle on the floor.
+void addPlannerBounds(DrawList& list, const scene::Scene& scene);
 /// The sample of a walk at time t (clamped).
 size_t sampleAt(const walk::WalkTrajectory& walk, double t);
 

@@ -21,7 +21,10 @@ DrawList sceneDrawList(const scene::Scene& s, const Eigen::VectorXd& q, const Sc
   const size_t robot_to = list.meshes.size();
   if (scene_box) *scene_box = list.bounds;
   addFloorGrid(list, list.bounds);
-  if (on.goal) addGoal(list, s);
+  if (on.goal) {
+    addGoal(list, s);
+    addPlannerBounds(list, s);
+  }
   const size_t meshes_from = list.meshes.size(), lines_from = list.lines.size();
   if (c.path) addSlidingPath(list, *s.robot, *c.path, on);
   if (c.walk) addWalkOverlays(list, *s.robot, *c.walk, c.t, on);

@@ -514,6 +514,11 @@ void MainWindow::reportError(const QString& what) {
   box->open();  // not modal to the app: the window keeps working
 }
 
+void MainWindow::note(const QString& what) {
+  log(what);
+  status_->setText(what);
+}
+
 void MainWindow::restoreLayout() {
   const QSettings settings;
   restoreGeometry(settings.value("window/geometry").toByteArray());

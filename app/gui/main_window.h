@@ -101,6 +101,7 @@ class MainWindow : public QMainWindow, public ToolHost {
   std::optional<render::Gizmo> gizmo() const override;
   void setActiveHandle(render::GizmoHandle h) override;
   void reportError(const QString& what) override;
+  void note(const QString& what) override;
   void toolUsed(Qt::KeyboardModifiers modifiers) override;
   /// What the status bar says of the plan on screen.
   QString statusText() const;

@@ -274,6 +274,19 @@ void ScenePanel::fillForm() {
         "clearance (m)", [](const scene::Scene& sc) { return sc.planner.clearance; },
         [](SceneState& st, double v) { st.planner.clearance = v; }, 0, 0.1, 4, 0.001,
         "Set clearance");
+    // Where stage 1 draws its bases: drawn on the floor as a dashed rectangle.
+    const char* bound[] = {"bounds x min (m)", "bounds y min (m)", "bounds x max (m)",
+                           "bounds y max (m)"};
+    for (int k = 0; k < 4; ++k)
+      addSpin(
+          bound[k],
+          [k](const scene::Scene& sc) {
+            return k < 2 ? sc.planner.bounds_lo[k] : sc.planner.bounds_hi[k - 2];
+          },
+          [k](SceneState& st, double v) {
+            (k < 2 ? st.planner.bounds_lo[k] : st.planner.bounds_hi[k - 2]) = v;
+          },
+          -1000, 1000, 2, 0.1, "Set bounds");
   } else if (item == kRobot) {
     form_->addRow("profile", new QLabel(QString::fromStdString(s.robot_profile)));
     form_->addRow("dofs", new QLabel(QString::number(s.robot->nv)));

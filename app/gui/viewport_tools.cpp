@@ -15,6 +15,32 @@ void tryEdit(ToolHost& host, const SceneState& s, const QString& text, int merge
   }
 }
 
+// A base pose outside planner.bounds or planner.yaw grows them to hold it, 0.3 m and 0.1 rad
+// beyond: the user has said where the robot goes, and a plan refusing it would only say so.
+// Returns what grew ("" when nothing did).
+QString growBounds(scene::PlannerParameters& p, const scene::BasePose& b) {
+  constexpr double kRoom = 0.3, kTurn = 0.1;
+  const Eigen::Vector2d at(b.x, b.y);
+  QString grew;
+  if ((at.array() < p.bounds_lo.array()).any() || (at.array() > p.bounds_hi.array()).any()) {
+    p.bounds_lo = p.bounds_lo.cwiseMin(at - Eigen::Vector2d::Constant(kRoom));
+    p.bounds_hi = p.bounds_hi.cwiseMax(at + Eigen::Vector2d::Constant(kRoom));
+    grew = QString("the planner's bounds grow to [%1, %2, %3, %4]")
+               .arg(p.bounds_lo.x(), 0, 'f', 2)
+               .arg(p.bounds_lo.y(), 0, 'f', 2)
+               .arg(p.bounds_hi.x(), 0, 'f', 2)
+               .arg(p.bounds_hi.y(), 0, 'f', 2);
+  }
+  if (b.yaw < p.yaw_lo || b.yaw > p.yaw_hi) {
+    p.yaw_lo = std::max(-M_PI, std::min(p.yaw_lo, b.yaw - kTurn));
+    p.yaw_hi = std::min(M_PI, std::max(p.yaw_hi, b.yaw + kTurn));
+    grew += QString(grew.isEmpty() ? "" : "; ") + QString("its yaw range grows to [%1, %2]")
+                                                      .arg(p.yaw_lo, 0, 'f', 2)
+                                                      .arg(p.yaw_hi, 0, 'f', 2);
+  }
+  return grew;
+}
+
 }  // namespace
 
 bool SelectTool::press(const QPointF& pos, Qt::KeyboardModifiers) {
@@ -76,7 +102,11 @@ void PoseTool::set(const QPointF& pos, bool turn) {
   if (turn && render::hitPlane(host_.viewport().rayAt(pos), 0, p) &&
       (p - anchor_).head<2>().norm() > 0.05)
     g.base.yaw = std::atan2(p.y() - anchor_.y(), p.x() - anchor_.x());
+  const QString grew = growBounds(s.planner, g.base);
   tryEdit(host_, s, goal_ ? "Set goal" : "Set start", merge_);
+  if (!grew.isEmpty())
+    host_.note(QString(goal_ ? "The goal" : "The start") +
+               " lies outside the planner's bounds: " + grew + " (one undo step with it)");
 }
 
 bool HandTargetTool::press(const QPointF& pos, Qt::KeyboardModifiers modifiers) {

@@ -19,6 +19,8 @@ class ToolHost {
   virtual std::optional<render::Gizmo> gizmo() const = 0;
   virtual void setActiveHandle(render::GizmoHandle h) = 0;
   virtual void reportError(const QString& what) = 0;
+  /// Tells the user what an edit did beyond what they did (the log and the status bar).
+  virtual void note(const QString& what) = 0;
   /// A tool's edit is done (the button released): the window goes back to Select, unless the
   /// press held Shift.
   virtual void toolUsed(Qt::KeyboardModifiers modifiers) = 0;

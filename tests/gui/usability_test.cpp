@@ -52,6 +52,22 @@ class UsabilityTest : public QObject {
     QCOMPARE(w_->document().scene().goal.base.x, x);
   }
 
+  // Item 3: a goal dropped outside the planner's bounds grows them to hold it, in the same undo
+  // step, and says so; the planner panel shows the bounds, and the plan then goes there.
+  void aGoalOutsideTheBoundsGrowsThem() {
+    QVERIFY(gui_test::open(*w_, "chairs"));
+    const auto& planner = w_->document().scene().planner;
+    QVERIFY(planner.bounds_lo.y() > -0.5);  // the chairs' corridor
+    const int steps = w_->document().undoStack()->count();
+    setGoal({1.0, -0.8, 0});
+    QVERIFY(std::abs(w_->document().scene().goal.base.y + 0.8) < 0.02);
+    QVERIFY(planner.bounds_lo.y() <= -1.0);
+    QVERIFY2(w_->statusText().contains("bounds grow"), qPrintable(w_->statusText()));
+    QCOMPARE(w_->document().undoStack()->count(), steps + 1);
+    w_->document().undoStack()->undo();
+    QVERIFY(planner.bounds_lo.y() > -0.5);
+  }
+
   // Items 6 and 8: the status bar tells the state of the plan on screen; exports need a plan.
   void theStatusBarAndTheExportsFollowThePlan() {
     QVERIFY(gui_test::open(*w_, "chairs"));

@@ -69,6 +69,29 @@ struct Rendered {
   }
 };
 
+// The planner's bounds come as dashes on the floor along the rectangle's four sides.
+TEST(DrawList, DrawsThePlannersBoundsOnTheFloor) {
+  scene::Scene s = scene::loadScene(test::sourcePath("scenes/chairs.yaml"));
+  s.planner.bounds_lo = {-2, -0.5};
+  s.planner.bounds_hi = {2, 0.5};
+  DrawList list;
+  addPlannerBounds(list, s);
+  ASSERT_EQ(list.lines.size(), 1u);
+  const auto& pts = list.lines[0].points;
+  ASSERT_GT(pts.size(), 40u);
+  double drawn = 0;
+  for (size_t i = 0; i + 1 < pts.size(); i += 2) {
+    for (const auto& p : {pts[i], pts[i + 1]}) {
+      const bool on_x = std::abs(std::abs(p.x()) - 2) < 1e-5 && std::abs(p.y()) <= 0.5 + 1e-5;
+      const bool on_y = std::abs(std::abs(p.y()) - 0.5) < 1e-5 && std::abs(p.x()) <= 2 + 1e-5;
+      EXPECT_TRUE(on_x || on_y) << p.transpose();
+      EXPECT_NEAR(p.z(), 0, 0.01);
+    }
+    drawn += (pts[i + 1] - pts[i]).norm();
+  }
+  EXPECT_NEAR(drawn, 0.5 * 2 * (4 + 1), 0.2);  // half of the perimeter: dashes and gaps
+}
+
 TEST(GlRenderer, DrawsTheRobotWhereTheCameraProjectsIt) {
   const scene::Scene s = scene::loadScene(test::sourcePath("scenes/chairs.yaml"));
   model::RobotData d(*s.robot);
