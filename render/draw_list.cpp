@@ -220,6 +220,10 @@ void addGoal(DrawList& list, const scene::Scene& scene) {
   if (g.kind == scene::Goal::Kind::kHand) {
     addBall(list, g.position, 0.025, colors::kGoal);
     list.meshes.back().pick = kPickHandTarget;
+    DrawLines drop;  // down to the floor: the target's height shows
+    drop.color = colors::kGoal;
+    drop.points = {g.position.cast<float>(), Eigen::Vector3f(g.position.x(), g.position.y(), 0.f)};
+    list.lines.push_back(std::move(drop));
     return;
   }
   double x = g.base.x, y = g.base.y, yaw = g.base.yaw;

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "core/planning/reach.h"
+
 namespace glissade::gui {
 
 namespace {
@@ -120,13 +122,34 @@ bool HandTargetTool::press(const QPointF& pos, Qt::KeyboardModifiers modifiers) 
     plane_point_ = host_.document().scene().goal.position;
     return true;
   }
-  Eigen::Vector3d p;
-  if (hit && hit->pick != render::kPickRobot)
+  Eigen::Vector3d p, normal = Eigen::Vector3d::UnitZ();
+  QString surface = "the floor";
+  const bool on_object = hit && hit->pick != render::kPickRobot;
+  if (on_object) {
     p = hit->point;
-  else if (!render::hitPlane(ray, 0, p))
+    normal = hit->normal.dot(ray.direction) > 0 ? -hit->normal : hit->normal;
+    const auto& objects = host_.document().scene().objects;
+    if (hit->pick >= 0 && hit->pick < static_cast<int>(objects.size()))
+      surface = "'" + QString::fromStdString(objects[hit->pick].name) + "'";
+  } else if (!render::hitPlane(ray, 0, p)) {
     return false;
+  }
+  // On the surface itself the hand would have to sink into it: the target stands off it by how
+  // far the hand's geometry reaches from its point.
+  const scene::Scene& sc = host_.document().scene();
+  const int hand = sc.goal.kind == scene::Goal::Kind::kHand ? sc.robot->handIndex(sc.goal.hand)
+                   : sc.robot->hands.empty()                ? -1
+                                             : static_cast<int>(sc.robot->hands.size()) - 1;
+  const double off = hand >= 0 ? planning::handExtent(*sc.robot, hand) : 0;
+  p += off * normal;
   plane_point_ = p;
   setTarget(p);
+  if (hand >= 0)
+    host_.note(QString("Hand target %1 m off %2 (as far as the hand reaches from its point), at "
+                       "z = %3 m")
+                   .arg(off, 0, 'f', 3)
+                   .arg(surface)
+                   .arg(p.z(), 0, 'f', 3));
   return true;
 }
 

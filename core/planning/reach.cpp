@@ -5,6 +5,7 @@
 
 #include "core/io/format.h"
 #include "core/model/configuration.h"
+#include "core/model/kinematics.h"
 
 namespace glissade::planning {
 
@@ -40,6 +41,19 @@ double chainReach(const model::RobotModel& m, int frame) {
     }
   }
   return r;
+}
+
+double handExtent(const model::RobotModel& m, int hand) {
+  const model::Hand& h = m.hands.at(hand);
+  model::RobotData d(m);
+  model::forwardKinematics(m, d, m.half_sitting);
+  const Eigen::Vector3d point = d.oMf[h.frame].translation();
+  double most = 0;
+  for (int l : m.subtree[h.link])
+    for (const model::Geometry& g : m.links[l].collisions)
+      for (const Eigen::Vector3d& p : g.points())
+        most = std::max(most, (d.oMl[l] * p - point).norm());
+  return most;
 }
 
 std::string startOutsideRegion(const scene::Scene& s, const Eigen::VectorXd& q) {

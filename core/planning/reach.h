@@ -11,6 +11,11 @@ namespace glissade::planning {
 /// travel (triangle inequality; an upper bound, reached only when the chain is straight).
 double chainReach(const model::RobotModel& m, int frame);
 
+/// How far the hand's geometry (its link's and the links' below it, as collision checks them)
+/// reaches from the hand's point: a hand target that far above a surface leaves the hand room
+/// to reach it in any orientation.
+double handExtent(const model::RobotModel& m, int hand);
+
 /// Why the scene's start or goal lies where no state of the search can be, else "". Base poses
 /// must be inside planner.bounds and planner.yaw; a hand target must be within the hand's
 /// chainReach of some base position those bounds allow, the base between the floor and the

@@ -12,6 +12,7 @@
 #include <QtTest/QtTest>
 
 #include "app/gui/main_window.h"
+#include "core/planning/reach.h"
 #include "core/model/kinematics.h"
 #include "core/scene/scene_writer.h"
 #include "gui_helpers.h"
@@ -174,8 +175,13 @@ class MainWindowTest : public QObject {
     QTest::mouseClick(&w_->viewport(), Qt::LeftButton, {}, px);
     const scene::Goal& g = w_->document().scene().goal;
     QCOMPARE(static_cast<int>(g.kind), static_cast<int>(scene::Goal::Kind::kHand));
-    QVERIFY((g.position - hit->point).norm() < 1e-9);
-    QVERIFY(g.position.z() > 0.5);  // on the table, not the floor
+    // Off the table's top by how far the hand reaches from its point, and the bar says so.
+    const double off = glissade::planning::handExtent(
+        *w_->document().scene().robot, w_->document().scene().robot->handIndex(g.hand));
+    QVERIFY(off > 0.03 && off < 0.3);
+    QVERIFY((g.position - (hit->point + off * hit->normal)).norm() < 1e-9);
+    QVERIFY(std::abs(hit->normal.z() - 1) < 1e-6);  // the table's top
+    QVERIFY2(w_->statusText().contains("off 'table'"), qPrintable(w_->statusText()));
     // Pressing on the target drags it in the plane through it that faces the camera.
     const Eigen::Vector3d p0 = g.position;
     const QPoint ball = pixelOf(*w_, p0);

@@ -68,6 +68,19 @@ class UsabilityTest : public QObject {
     QVERIFY(planner.bounds_lo.y() > -0.5);
   }
 
+  // Item 4: Hand Target on the apartment's table stands the target off the top, where the hand
+  // has room, and Plan then reaches it (on the top itself every configuration collided).
+  void aHandTargetOnATablePlans() {
+    QVERIFY(gui_test::open(*w_, "apartment"));
+    w_->setTool(MainWindow::Tool::kHand);
+    QTest::mouseClick(&w_->viewport(), Qt::LeftButton, {}, pixelOf(*w_, {1.8, 0.95, 0.75}));
+    const auto& goal = w_->document().scene().goal;
+    QCOMPARE(static_cast<int>(goal.kind), static_cast<int>(glissade::scene::Goal::Kind::kHand));
+    QVERIFY(goal.position.z() > 0.8);
+    QVERIFY2(w_->statusText().contains("z = "), qPrintable(w_->statusText()));
+    QVERIFY(gui_test::planAndWait(*w_));
+  }
+
   // Items 6 and 8: the status bar tells the state of the plan on screen; exports need a plan.
   void theStatusBarAndTheExportsFollowThePlan() {
     QVERIFY(gui_test::open(*w_, "chairs"));
