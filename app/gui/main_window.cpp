@@ -189,7 +189,8 @@ void MainWindow::buildMenus() {
   file->addAction("&Save", QKeySequence::Save, this, [this] {
     if (doc_.isOpen()) saveScene(doc_.file());
   });
-  file->addAction("Save &As...", QKeySequence::SaveAs, this, [this] {
+  // Spelled out: QKeySequence::SaveAs is empty on some desktops.
+  file->addAction("Save &As...", QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S), this, [this] {
     const QString f =
         QFileDialog::getSaveFileName(this, "Save scene as", doc_.file(), "Scenes (*.yaml)");
     if (f.isEmpty()) return;
@@ -245,9 +246,12 @@ void MainWindow::buildMenus() {
 
   QMenu* view = menuBar()->addMenu("&View");
   view->addAction("&Fit View", QKeySequence(Qt::Key_F), this, &MainWindow::fitView);
-  for (const char* name : {"default", "front", "side", "top"})
-    view->addAction(QString(name) + " view", this,
-                    [this, name] { viewport_->setView(name, scene_box_); });
+  // Keys as Blender's numpad: 1 front, 3 side, 7 top; 0 the default.
+  std::vector<QAction*> view_keys;
+  for (const auto& [name, key] : {std::pair{"default", Qt::Key_0}, std::pair{"front", Qt::Key_1},
+                                  std::pair{"side", Qt::Key_3}, std::pair{"top", Qt::Key_7}})
+    view_keys.push_back(view->addAction(QString(name) + " view", QKeySequence(key), this,
+                                        [this, name] { viewport_->setView(name, scene_box_); }));
   view->addSeparator();
   QToolBar* bar = addToolBar("Main");
   bar->setObjectName("Main");
@@ -284,16 +288,20 @@ void MainWindow::buildMenus() {
     const char* name;
     Tool tool;
     const char* tip;
+    Qt::Key key;
   };
   for (const ToolEntry& t :
-       {ToolEntry{"Select", Tool::kSelect, "Select and move objects (drag the gizmo)"},
+       {ToolEntry{"Select", Tool::kSelect, "Select and move objects (drag the gizmo)", Qt::Key_S},
         {"Set Start", Tool::kStart,
-         "Press on the floor for the start, drag for its heading (Shift: keep the tool)"},
+         "Press on the floor for the start, drag for its heading (Shift: keep the tool)",
+         Qt::Key_T},
         {"Set Goal", Tool::kGoal,
-         "Press on the floor for the goal, drag for its heading (Shift: keep the tool)"},
+         "Press on the floor for the goal, drag for its heading (Shift: keep the tool)", Qt::Key_G},
         {"Hand Target", Tool::kHand,
-         "Click a surface for the hand target; drag it in 3D (Shift: keep the tool)"}}) {
+         "Click a surface for the hand target; drag it in 3D (Shift: keep the tool)", Qt::Key_H}}) {
     QAction* a = tools_->addAction(t.name);
+    a->setShortcut(t.key);
+    view_keys.push_back(a);
     a->setCheckable(true);
     a->setChecked(t.tool == Tool::kSelect);
     a->setToolTip(t.tip);
@@ -339,9 +347,20 @@ void MainWindow::buildMenus() {
   connect(end, &QAction::triggered, timeline_,
           [this] { timeline_->setTime(timeline_->duration()); });
   // Over the viewport and the timeline only: the tree and the spin boxes keep their keys.
-  for (QAction* a : {play, back, forward, home, end})
+  // The tools' and the views' single keys too: typed in a spin box, they are the box's.
+  for (QAction* a : {play, back, forward, home, end}) view_keys.push_back(a);
+  for (QAction* a : view_keys) {
     a->setShortcutContext(Qt::WidgetWithChildrenShortcut);
-  centralWidget()->addActions({play, back, forward, home, end});
+    centralWidget()->addAction(a);
+  }
+
+  QMenu* help = menuBar()->addMenu("&Help");
+  help->addAction("&Keyboard Shortcuts", QKeySequence::HelpContents, this, [this] {
+    auto* box = new QMessageBox(QMessageBox::Information, "Keyboard shortcuts", shortcutsText(),
+                                QMessageBox::Ok, this);
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->open();
+  });
   // A menu closed with Esc leaves the menu bar holding the keys, and Space would open the menu
   // again: give them back to the view.
   for (QAction* a : menuBar()->actions())
@@ -351,6 +370,18 @@ void MainWindow::buildMenus() {
           if (menuBar()->hasFocus()) viewport_->setFocus();
         });
       });
+}
+
+QString MainWindow::shortcutsText() const {
+  QStringList lines;
+  for (const QAction* a : findChildren<QAction*>()) {
+    if (a->shortcut().isEmpty() || a->text().isEmpty()) continue;
+    const QString line = a->shortcut().toString(QKeySequence::NativeText) + "\t" +
+                         QString(a->text()).remove('&').remove("...");
+    if (!lines.contains(line)) lines << line;
+  }
+  lines.sort();
+  return lines.join("\n");
 }
 
 void MainWindow::setFrameLog(bool on) {

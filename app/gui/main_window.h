@@ -103,6 +103,8 @@ class MainWindow : public QMainWindow, public ToolHost {
   void reportError(const QString& what) override;
   void note(const QString& what) override;
   void toolUsed(Qt::KeyboardModifiers modifiers) override;
+  /// Every action's shortcut and name, one a line (Help > Keyboard Shortcuts).
+  QString shortcutsText() const;
   /// What the status bar says of the plan on screen.
   QString statusText() const;
   Tool tool() const { return tool_; }

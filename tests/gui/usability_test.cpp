@@ -81,6 +81,30 @@ class UsabilityTest : public QObject {
     QVERIFY(gui_test::planAndWait(*w_));
   }
 
+  // Item 11: keys for the tools and the preset views over the viewport, Ctrl+Shift+S for Save
+  // As, and Help > Keyboard Shortcuts listing them all.
+  void toolsAndViewsHaveKeysAndHelpListsThem() {
+    QVERIFY(gui_test::open(*w_, "chairs"));
+    w_->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(w_.get()));
+    w_->viewport().setFocus();
+    QTest::keyClick(&w_->viewport(), Qt::Key_G);
+    QCOMPARE(static_cast<int>(w_->tool()), static_cast<int>(MainWindow::Tool::kGoal));
+    QTest::keyClick(&w_->viewport(), Qt::Key_S);
+    QCOMPARE(static_cast<int>(w_->tool()), static_cast<int>(MainWindow::Tool::kSelect));
+    QTest::keyClick(&w_->viewport(), Qt::Key_7);
+    const auto& cam = w_->viewport().camera();
+    QVERIFY((cam.eye - cam.target).normalized().z() > 0.9);  // looking down
+    QTest::keyClick(&w_->viewport(), Qt::Key_1);
+    QVERIFY(std::abs((cam.eye - cam.target).normalized().z()) < 0.5);
+    const QString keys = w_->shortcutsText();
+    QVERIFY2(keys.contains("Ctrl+Shift+S\tSave As"), qPrintable(keys));
+    QVERIFY(keys.contains("G\tSet Goal") && keys.contains("7\ttop view"));
+    bool help = false;
+    for (QAction* a : w_->menuBar()->actions()) help = help || a->text() == "&Help";
+    QVERIFY(help);
+  }
+
   // Items 6 and 8: the status bar tells the state of the plan on screen; exports need a plan.
   void theStatusBarAndTheExportsFollowThePlan() {
     QVERIFY(gui_test::open(*w_, "chairs"));
