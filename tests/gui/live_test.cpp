@@ -70,15 +70,21 @@ class LiveTest : public QObject {
     }
     const glissade::widgets::FrameStats fs = w_->viewport().frameStats();
     QTest::mouseRelease(v, Qt::LeftButton, {}, b);
+#ifdef GLISSADE_SANITIZED  // ten times slower: the same events and checks, not the same clock
+    Q_UNUSED(fs);
+    const int follow_ms = 120000;
+#else
     QVERIFY2(fs.frames >= 20 && fs.fps() >= 20,
              qPrintable(QString("%1 frames, %2 fps").arg(fs.frames).arg(fs.fps())));
-    QTRY_VERIFY_WITH_TIMEOUT(walkHoldsOnScreen(), 2000);
+    const int follow_ms = 2000;
+#endif
+    QTRY_VERIFY_WITH_TIMEOUT(walkHoldsOnScreen(), follow_ms);
     QVERIFY(w_->outcome()->repaired);
     QVERIFY2(w_->statusText().startsWith("solved"), qPrintable(w_->statusText()));
     // Undo replans the same way: the walk on screen is again the scene's on screen.
     w_->document().undoStack()->undo();
     QVERIFY(w_->stale() || w_->planning());
-    QTRY_VERIFY_WITH_TIMEOUT(walkHoldsOnScreen(), 5000);
+    QTRY_VERIFY_WITH_TIMEOUT(walkHoldsOnScreen(), 2 * follow_ms);
   }
 
   // Without a plan on screen, an edit plans nothing; with Live off, an edit clears the plan.

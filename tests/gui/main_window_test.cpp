@@ -351,12 +351,14 @@ class MainWindowTest : public QObject {
     QVERIFY(!planAndWait());
     QVERIFY(w_->logText().contains("invalid_goal"));
     QVERIFY(w_->logText().contains("chairs/"));  // names the chair's link
-    // The default goal takes seconds: cancel it.
+    // The default goal takes a while: cancel it.
     w_->document().undoStack()->undo();
     QSignalSpy done(w_.get(), &MainWindow::planFinished);
     w_->plan();
     QVERIFY(w_->planning());
-    QTest::qWait(300);
+    // Cancelled while it runs, by events, not after a time: under TSan the window's own thread
+    // may get no turn for many seconds while both cores plan.
+    QTRY_VERIFY(w_->logText().contains("planning chairs"));
     w_->cancelPlan();
     QVERIFY(done.wait(30000));
     QVERIFY(!done.takeFirst().at(0).toBool());
