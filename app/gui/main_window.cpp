@@ -572,50 +572,6 @@ void MainWindow::updateTitle() {
   setWindowTitle(name + (doc_.modified() ? " *" : "") + " - Glissade");
 }
 
-void MainWindow::sceneChanged() {
-  ++edit_;
-  if (live() && base_ && !loading_) {
-    // Live: the plan on screen stays, faded, until the replan for this edit arrives.
-    clearSimulation();
-    stale_ = outcome_ != nullptr;
-    status_->setText("Replanning for the edit...");
-    if (runner_.running()) runner_.cancel();
-    live_timer_.start();
-  } else {
-    base_.reset();
-    // A result belongs to the scene it was planned on.
-    if (outcome_) {
-      clearSimulation();
-      outcome_.reset();
-      for (auto* p : plots_) p->clear();
-      log("scene changed: the plan was cleared");
-      status_->setText(
-          "The scene changed: the plan was cleared. Press Plan (Ctrl+R) for a new one.");
-      last_report_ = nlohmann::json();
-      updateExports();
-    }
-    setSource(Source::kStart);
-  }
-  if (selected_ >= static_cast<int>(doc_.scene().objects.size())) selected_ = -1;
-  refreshView();
-  updateTitle();
-}
-
-bool MainWindow::live() const {
-  return live_action_ && live_action_->isChecked();
-}
-
-void MainWindow::replanLive() {
-  if (!doc_.isOpen() || !base_) return;
-  if (runner_.running()) {  // the stale replan is still stopping
-    live_timer_.start();
-    return;
-  }
-  runner_.start(doc_.scene(), edit_, base_);
-  cancel_action_->setEnabled(true);
-  progress_->show();
-}
-
 void MainWindow::closeEvent(QCloseEvent* e) {
   if (!maybeSave()) {
     e->ignore();

@@ -213,7 +213,6 @@ void MainWindow::planDone(std::shared_ptr<const PlanOutcome> out) {
   }
   // Never shown for a scene other than the one on screen: a newer edit's replan follows.
   if (out->edit != edit_) return;
-  const bool live_run = stale_ || out->repaired;
   stale_ = false;
   const QString summary = out->summary();
   last_report_ = out->report;  // failures are reported too
@@ -237,7 +236,7 @@ void MainWindow::planDone(std::shared_ptr<const PlanOutcome> out) {
     if (!outcome_)
       for (auto* p : plots_) p->clear();
     setSource(outcome_ ? Source::kPath : Source::kStart);
-    if (live_run) {  // no dialog at every step of a drag: the status bar and the log say it
+    if (out->live) {  // no dialog at every step of a drag: the status bar and the log say it
       log("error: " + summary);
       status_->setText("Live replan failed: " + summary);
     } else {

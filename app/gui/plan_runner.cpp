@@ -51,6 +51,7 @@ bool PlanRunner::start(const scene::Scene& s, int edit, std::shared_ptr<const Pl
   auto out = std::make_shared<PlanOutcome>();
   out->scene = s;
   out->edit = edit;
+  out->live = before != nullptr;
   worker_ = std::thread([this, out, before] {
     const scene::Scene& sc = out->scene;
     try {

@@ -20,7 +20,8 @@ struct PlanOutcome {
   nlohmann::json report;
   int edit = 0;           ///< the document's edit it was planned for (MainWindow's count)
   double clearance = 0;   ///< what the sliding path keeps from the environment (ScenePlan's)
-  bool repaired = false;  ///< the plan before it repaired (live mode), not planned whole
+  bool live = false;      ///< a live replan: made from the plan before the edit
+  bool repaired = false;  ///< that plan repaired, not planned whole
   bool ok() const { return walk && walk->ok; }
   bool slidingOk() const { return sliding.status == planning::Status::kSolved; }
   /// Cancel was pressed: not an error, only nothing to show.

@@ -65,9 +65,13 @@ SlidingResult repairSliding(const scene::Scene& sc, const collision::CollisionMo
   const int n = static_cast<int>(p.size());
   Manifold mf(cm, {{constraints::staticStability(m, sc.start_configuration), true}},
               slidingManifold(sc, m, options));
+  SlidingResult res;
+  if (n == 0) {
+    res.message = "no sliding path to repair";
+    return res;
+  }
   const PathHold hold = checkHold(mf, sc, p);
   if (replanned) *replanned = hold.holds() ? 0 : hold.last - hold.first + 1;
-  SlidingResult res;
   if (hold.holds()) {
     res.status = Status::kSolved;
     res.path = before;

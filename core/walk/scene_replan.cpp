@@ -22,8 +22,7 @@ Replan replanScene(const scene::Scene& edited, const collision::CollisionModel& 
                    const planning::SlidingOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   Replan out;
-  if (before.sliding.status == planning::Status::kSolved &&
-      before.method == std::string("glissade")) {
+  if (before.sliding.status == planning::Status::kSolved && before.method == "glissade") {
     const std::unique_ptr<collision::CollisionModel> stepping = cm.steppingOver();
     scene::Scene sc = edited;
     sc.planner.clearance = std::max(edited.planner.clearance, before.clearance);
@@ -32,9 +31,9 @@ Replan replanScene(const scene::Scene& edited, const collision::CollisionModel& 
     p.clearance = sc.planner.clearance;
     // The repair gets a share of the time: where the edit closed the stretch's way, the whole
     // scene may still have another.
-    p.sliding = planning::repairSliding(sc, stepping ? *stepping : cm, before.sliding.path, options,
-                                        stop.within(kRepairShare * edited.planner.timeout),
-                                        &out.replanned);
+    p.sliding =
+        planning::repairSliding(sc, stepping ? *stepping : cm, before.sliding.path, options,
+                                stop.within(kRepairShare * edited.planner.timeout), &out.replanned);
     out.path_seconds = since(t0);
     p.stage1_seconds = out.path_seconds;
     if (p.sliding.status == planning::Status::kSolved) {
