@@ -137,6 +137,9 @@ class MainWindow : public QMainWindow, public ToolHost {
   void drawScene();
   Eigen::VectorXd currentConfiguration() const;
   void editScene(const SceneState& s, const QString& text);
+  /// A floor point near `near` where an object of that bounding radius, its centre that high,
+  /// touches nothing.
+  Eigen::Vector3d freeFloorSpot(const Eigen::Vector3d& near, double radius, double centre) const;
 
   SceneDocument doc_;
   PlanRunner runner_;

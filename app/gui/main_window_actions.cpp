@@ -12,6 +12,8 @@
 #include <thread>
 
 #include "app/gui/main_window.h"
+#include "core/collision/collision_model.h"
+#include "core/collision/queries.h"
 #include "core/constraints/stance.h"
 #include "core/io/atomic_file.h"
 #include "core/model/robot_loader.h"
@@ -110,6 +112,30 @@ void MainWindow::editScene(const SceneState& s, const QString& text) {
   }
 }
 
+Eigen::Vector3d MainWindow::freeFloorSpot(const Eigen::Vector3d& near, double radius,
+                                          double centre) const {
+  // Outward from where the camera looks, on rings 10 cm apart, the first floor point whose
+  // nearest obstacle is farther than the new object's bounding sphere and which leaves the
+  // robot's start and goal a stride of room; where the camera looks when none is within 3 m.
+  const scene::Scene& sc = doc_.scene();
+  const collision::CollisionModel cm(sc.robot, sc.obstacles);
+  const Eigen::Vector2d start = sc.start_configuration.head<2>();
+  const Eigen::Vector2d goal(sc.goal.base.x, sc.goal.base.y);
+  const bool base_goal = sc.goal.kind == scene::Goal::Kind::kBase;
+  for (int ring = 0; ring <= 30; ++ring) {
+    const int around = std::max(1, 6 * ring);
+    for (int k = 0; k < around; ++k) {
+      const double a = 2 * M_PI * k / around, r = 0.1 * ring;
+      const Eigen::Vector3d p(near.x() + r * std::cos(a), near.y() + r * std::sin(a), centre);
+      const double room = radius + 0.6;
+      if ((p.head<2>() - start).norm() < room || (base_goal && (p.head<2>() - goal).norm() < room))
+        continue;
+      if (collision::pointClearance(cm, p) > radius + 0.02) return {p.x(), p.y(), 0};
+    }
+  }
+  return {near.x(), near.y(), 0};
+}
+
 void MainWindow::addPrimitive(model::Geometry::Shape shape) {
   if (!doc_.isOpen()) return;
   SceneState s = doc_.state();
@@ -119,9 +145,9 @@ void MainWindow::addPrimitive(model::Geometry::Shape shape) {
                                                          : Eigen::Vector3d(0.15, 0.5, 0);
   const double height = shape == model::Geometry::Shape::Box ? 0.3 : 0.5;
   o.name = uniqueName(doc_.scene(), shape == model::Geometry::Shape::Box ? "box" : "cylinder");
-  // Where the camera looks, on the floor.
-  const Eigen::Vector3d at = viewport_->camera().target;
-  o.pose.translation() = Eigen::Vector3d(at.x(), at.y(), 0.5 * height);
+  o.pose.translation() = freeFloorSpot(viewport_->camera().target,
+                                       0.5 * o.geometry.localBox().sizes().norm(), 0.5 * height) +
+                         Eigen::Vector3d(0, 0, 0.5 * height);
   s.objects.push_back(o);
   editScene(s, "Add " + QString::fromStdString(o.name));
   selectObject(static_cast<int>(doc_.scene().objects.size()) - 1);

@@ -10,6 +10,8 @@
 #include <QtTest/QtTest>
 
 #include "app/gui/main_window.h"
+#include "core/collision/collision_model.h"
+#include "core/collision/queries.h"
 #include "gui_helpers.h"
 #include "widgets/timeline.h"
 
@@ -103,6 +105,31 @@ class UsabilityTest : public QObject {
     bool help = false;
     for (QAction* a : w_->menuBar()->actions()) help = help || a->text() == "&Help";
     QVERIFY(help);
+  }
+
+  // Item 12: a new object is dropped near where the camera looks, but not inside what is there
+  // (here a chair) nor on the robot's start or goal.
+  void aNewObjectLandsOnFreeFloor() {
+    QVERIFY(gui_test::open(*w_, "chairs"));
+    const auto& sc = w_->document().scene();
+    Eigen::Vector3d chair = Eigen::Vector3d::Zero();
+    for (const auto& o : sc.obstacles)
+      if (o.name.find("chair_left") != std::string::npos) chair = o.pose.translation();
+    QVERIFY(chair.norm() > 0);
+    glissade::render::Camera cam = w_->viewport().camera();
+    cam.eye += Eigen::Vector3d(chair.x(), chair.y(), 0) - cam.target;
+    cam.target = Eigen::Vector3d(chair.x(), chair.y(), 0);
+    w_->viewport().setCamera(cam);
+    const glissade::collision::CollisionModel cm(sc.robot, sc.obstacles);
+    QVERIFY(glissade::collision::pointClearance(cm, cam.target + Eigen::Vector3d(0, 0, 0.15)) <
+            0.26);  // the view's centre is in the chair
+    const size_t before = sc.objects.size();
+    w_->addPrimitive(glissade::model::Geometry::Shape::Box);
+    QCOMPARE(sc.objects.size(), before + 1);
+    const Eigen::Vector3d at = sc.objects.back().pose.translation();
+    QVERIFY(glissade::collision::pointClearance(cm, at) > 0.26);  // its half diagonal
+    QVERIFY((at.head<2>() - sc.start_configuration.head<2>()).norm() > 0.8);
+    QVERIFY((at - cam.target).head<2>().norm() < 1.5);  // still near where the camera looks
   }
 
   // Items 6 and 8: the status bar tells the state of the plan on screen; exports need a plan.
