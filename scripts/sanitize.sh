@@ -2,7 +2,7 @@
 # Sanitized builds and test runs (CMake presets asan and tsan, build-asan/ and build-tsan/).
 #
 #   scripts/sanitize.sh asan   AddressSanitizer + UndefinedBehaviorSanitizer, a unity build
-#                              (CMake's batches of 8 sources), the test suite but five long
+#                              (CMake's batches of 8 sources), the test suite but seven long
 #                              runs, the fuzz regression inputs among it (.ci/run runs this)
 #   scripts/sanitize.sh tsan   ThreadSanitizer, the tests that run planning on one thread and
 #                              cancel it from another (Termination, Progress), stage 1's two
@@ -22,9 +22,11 @@ kind=${1:-}
 case "$kind" in
   # Long runs that only add size run in the release suite alone: a 122-link building, stage 1
   # planned three times, two whole plans of the apartment (under ASan the first two took three
-  # minutes), and the two bench runs, which loop over the plans Cli.PlanThenVerify* make there
-  # (three minutes of the sanitized suite). The same planners run in the other tests.
-  asan) tests=(-E "WalksThroughAGeneratedBuildingOfOverAHundredLinks|PlansStageOneAgainWithMoreRoom|KeepsRoomForTheWalk|Cli.Bench") ;;
+  # minutes), the two bench runs, which loop over the plans Cli.PlanThenVerify* make there
+  # (three minutes of the sanitized suite), and two whole Kestrel walks planned to compare their
+  # lengths (115 s; every Kestrel plan of the suite runs the same torque check). The same
+  # planners run in the other tests.
+  asan) tests=(-E "WalksThroughAGeneratedBuildingOfOverAHundredLinks|PlansStageOneAgainWithMoreRoom|KeepsRoomForTheWalk|Cli.Bench|StageTwoSlowsTheWalk") ;;
   tsan) tests=(-R "CancelFromAnotherThread|TimeoutAndCancel|NoRoomyPathIsFound") ;;
   *)
     echo "usage: scripts/sanitize.sh asan|tsan" >&2
