@@ -9,6 +9,7 @@
 #include <QStyle>
 #include <QStyleOptionSlider>
 #include <QToolButton>
+#include <QVBoxLayout>
 #include <algorithm>
 
 namespace glissade::widgets {
@@ -40,8 +41,12 @@ class JumpSlider : public QSlider {
 }  // namespace
 
 Timeline::Timeline(QWidget* parent) : QWidget(parent) {
-  auto* row = new QHBoxLayout(this);
-  row->setContentsMargins(4, 2, 4, 2);
+  // The slider on a row of its own, as wide as the view: beside the buttons, a narrow window
+  // squeezed it to a few pixels.
+  auto* column = new QVBoxLayout(this);
+  column->setContentsMargins(4, 2, 4, 2);
+  column->setSpacing(0);
+  auto* row = new QHBoxLayout;
   source_ = new QComboBox;
   source_->setToolTip("What the timeline plays");
   auto button = [&](QStyle::StandardPixmap icon, const QString& tip, auto slot) {
@@ -64,10 +69,11 @@ Timeline::Timeline(QWidget* parent) : QWidget(parent) {
   slider_->setToolTip("Scrub");
   connect(slider_, &QSlider::valueChanged, this,
           [this](int v) { setTime(duration_ * v / kSliderSteps); });
-  row->addWidget(slider_, 1);
+  column->addWidget(slider_);
+  column->addLayout(row);
   label_ = new QLabel;
-  label_->setMinimumWidth(130);
   row->addWidget(label_);
+  row->addStretch(1);
   speed_box_ = new QComboBox;
   for (double s : {0.25, 0.5, 1.0, 2.0, 4.0, 8.0}) speed_box_->addItem(QString("%1x").arg(s), s);
   speed_box_->setCurrentIndex(2);

@@ -52,13 +52,47 @@ double niceTickStep(double span, int target) {
 
 void setNiceRange(QValueAxis& axis, double lo, double hi, int target_ticks) {
   axis.setRange(lo, hi);
-  const double step = niceTickStep(hi - lo, target_ticks);
-  // Ticks at whole multiples of a 1-2-5 step, whatever the ends of the range.
+  setTickStep(axis, niceTickStep(hi - lo, target_ticks));
+}
+
+void setTickStep(QValueAxis& axis, double step) {
+  // Ticks at whole multiples of the step, whatever the ends of the range.
   axis.setTickType(QValueAxis::TicksDynamic);
   axis.setTickAnchor(0);
   axis.setTickInterval(step);
   const int decimals = std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));
   axis.setLabelFormat(QString("%.%1f").arg(decimals));
+}
+
+double niceStepAtLeast(double least) {
+  if (!(least > 0)) return 1;
+  const double p = std::pow(10.0, std::floor(std::log10(least)));
+  for (double m : {1.0, 2.0, 5.0})
+    if (m * p >= least * (1 - 1e-9)) return m * p;
+  return 10 * p;
+}
+
+void fitTicks(QChart& chart) {
+  // Twice: the labels' widths move the plot area's edges.
+  for (int pass = 0; pass < 2; ++pass) {
+    if (chart.layout()) chart.layout()->activate();
+    const QRectF area = chart.plotArea();
+    for (QAbstractAxis* a : chart.axes()) {
+      auto* v = qobject_cast<QValueAxis*>(a);
+      if (!v || !(v->max() > v->min())) continue;
+      const bool horizontal = v->orientation() == Qt::Horizontal;
+      const double span = horizontal ? area.width() : area.height();
+      if (span <= 0) continue;
+      const QFontMetrics fm(v->labelsFont());
+      int label = std::max(36, fm.height() + 8);  // a row of text and a gap
+      if (horizontal)
+        for (double end : {v->min(), v->max()})
+          label = std::max(label, fm.horizontalAdvance(QString::asprintf(
+                                      v->labelFormat().toLatin1().constData(), end)) +
+                                      12);
+      setTickStep(*v, niceStepAtLeast((v->max() - v->min()) * label / span));
+    }
+  }
 }
 
 void equalizeScales(QChart& chart) {

@@ -44,6 +44,13 @@ std::unique_ptr<QChart> walkInPlaceChart(const std::vector<double>& t,
 double niceTickStep(double span, int target);
 /// The axis over [lo, hi] with ticks and labels at whole multiples of niceTickStep.
 void setNiceRange(QValueAxis& axis, double lo, double hi, int target_ticks);
+/// Ticks and labels at whole multiples of step.
+void setTickStep(QValueAxis& axis, double step);
+/// The smallest step of 1, 2 or 5 times a power of ten that is at least `least`.
+double niceStepAtLeast(double least);
+/// Spaces every value axis's ticks so that its labels fit between them at the chart's size
+/// (a narrow dock had elided the time axis to "8 ... ...").
+void fitTicks(QChart& chart);
 /// Widens the x or y range so that a unit is as long on both axes in the chart's plot area
 /// (the top view: a map, not a graph). Needs the chart at its final size.
 void equalizeScales(QChart& chart);

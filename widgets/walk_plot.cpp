@@ -79,6 +79,7 @@ void WalkPlot::paintEvent(QPaintEvent*) {
     const int legend_h = items.empty() ? 0 : items.back().rect.bottom() + 4;
     const QSize chart_size(width(), std::max(1, height() - legend_h));
     chart_->resize(chart_size);
+    if (has_series_) fitTicks(*chart_);
     cache_ = QPixmap(size() * dpr);
     cache_.setDevicePixelRatio(dpr);
     cache_.fill(Qt::white);

@@ -33,6 +33,7 @@ class WalkPlot : public QWidget {
   void setCursor(double t);
   double cursorTime() const { return cursor_t_; }
   bool hasSeries() const { return has_series_; }
+  const QChart* chart() const { return chart_; }
   /// The legend as drawn at the widget's current width.
   std::vector<LegendItem> legend() const;
 

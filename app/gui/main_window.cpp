@@ -159,9 +159,13 @@ void MainWindow::buildDocks() {
     col->addWidget(plots_[a]);
   }
   QDockWidget* plot_dock = dock("Plots", plots, Qt::RightDockWidgetArea);
-  resizeDocks({scene_dock, plot_dock}, {250, 340}, Qt::Horizontal);
+  side_docks_[0] = scene_dock;
+  side_docks_[1] = plot_dock;
+  resizeDocks({scene_dock, plot_dock}, {dock_widths_[0], dock_widths_[1]}, Qt::Horizontal);
+  installEventFilter(this);  // a drag of a dock's separator ends in a release on the window
   log_ = new QPlainTextEdit;
   log_->setReadOnly(true);
+  log_->setLineWrapMode(QPlainTextEdit::NoWrap);  // one line a message; scroll for the rest
   log_->setMaximumBlockCount(5000);
   // Below the scene panel: the viewport keeps the window's full height.
   QDockWidget* log_dock = dock("Log", log_, Qt::LeftDockWidgetArea);
@@ -554,6 +558,54 @@ void MainWindow::restoreLayout() {
   const QSettings settings;
   restoreGeometry(settings.value("window/geometry").toByteArray());
   restoreState(settings.value("window/state").toByteArray());
+  const QVariantList docks = settings.value("window/docks").toList();
+  if (docks.size() == 2)
+    for (int k = 0; k < 2; ++k) dock_widths_[k] = std::max(100, docks[k].toInt());
+}
+
+void MainWindow::saveLayout() const {
+  QSettings settings;
+  settings.setValue("window/geometry", saveGeometry());
+  settings.setValue("window/state", saveState());
+  settings.setValue("window/docks", QVariantList{dock_widths_[0], dock_widths_[1]});
+}
+
+bool MainWindow::eventFilter(QObject* o, QEvent* e) {
+  if (o == this &&
+      (e->type() == QEvent::MouseButtonPress || e->type() == QEvent::MouseButtonRelease)) {
+    // A release after the docks' widths changed ends a drag of a separator: the user's widths.
+    for (int k = 0; k < 2; ++k) {
+      const int w = side_docks_[k]->width();
+      if (e->type() == QEvent::MouseButtonPress)
+        dock_widths_at_press_[k] = w;
+      else if (w != dock_widths_at_press_[k] && side_docks_[k]->isVisible())
+        dock_widths_[k] = w;
+    }
+  }
+  return QMainWindow::eventFilter(o, e);
+}
+
+void MainWindow::resizeEvent(QResizeEvent* e) {
+  QMainWindow::resizeEvent(e);
+  fitDocks();
+}
+
+void MainWindow::fitDocks() {
+  // The view keeps 40 % of the width; the docks share the rest in the user's proportions.
+  const int room = width() - std::max(centralWidget()->minimumSizeHint().width(), width() * 2 / 5);
+  QList<QDockWidget*> docks;
+  QList<int> want;
+  int total = 0;
+  for (int k = 0; k < 2; ++k)
+    if (side_docks_[k]->isVisible() && !side_docks_[k]->isFloating()) {
+      docks.append(side_docks_[k]);
+      want.append(dock_widths_[k]);
+      total += dock_widths_[k];
+    }
+  if (docks.isEmpty() || total <= 0) return;
+  if (total > room)
+    for (int& w : want) w = std::max(1, w * room / total);
+  resizeDocks(docks, want, Qt::Horizontal);
 }
 
 // A scene file dropped on the window opens.
@@ -577,11 +629,7 @@ void MainWindow::closeEvent(QCloseEvent* e) {
     e->ignore();
     return;
   }
-  if (interactive_) {
-    QSettings settings;
-    settings.setValue("window/geometry", saveGeometry());
-    settings.setValue("window/state", saveState());
-  }
+  if (interactive_) saveLayout();
   runner_.cancel();
   sim_runner_.cancel();
   if (video_stop_) *video_stop_ = true;

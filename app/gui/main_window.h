@@ -88,6 +88,8 @@ class MainWindow : public QMainWindow, public ToolHost {
   void setInteractive(bool on) { interactive_ = on; }
   /// The window's size and dock layout as the user left them last time.
   void restoreLayout();
+  /// Keeps the window's size and its docks' for restoreLayout.
+  void saveLayout() const;
   /// Logs the viewport's frame rate every second (--frame-log).
   void setFrameLog(bool on);
   /// Asks what to do with unsaved changes; replaceable for tests.
@@ -116,6 +118,8 @@ class MainWindow : public QMainWindow, public ToolHost {
 
  protected:
   void closeEvent(QCloseEvent* e) override;
+  void resizeEvent(QResizeEvent* e) override;
+  bool eventFilter(QObject* o, QEvent* e) override;
   void dragEnterEvent(QDragEnterEvent* e) override;
   void dropEvent(QDropEvent* e) override;
 
@@ -152,6 +156,12 @@ class MainWindow : public QMainWindow, public ToolHost {
   widgets::WalkPlot* plots_[2];
   ScenePanel* panel_;
   QPlainTextEdit* log_;
+  // The side docks (scene, plots) and the widths the user gave them: a window narrowed and
+  // widened again gives them back (QMainWindow gives the room to the view).
+  QDockWidget* side_docks_[2];
+  int dock_widths_[2] = {250, 340};
+  int dock_widths_at_press_[2] = {0, 0};
+  void fitDocks();
   QLabel* status_;
   QLabel* fps_;
   QProgressBar* progress_;

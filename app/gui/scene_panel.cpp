@@ -2,11 +2,13 @@
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QFileInfo>
 #include <QFormLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSignalBlocker>
 #include <QSplitter>
 #include <QTreeWidget>
@@ -58,7 +60,9 @@ ScenePanel::ScenePanel(SceneDocument& doc, std::function<void(const QString&)> r
   auto* split = new QSplitter(Qt::Vertical);
   tree_ = new QTreeWidget;
   tree_->setHeaderLabels({"Item", "Kind"});
-  tree_->header()->setSectionResizeMode(0, QHeaderView::Stretch);
+  // Columns as wide as their names (the panel's minimum width follows), never elided.
+  tree_->header()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  tree_->header()->setStretchLastSection(true);
   split->addWidget(tree_);
   form_area_ = new QScrollArea;
   form_area_->setWidgetResizable(true);
@@ -109,8 +113,10 @@ void ScenePanel::rebuildTree() {
       it->setData(0, Qt::UserRole, role);
       return it;
     };
-    top("Robot " + QString::fromStdString(s.robot->name), QString::fromStdString(s.robot_profile),
-        kRobot);
+    // The profile's file name; its whole path in the tooltip.
+    const QString profile = QString::fromStdString(s.robot_profile);
+    top("Robot " + QString::fromStdString(s.robot->name), QFileInfo(profile).fileName(), kRobot)
+        ->setToolTip(1, profile);
     top("Start", "base pose", kStart);
     top("Goal", s.goal.kind == scene::Goal::Kind::kHand ? "hand target" : "base pose", kGoal);
     top("Planner", QString("seed %1").arg(s.planner.seed), kPlanner);
@@ -127,6 +133,25 @@ void ScenePanel::rebuildTree() {
         tree_->setCurrentItem(tree_->topLevelItem(k));
   }
   rebuilding_ = false;
+  updateGeometry();  // the minimum width follows the names
+}
+
+QSize ScenePanel::minimumSizeHint() const {
+  // The columns' contents, not their current (stretched) sizes; 10 px of cell padding each.
+  const QFontMetrics fm(tree_->font());
+  int widest[2] = {0, 0};
+  std::function<void(const QTreeWidgetItem*, int)> measure = [&](const QTreeWidgetItem* it,
+                                                                 int depth) {
+    for (int c = 0; c < 2; ++c)
+      widest[c] = std::max(widest[c], fm.horizontalAdvance(it->text(c)) + 10 +
+                                          (c == 0 ? depth * tree_->indentation() : 0));
+    for (int k = 0; k < it->childCount(); ++k) measure(it->child(k), depth + 1);
+  };
+  for (int k = 0; k < tree_->topLevelItemCount(); ++k) measure(tree_->topLevelItem(k), 1);
+  // The last, stretched, column keeps at least the header's default section size.
+  const int names = widest[0] + std::max(widest[1], tree_->header()->defaultSectionSize()) +
+                    2 * tree_->frameWidth() + tree_->verticalScrollBar()->sizeHint().width();
+  return {std::max(QWidget::minimumSizeHint().width(), names), QWidget::minimumSizeHint().height()};
 }
 
 void ScenePanel::edit(const SceneState& s, const QString& text) {

@@ -22,6 +22,8 @@ class ScenePanel : public QWidget {
   /// Selects an object (-1: none) without announcing it.
   void showObject(int index);
   QTreeWidget* tree() const { return tree_; }
+  /// Wide enough for every name in the tree.
+  QSize minimumSizeHint() const override;
 
  signals:
   void objectSelected(int index);
