@@ -83,6 +83,16 @@ void zoom(Camera& c, double factor) {
   c.far = std::max(c.far, 4 * dist);
 }
 
+void zoomToward(Camera& c, double factor, const Eigen::Vector3d& point) {
+  const double dist = (c.eye - c.target).norm();
+  // The same clamp as zoom: never nearer than 0.2 m nor farther than 200 m from the target.
+  factor = std::clamp(dist * factor, 0.2, 200.0) / dist;
+  c.eye = point + factor * (c.eye - point);
+  c.target = point + factor * (c.target - point);
+  c.near = std::max(0.01, 0.02 * dist * factor);
+  c.far = std::max(c.far, 4 * dist * factor);
+}
+
 namespace {
 
 // Frames the box's bounding sphere from direction dir (unit, from the target to the eye).

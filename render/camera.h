@@ -35,6 +35,9 @@ void orbit(Camera& c, double yaw, double pitch);
 void pan(Camera& c, double dx, double dy, int height);
 /// Moves the eye toward the target (factor < 1) or away (> 1).
 void zoom(Camera& c, double factor);
+/// Zooms toward (factor < 1) or away from a point: eye and target move along their lines to
+/// it, so the point stays on the same pixel (a wheel turned over it, as CAD tools zoom).
+void zoomToward(Camera& c, double factor, const Eigen::Vector3d& point);
 
 /// A camera from above and to the side that frames the box (the whole scene) at this aspect.
 Camera frameBox(const Eigen::AlignedBox3d& box, double aspect);

@@ -39,6 +39,9 @@ struct DrawList {
   std::vector<DrawLines> lines;
   Eigen::Vector4f background = Eigen::Vector4f(0.93f, 0.94f, 0.96f, 1.f);
   Eigen::AlignedBox3d bounds;  ///< of everything added
+  /// The world's axes as the camera sees them, in the bottom-left corner (x red, y green,
+  /// z blue): an interactive view's compass.
+  bool axes_triad = false;
 };
 
 /// Overlays that can be switched on and off.

@@ -97,8 +97,9 @@ out vec2 t;
 void main() {
   gl_Position = mvp * vec4(position, 1.0);
   n = mat3(model) * normal;  // models are rotations times positive scales: renormalised below
-  // Vertices the file gave no colour are marked negative: the object's colour applies.
-  c = vertex_colors != 0 && color.r >= 0.0 ? color : tint;
+  // Vertices the file gave no colour are marked negative: the object's colour applies. The
+  // tint's alpha applies to all (a see-through object, a stale plan's robot).
+  c = vertex_colors != 0 && color.r >= 0.0 ? vec4(color.rgb, color.a * tint.a) : tint;
   t = uv;
 }
 )";
@@ -115,7 +116,7 @@ void main() {
   vec3 nn = normalize(n);
   float d = abs(dot(nn, light));  // two-sided: open meshes look right from inside too
   // Parts of a textured mesh without the texture have coordinates (-1, -1).
-  vec4 base = textured != 0 && t.x >= 0.0 ? texture(image, t) : c;
+  vec4 base = textured != 0 && t.x >= 0.0 ? texture(image, t) * vec4(1.0, 1.0, 1.0, c.a) : c;
   frag = vec4(base.rgb * (0.35 + 0.65 * d), base.a);
 }
 )";
@@ -365,7 +366,7 @@ void GlRenderer::draw(const DrawList& list, const Camera& camera, int width, int
   // Scene objects change only when edited: merged, they take a few draw calls, not hundreds.
   std::vector<const DrawMesh*> statics;
   for (const DrawMesh& d : list.meshes)
-    if (d.pick >= 0) statics.push_back(&d);
+    if (d.pick >= 0 && d.color.w() >= 1) statics.push_back(&d);
   im.updateBatches(statics);
   // Nearest first: llvmpipe's early depth test then skips the shading of what is behind.
   std::vector<std::pair<float, const MeshBatch*>> order;
@@ -380,13 +381,13 @@ void GlRenderer::draw(const DrawList& list, const Camera& camera, int width, int
              Eigen::Vector4f::Ones(), b->texture, false);
   for (const DrawMesh& d : list.meshes)
     if (d.pick < 0 && d.color.w() >= 1) drawMesh(d.mesh, d.model, d.color, d.texture, d.tinted);
-  // Translucent meshes (a simulated robot over the planned one) last, blended over the rest
-  // without hiding each other.
+  // Translucent meshes (a simulated robot over the planned one, a see-through object) last,
+  // blended over the rest without hiding each other.
   gl.Enable(GL_BLEND);
   gl.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   gl.DepthMask(GL_FALSE);
   for (const DrawMesh& d : list.meshes)
-    if (d.pick < 0 && d.color.w() < 1) drawMesh(d.mesh, d.model, d.color, d.texture, d.tinted);
+    if (d.color.w() < 1) drawMesh(d.mesh, d.model, d.color, d.texture, d.tinted);
   gl.DepthMask(GL_TRUE);
   gl.Disable(GL_BLEND);
   gl.Disable(GL_POLYGON_OFFSET_FILL);
@@ -409,8 +410,41 @@ void GlRenderer::draw(const DrawList& list, const Camera& camera, int width, int
     gl.DrawArrays(GL_LINES, 0, static_cast<GLsizei>(l.points.size()));
     if (l.on_top) gl.Enable(GL_DEPTH_TEST);
   }
+  if (list.axes_triad) drawAxesTriad(camera, width, height);
   gl.BindVertexArray(0);
   gl.UseProgram(0);
+}
+
+void GlRenderer::drawAxesTriad(const Camera& camera, int width, int height) {
+  Gl& gl = impl_->gl;
+  // In a square of its own, the camera's turn only: each axis in clip space, three pixels
+  // thick (core-profile lines are one pixel wide).
+  const int side = std::max(48, std::min(width, height) / 7);
+  gl.Viewport(0, 0, side, side);
+  gl.Disable(GL_DEPTH_TEST);
+  const Eigen::Matrix4f identity = Eigen::Matrix4f::Identity();
+  gl.UniformMatrix4fv(gl.GetUniformLocation(impl_->line_program, "mvp"), 1, GL_FALSE,
+                      identity.data());
+  const Eigen::Matrix3f turn = camera.view().topLeftCorner<3, 3>().cast<float>();
+  const float px = 2.0f / static_cast<float>(side);
+  for (int a = 0; a < 3; ++a) {
+    Eigen::Vector3f tip = 0.8f * turn.col(a);
+    tip.z() = 0;
+    std::vector<Eigen::Vector3f> points;
+    for (const Eigen::Vector3f& d :
+         {Eigen::Vector3f(0, 0, 0), Eigen::Vector3f(px, 0, 0), Eigen::Vector3f(0, px, 0)}) {
+      points.push_back(d);
+      points.push_back(tip + d);
+    }
+    Eigen::Vector4f color(0.15f, 0.15f, 0.15f, 1);
+    color[a] = 0.85f;
+    gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(points.size() * sizeof(points[0])),
+                  points.data(), GL_STREAM_DRAW);
+    gl.Uniform4fv(gl.GetUniformLocation(impl_->line_program, "tint"), 1, color.data());
+    gl.DrawArrays(GL_LINES, 0, static_cast<GLsizei>(points.size()));
+  }
+  gl.Enable(GL_DEPTH_TEST);
+  gl.Viewport(0, 0, width, height);
 }
 
 void GlRenderer::drawMultisampled(const DrawList& list, const Camera& camera, int width, int height,

@@ -54,6 +54,7 @@ class GlRenderer {
   void setLevelOfDetail(float pixels);
 
  private:
+  void drawAxesTriad(const Camera& camera, int width, int height);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -28,7 +28,8 @@ std::optional<Hit> pickMesh(const DrawList& list, const Ray& ray) {
   double best_t = std::numeric_limits<double>::infinity();
   for (size_t k = 0; k < list.meshes.size(); ++k) {
     const DrawMesh& dm = list.meshes[k];
-    if (dm.pick == kPickNone || !dm.mesh) continue;
+    // A see-through object lets the click through to what is behind it.
+    if (dm.pick == kPickNone || !dm.mesh || (dm.pick >= 0 && dm.color.w() < 1)) continue;
     // In the mesh's frame the ray parameter is the world one (the direction is mapped, not
     // normalised), so distances compare across meshes.
     const Eigen::Matrix4d inv = dm.model.cast<double>().inverse();

@@ -8,12 +8,25 @@ namespace glissade::render {
 
 namespace {
 constexpr float kStaleAlpha = 0.3f;
+
+// Objects the user made see-through or hid, to look at what is behind them.
+void setObjectAlpha(DrawList& list, const std::vector<float>& alpha) {
+  auto of = [&](const DrawMesh& m) {
+    return m.pick >= 0 && static_cast<size_t>(m.pick) < alpha.size() ? alpha[m.pick] : 1.f;
+  };
+  list.meshes.erase(std::remove_if(list.meshes.begin(), list.meshes.end(),
+                                   [&](const DrawMesh& m) { return of(m) <= 0; }),
+                    list.meshes.end());
+  for (DrawMesh& m : list.meshes) m.color.w() = std::min(m.color.w(), of(m));
+}
+
 }  // namespace
 
 DrawList sceneDrawList(const scene::Scene& s, const Eigen::VectorXd& q, const SceneContent& c,
                        const Overlays& on, Eigen::AlignedBox3d* scene_box) {
   DrawList list;
   addEnvironment(list, s);
+  setObjectAlpha(list, c.object_alpha);
   model::RobotData d(*s.robot);
   model::forwardKinematics(*s.robot, d, q);
   const size_t robot_from = list.meshes.size();

@@ -15,6 +15,9 @@ struct SceneContent {
   /// The plan was made for the scene before an edit (live mode, while its replan runs): the
   /// robot and the plan's overlays are drawn faded toward the background.
   bool stale = false;
+  /// Per object (by index): 1 drawn as it is, below 1 see-through (and clicks pass through
+  /// it), 0 hidden. Objects past the end are drawn as they are.
+  std::vector<float> object_alpha = {};
 };
 
 /// The scene, the robot at q, the goal and the content's overlays (those switched on);

@@ -48,8 +48,11 @@ int writeWalkVideo(const scene::Scene& s, const walk::WalkTrajectory& walk, cons
   bool ok = true, stopped = false;
   for (int f = 0; f < frames && ok && !stopped; ++f) {
     const double t = t0 + f / o.fps;
-    const DrawList list = sceneDrawList(s, walk.samples[sampleAt(walk, t)].q,
-                                        {nullptr, &walk, t, o.replay}, o.overlays);
+    SceneContent content;
+    content.walk = &walk;
+    content.t = t;
+    content.replay = o.replay;
+    const DrawList list = sceneDrawList(s, walk.samples[sampleAt(walk, t)].q, content, o.overlays);
     const std::vector<std::uint8_t> rgba = view.image(list, camera, w, h);
     ok = std::fwrite(rgba.data(), 1, rgba.size(), pipe) == rgba.size();
     stopped = progress && !progress(f + 1, frames);

@@ -45,6 +45,7 @@ Viewport::~Viewport() {
 
 void Viewport::setDrawList(render::DrawList list) {
   list_ = std::move(list);
+  list_.axes_triad = true;
   update();
 }
 
@@ -174,7 +175,14 @@ void Viewport::mouseReleaseEvent(QMouseEvent* e) {
 }
 
 void Viewport::wheelEvent(QWheelEvent* e) {
-  render::zoom(camera_, std::pow(0.9, e->angleDelta().y() / 120.0));
+  // Toward what is under the cursor: the nearest surface, else the floor, else the target.
+  Eigen::Vector3d at = camera_.target;
+  if (const auto hit = pickAt(e->position()))
+    at = hit->point;
+  else if (!render::hitPlane(rayAt(e->position()), 0, at) ||
+           (at - camera_.eye).norm() > 10 * (camera_.target - camera_.eye).norm())
+    at = camera_.target;  // the floor near the horizon is too far to zoom toward
+  render::zoomToward(camera_, std::pow(0.9, e->angleDelta().y() / 120.0), at);
   camera_moved_ = true;
   update();
 }

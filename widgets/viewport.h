@@ -33,7 +33,8 @@ struct FrameStats {
 };
 
 /// A thin QOpenGLWidget over render::GlRenderer: draws a DrawList through a Camera. Left drag
-/// orbits (unless the tool takes it), right or middle drag and shift-left pan, the wheel zooms.
+/// orbits (unless the tool takes it), right or middle drag and shift-left pan, the wheel zooms
+/// toward the point under the cursor.
 class Viewport : public QOpenGLWidget {
   Q_OBJECT
  public:

@@ -36,13 +36,32 @@ class WalkPlot : public QWidget {
   const QChart* chart() const { return chart_; }
   /// The legend as drawn at the widget's current width.
   std::vector<LegendItem> legend() const;
+  /// The time shown at the left and right ends of the plot area (the wheel zooms it).
+  std::pair<double, double> timeRange() const;
+  /// The time at a point of the widget (x only), and where a time is drawn.
+  double timeAt(const QPointF& pos) const;
+  double xOf(double t) const;
+
+ signals:
+  /// A click on the plot: go to this time.
+  void seekRequested(double t);
 
  protected:
   void paintEvent(QPaintEvent* e) override;
   void resizeEvent(QResizeEvent* e) override;
+  void mousePressEvent(QMouseEvent* e) override;
+  void mouseMoveEvent(QMouseEvent* e) override;
+  void mouseDoubleClickEvent(QMouseEvent* e) override;
+  void wheelEvent(QWheelEvent* e) override;
 
  private:
   void setChart(std::unique_ptr<QChart> chart);
+  QValueAxis* timeAxis() const;
+  /// Sizes the chart to the widget, less the legend's rows, and fits its ticks; returns the
+  /// chart's size.
+  QSize layOut() const;
+  void setTimeRange(double lo, double hi);
+  std::pair<double, double> full_ = {0, 0};  // the whole walk's time axis
   int axis_;
   QGraphicsScene scene_;  // owns the chart
   QChart* chart_ = nullptr;

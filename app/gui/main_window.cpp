@@ -137,42 +137,23 @@ MainWindow::~MainWindow() {
   render::setWarningHandler(nullptr);
 }
 
-void MainWindow::buildDocks() {
-  auto dock = [this](const QString& title, QWidget* w, Qt::DockWidgetArea area) {
-    auto* d = new QDockWidget(title, this);
-    d->setObjectName(title);
-    d->setWidget(w);
-    addDockWidget(area, d);
-    return d;
-  };
-  panel_ = new ScenePanel(doc_, [this](const QString& e) { reportError(e); });
-  connect(panel_, &ScenePanel::objectSelected, this, [this](int i) {
-    selected_ = i;
-    refreshView();
-  });
-  QDockWidget* scene_dock = dock("Scene", panel_, Qt::LeftDockWidgetArea);
-  auto* plots = new QWidget;
-  auto* col = new QVBoxLayout(plots);
-  col->setContentsMargins(0, 0, 0, 0);
-  for (int a = 0; a < 2; ++a) {
-    plots_[a] = new widgets::WalkPlot(a);
-    col->addWidget(plots_[a]);
+void MainWindow::buildMenus() {
+  buildFileMenu();
+  buildEditMenu();
+  std::vector<QAction*> view_keys;  // single keys for the view and the timeline
+  QMenu* overlays = buildViewMenu(view_keys);
+  buildPlanMenu(view_keys, overlays);
+  addTimelineKeys(view_keys);
+  // Over the viewport and the timeline only: the tree and the spin boxes keep their keys.
+  // The tools' and the views' single keys too: typed in a spin box, they are the box's.
+  for (QAction* a : view_keys) {
+    a->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+    centralWidget()->addAction(a);
   }
-  QDockWidget* plot_dock = dock("Plots", plots, Qt::RightDockWidgetArea);
-  side_docks_[0] = scene_dock;
-  side_docks_[1] = plot_dock;
-  resizeDocks({scene_dock, plot_dock}, {dock_widths_[0], dock_widths_[1]}, Qt::Horizontal);
-  installEventFilter(this);  // a drag of a dock's separator ends in a release on the window
-  log_ = new QPlainTextEdit;
-  log_->setReadOnly(true);
-  log_->setLineWrapMode(QPlainTextEdit::NoWrap);  // one line a message; scroll for the rest
-  log_->setMaximumBlockCount(5000);
-  // Below the scene panel: the viewport keeps the window's full height.
-  QDockWidget* log_dock = dock("Log", log_, Qt::LeftDockWidgetArea);
-  resizeDocks({scene_dock, log_dock}, {560, 140}, Qt::Vertical);
+  buildHelpMenu();
 }
 
-void MainWindow::buildMenus() {
+void MainWindow::buildFileMenu() {
   QMenu* file = menuBar()->addMenu("&File");
   file->addAction("&Open...", QKeySequence::Open, this, [this] {
     if (!maybeSave()) return;
@@ -228,7 +209,9 @@ void MainWindow::buildMenus() {
   updateExports();
   file->addSeparator();
   file->addAction("&Quit", QKeySequence::Quit, this, &QWidget::close);
+}
 
+void MainWindow::buildEditMenu() {
   QMenu* edit = menuBar()->addMenu("&Edit");
   QAction* undo = doc_.undoStack()->createUndoAction(this, "&Undo");
   undo->setShortcut(QKeySequence::Undo);
@@ -247,45 +230,11 @@ void MainWindow::buildMenus() {
   edit->addAction("&Duplicate", QKeySequence(Qt::CTRL | Qt::Key_D), this,
                   &MainWindow::duplicateSelected);
   edit->addAction("De&lete", QKeySequence::Delete, this, &MainWindow::deleteSelected);
+}
 
-  QMenu* view = menuBar()->addMenu("&View");
-  view->addAction("&Fit View", QKeySequence(Qt::Key_F), this, &MainWindow::fitView);
-  // Keys as Blender's numpad: 1 front, 3 side, 7 top; 0 the default.
-  std::vector<QAction*> view_keys;
-  for (const auto& [name, key] : {std::pair{"default", Qt::Key_0}, std::pair{"front", Qt::Key_1},
-                                  std::pair{"side", Qt::Key_3}, std::pair{"top", Qt::Key_7}})
-    view_keys.push_back(view->addAction(QString(name) + " view", QKeySequence(key), this,
-                                        [this, name] { viewport_->setView(name, scene_box_); }));
-  view->addSeparator();
+void MainWindow::buildPlanMenu(std::vector<QAction*>& view_keys, QMenu* overlays) {
   QToolBar* bar = addToolBar("Main");
   bar->setObjectName("Main");
-  struct Toggle {
-    const char* name;
-    bool render::Overlays::*flag;
-  };
-  QMenu* over = view->addMenu("&Overlays");
-  for (const Toggle& t : {Toggle{"CoM", &render::Overlays::com},
-                          {"ZMP", &render::Overlays::zmp},
-                          {"Footprints", &render::Overlays::footprints},
-                          {"Support polygon", &render::Overlays::support},
-                          {"Sliding path", &render::Overlays::path},
-                          {"Ghosts", &render::Overlays::ghosts},
-                          {"Goal", &render::Overlays::goal}}) {
-    QAction* a = over->addAction(t.name);
-    a->setCheckable(true);
-    a->setChecked(overlays_.*t.flag);
-    a->setObjectName(QString("overlay ") + t.name);
-    connect(a, &QAction::toggled, this, [this, f = t.flag](bool on) {
-      overlays_.*f = on;
-      refreshView();
-    });
-  }
-  view->addSeparator();
-  for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
-  frame_log_action_ = view->addAction("Log Frame Times");
-  frame_log_action_->setCheckable(true);
-  connect(frame_log_action_, &QAction::toggled, this, [this](bool on) { frame_log_ = on; });
-
   QMenu* planm = menuBar()->addMenu("&Plan");
   tools_ = new QActionGroup(this);
   struct ToolEntry {
@@ -333,7 +282,10 @@ void MainWindow::buildMenus() {
           [](bool on) { QSettings().setValue("plan/live", on); });
   bar->addActions({plan_action_, cancel_action_, live_action_});
   bar->addSeparator();
-  bar->addActions(over->actions());
+  bar->addActions(overlays->actions());
+}
+
+void MainWindow::addTimelineKeys(std::vector<QAction*>& view_keys) {
   auto* play = new QAction("Play/Pause", this);
   play->setShortcut(Qt::Key_Space);
   connect(play, &QAction::triggered, timeline_, &widgets::Timeline::togglePlay);
@@ -350,14 +302,10 @@ void MainWindow::buildMenus() {
   end->setShortcut(Qt::Key_End);
   connect(end, &QAction::triggered, timeline_,
           [this] { timeline_->setTime(timeline_->duration()); });
-  // Over the viewport and the timeline only: the tree and the spin boxes keep their keys.
-  // The tools' and the views' single keys too: typed in a spin box, they are the box's.
   for (QAction* a : {play, back, forward, home, end}) view_keys.push_back(a);
-  for (QAction* a : view_keys) {
-    a->setShortcutContext(Qt::WidgetWithChildrenShortcut);
-    centralWidget()->addAction(a);
-  }
+}
 
+void MainWindow::buildHelpMenu() {
   QMenu* help = menuBar()->addMenu("&Help");
   help->addAction("&Keyboard Shortcuts", QKeySequence::HelpContents, this, [this] {
     auto* box = new QMessageBox(QMessageBox::Information, "Keyboard shortcuts", shortcutsText(),
@@ -473,6 +421,7 @@ void MainWindow::drawScene() {
   }
   render::SceneContent content;
   content.stale = stale_;
+  content.object_alpha = objectAlpha();
   if (outcome_ && outcome_->slidingOk()) content.path = &outcome_->sliding.path;
   if (outcome_ && outcome_->ok() && source_ == Source::kWalk) {
     content.walk = &outcome_->walk->trajectory;
@@ -552,60 +501,6 @@ void MainWindow::reportError(const QString& what) {
 void MainWindow::note(const QString& what) {
   log(what);
   status_->setText(what);
-}
-
-void MainWindow::restoreLayout() {
-  const QSettings settings;
-  restoreGeometry(settings.value("window/geometry").toByteArray());
-  restoreState(settings.value("window/state").toByteArray());
-  const QVariantList docks = settings.value("window/docks").toList();
-  if (docks.size() == 2)
-    for (int k = 0; k < 2; ++k) dock_widths_[k] = std::max(100, docks[k].toInt());
-}
-
-void MainWindow::saveLayout() const {
-  QSettings settings;
-  settings.setValue("window/geometry", saveGeometry());
-  settings.setValue("window/state", saveState());
-  settings.setValue("window/docks", QVariantList{dock_widths_[0], dock_widths_[1]});
-}
-
-bool MainWindow::eventFilter(QObject* o, QEvent* e) {
-  if (o == this &&
-      (e->type() == QEvent::MouseButtonPress || e->type() == QEvent::MouseButtonRelease)) {
-    // A release after the docks' widths changed ends a drag of a separator: the user's widths.
-    for (int k = 0; k < 2; ++k) {
-      const int w = side_docks_[k]->width();
-      if (e->type() == QEvent::MouseButtonPress)
-        dock_widths_at_press_[k] = w;
-      else if (w != dock_widths_at_press_[k] && side_docks_[k]->isVisible())
-        dock_widths_[k] = w;
-    }
-  }
-  return QMainWindow::eventFilter(o, e);
-}
-
-void MainWindow::resizeEvent(QResizeEvent* e) {
-  QMainWindow::resizeEvent(e);
-  fitDocks();
-}
-
-void MainWindow::fitDocks() {
-  // The view keeps 40 % of the width; the docks share the rest in the user's proportions.
-  const int room = width() - std::max(centralWidget()->minimumSizeHint().width(), width() * 2 / 5);
-  QList<QDockWidget*> docks;
-  QList<int> want;
-  int total = 0;
-  for (int k = 0; k < 2; ++k)
-    if (side_docks_[k]->isVisible() && !side_docks_[k]->isFloating()) {
-      docks.append(side_docks_[k]);
-      want.append(dock_widths_[k]);
-      total += dock_widths_[k];
-    }
-  if (docks.isEmpty() || total <= 0) return;
-  if (total > room)
-    for (int& w : want) w = std::max(1, w * room / total);
-  resizeDocks(docks, want, Qt::Horizontal);
 }
 
 // A scene file dropped on the window opens.

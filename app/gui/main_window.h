@@ -3,6 +3,7 @@
 #include <QMessageBox>
 #include <QTimer>
 #include <functional>
+#include <map>
 #include <memory>
 
 #include "app/gui/plan_runner.h"
@@ -125,6 +126,19 @@ class MainWindow : public QMainWindow, public ToolHost {
 
  private:
   void buildMenus();
+  void buildFileMenu();
+  void buildEditMenu();
+  /// Returns the Overlays submenu (its toggles go on the toolbar too).
+  QMenu* buildViewMenu(std::vector<QAction*>& view_keys);
+  void buildPlanMenu(std::vector<QAction*>& view_keys, QMenu* overlays);
+  void addTimelineKeys(std::vector<QAction*>& view_keys);
+  void buildHelpMenu();
+  /// Returns the see-through action (its key is a single letter).
+  QAction* addObjectDisplayActions(QMenu& view);
+  /// The selected object see-through (alpha > 0) or hidden (0), or back as it is when it was.
+  void toggleObjectAlpha(float alpha);
+  /// render::SceneContent::object_alpha for the scene on screen.
+  std::vector<float> objectAlpha() const;
   void buildDocks();
   /// False when the user cancels; saves or discards otherwise.
   bool maybeSave();
@@ -194,6 +208,9 @@ class MainWindow : public QMainWindow, public ToolHost {
   render::GizmoHandle active_handle_ = render::GizmoHandle::kNone;
   Eigen::AlignedBox3d scene_box_;
   int selected_ = -1;
+  // See-through or hidden objects, by name: a view's state, not the scene's, so it outlives
+  // edits, undo and replans, and is not saved.
+  std::map<std::string, float> object_alpha_;
   bool interactive_ = true, frame_log_ = false, fit_pending_ = true;
   qint64 last_plot_update_ = 0;
   QString draw_error_;

@@ -7,13 +7,17 @@
 #include <QStandardPaths>
 #include <QToolButton>
 #include <QUndoStack>
+#include <QWheelEvent>
 #include <QtTest/QtTest>
 
 #include "app/gui/main_window.h"
 #include "core/collision/collision_model.h"
 #include "core/collision/queries.h"
 #include "gui_helpers.h"
+#include "render/picking.h"
 #include "widgets/timeline.h"
+#include "widgets/viewport.h"
+#include "widgets/walk_plot.h"
 
 namespace widgets = glissade::widgets;
 
@@ -229,6 +233,95 @@ class UsabilityTest : public QObject {
     QTest::qWait(50);
     QVERIFY2(!QApplication::activePopupWidget(), "Space opened the menu again");
     QVERIFY(w_->timeline()->playing());
+  }
+
+  // Item 11: the wheel zooms toward what is under the cursor, which stays there; the view has
+  // an axes triad in its corner.
+  void theWheelZoomsTowardTheCursor() {
+    QVERIFY(gui_test::open(*w_, "chairs"));
+    widgets::Viewport& v = w_->viewport();
+    const QPoint at(v.width() * 3 / 4, v.height() / 3);
+    const auto hit = v.pickAt(at);
+    Eigen::Vector3d p;
+    QVERIFY(hit || glissade::render::hitPlane(v.rayAt(at), 0, p));
+    if (hit) p = hit->point;
+    const double before = (v.camera().eye - v.camera().target).norm();
+    QWheelEvent wheel(at, v.mapToGlobal(at), {}, QPoint(0, 240), Qt::NoButton, {},
+                      Qt::NoScrollPhase, false);
+    QApplication::sendEvent(&v, &wheel);
+    QVERIFY((v.camera().eye - v.camera().target).norm() < 0.9 * before);
+    QVERIFY2((v.project(p) - QPointF(at)).manhattanLength() < 2,
+             qPrintable(QString("moved to %1, %2").arg(v.project(p).x()).arg(v.project(p).y())));
+    const QImage frame = v.grabFramebuffer();
+    int red = 0;  // the triad's x axis, bottom left
+    for (int y = frame.height() * 3 / 4; y < frame.height(); ++y)
+      for (int x = 0; x < frame.width() / 4; ++x) {
+        const QColor c = frame.pixelColor(x, y);
+        red += c.red() > 150 && c.green() < 100 && c.blue() < 100;
+      }
+    QVERIFY(red > 10);
+  }
+
+  // Item 11: a click on a plot goes to that time, the wheel zooms its time axis about the
+  // cursor, a double-click shows the whole walk again.
+  void thePlotsSeekAndZoom() {
+    QVERIFY(gui_test::open(*w_, "chairs"));
+    setGoal({-0.5, 0, 0});
+    QVERIFY(gui_test::planAndWait(*w_));
+    widgets::WalkPlot* plot = w_->plot(0);
+    const auto [lo, hi] = plot->timeRange();
+    const QPoint at(static_cast<int>(plot->xOf(lo + 0.3 * (hi - lo))), plot->height() / 3);
+    QTest::mouseClick(plot, Qt::LeftButton, {}, at);
+    const double t0 = w_->outcome()->walk->trajectory.samples.front().t;
+    QVERIFY2(std::abs(w_->timeline()->time() + t0 - plot->timeAt(at)) < 0.05,
+             qPrintable(QString::number(w_->timeline()->time())));
+    QVERIFY(std::abs(plot->cursorTime() - plot->timeAt(at)) < 0.05);
+    const double under = plot->timeAt(at);
+    QWheelEvent wheel(at, plot->mapToGlobal(at), {}, QPoint(0, 360), Qt::NoButton, {},
+                      Qt::NoScrollPhase, false);
+    QApplication::sendEvent(plot, &wheel);
+    QTest::qWait(50);
+    const auto [zlo, zhi] = plot->timeRange();
+    QVERIFY(zhi - zlo < 0.6 * (hi - lo));
+    QVERIFY(std::abs(plot->timeAt(at) - under) < 0.05);
+    QTest::mouseDClick(plot, Qt::LeftButton, {}, at);
+    QCOMPARE(plot->timeRange(), std::pair(lo, hi));
+  }
+
+  // Item 11: the selected object hidden (Ctrl+H) or see-through (X), clicks passing through
+  // it to what is behind, and Ctrl+Shift+H shows all again.
+  void anObjectCanBeHiddenOrSeenThrough() {
+    QVERIFY(gui_test::open(*w_, "chairs"));
+    widgets::Viewport& v = w_->viewport();
+    QPoint at;  // a pixel of the chairs
+    for (int y = 10; y < v.height() && at.isNull(); y += 6)
+      for (int x = 10; x < v.width() && at.isNull(); x += 6)
+        if (auto hit = v.pickAt(QPoint(x, y)); hit && hit->pick == 0) at = QPoint(x, y);
+    QVERIFY(!at.isNull());
+    auto pixel = [&] {
+      QTest::qWait(50);
+      const QImage f = v.grabFramebuffer();
+      return f.pixelColor(at * f.width() / v.width());
+    };
+    const QColor shown = pixel();
+    w_->selectObject(0);
+    w_->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(w_.get()));
+    v.setFocus();
+    QTest::keyClick(&v, Qt::Key_H, Qt::ControlModifier);
+    QVERIFY2(w_->statusText().contains("hidden"), qPrintable(w_->statusText()));
+    const QColor hidden = pixel();
+    QVERIFY(std::abs(hidden.lightness() - shown.lightness()) > 30);
+    QVERIFY(!v.pickAt(at) || v.pickAt(at)->pick != 0);
+    QTest::keyClick(&v, Qt::Key_H, Qt::ControlModifier | Qt::ShiftModifier);
+    QCOMPARE(pixel(), shown);
+    QTest::keyClick(&v, Qt::Key_X);
+    const QColor through = pixel();
+    QVERIFY(through != shown && through != hidden);
+    QVERIFY(!v.pickAt(at) || v.pickAt(at)->pick != 0);
+    w_->selectObject(-1);
+    QTest::keyClick(&v, Qt::Key_X);
+    QVERIFY(w_->statusText().startsWith("Select an object"));
   }
 
   // Item 1: after Plan > Simulate the status bar gives the verdict, not "Simulating: 98 %".

@@ -6,6 +6,7 @@
 #include "core/scene/scene.h"
 #include "render/gl_renderer.h"
 #include "render/osmesa_context.h"
+#include "render/picking.h"
 #include "render/scene_draw.h"
 #include "test_util.h"
 
@@ -138,6 +139,88 @@ TEST(GlRenderer, DrawsAnOverlayLineInItsColour) {
   const Eigen::Vector3i want = (colors::kZmp.head<3>() * 255).array().round().cast<int>();
   EXPECT_LE((px - want).cwiseAbs().maxCoeff(), 40) << px.transpose();
   EXPECT_LT(px.z(), 100);  // orange, not the pale background
+}
+
+// The triad in the bottom-left corner: each axis drawn in its colour toward where the camera
+// sees that axis point; nothing there without it.
+TEST(GlRenderer, DrawsTheAxesTriadTowardTheWorldsAxes) {
+  Camera c;  // from (4, -4, 3): x to the lower right, y to the upper right, z up
+  OsmesaContext context;
+  GlRenderer renderer(context.procAddress());
+  DrawList list;
+  Rendered plain;
+  plain.rgba = renderer.image(list, c, plain.w, plain.h, 1);
+  list.axes_triad = true;
+  Rendered r;
+  r.rgba = renderer.image(list, c, r.w, r.h, 1);
+  const int side = std::max(48, std::min(r.w, r.h) / 7);
+  const Eigen::Vector2d centre(side / 2.0, r.h - side / 2.0);  // pixels, y down
+  for (int a = 0; a < 3; ++a) {
+    const Eigen::Vector3d o = c.project(c.target, r.w, r.h);
+    const Eigen::Vector3d tip = c.project(c.target + 0.3 * Eigen::Vector3d::Unit(a), r.w, r.h);
+    const Eigen::Vector2d dir = (tip - o).head<2>().normalized();
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    int n = 0, n_plain = 0;
+    for (int y = r.h - side; y < r.h; ++y)
+      for (int x = 0; x < side; ++x) {
+        auto strong = [&](const Rendered& im) {
+          const Eigen::Vector3i p = im.at(Eigen::Vector3d(x, y, 0));
+          return p[a] > 150 && p[(a + 1) % 3] < 100 && p[(a + 2) % 3] < 100;
+        };
+        if (strong(r)) sum += Eigen::Vector2d(x, y) - centre, ++n;
+        n_plain += strong(plain);
+      }
+    EXPECT_EQ(n_plain, 0) << "axis " << a;
+    ASSERT_GT(n, 10) << "axis " << a;
+    EXPECT_GT((sum / n).normalized().dot(dir), 0.9) << "axis " << a;
+  }
+}
+
+// An object made see-through is blended over what is behind it, a hidden one is not drawn, and
+// a click passes through both.
+TEST(GlRenderer, DrawsAnObjectSeeThroughOrNotAtAll) {
+  const scene::Scene s = scene::loadScene(test::sourcePath("scenes/chairs.yaml"));
+  Eigen::AlignedBox3d box;
+  sceneDrawList(s, s.start_configuration, {}, {}, &box);
+  const Camera c = frameBox(box, 320.0 / 240);
+  auto list = [&](float alpha) {
+    SceneContent content;
+    content.object_alpha = {alpha};
+    return sceneDrawList(s, s.start_configuration, content, {});
+  };
+  Rendered r;
+  std::optional<Eigen::Vector3d> px;  // a pixel where a click picks the chairs
+  for (int y = 20; y < r.h && !px; y += 8)
+    for (int x = 20; x < r.w && !px; x += 8)
+      if (auto hit = pickMesh(list(1), rayThrough(c, x, y, r.w, r.h)); hit && hit->pick == 0)
+        px = Eigen::Vector3d(x, y, 0);
+  ASSERT_TRUE(px);
+  OsmesaContext context;
+  GlRenderer renderer(context.procAddress());
+  Eigen::Vector3i seen[3];
+  const float alphas[3] = {1, 0.3f, 0};
+  for (int k = 0; k < 3; ++k) {
+    r.rgba = renderer.image(list(alphas[k]), c, r.w, r.h, 1);
+    seen[k] = r.at(*px);
+    const auto hit = pickMesh(list(alphas[k]), rayThrough(c, px->x(), px->y(), r.w, r.h));
+    EXPECT_EQ(hit && hit->pick == 0, k == 0) << "alpha " << alphas[k];
+  }
+  EXPECT_GT((seen[0] - seen[2]).cwiseAbs().maxCoeff(), 30);  // the chair, then the floor
+  // See-through: most of the way from the chair's colour to the floor's.
+  EXPECT_LT((seen[1] - seen[2]).cwiseAbs().maxCoeff(), (seen[0] - seen[2]).cwiseAbs().maxCoeff());
+  EXPECT_GT((seen[1] - seen[0]).cwiseAbs().maxCoeff(), 15);
+}
+
+TEST(Camera, ZoomTowardAPointKeepsItOnItsPixel) {
+  Camera c;
+  const Eigen::Vector3d p(0.7, 0.4, 0.2);
+  const Eigen::Vector3d before = c.project(p, 640, 480);
+  const double dist = (c.eye - c.target).norm();
+  zoomToward(c, 0.8, p);
+  EXPECT_NEAR((c.eye - c.target).norm(), 0.8 * dist, 1e-9);
+  EXPECT_LT((c.project(p, 640, 480) - before).head<2>().norm(), 1e-6);
+  zoomToward(c, 1e-6, p);  // clamped: the eye stays 0.2 m from its target
+  EXPECT_NEAR((c.eye - c.target).norm(), 0.2, 1e-9);
 }
 
 // A plan made before an edit (live mode, replanning) is drawn faded: the robot's head and the

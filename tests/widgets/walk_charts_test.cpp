@@ -54,6 +54,33 @@ TEST(Ticks, AreOneTwoFiveStepsNearTheirTarget) {
   }
 }
 
+TEST(Ticks, StepAtLeastIsTheSmallestRoundStepNotBelowIt) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> e(-4, 4);
+  for (int i = 0; i < 1000; ++i) {
+    const double least = std::pow(10.0, e(rng)), step = niceStepAtLeast(least);
+    EXPECT_TRUE(isOneTwoFive(step)) << least << " " << step;
+    EXPECT_GE(step, least * (1 - 1e-9));
+    EXPECT_LE(step, 2.5 * least);  // the next smaller 1-2-5 step is below `least`
+  }
+}
+
+// At a dock's width the time axis keeps a tick every label's width: a 140 s walk in 180 px.
+TEST(Charts, NarrowChartsSpaceTheirTicksForTheirLabels) {
+  ensureApp();
+  auto chart = comZmpChart(sampleSeries(), 0);
+  QGraphicsScene scene;
+  scene.addItem(chart.get());
+  chart->resize(180, 200);
+  fitTicks(*chart);
+  auto* ax = qobject_cast<QValueAxis*>(chart->axes(Qt::Horizontal).value(0));
+  const double px = chart->plotArea().width() * ax->tickInterval() / (ax->max() - ax->min());
+  const QFontMetrics fm(ax->labelsFont());
+  EXPECT_GE(px, fm.horizontalAdvance("140") + 12) << ax->tickInterval();
+  EXPECT_TRUE(isOneTwoFive(ax->tickInterval()));
+  scene.removeItem(chart.get());
+}
+
 // The charts' axes label whole multiples of a round step, with as many decimals as it needs.
 TEST(Charts, AxesTickAtRoundValues) {
   ensureApp();
