@@ -83,10 +83,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(&live_timer_, &QTimer::timeout, this, &MainWindow::replanLive);
   connect(&runner_, &PlanRunner::progress, this,
           [this](int stage, long samples, int cuts, double seconds) {
-            status_->setText(stage == 1 ? QString("Stage 1 (sliding path): %1 samples, %2 s")
+            status_->setText(stage == 1 ? QString("Stage 1 (sliding path): %L1 samples, %2 s")
                                               .arg(samples)
                                               .arg(seconds, 0, 'f', 1)
-                                        : QString("Stage 2 (walk): %1 samples, %2 cuts, %3 s")
+                                        : QString("Stage 2 (walk): %L1 samples, %2 cuts, %3 s")
                                               .arg(samples)
                                               .arg(cuts)
                                               .arg(seconds, 0, 'f', 1));

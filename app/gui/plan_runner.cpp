@@ -16,8 +16,11 @@ QString PlanOutcome::summary() const {
   const bool stage2 = walk.has_value();
   const planning::Status st = stage2 ? walk->status : sliding.status;
   const std::string& msg = stage2 ? walk->message : sliding.message;
-  return QString("%1 %2: %3")
-      .arg(stage2 ? "stage 2" : "stage 1", planning::statusName(st), QString::fromStdString(msg));
+  QString text = QString("%1 %2: %3")
+                     .arg(stage2 ? "stage 2" : "stage 1", planning::statusName(st),
+                          QString::fromStdString(msg));
+  if (!stage2 && samples > 0) text += QString("; %L1 samples in all its searches").arg(samples);
+  return text;
 }
 
 PlanRunner::PlanRunner(QObject* parent) : QObject(parent) {
@@ -83,6 +86,7 @@ bool PlanRunner::start(const scene::Scene& s, int edit, std::shared_ptr<const Pl
         [this, out] {
           join();
           poll_.stop();
+          out->samples = counters_.samples;
           running_ = false;
           emit finished(out);
         },

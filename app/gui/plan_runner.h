@@ -22,6 +22,9 @@ struct PlanOutcome {
   double clearance = 0;   ///< what the sliding path keeps from the environment (ScenePlan's)
   bool live = false;      ///< a live replan: made from the plan before the edit
   bool repaired = false;  ///< that plan repaired, not planned whole
+  /// The progress counter at the end: the samples of every search of the last stage run, as
+  /// the status bar counted them (a failure's message gives its last search's alone).
+  long samples = 0;
   bool ok() const { return walk && walk->ok; }
   bool slidingOk() const { return sliding.status == planning::Status::kSolved; }
   /// Cancel was pressed: not an error, only nothing to show.

@@ -12,8 +12,8 @@
 #include <QtTest/QtTest>
 
 #include "app/gui/main_window.h"
-#include "core/planning/reach.h"
 #include "core/model/kinematics.h"
+#include "core/planning/reach.h"
 #include "core/scene/scene_writer.h"
 #include "gui_helpers.h"
 #include "render/picking.h"

@@ -173,6 +173,22 @@ class UsabilityTest : public QObject {
     QVERIFY(!w_->logText().contains("error:"));
   }
 
+  // Item 6: a failure's message counts the samples as the progress did: every search of the
+  // stage, not only the last one's (the bar had shown 10,987 and the message 9,299).
+  void aFailureCountsTheSamplesTheProgressShowed() {
+    QVERIFY(gui_test::open(*w_, "cluttered"));
+    glissade::gui::SceneState st = w_->document().state();
+    st.planner.max_samples = 60;  // too few for any search
+    w_->document().edit(st, "test: starve the planner");
+    QVERIFY(!gui_test::planAndWait(*w_));
+    const QString text = w_->statusText();
+    const QRegularExpression last("(\\d+) samples[:)]"), all("([\\d,.]+) samples in all");
+    const auto l = last.match(text), a = all.match(text);
+    QVERIFY2(l.hasMatch() && a.hasMatch(), qPrintable(text));
+    const long total = QString(a.captured(1)).remove(',').remove('.').toLong();
+    QVERIFY2(total > l.captured(1).toLong(), qPrintable(text));  // two searches ran
+  }
+
   // Item 7: Home and End over the view go to the ends; the buttons say what they do; a click
   // on the slider's track jumps there.
   void theTimelineGoesWhereItSays() {
