@@ -44,7 +44,7 @@ if(GLISSADE_BUILD_TESTS)
     render/texture_test.cpp render/mesh_batch_test.cpp render/planar_simplify_test.cpp)
   target_link_libraries(render_tests PRIVATE glissade_offscreen PkgConfig::STB)
   glissade_test(scene_tests COST 10 core/scene_test.cpp app/cli_test.cpp app/cli_docs_test.cpp
-    app/corpus_test.cpp app/cli_torque_test.cpp)
+    app/corpus_test.cpp app/cli_torque_test.cpp app/cli_drag_test.cpp)
   add_dependencies(scene_tests glissade-cli)
   add_subdirectory(fuzz)
 endif()

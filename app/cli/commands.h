@@ -23,5 +23,6 @@ Command addVideo(CLI::App& app);
 Command addPlot(CLI::App& app);
 Command addSetupRobot(CLI::App& app);
 Command addSimulate(CLI::App& app);
+Command addDrag(CLI::App& app);
 
 }  // namespace glissade::cli

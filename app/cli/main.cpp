@@ -6,8 +6,8 @@
 int main(int argc, char** argv) {
   CLI::App app{"Glissade: whole-body walking motions for humanoid robots (headless)"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string("glissade-cli ") + GLISSADE_VERSION + " (" +
-                                        GLISSADE_COMMIT + ")");
+  app.set_version_flag(
+      "--version", std::string("glissade-cli ") + GLISSADE_VERSION + " (" + GLISSADE_COMMIT + ")");
   // A mistake on the command line: the error, then the usage of the command it was for, once.
   app.failure_message([](const CLI::App* top, const CLI::Error& e) {
     const CLI::App* cmd = top;
@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
       glissade::cli::addWalkInPlace(app), glissade::cli::addRender(app),
       glissade::cli::addVideo(app),       glissade::cli::addPlot(app),
       glissade::cli::addSetupRobot(app),  glissade::cli::addSimulate(app),
+      glissade::cli::addDrag(app),
   };
   try {
     app.parse(argc, argv);
