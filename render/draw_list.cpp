@@ -169,12 +169,15 @@ void addRobot(DrawList& list, const model::RobotModel& m, const model::RobotData
   for (size_t i = before; i < list.meshes.size(); ++i) list.meshes[i].pick = kPickRobot;
 }
 
-void addEnvironment(DrawList& list, const scene::Scene& scene) {
+std::vector<size_t> addEnvironment(DrawList& list, const scene::Scene& scene) {
+  std::vector<size_t> starts;
   for (const auto& v : scene.visuals) {
-    const size_t before = list.meshes.size();
+    starts.push_back(list.meshes.size());
     addGeometry(list, v.geometry, v.pose);
-    for (size_t i = before; i < list.meshes.size(); ++i) list.meshes[i].pick = v.object;
+    for (size_t i = starts.back(); i < list.meshes.size(); ++i) list.meshes[i].pick = v.object;
   }
+  starts.push_back(list.meshes.size());
+  return starts;
 }
 
 void addFloorGrid(DrawList& list, const Eigen::AlignedBox3d& area, double step) {

@@ -65,6 +65,9 @@ const Eigen::Vector4f kGoal(0.1f, 0.6f, 0.3f, 1.f);
 const Eigen::Vector4f kBounds(0.45f, 0.5f, 0.6f, 1.f);
 const Eigen::Vector4f kReplay(1.0f, 0.45f, 0.1f, 0.45f);  ///< translucent: the plan shows through
 const Eigen::Vector4f kCop(0.8f, 0.05f, 0.45f, 1.f);
+/// What a failed plan collides with, and the robot where it does (see-through).
+const Eigen::Vector4f kFailure(0.9f, 0.12f, 0.08f, 1.f);
+const Eigen::Vector4f kFailureRobot(0.9f, 0.12f, 0.08f, 0.55f);
 }  // namespace colors
 
 /// Another run of the walk (a physics simulation's), drawn translucent over the planned robot.
@@ -89,7 +92,9 @@ void addGeometry(DrawList& list, const model::Geometry& g, const Eigen::Isometry
 /// The robot's visual geometry at the configuration forward kinematics put in data.
 void addRobot(DrawList& list, const model::RobotModel& m, const model::RobotData& data,
               const Eigen::Vector4f* color = nullptr);
-void addEnvironment(DrawList& list, const scene::Scene& scene);
+/// The scene's visuals; returns where each one's meshes start in list.meshes (and, last, where
+/// the environment ends).
+std::vector<size_t> addEnvironment(DrawList& list, const scene::Scene& scene);
 /// A floor grid of lines every `step` metres over the x-y extent of `area`.
 void addFloorGrid(DrawList& list, const Eigen::AlignedBox3d& area, double step = 0.5);
 /// The walk's overlays at time t: CoM trajectory and current CoM with its floor projection, the

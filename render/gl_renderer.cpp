@@ -24,6 +24,7 @@ namespace {
   X(PFNGLBINDTEXTUREPROC, BindTexture) \
   X(PFNGLBINDVERTEXARRAYPROC, BindVertexArray) \
   X(PFNGLBLENDFUNCPROC, BlendFunc) \
+  X(PFNGLBLENDFUNCSEPARATEPROC, BlendFuncSeparate) \
   X(PFNGLBLITFRAMEBUFFERPROC, BlitFramebuffer) \
   X(PFNGLBUFFERDATAPROC, BufferData) \
   X(PFNGLCHECKFRAMEBUFFERSTATUSPROC, CheckFramebufferStatus) \
@@ -356,17 +357,20 @@ void GlRenderer::draw(const DrawList& list, const Camera& camera, int width, int
     gl.UniformMatrix4fv(u_model, 1, GL_FALSE, model.data());
     gl.Uniform4fv(u_tint, 1, color.data());
     gl.Uniform1i(u_vc, g.colors && !tinted ? 1 : 0);
-    gl.Uniform1i(u_textured, texture ? 1 : 0);
-    if (texture) gl.BindTexture(GL_TEXTURE_2D, im.texture(texture));
+    const bool textured = texture && !tinted;  // one colour means one colour
+    gl.Uniform1i(u_textured, textured ? 1 : 0);
+    if (textured) gl.BindTexture(GL_TEXTURE_2D, im.texture(texture));
     gl.BindVertexArray(g.vao);
     gl.DrawElements(GL_TRIANGLES, g.count, GL_UNSIGNED_INT, nullptr);
     ++im.stats.draws;
     im.stats.triangles += g.count / 3;
   };
   // Scene objects change only when edited: merged, they take a few draw calls, not hundreds.
+  // Not those drawn see-through or in one colour (a failed plan's obstacle).
+  auto merged = [](const DrawMesh& d) { return d.pick >= 0 && d.color.w() >= 1 && !d.tinted; };
   std::vector<const DrawMesh*> statics;
   for (const DrawMesh& d : list.meshes)
-    if (d.pick >= 0 && d.color.w() >= 1) statics.push_back(&d);
+    if (merged(d)) statics.push_back(&d);
   im.updateBatches(statics);
   // Nearest first: llvmpipe's early depth test then skips the shading of what is behind.
   std::vector<std::pair<float, const MeshBatch*>> order;
@@ -380,11 +384,13 @@ void GlRenderer::draw(const DrawList& list, const Camera& camera, int width, int
     drawMesh(b->meshFor(distance, pixels_per_radian, im.lod_pixels), Eigen::Matrix4f::Identity(),
              Eigen::Vector4f::Ones(), b->texture, false);
   for (const DrawMesh& d : list.meshes)
-    if (d.pick < 0 && d.color.w() >= 1) drawMesh(d.mesh, d.model, d.color, d.texture, d.tinted);
+    if (!merged(d) && d.color.w() >= 1) drawMesh(d.mesh, d.model, d.color, d.texture, d.tinted);
   // Translucent meshes (a simulated robot over the planned one, a see-through object) last,
   // blended over the rest without hiding each other.
   gl.Enable(GL_BLEND);
-  gl.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  // The frame stays opaque: a window composites a translucent pixel with what is behind it
+  // (the robot came out cyan over a red ghost).
+  gl.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
   gl.DepthMask(GL_FALSE);
   for (const DrawMesh& d : list.meshes)
     if (d.color.w() < 1) drawMesh(d.mesh, d.model, d.color, d.texture, d.tinted);

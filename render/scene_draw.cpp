@@ -25,13 +25,25 @@ void setObjectAlpha(DrawList& list, const std::vector<float>& alpha) {
 DrawList sceneDrawList(const scene::Scene& s, const Eigen::VectorXd& q, const SceneContent& c,
                        const Overlays& on, Eigen::AlignedBox3d* scene_box) {
   DrawList list;
-  addEnvironment(list, s);
-  setObjectAlpha(list, c.object_alpha);
+  const std::vector<size_t> starts = addEnvironment(list, s);
+  for (size_t v = 0; v < s.visuals.size(); ++v)
+    if (std::find(c.failed_obstacles.begin(), c.failed_obstacles.end(), s.visuals[v].name) !=
+        c.failed_obstacles.end())
+      for (size_t i = starts[v]; i < starts[v + 1]; ++i) {
+        list.meshes[i].color.head<3>() = colors::kFailure.head<3>();
+        list.meshes[i].tinted = true;
+      }
+  setObjectAlpha(list, c.object_alpha);  // last: it drops hidden objects' meshes
   model::RobotData d(*s.robot);
   model::forwardKinematics(*s.robot, d, q);
   const size_t robot_from = list.meshes.size();
   addRobot(list, *s.robot, d);
   const size_t robot_to = list.meshes.size();
+  if (c.failed_q) {
+    model::RobotData f(*s.robot);
+    model::forwardKinematics(*s.robot, f, *c.failed_q);
+    addRobot(list, *s.robot, f, &colors::kFailureRobot);
+  }
   if (scene_box) *scene_box = list.bounds;
   addFloorGrid(list, list.bounds);
   if (on.goal) {

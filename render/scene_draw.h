@@ -18,6 +18,10 @@ struct SceneContent {
   /// Per object (by index): 1 drawn as it is, below 1 see-through (and clicks pass through
   /// it), 0 hidden. Objects past the end are drawn as they are.
   std::vector<float> object_alpha = {};
+  /// A failed plan's evidence: the robot drawn red and see-through at this configuration (a
+  /// goal in collision), and the obstacles of these names (as collision pairs name them) red.
+  const Eigen::VectorXd* failed_q = nullptr;
+  std::vector<std::string> failed_obstacles = {};
 };
 
 /// The scene, the robot at q, the goal and the content's overlays (those switched on);

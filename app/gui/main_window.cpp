@@ -56,9 +56,18 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(timeline_->sourceBox(), &QComboBox::activated, this,
           [this](int i) { setSource(static_cast<Source>(i)); });
   connect(timeline_, &widgets::Timeline::timeChanged, this, &MainWindow::timeChanged);
+  // A failed plan says why over the view, where it draws what failed.
+  banner_ = new QLabel(viewport_);
+  banner_->setObjectName("failure banner");
+  banner_->setWordWrap(true);
+  banner_->setStyleSheet(
+      "QLabel { background: rgba(255, 236, 232, 235); color: #8a1000; "
+      "border: 1px solid #c03020; padding: 4px; }");
+  banner_->hide();
   // The view frames the scene until the user moves the camera.
   connect(viewport_, &widgets::Viewport::resized, this, [this] {
     if (!viewport_->cameraMoved()) fitView();
+    showFailure(std::move(failure_));  // placed again at the new width
   });
 
   status_ = new QLabel("Open a scene (File > Open).");
@@ -422,6 +431,8 @@ void MainWindow::drawScene() {
   render::SceneContent content;
   content.stale = stale_;
   content.object_alpha = objectAlpha();
+  content.failed_q = failure_.q ? &*failure_.q : nullptr;
+  content.failed_obstacles = failure_.obstacles;
   if (outcome_ && outcome_->slidingOk()) content.path = &outcome_->sliding.path;
   if (outcome_ && outcome_->ok() && source_ == Source::kWalk) {
     content.walk = &outcome_->walk->trajectory;

@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 
+#include "app/gui/failure_view.h"
 #include "app/gui/plan_runner.h"
 #include "app/gui/scene_document.h"
 #include "app/gui/sim_runner.h"
@@ -211,6 +212,10 @@ class MainWindow : public QMainWindow, public ToolHost {
   // See-through or hidden objects, by name: a view's state, not the scene's, so it outlives
   // edits, undo and replans, and is not saved.
   std::map<std::string, float> object_alpha_;
+  // The last plan's failure as the view shows it, until the next plan or edit.
+  FailureView failure_;
+  QLabel* banner_;
+  void showFailure(FailureView f);
   bool interactive_ = true, frame_log_ = false, fit_pending_ = true;
   qint64 last_plot_update_ = 0;
   QString draw_error_;

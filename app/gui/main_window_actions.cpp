@@ -240,6 +240,7 @@ void MainWindow::planDone(std::shared_ptr<const PlanOutcome> out) {
   // Never shown for a scene other than the one on screen: a newer edit's replan follows.
   if (out->edit != edit_) return;
   stale_ = false;
+  showFailure(failureView(*out));
   const QString summary = out->summary();
   last_report_ = out->report;  // failures are reported too
   if (out->ok()) base_ = out;

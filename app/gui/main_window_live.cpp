@@ -4,12 +4,14 @@
 #include <QLabel>
 #include <QProgressBar>
 
+#include "widgets/viewport.h"
 #include "widgets/walk_plot.h"
 
 namespace glissade::gui {
 
 void MainWindow::sceneChanged() {
   ++edit_;
+  showFailure({});  // it was the scene before the edit that failed
   if (live() && base_ && !loading_) {
     // Live: the plan on screen stays, faded, until the replan for this edit arrives.
     clearSimulation();
@@ -35,6 +37,16 @@ void MainWindow::sceneChanged() {
   if (selected_ >= static_cast<int>(doc_.scene().objects.size())) selected_ = -1;
   refreshView();
   updateTitle();
+}
+
+void MainWindow::showFailure(FailureView f) {
+  failure_ = std::move(f);
+  banner_->setVisible(!failure_.banner.isEmpty());
+  if (failure_.banner.isEmpty()) return;
+  banner_->setText(failure_.banner);
+  const int w = std::max(100, viewport_->width() - 16);
+  banner_->setGeometry(8, 8, w, banner_->heightForWidth(w));
+  banner_->raise();
 }
 
 bool MainWindow::live() const {

@@ -1,6 +1,7 @@
 // The app as a newcomer meets it (issue 40), driven by real mouse and key events under a real X
 // server: what the status bar says, what a tool does after its click, what the menus offer.
 #include <QAction>
+#include <QLabel>
 #include <QMenuBar>
 #include <QSignalSpy>
 #include <QSlider>
@@ -187,6 +188,46 @@ class UsabilityTest : public QObject {
     QVERIFY2(l.hasMatch() && a.hasMatch(), qPrintable(text));
     const long total = QString(a.captured(1)).remove(',').remove('.').toLong();
     QVERIFY2(total > l.captured(1).toLong(), qPrintable(text));  // two searches ran
+  }
+
+  // Issue 38: a failure shows over the view why, and in it where: the robot red at the goal
+  // that collides, the chair it hits red. The next edit takes it away.
+  void aFailureShowsWhereInTheView() {
+    QVERIFY(gui_test::open(*w_, "chairs"));
+    action("plan Live")->setChecked(false);
+    const auto& sc = w_->document().scene();
+    const glissade::collision::CollisionModel cm(sc.robot, sc.obstacles);
+    Eigen::Vector3d left, right;  // the chairs' centres
+    for (size_t k = 0; k < sc.obstacles.size(); ++k)
+      (sc.obstacles[k].name.find("chair_left") != std::string::npos ? left : right) =
+          cm.obstacleBoxes()[k].center();
+    setGoal({left.x(), left.y(), 0});
+    QVERIFY(!gui_test::planAndWait(*w_));
+    auto* banner = w_->viewport().findChild<QLabel*>("failure banner");
+    QVERIFY(banner && banner->isVisible());
+    QVERIFY2(banner->text().contains("chair_left") && banner->text().contains("in red"),
+             qPrintable(banner->text()));
+    widgets::Viewport& v = w_->viewport();
+    QTest::qWait(50);
+    const QImage f = v.grabFramebuffer();
+    // Of the chair's pixels near its centre, the share drawn red.
+    auto redShare = [&](const Eigen::Vector3d& c) {
+      const QPoint at = pixelOf(*w_, c);
+      int red = 0, n = 0;
+      for (int dy = -12; dy <= 12; dy += 3)
+        for (int dx = -12; dx <= 12; dx += 3)
+          if (auto hit = v.pickAt(at + QPoint(dx, dy)); hit && hit->pick == 0) {
+            const QColor px = f.pixelColor((at + QPoint(dx, dy)) * f.width() / v.width());
+            ++n;
+            red += px.red() > px.green() + 80 && px.red() > px.blue() + 80;
+          }
+      return n > 0 ? static_cast<double>(red) / n : -1.0;
+    };
+    QVERIFY2(redShare(left) > 0.5, qPrintable(QString::number(redShare(left))));
+    QVERIFY2(redShare(right) >= 0 && redShare(right) < 0.2,
+             qPrintable(QString::number(redShare(right))));
+    setGoal({-0.5, 0, 0});
+    QVERIFY(!banner->isVisible());
   }
 
   // Item 7: Home and End over the view go to the ends; the buttons say what they do; a click
