@@ -106,19 +106,20 @@ int runCancels(const BenchArgs& a) {
 int runEdits(const BenchArgs& a) {
   nlohmann::json out = nlohmann::json::array();
   if (!a.json)
-    std::printf("%-10s %6s %10s %10s %10s %10s %9s %6s %7s %8s\n", "scene", "edits", "path med s",
-                "path p95 s", "walk med s", "walk p95 s", "repaired", "held", "failed", "unsound");
+    std::printf("%-10s %6s %10s %10s %10s %10s %9s %6s %6s %7s %8s\n", "scene", "edits",
+                "path med s", "path p95 s", "walk med s", "walk p95 s", "repaired", "held", "warm",
+                "failed", "unsound");
   for (const auto& path : a.scenes) {
     const nlohmann::json j = editLatency(path, a.edits);
     out.push_back(j);
     if (!a.json) {
-      std::printf("%-10s %6d %10.3f %10.3f %10.3f %10.3f %9d %6d %7d %8d\n",
-                  j["scene"].get<std::string>().c_str(), a.edits,
-                  j["edit_path_seconds_median"].get<double>(),
-                  j["edit_path_seconds_p95"].get<double>(),
-                  j["edit_walk_seconds_median"].get<double>(),
-                  j["edit_walk_seconds_p95"].get<double>(), j["repaired"].get<int>(),
-                  j["held"].get<int>(), j["failed"].get<int>(), j["unsound"].get<int>());
+      std::printf(
+          "%-10s %6d %10.3f %10.3f %10.3f %10.3f %9d %6d %6d %7d %8d\n",
+          j["scene"].get<std::string>().c_str(), a.edits,
+          j["edit_path_seconds_median"].get<double>(), j["edit_path_seconds_p95"].get<double>(),
+          j["edit_walk_seconds_median"].get<double>(), j["edit_walk_seconds_p95"].get<double>(),
+          j["repaired"].get<int>(), j["held"].get<int>(), j["warm"].get<int>(),
+          j["failed"].get<int>(), j["unsound"].get<int>());
       if (const auto f = j["last_failure"].get<std::string>(); !f.empty())
         std::printf("  last failure: %s\n", f.c_str());
     }

@@ -65,6 +65,28 @@ struct Recursion {
     return animate(a, b, q, ao, scale, hit);
   }
 
+  static std::vector<StrideSpan> strides(const std::vector<Span>& spans) {
+    std::vector<StrideSpan> out;
+    for (const Span& p : spans) out.push_back({p.a, p.b, p.scale});
+    return out;
+  }
+
+  // The warm profile walked as one from the start; false (and the walk cleared, its samples
+  // counted as work) where it is not certified.
+  bool warm(const std::vector<StrideSpan>& profile, const Eigen::VectorXd& start) {
+    std::vector<Span> spans;
+    for (const StrideSpan& p : profile) spans.push_back({p.a, p.b, p.scale, kNone});
+    if (asOne(spans, 0, spans.size() - 1, start)) {
+      out.profile = profile;
+      return true;
+    }
+    samples_before += static_cast<long>(out.trajectory.samples.size());
+    const double dt = out.trajectory.dt;
+    out = WalkResult{};
+    out.trajectory.dt = dt;
+    return false;
+  }
+
   // Pieces k0..k1 walked as one from q, each with its strides.
   bool asOne(const std::vector<Span>& spans, size_t k0, size_t k1, const Eigen::VectorXd& q) {
     AnimationOptions ao = o.animation;
@@ -119,6 +141,7 @@ struct Recursion {
         out.ok = true;
         out.cuts = kept.cuts;
         out.relaxed = kept.relaxed + 1;
+        out.profile = strides(next);
         profile = std::move(next);
       } else {
         out = std::move(kept);
@@ -226,8 +249,10 @@ WalkResult animateSlidingPath(const collision::CollisionModel& cm,
               {},
               0};
   out.trajectory.dt = wp.dt;
-  out.ok = r.run(0, path.length(), start, o.animation.step_scale, kNone);
-  if (out.ok && out.pieces > 1 && !stop()) {
+  out.warm = !o.warm.empty() && r.warm(o.warm, start);
+  out.ok = out.warm || r.run(0, path.length(), start, o.animation.step_scale, kNone);
+  if (out.ok && !out.warm) out.profile = Recursion::strides(r.spans);
+  if (out.ok && !out.warm && out.pieces > 1 && !stop()) {
     // The recursion stops on both feet at every cut. Consecutive pieces walked again as one,
     // each with its own strides, keep walking through; where such a walk is not certified, its
     // halves are tried, down to single pieces. Should a single piece then fail from its new
@@ -240,6 +265,7 @@ WalkResult animateSlidingPath(const collision::CollisionModel& cm,
     if (r.join(spans, 0, spans.size() - 1, start)) {
       out.ok = true;
       out.cuts = pieces.cuts;
+      out.profile = Recursion::strides(spans);
       if (out.pieces == 1) r.relax(spans, start);
     } else {
       out = std::move(pieces);

@@ -1,6 +1,7 @@
 #pragma once
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "core/collision/collision_model.h"
 #include "core/collision/queries.h"
@@ -9,6 +10,12 @@
 
 namespace glissade::walk {
 
+/// A stretch of the sliding path [a, b] and its strides' share of the nominal (the walk's
+/// stride profile).
+struct StrideSpan {
+  double a = 0, b = 0, scale = 1;
+};
+
 struct Algorithm1Options {
   AnimationOptions animation;
   double min_piece = 0.05;  ///< give up on pieces shorter than this (configuration distance)
@@ -16,6 +23,9 @@ struct Algorithm1Options {
   double min_step_scale = 1.0 / 32;  ///< shortest stride allowed, as a share of the nominal
   /// Walks tried that give half of a shortened piece its strides back (a count, not a time).
   int relax_attempts = 4;
+  /// A stride profile to walk first, as one piece (a replan's, mapped onto this path): where it
+  /// is certified it is the walk, with no cut or relax to find; otherwise Algorithm 1 runs.
+  std::vector<StrideSpan> warm;
 };
 
 struct WalkResult {
@@ -26,6 +36,9 @@ struct WalkResult {
   int relaxed = 0;            ///< halves of shortened pieces given their strides back
   int pieces = 0;             ///< pieces animated in the final walk
   double min_step_ratio = 1;  ///< shortest step's share of the nominal time and height
+  /// The strides the walk was made with, piece by piece (for a replan's warm start).
+  std::vector<StrideSpan> profile;
+  bool warm = false;  ///< the warm profile was the walk
   collision::Contact min_clearance = {"", "", false, std::numeric_limits<double>::infinity()};
 };
 

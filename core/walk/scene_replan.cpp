@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 
 #include "core/planning/path_repair.h"
 
@@ -16,6 +17,44 @@ double since(std::chrono::steady_clock::time_point t0) {
 }
 
 }  // namespace
+
+std::vector<StrideSpan> mapProfile(const std::vector<StrideSpan>& profile,
+                                   const planning::SlidingPath& before,
+                                   const planning::SlidingPath& after) {
+  const size_t nb = before.size(), na = after.size();
+  auto same = [&](size_t i, size_t j) {
+    return (before.configurations[i] - after.configurations[j]).squaredNorm() == 0;
+  };
+  size_t head = 0;  // configurations shared from the start
+  while (head < nb && head < na && same(head, head)) ++head;
+  size_t tail = 0;  // and to the end, not overlapping those
+  while (tail < nb - head && tail < na - head && same(nb - 1 - tail, na - 1 - tail)) ++tail;
+  if (profile.empty() || (head == 0 && tail == 0)) return {};
+  const double kept = head > 0 ? before.s[head - 1] : 0.0;
+  const double moved_from = tail > 0 ? before.s[nb - tail] : before.length();
+  const double shift = (tail > 0 ? after.s[na - tail] : after.length()) - moved_from;
+  constexpr double kEps = 1e-9;
+  std::vector<StrideSpan> out, after_middle;
+  std::optional<StrideSpan> middle;
+  for (const StrideSpan& p : profile) {
+    if (p.b <= kept + kEps) {
+      out.push_back(p);
+    } else if (p.a >= moved_from - kEps) {
+      after_middle.push_back({p.a + shift, p.b + shift, p.scale});
+    } else if (!middle) {
+      middle = p;
+    } else {
+      middle->b = p.b;
+      middle->scale = std::min(middle->scale, p.scale);
+    }
+  }
+  if (middle) {
+    middle->b = after_middle.empty() ? after.length() : after_middle.front().a;
+    out.push_back(*middle);
+  }
+  out.insert(out.end(), after_middle.begin(), after_middle.end());
+  return out;
+}
 
 Replan replanScene(const scene::Scene& edited, const collision::CollisionModel& cm,
                    const ScenePlan& before, const planning::Termination& stop,
@@ -37,8 +76,11 @@ Replan replanScene(const scene::Scene& edited, const collision::CollisionModel& 
     out.path_seconds = since(t0);
     p.stage1_seconds = out.path_seconds;
     if (p.sliding.status == planning::Status::kSolved) {
-      p.walk = planWalk(cm, p.sliding.path, p.sliding.start, sc.walk, sceneWalkOptions(edited, cm),
-                        stop);
+      // The strides of the walk before, where the path is the same, tried first.
+      WalkPlanOptions wo = sceneWalkOptions(edited, cm);
+      if (before.walk && before.walk->ok)
+        wo.algorithm.warm = mapProfile(before.walk->profile, before.sliding.path, p.sliding.path);
+      p.walk = planWalk(cm, p.sliding.path, p.sliding.start, sc.walk, wo, stop);
       p.stage2_seconds = p.walk->seconds;
       if (p.walk->ok) {
         out.repaired = true;

@@ -28,6 +28,8 @@ WalkPlan planWalk(const collision::CollisionModel& cm, const planning::SlidingPa
   p.min_step_ratio = r.min_step_ratio;
   p.trajectory = std::move(r.trajectory);
   p.min_clearance = r.min_clearance;
+  p.profile = std::move(r.profile);
+  p.warm = r.warm;
   if (p.ok) {
     // Each piece filled its samples' multibody ZMP (it checks them); pieces join at rest.
     const auto [margin, k] = minZmpMargin(cm.robot(), p.trajectory);

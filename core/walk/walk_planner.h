@@ -26,6 +26,8 @@ struct WalkPlan {
   double min_zmp_margin_t = 0;  ///< where it is smallest (s)
   collision::Contact min_clearance;  ///< smallest distance measured while certifying the walk
   WalkQuality quality;               ///< pace, stops, upper-body motion (ok only)
+  std::vector<StrideSpan> profile;   ///< the strides it was made with (Algorithm 1's)
+  bool warm = false;                 ///< made from Algorithm1Options::warm as it was
 };
 
 /// Runs Algorithm 1 on a sliding path and measures the multibody ZMP's support-polygon margins.

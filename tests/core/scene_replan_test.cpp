@@ -33,5 +33,60 @@ TEST(SceneReplan, AChairMovedIsFollowedByARepairedWalkThatVerifies) {
   EXPECT_TRUE(check.ok) << check.violation;
 }
 
+// A path repaired in its middle: its first three and last three configurations kept, the one
+// between replaced by two (the stretch 0.4 longer).
+TEST(SceneReplan, MapsAStrideProfileOntoARepairedPath) {
+  auto path = [](std::vector<double> s) {
+    planning::SlidingPath p;
+    for (double x : s) p.configurations.push_back(Eigen::VectorXd::Constant(1, x));
+    p.s = s;
+    return p;
+  };
+  const planning::SlidingPath before = path({0, 1, 2, 3, 4, 5, 6});
+  planning::SlidingPath after = path({0, 1, 2, 2.6, 3.3, 4.4, 5.4, 6.4});
+  for (int k = 0; k < 3; ++k)  // shared to the end
+    after.configurations[5 + k] = before.configurations[4 + k];
+  const std::vector<StrideSpan> profile = {{0, 1.5, 1}, {1.5, 3, 0.5}, {3, 4.5, 0.25}, {4.5, 6, 1}};
+  const std::vector<StrideSpan> mapped = mapProfile(profile, before, after);
+  ASSERT_EQ(mapped.size(), 3u);
+  EXPECT_EQ(mapped[0].b, 1.5);  // within the shared start
+  // The spans over the replaced stretch become one, at the shortest strides.
+  EXPECT_EQ(mapped[1].a, 1.5);
+  EXPECT_NEAR(mapped[1].b, 4.9, 1e-12);
+  EXPECT_EQ(mapped[1].scale, 0.25);
+  EXPECT_NEAR(mapped[2].a, 4.9, 1e-12);  // moved with the shared end
+  EXPECT_NEAR(mapped[2].b, 6.4, 1e-12);
+  EXPECT_EQ(mapped[2].scale, 1);
+  // Nothing shared: nothing to start from.
+  EXPECT_TRUE(mapProfile(profile, before, path({0.5, 7})).empty());
+}
+
+// After a small edit the walk before is walked again on the repaired path with its strides:
+// certified, it is the walk, at a fraction of a cold stage 2's work.
+TEST(SceneReplan, ASmallEditIsWalkedWithTheStridesOfTheWalkBefore) {
+  scene::Scene s = scene::loadScene(test::sourcePath("scenes/cluttered.yaml"));  // seed 1
+  s.planner.max_samples = 50000;  // by work, not the clock
+  const planning::Termination stop(std::numeric_limits<double>::infinity());
+  const collision::CollisionModel before_cm(s.robot, s.obstacles);
+  const ScenePlan before = planScene(s, before_cm, true, stop);
+  ASSERT_TRUE(before.ok(true));
+  ASSERT_GT(before.walk->cuts, 0);  // cold, the walk was cut to find its strides
+  for (auto& o : s.obstacles)
+    if (o.name == "box_left") o.pose.pretranslate(Eigen::Vector3d(0.03, 0, 0));
+  const collision::CollisionModel cm(s.robot, s.obstacles);
+  planning::Progress warm_work, cold_work;
+  const Replan r = replanScene(
+      s, cm, before,
+      planning::Termination(std::numeric_limits<double>::infinity(), nullptr, &warm_work));
+  ASSERT_TRUE(r.plan.ok(true)) << r.plan.sliding.message;
+  EXPECT_TRUE(r.plan.walk->warm);
+  EXPECT_TRUE(checkWalk(s, cm, r.plan.walk->trajectory).ok);
+  const WalkPlan cold =
+      planWalk(cm, r.plan.sliding.path, r.plan.sliding.start, s.walk, sceneWalkOptions(s, cm),
+               planning::Termination(std::numeric_limits<double>::infinity(), nullptr, &cold_work));
+  ASSERT_TRUE(cold.ok);
+  EXPECT_LT(warm_work.samples.load(), cold_work.samples.load());
+}
+
 }  // namespace
 }  // namespace glissade::walk
