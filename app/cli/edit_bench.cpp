@@ -89,7 +89,7 @@ nlohmann::json editLatency(const std::string& scene_path, int edits) {
                              (last.walk ? last.walk->message : last.sliding.message));
   std::mt19937_64 rng(s.planner.seed);
   std::vector<double> path_s, walk_s, model_s;
-  int repaired = 0, held = 0, warm = 0, fell_back = 0, failed = 0, unsound = 0;
+  int repaired = 0, held = 0, kept = 0, warm = 0, fell_back = 0, failed = 0, unsound = 0;
   std::string last_failure;
   int redrawn = 0;
   for (int e = 0; e < edits; ++e) {
@@ -121,6 +121,7 @@ nlohmann::json editLatency(const std::string& scene_path, int edits) {
     repaired += r.repaired;
     fell_back += !r.repaired;
     held += r.repaired && r.replanned == 0;
+    kept += r.walk_kept;
     warm += r.plan.walk->warm;
     if (!walk::checkWalk(s, *cm, r.plan.walk->trajectory).ok) ++unsound;
     last = r.plan;
@@ -134,6 +135,7 @@ nlohmann::json editLatency(const std::string& scene_path, int edits) {
           {"collision_model_seconds_median", percentile(model_s, 50)},
           {"repaired", repaired},
           {"held", held},
+          {"kept", kept},
           {"warm", warm},
           {"fell_back", fell_back},
           {"failed", failed},

@@ -4,6 +4,8 @@
 #include <chrono>
 #include <optional>
 
+#include "core/collision/segment_check.h"
+#include "core/model/kinematics.h"
 #include "core/planning/path_repair.h"
 
 namespace glissade::walk {
@@ -14,6 +16,32 @@ constexpr double kRepairShare = 0.25;
 
 double since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+bool samePath(const planning::SlidingPath& a, const planning::SlidingPath& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i)
+    if ((a.configurations[i] - b.configurations[i]).squaredNorm() != 0) return false;
+  return true;
+}
+
+// The walk before kept as it is where the edit left its path as it was and the walk is still
+// certified in the edited scene, as Algorithm 1 certifies a walk: the walk is the path's, only
+// the room around it changed.
+std::optional<WalkPlan> keptWalk(const collision::CollisionModel& cm, const WalkPlan& before,
+                                 double margin) {
+  std::vector<Eigen::VectorXd> qs;
+  qs.reserve(before.trajectory.samples.size());
+  for (const WalkSample& w : before.trajectory.samples) qs.push_back(w.q);
+  model::RobotData rd(cm.robot());
+  collision::CollisionData cd(cm);
+  collision::SegmentCheckOptions so;
+  so.margin = margin;
+  const collision::SegmentCheckResult c = collision::checkTrajectory(cm, rd, cd, qs, so);
+  if (!c.free) return std::nullopt;
+  WalkPlan kept = before;
+  kept.min_clearance = c.closest;
+  return kept;
 }
 
 }  // namespace
@@ -75,10 +103,24 @@ Replan replanScene(const scene::Scene& edited, const collision::CollisionModel& 
                                 stop.within(kRepairShare * edited.planner.timeout), &out.replanned);
     out.path_seconds = since(t0);
     p.stage1_seconds = out.path_seconds;
+    const bool walked = before.walk && before.walk->ok;
+    if (p.sliding.status == planning::Status::kSolved && walked &&
+        samePath(before.sliding.path, p.sliding.path)) {
+      const auto t1 = std::chrono::steady_clock::now();
+      if (std::optional<WalkPlan> kept =
+              keptWalk(cm, *before.walk, sceneWalkOptions(edited, cm).algorithm.margin)) {
+        p.walk = std::move(kept);
+        p.walk->seconds = since(t1);
+        p.stage2_seconds = p.walk->seconds;
+        out.repaired = out.walk_kept = true;
+        out.walk_seconds = since(t0);
+        return out;
+      }
+    }
     if (p.sliding.status == planning::Status::kSolved) {
       // The strides of the walk before, where the path is the same, tried first.
       WalkPlanOptions wo = sceneWalkOptions(edited, cm);
-      if (before.walk && before.walk->ok)
+      if (walked)
         wo.algorithm.warm = mapProfile(before.walk->profile, before.sliding.path, p.sliding.path);
       p.walk = planWalk(cm, p.sliding.path, p.sliding.start, sc.walk, wo, stop);
       p.stage2_seconds = p.walk->seconds;

@@ -8,6 +8,7 @@ struct Replan {
   ScenePlan plan;
   bool repaired = false;    ///< the previous sliding path repaired, not planned whole
   int replanned = 0;        ///< its configurations planned again (0: it held as it was)
+  bool walk_kept = false;   ///< the path held and the walk before, still certified, kept
   double path_seconds = 0;  ///< until the new sliding path, by the clock
   double walk_seconds = 0;  ///< until the new walk (both stages)
 };

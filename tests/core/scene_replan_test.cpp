@@ -61,7 +61,7 @@ TEST(SceneReplan, MapsAStrideProfileOntoARepairedPath) {
   EXPECT_TRUE(mapProfile(profile, before, path({0.5, 7})).empty());
 }
 
-// After a small edit the walk before is walked again on the repaired path with its strides:
+// After an edit the walk before is walked again on the repaired path with its strides:
 // certified, it is the walk, at a fraction of a cold stage 2's work.
 TEST(SceneReplan, ASmallEditIsWalkedWithTheStridesOfTheWalkBefore) {
   scene::Scene s = scene::loadScene(test::sourcePath("scenes/cluttered.yaml"));  // seed 1
@@ -72,13 +72,14 @@ TEST(SceneReplan, ASmallEditIsWalkedWithTheStridesOfTheWalkBefore) {
   ASSERT_TRUE(before.ok(true));
   ASSERT_GT(before.walk->cuts, 0);  // cold, the walk was cut to find its strides
   for (auto& o : s.obstacles)
-    if (o.name == "box_left") o.pose.pretranslate(Eigen::Vector3d(0.03, 0, 0));
+    if (o.name == "box_left") o.pose.pretranslate(Eigen::Vector3d(0, -0.06, 0));
   const collision::CollisionModel cm(s.robot, s.obstacles);
   planning::Progress warm_work, cold_work;
   const Replan r = replanScene(
       s, cm, before,
       planning::Termination(std::numeric_limits<double>::infinity(), nullptr, &warm_work));
   ASSERT_TRUE(r.plan.ok(true)) << r.plan.sliding.message;
+  ASSERT_GT(r.replanned, 0);  // the path changed where the box came closer
   EXPECT_TRUE(r.plan.walk->warm);
   EXPECT_TRUE(checkWalk(s, cm, r.plan.walk->trajectory).ok);
   const WalkPlan cold =
@@ -86,6 +87,34 @@ TEST(SceneReplan, ASmallEditIsWalkedWithTheStridesOfTheWalkBefore) {
                planning::Termination(std::numeric_limits<double>::infinity(), nullptr, &cold_work));
   ASSERT_TRUE(cold.ok);
   EXPECT_LT(warm_work.samples.load(), cold_work.samples.load());
+}
+
+// An edit the path holds through keeps the walk before as it is, certified again in the
+// edited scene; one it does not hold through walks anew.
+TEST(SceneReplan, AWalkStillCertifiedAfterTheEditIsKept) {
+  scene::Scene s = scene::loadScene(test::sourcePath("scenes/chairs.yaml"));
+  s.planner.seed = 2;
+  const planning::Termination stop(std::numeric_limits<double>::infinity());
+  const collision::CollisionModel before_cm(s.robot, s.obstacles);
+  const ScenePlan before = planScene(s, before_cm, true, stop);
+  ASSERT_TRUE(before.ok(true));
+  for (auto& o : s.obstacles) o.pose.pretranslate(Eigen::Vector3d(0.01, 0, 0));
+  const collision::CollisionModel cm(s.robot, s.obstacles);
+  const Replan r = replanScene(s, cm, before, stop);
+  ASSERT_TRUE(r.plan.ok(true)) << r.plan.sliding.message;
+  ASSERT_EQ(r.replanned, 0);
+  EXPECT_TRUE(r.walk_kept);
+  EXPECT_EQ(r.plan.walk->trajectory.samples.size(), before.walk->trajectory.samples.size());
+  EXPECT_TRUE(checkWalk(s, cm, r.plan.walk->trajectory).ok);
+  // The chair 10 cm into the way: the walk before collides, and is not kept.
+  for (auto& o : s.obstacles)
+    if (o.name.find("chair_left") != std::string::npos)
+      o.pose.pretranslate(Eigen::Vector3d(0, -0.1, 0));
+  const collision::CollisionModel closer(s.robot, s.obstacles);
+  const Replan moved = replanScene(s, closer, r.plan, stop);
+  ASSERT_TRUE(moved.plan.ok(true));
+  EXPECT_FALSE(moved.walk_kept);
+  EXPECT_TRUE(checkWalk(s, closer, moved.plan.walk->trajectory).ok);
 }
 
 }  // namespace
