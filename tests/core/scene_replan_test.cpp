@@ -10,14 +10,18 @@
 namespace glissade::walk {
 namespace {
 
+const planning::Termination stop(std::numeric_limits<double>::infinity());
+
+ScenePlan plan(const scene::Scene& s) {
+  return planScene(s, collision::CollisionModel(s.robot, s.obstacles), true, stop);
+}
+
 // After a chair is moved, the plan is repaired, not planned whole, and the new walk is sound
 // in the edited scene; in the unedited one, the old walk would not be.
 TEST(SceneReplan, AChairMovedIsFollowedByARepairedWalkThatVerifies) {
   scene::Scene s = scene::loadScene(test::sourcePath("scenes/chairs.yaml"));
   s.planner.seed = 2;
-  const planning::Termination stop(std::numeric_limits<double>::infinity());
-  const collision::CollisionModel before_cm(s.robot, s.obstacles);
-  const ScenePlan before = planScene(s, before_cm, true, stop);
+  const ScenePlan before = plan(s);
   ASSERT_TRUE(before.ok(true));
   for (auto& o : s.obstacles)
     if (o.name.find("chair_left") != std::string::npos)
@@ -66,9 +70,7 @@ TEST(SceneReplan, MapsAStrideProfileOntoARepairedPath) {
 TEST(SceneReplan, ASmallEditIsWalkedWithTheStridesOfTheWalkBefore) {
   scene::Scene s = scene::loadScene(test::sourcePath("scenes/cluttered.yaml"));  // seed 1
   s.planner.max_samples = 50000;  // by work, not the clock
-  const planning::Termination stop(std::numeric_limits<double>::infinity());
-  const collision::CollisionModel before_cm(s.robot, s.obstacles);
-  const ScenePlan before = planScene(s, before_cm, true, stop);
+  const ScenePlan before = plan(s);
   ASSERT_TRUE(before.ok(true));
   ASSERT_GT(before.walk->cuts, 0);  // cold, the walk was cut to find its strides
   for (auto& o : s.obstacles)
@@ -94,9 +96,7 @@ TEST(SceneReplan, ASmallEditIsWalkedWithTheStridesOfTheWalkBefore) {
 TEST(SceneReplan, AWalkStillCertifiedAfterTheEditIsKept) {
   scene::Scene s = scene::loadScene(test::sourcePath("scenes/chairs.yaml"));
   s.planner.seed = 2;
-  const planning::Termination stop(std::numeric_limits<double>::infinity());
-  const collision::CollisionModel before_cm(s.robot, s.obstacles);
-  const ScenePlan before = planScene(s, before_cm, true, stop);
+  const ScenePlan before = plan(s);
   ASSERT_TRUE(before.ok(true));
   for (auto& o : s.obstacles) o.pose.pretranslate(Eigen::Vector3d(0.01, 0, 0));
   const collision::CollisionModel cm(s.robot, s.obstacles);
