@@ -104,11 +104,11 @@ Replan replanScene(const scene::Scene& edited, const collision::CollisionModel& 
     out.path_seconds = since(t0);
     p.stage1_seconds = out.path_seconds;
     const bool walked = before.walk && before.walk->ok;
+    WalkPlanOptions wo = sceneWalkOptions(edited, cm);
     if (p.sliding.status == planning::Status::kSolved && walked &&
         samePath(before.sliding.path, p.sliding.path)) {
       const auto t1 = std::chrono::steady_clock::now();
-      if (std::optional<WalkPlan> kept =
-              keptWalk(cm, *before.walk, sceneWalkOptions(edited, cm).algorithm.margin)) {
+      if (std::optional<WalkPlan> kept = keptWalk(cm, *before.walk, wo.algorithm.margin)) {
         p.walk = std::move(kept);
         p.walk->seconds = since(t1);
         p.stage2_seconds = p.walk->seconds;
@@ -119,7 +119,6 @@ Replan replanScene(const scene::Scene& edited, const collision::CollisionModel& 
     }
     if (p.sliding.status == planning::Status::kSolved) {
       // The strides of the walk before, where the path is the same, tried first.
-      WalkPlanOptions wo = sceneWalkOptions(edited, cm);
       if (walked)
         wo.algorithm.warm = mapProfile(before.walk->profile, before.sliding.path, p.sliding.path);
       p.walk = planWalk(cm, p.sliding.path, p.sliding.start, sc.walk, wo, stop);
