@@ -173,7 +173,7 @@ class MainWindow : public QMainWindow, public ToolHost {
   QPlainTextEdit* log_;
   // The side docks (scene, plots) and the widths the user gave them: a window narrowed and
   // widened again gives them back (QMainWindow gives the room to the view).
-  QDockWidget* side_docks_[2];
+  QDockWidget* side_docks_[2] = {nullptr, nullptr};
   int dock_widths_[2] = {250, 340};
   int dock_widths_at_press_[2] = {0, 0};
   void fitDocks();

@@ -70,7 +70,7 @@ void MainWindow::saveLayout() const {
 }
 
 bool MainWindow::eventFilter(QObject* o, QEvent* e) {
-  if (o == this &&
+  if (o == this && side_docks_[0] &&
       (e->type() == QEvent::MouseButtonPress || e->type() == QEvent::MouseButtonRelease)) {
     // A release after the docks' widths changed ends a drag of a separator: the user's widths.
     for (int k = 0; k < 2; ++k) {
@@ -90,6 +90,7 @@ void MainWindow::resizeEvent(QResizeEvent* e) {
 }
 
 void MainWindow::fitDocks() {
+  if (!side_docks_[0]) return;  // before the docks are built
   // The view keeps 40 % of the width; the docks share the rest in the user's proportions.
   const int room = width() - std::max(centralWidget()->minimumSizeHint().width(), width() * 2 / 5);
   QList<QDockWidget*> docks;
