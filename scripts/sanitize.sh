@@ -24,9 +24,10 @@ case "$kind" in
   # planned three times, two whole plans of the apartment (under ASan the first two took three
   # minutes), the two bench runs, which loop over the plans Cli.PlanThenVerify* make there
   # (three minutes of the sanitized suite), and two whole Kestrel walks planned to compare their
-  # lengths (115 s; every Kestrel plan of the suite runs the same torque check). The same
-  # planners run in the other tests.
-  asan) tests=(-E "WalksThroughAGeneratedBuildingOfOverAHundredLinks|PlansStageOneAgainWithMoreRoom|KeepsRoomForTheWalk|Cli.Bench|StageTwoSlowsTheWalk") ;;
+  # lengths (115 s; every Kestrel plan of the suite runs the same torque check), the drag of
+  # the chairs replanned twice and a cold stage 2 on the cluttered room to compare with a warm
+  # one. The same planners and replans run in the other tests.
+  asan) tests=(-E "WalksThroughAGeneratedBuildingOfOverAHundredLinks|PlansStageOneAgainWithMoreRoom|KeepsRoomForTheWalk|Cli.Bench|StageTwoSlowsTheWalk|Cli.DragReplans|WalkedWithTheStridesOfTheWalkBefore") ;;
   tsan) tests=(-R "CancelFromAnotherThread|TimeoutAndCancel|NoRoomyPathIsFound") ;;
   *)
     echo "usage: scripts/sanitize.sh asan|tsan" >&2

@@ -7,6 +7,7 @@
 
 #include "app/gui/main_window.h"
 #include "app/gui/scene_panel.h"
+#include "widgets/timeline.h"
 #include "widgets/walk_plot.h"
 
 namespace glissade::gui {
