@@ -41,6 +41,7 @@ std::optional<WalkPlan> keptWalk(const collision::CollisionModel& cm, const Walk
   if (!c.free) return std::nullopt;
   WalkPlan kept = before;
   kept.min_clearance = c.closest;
+  kept.warm = false;  // kept, not walked
   return kept;
 }
 
