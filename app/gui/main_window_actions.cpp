@@ -52,6 +52,7 @@ bool MainWindow::openScene(const QString& path) {
     return false;
   }
   selected_ = -1;
+  object_alpha_.clear();  // another scene's objects, though some may share their names
   fit_pending_ = true;
   addRecent(QFileInfo(path).absoluteFilePath());
   log("opened " + path);
