@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Regenerates docs/benchmarks.md from `glissade-cli bench --json` on the shipped scenes, dated
+# Regenerates docs/benchmarks.md from `glissade-cli bench --json` (trials, and edits followed
+# live) on the shipped scenes, dated
 # with the machine and the commit it ran on. One bench at a time, so that the timings are the
 # machine's own.
 #   scripts/benchmarks.sh [TRIALS]      (default 20; the build in build/ must be current)
@@ -12,6 +13,11 @@ out=$(mktemp -d)
 start=$SECONDS
 for s in "${scenes[@]}"; do
   "$cli" bench "scenes/$s.yaml" --trials "$trials" --json > "$out/$s.json" 2> "$out/$s.err" || true
+done
+# Live replanning: a plan followed through 50 small edits (issue 38's scenes).
+edit_scenes=(chairs cluttered apartment)
+for s in "${edit_scenes[@]}"; do
+  "$cli" bench "scenes/$s.yaml" --edits 50 --json > "$out/$s.edits.json" 2> "$out/$s.edits.err" || true
 done
 commit=$(git rev-parse --short HEAD)
 [ -n "$(git status --porcelain --untracked-files=no)" ] && commit="$commit with uncommitted changes"
@@ -37,6 +43,21 @@ for s in scenes:
         s, j["successes"], j["trials"], f("median_stage1_seconds"), f("max_stage1_seconds"),
         f("median_stage2_seconds"), f("max_stage2_seconds"), f("median_walk_duration"),
         f("median_walk_speed"), f("median_cuts"), f("median_sideways_distance")))
+print("\nA plan followed through 50 small random edits (`bench --edits 50`): seconds from the edit")
+print("to the new sliding path and to the new walk, median (95th percentile); how many edits the")
+print("repair served, kept the walk as it was, or walked it with the strides before.\n")
+print("| scene | path s | walk s | repaired | walk kept | walked warm | failed | unsound |")
+print("|---|---|---|---|---|---|---|---|")
+for s in ("chairs", "cluttered", "apartment"):
+    try:
+        j = json.load(open("%s/%s.edits.json" % (out, s)))[0]
+    except (ValueError, IndexError, OSError):
+        print("| %s | bench failed | | | | | | |" % s)
+        continue
+    print("| %s | %.3f (%.3f) | %.3f (%.3f) | %d/%d | %d | %d | %d | %d |" % (
+        s, j["edit_path_seconds_median"], j["edit_path_seconds_p95"],
+        j["edit_walk_seconds_median"], j["edit_walk_seconds_p95"], j["repaired"], j["edits"],
+        j["kept"], j["warm"], j["failed"], j["unsound"]))
 print("\nScenes: `scenes/*.yaml`. `kestrel_*` and `osprey_*` are the same rooms with the other")
 print("robots; Osprey's collision meshes are dense and non-convex (see robots.md). The corridor")
 print("(`cluttered`) is left out for Kestrel and Osprey: their heads, 1.65 m up, do not pass under")

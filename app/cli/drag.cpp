@@ -68,9 +68,8 @@ int run(const DragArgs& a) {
   const int k = objectIndex(s, a.object);
   const Eigen::Vector3d by(a.by[0], a.by[1], a.by.size() == 3 ? a.by[2] : 0.0);
   const std::atomic<bool>* interrupted = catchInterrupts();
-  auto cm = std::make_unique<collision::CollisionModel>(s.robot, s.obstacles);
-  walk::ScenePlan last =
-      walk::planScene(s, *cm, true, planning::Termination(s.planner.timeout, interrupted));
+  walk::ScenePlan last = walk::planScene(s, collision::CollisionModel(s.robot, s.obstacles), true,
+                                         planning::Termination(s.planner.timeout, interrupted));
   if (!last.ok(true))
     throw std::runtime_error(a.scene + ": the scene does not plan before the drag: " +
                              (last.walk ? last.walk->message : last.sliding.message));
@@ -99,9 +98,9 @@ int run(const DragArgs& a) {
     scene::Scene edited = s;
     edited.objects[k].pose.pretranslate(by / a.steps);
     scene::rebuildEnvironment(edited);
-    auto next = std::make_unique<collision::CollisionModel>(edited.robot, edited.obstacles);
+    const collision::CollisionModel cm(edited.robot, edited.obstacles);
     const walk::Replan r = walk::replanScene(
-        edited, *next, last, planning::Termination(edited.planner.timeout, interrupted));
+        edited, cm, last, planning::Termination(edited.planner.timeout, interrupted));
     if (interrupted->load()) return interruptedExitCode();
     const Eigen::Vector3d p = edited.objects[k].pose.translation();
     std::cout << "step " << step << ": " << a.object << " at (" << std::fixed
@@ -112,7 +111,7 @@ int run(const DragArgs& a) {
                 << ")\n";
       draw(edited, last, true);
     } else {
-      const bool sound = walk::checkWalk(edited, *next, r.plan.walk->trajectory).ok;
+      const bool sound = walk::checkWalk(edited, cm, r.plan.walk->trajectory).ok;
       std::cout << std::setprecision(3) << "path " << r.path_seconds << " s, walk "
                 << r.walk_seconds << " s, " << (r.repaired ? "repaired" : "planned whole")
                 << ", walk of " << std::setprecision(1) << r.plan.walk->trajectory.duration()
@@ -121,8 +120,7 @@ int run(const DragArgs& a) {
       last = r.plan;
       draw(edited, last, false);
     }
-    s = std::move(edited);
-    cm = std::move(next);
+    s = std::move(edited);  // the drag goes on, as the user's hand does
   }
   int sw = 0, sh = 0;
   const int columns = a.columns > 0 ? a.columns : std::min<int>(3, frames.size());
