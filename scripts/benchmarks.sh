@@ -50,8 +50,8 @@ print("| scene | path s | walk s | repaired | walk kept | walked warm | failed |
 print("|---|---|---|---|---|---|---|---|")
 for s in ("chairs", "cluttered", "apartment"):
     try:
-        j = json.load(open("%s/%s.edits.json" % (out, s)))[0]
-    except (ValueError, IndexError, OSError):
+        j = json.load(open("%s/%s.edits.json" % (out, s)))  # one scene: an object
+    except (ValueError, OSError):
         print("| %s | bench failed | | | | | | |" % s)
         continue
     print("| %s | %.3f (%.3f) | %.3f (%.3f) | %d/%d | %d | %d | %d | %d |" % (
