@@ -86,6 +86,16 @@ void dragSeparator(QDockWidget& dock, int dx) {
   QTest::qWait(100);
 }
 
+// Empty when the side docks are back within 4 px of the widths they had; else what they are.
+QString widthsBack(const QDockWidget& scene, const QDockWidget& plots, int left, int right) {
+  if (std::abs(scene.width() - left) <= 4 && std::abs(plots.width() - right) <= 4) return {};
+  return QString("left at %1 and %2 px, back at %3 and %4")
+      .arg(left)
+      .arg(right)
+      .arg(scene.width())
+      .arg(plots.width());
+}
+
 class LayoutTest : public QObject {
   Q_OBJECT
   std::unique_ptr<MainWindow> w_;
@@ -139,12 +149,8 @@ class LayoutTest : public QObject {
     QTest::qWait(200);
     scene = w_->findChild<QDockWidget*>("Scene");
     plots = w_->findChild<QDockWidget*>("Plots");
-    QVERIFY2(std::abs(scene->width() - left) <= 4 && std::abs(plots->width() - right) <= 4,
-             qPrintable(QString("left %1 and %2 px, back %3 and %4")
-                            .arg(left)
-                            .arg(right)
-                            .arg(scene->width())
-                            .arg(plots->width())));
+    const QString back = widthsBack(*scene, *plots, left, right);
+    QVERIFY2(back.isEmpty(), qPrintable(back));
   }
 
   // Item 10: docks a smaller window narrowed are as wide as they were once it is large again
@@ -159,12 +165,8 @@ class LayoutTest : public QObject {
     QTest::qWait(200);
     w_->resize(1280, 800);
     QTest::qWait(200);
-    QVERIFY2(std::abs(scene->width() - left) <= 4 && std::abs(plots->width() - right) <= 4,
-             qPrintable(QString("%1 and %2 px, back %3 and %4")
-                            .arg(left)
-                            .arg(right)
-                            .arg(scene->width())
-                            .arg(plots->width())));
+    const QString back = widthsBack(*scene, *plots, left, right);
+    QVERIFY2(back.isEmpty(), qPrintable(back));
   }
 
   // Item 10: a dock closed and opened again from the View menu comes back as wide as it was.
