@@ -6,6 +6,7 @@
 #include "core/model/configuration.h"
 #include "core/planning/passages.h"
 #include "core/planning/path_check.h"
+#include "core/planning/rooted_search.h"
 #include "core/planning/sliding_planner.h"
 #include "test_util.h"
 
@@ -43,10 +44,18 @@ struct Way {
     return findPassages(*mf, region, scene.start_configuration, goal, {}, rng,
                         Termination(INFINITY));
   }
+  // Stage 1's search alone, to the goal pose projected, within `budget` samples.
+  RootedSearchResult search(long budget, SlidingStats& stats) {
+    goal = scene.robot->halfSittingAt(2, 0, 0);
+    EXPECT_TRUE(mf->project(goal));
+    return searchRooted(*mf, region, scene.start_configuration, {goal}, {}, 3, budget,
+                        Termination(60), stats);
+  }
   scene::Scene scene;
   std::unique_ptr<collision::CollisionModel> cm;
   std::unique_ptr<Manifold> mf;
   SamplingRegion region;
+  Eigen::VectorXd goal;
 };
 
 // The corridor's boxes: 0.5 m apart at arm height (0.725-0.975 m), the shoulders 0.59 m wide.
@@ -118,6 +127,44 @@ TEST(FindPassages, RootsStageOneBetweenTheBoxes) {
   const PathCheck c = checkSlidingPath(w.scene, *w.cm, r.path);
   EXPECT_TRUE(c.ok) << c.violation;
   EXPECT_GT(test::obstacleClearance(*w.cm, r.path.configurations), kRoom);
+}
+
+// The search alone, rooted in the passage between the boxes: a dense path from the start to the
+// goal through the passage, each of its local paths certified again here, and the same seed
+// gives the same path.
+TEST(SearchRooted, JoinsTheStartToTheGoalThroughThePassage) {
+  Way w("rooted_search", kBoxes);
+  std::vector<Eigen::VectorXd> first;
+  for (int run = 0; run < 2; ++run) {
+    SlidingStats stats;
+    const RootedSearchResult r = w.search(2500, stats);
+    ASSERT_TRUE(r.solved);
+    EXPECT_FALSE(r.spent);
+    EXPECT_EQ(stats.passages_found, 1);
+    EXPECT_EQ(stats.passages_joined, 1);
+    ASSERT_GE(r.path.size(), 3u);
+    EXPECT_EQ(r.path.front(), w.scene.start_configuration);
+    EXPECT_EQ(r.path.back(), w.goal);
+    for (size_t k = 1; k < r.path.size(); ++k)
+      EXPECT_TRUE(w.mf->certify({r.path[k - 1], r.path[k]})) << k;
+    if (run == 0)
+      first = r.path;
+    else
+      EXPECT_EQ(r.path, first);
+  }
+}
+
+// Behind a wall across the whole region, the search stops at its budget, says so and gives no
+// path.
+TEST(SearchRooted, StopsAtItsBudgetBehindAWall) {
+  Way w("rooted_wall",
+        "environment:\n  - {name: wall, box: [0.1, 1.6, 2.0], pose: {xyz: [1.0, 0, 1.0]}}\n");
+  SlidingStats stats;
+  const RootedSearchResult r = w.search(300, stats);
+  EXPECT_FALSE(r.solved);
+  EXPECT_TRUE(r.spent);
+  EXPECT_TRUE(r.path.empty());
+  EXPECT_GE(w.mf->stats().samples, 300);
 }
 
 }  // namespace

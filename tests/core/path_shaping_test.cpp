@@ -10,6 +10,7 @@
 #include "core/model/robot_loader.h"
 #include "core/planning/face_travel.h"
 #include "core/planning/path_check.h"
+#include "core/planning/path_shaping.h"
 #include "core/planning/raise_clearance.h"
 #include "core/planning/shortcut.h"
 #include "test_util.h"
@@ -300,6 +301,43 @@ TEST(RaiseClearance, LeavesAlonePathsAShiftCannotHelp) {
   const auto free = open.path.configurations;
   EXPECT_EQ(raiseClearance(*open.mf, open.path.configurations, {}, Termination(INFINITY)), 0);
   EXPECT_EQ(open.path.configurations, free);
+}
+
+// The passes together, on a base that weaves sideways round a post: the shaped path keeps its
+// ends, gets shorter, turns toward its way where the post leaves room, keeps the room the detour
+// kept from the post and is sound under the independent check; each pass says what it did, and the
+// same seed shapes it the same way again.
+TEST(ShapePath, ShortensTurnsAndKeepsThePathSound) {
+  auto detour = [](double x) {
+    return 0.6 * std::clamp((1.6 - std::abs(x - 1.6)) / 0.8, 0.0, 1.0);
+  };
+  const std::string post =
+      "environment:\n  - {name: post, box: [0.2, 0.2, 1.8], pose: {xyz: [1.6, 0, 0.9]}}\n";
+  std::vector<Eigen::VectorXd> first;
+  for (int run = 0; run < 2; ++run) {
+    Strip p("shape_path", 3.2, M_PI / 2, detour, post);
+    const auto before = p.path.configurations;
+    const double length = p.baseLength();
+    const double room = std::min(0.08, test::obstacleClearance(*p.cm, before));
+    std::mt19937_64 rng(1);
+    SlidingStats stats;
+    shapePath(*p.mf, p.path.configurations, {}, rng, Termination(INFINITY), stats);
+    EXPECT_EQ(p.path.configurations.front(), before.front());
+    EXPECT_EQ(p.path.configurations.back(), before.back());
+    EXPECT_LT(p.baseLength(), length - 0.05);
+    EXPECT_GE(stats.shortcuts + stats.base_shortcuts, 1);
+    EXPECT_GE(stats.turned, 1);
+    double least = M_PI;  // the yaw off its way, +x, where it faces its way most
+    for (const auto& q : p.path.configurations)
+      least = std::min(least, std::abs(model::baseYaw(q)));
+    EXPECT_LT(least, M_PI / 4);
+    EXPECT_GE(test::obstacleClearance(*p.cm, p.path.configurations), room - 1e-9);
+    p.expectSound();
+    if (run == 0)
+      first = p.path.configurations;
+    else
+      EXPECT_EQ(p.path.configurations, first);
+  }
 }
 
 }  // namespace
