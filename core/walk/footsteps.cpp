@@ -55,18 +55,30 @@ bool rectanglesApart(const Footprint& a, const Footprint& b, const Eigen::Vector
 
 }  // namespace
 
-bool FootstepLimits::allows(const Footprint& stance, const Footprint& next) const {
-  if (!rectanglesApart(stance, next, 0.5 * sole, clearance)) return false;
+namespace {
+
+// `next` in the stance sole's frame, a left foot mirrored onto the right: forward, across, yaw.
+Eigen::Vector3d relative(const Footprint& stance, const Footprint& next) {
   const double c = std::cos(stance.yaw), s = std::sin(stance.yaw);
   const double dx = next.x - stance.x, dy = next.y - stance.y;
-  double rx = c * dx + s * dy, ry = -s * dx + c * dy;
-  double ryaw = std::remainder(next.yaw - stance.yaw, 2 * M_PI);
-  if (next.side == model::kLeft) {  // mirror: left relative to right
-    ry = -ry;
-    ryaw = -ryaw;
-  }
-  return rx >= x_min && rx <= x_max && ry >= y_min && ry <= y_max && ryaw >= yaw_min &&
-         ryaw <= yaw_max;
+  Eigen::Vector3d r(c * dx + s * dy, -s * dx + c * dy,
+                    std::remainder(next.yaw - stance.yaw, 2 * M_PI));
+  if (next.side == model::kLeft) r.tail<2>() *= -1;
+  return r;
+}
+
+}  // namespace
+
+bool FootstepLimits::allows(const Footprint& stance, const Footprint& next) const {
+  if (!rectanglesApart(stance, next, 0.5 * sole, clearance)) return false;
+  const Eigen::Vector3d r = relative(stance, next);
+  return r.x() >= x_min && r.x() <= x_max && r.y() >= y_min && r.y() <= y_max && r.z() >= yaw_min &&
+         r.z() <= yaw_max;
+}
+
+bool FootstepLimits::short_of(const Footprint& stance, const Footprint& next) const {
+  const Eigen::Vector3d r = relative(stance, next);
+  return r.x() <= x_max && r.y() >= y_min && r.z() >= yaw_min && r.z() <= yaw_max;
 }
 
 namespace {
@@ -140,12 +152,13 @@ Landing farthestAllowed(const model::RobotModel& m, const planning::SlidingPath&
                         double from, double to, const StepOvers& over) {
   const Footprint start = footprintsAt(m, path, from)[side];
   const Eigen::Vector2d sole = lim.sole;
-  auto within = [&](const Footprint& f, bool crossing) {
+  auto stride = [&](const Footprint& f) {
     constexpr double kRound = 1e-9;  // a stride exactly as long as the limit is allowed
-    return lim.allows(stance, f) &&
-           (crossing ||
-            (std::hypot(f.x - start.x, f.y - start.y) <= lim.max_stride + kRound &&
-             std::abs(std::remainder(f.yaw - start.yaw, 2 * M_PI)) <= lim.max_turn + kRound));
+    return std::hypot(f.x - start.x, f.y - start.y) <= lim.max_stride + kRound &&
+           std::abs(std::remainder(f.yaw - start.yaw, 2 * M_PI)) <= lim.max_turn + kRound;
+  };
+  auto within = [&](const Footprint& f, bool crossing) {
+    return lim.allows(stance, f) && (crossing || stride(f));
   };
   // Samples: the path's own configurations, every 1 cm of parameter where obstacles are to be
   // stepped over (a long straight segment may cross one), and `to`.
@@ -168,12 +181,14 @@ Landing farthestAllowed(const model::RobotModel& m, const planning::SlidingPath&
     ss = std::move(fine);
   }
   // The landing is the last candidate (free and allowed) before the scan stops: at the first
-  // sample past the limits, or, with obstacles to step over, only at one past them ahead (a foot
-  // behind its limits, or on an obstacle, may land beyond).
+  // sample past the limits, not only short of them (lying too near the stance foot, as where
+  // the way goes sideways, or too far behind it: farther along, the foot may come within them),
+  // or, with obstacles to step over, only at one past them ahead (a foot behind its limits, or
+  // on an obstacle, may land beyond).
   auto overshoots = [&](const Footprint& f) {
-    return over.empty() ||
-           std::cos(stance.yaw) * (f.x - stance.x) + std::sin(stance.yaw) * (f.y - stance.y) >
-               lim.x_max;
+    if (over.empty()) return !lim.short_of(stance, f) || !stride(f);
+    return std::cos(stance.yaw) * (f.x - stance.x) + std::sin(stance.yaw) * (f.y - stance.y) >
+           lim.x_max;
   };
   bool crossed = false, good_crossed = false, pending = false, next_blocked = false;
   double good = from, next = to;

@@ -43,6 +43,10 @@ struct FootstepLimits {
   /// True when `next` (a right foot, or a left one mirrored) lies within the limits from
   /// `stance` and the two soles keep their clearance.
   bool allows(const Footprint& stance, const Footprint& next) const;
+  /// True when `next`, not allowed, lies only too near `stance` (across, or soles too close) or
+  /// too far behind it: a landing farther along the way may come within the limits, as when the
+  /// way turns or goes sideways toward the stance foot's side.
+  bool short_of(const Footprint& stance, const Footprint& next) const;
 };
 
 /// Stride scales along the sliding path: scale[i] from s[i] (ascending, s[0] = 0) to the next.

@@ -112,6 +112,31 @@ TEST(Footsteps, TurningWhileWalkingOnDoesNotShuffle) {
   EXPECT_DOUBLE_EQ(feet[1].s, sp.path.length());
 }
 
+// Straight on for 0.5 m, then turning right 0.08 rad every 5 cm: the first stride into the turn
+// is whole (twice x_max, from behind the stance foot to ahead of it), as the other foot can
+// still come alongside it, though its first landings on the way there lie too near the turned
+// foot: a scan that stopped at those (it did) shortened the stride to 0.375 m.
+TEST(Footsteps, AStrideIntoATurnIsWhole) {
+  StraightPath sp(24, -0.08, 10);
+  ASSERT_TRUE(sp.ok);
+  const FootstepLimits lim = footstepLimits(*sp.m, sp.m->gait);
+  const auto steps = placeFootsteps(*sp.m, sp.path, 0, sp.path.length(), lim);
+  auto feet = footprintsAt(*sp.m, sp.path, 0);
+  const double turn_starts = sp.path.s[10];
+  bool first = true;
+  for (const Footprint& p : steps) {
+    EXPECT_TRUE(lim.allows(feet[1 - p.side], p));
+    if (first && p.s > turn_starts) {
+      EXPECT_NEAR(std::hypot(p.x - feet[p.side].x, p.y - feet[p.side].y), 2 * lim.x_max, 1e-6);
+      first = false;
+    }
+    feet[p.side] = p;
+  }
+  EXPECT_FALSE(first);
+  EXPECT_DOUBLE_EQ(feet[0].s, sp.path.length());
+  EXPECT_DOUBLE_EQ(feet[1].s, sp.path.length());
+}
+
 // A stride profile: nominal, a quarter from s = 0.4, nominal again from 0.8. Each stride takes
 // the scale where its foot stood and never lands past the start of shorter strides.
 TEST(Footsteps, FollowAStrideProfile) {
@@ -276,7 +301,8 @@ TEST(WalkGenerator, TheArmsSpeedLimitPacesTheSwings) {
 // The path's yaw turns a corner: straight, then 1.6 rad/m from its ninth configuration on.
 // Taken in one sample, a corner jerks the hips' yaw and the multibody ZMP with them (a 4 cm
 // spike in one sample of a kestrel_apartment walk, which then failed); the waist rounds it over
-// +-50 ms, and keeps the path's yaw elsewhere.
+// +-50 ms, and keeps within 6 mrad of the path's yaw (the rounding's lag at the walk's own turn
+// rate: its first stride into the turn is whole).
 TEST(WalkGenerator, TheWaistRoundsTheCornersOfThePathsYaw) {
   StraightPath sp(16, -0.08, 8);
   ASSERT_TRUE(sp.ok);
@@ -306,7 +332,7 @@ TEST(WalkGenerator, TheWaistRoundsTheCornersOfThePathsYaw) {
     const double path_yaw = model::baseYaw(sp.path.at(*sp.m, w.s));
     off = std::max(off, std::abs(std::remainder(model::baseYaw(w.q) - path_yaw, 2 * M_PI)));
   }
-  EXPECT_LT(off, 0.005);
+  EXPECT_LT(off, 0.006);
 }
 
 TEST(WalkCsv, RoundTripsAndNamesABadSupport) {
