@@ -19,214 +19,275 @@ int limbOf(const model::RobotModel& m, const std::vector<std::vector<int>>& grou
   return -1;
 }
 
-}  // namespace
+// The straight way from start to goal and the draws of postures that slide along it.
+class Sweep {
+ public:
+  Sweep(Manifold& mf, const SamplingRegion& region, const Eigen::VectorXd& start,
+        const Eigen::VectorXd& goal, const PassageOptions& o, std::mt19937_64& rng)
+      : mf_(mf), m_(mf.robot()), region_(region), o_(o), rng_(rng), a_(start.head<2>()) {
+    const Eigen::Vector2d b = goal.head<2>();
+    length_ = (b - a_).norm();
+    if (length_ < 2 * o.sweep_step) return;
+    dir_ = (b - a_) / length_;
+    across_ = {-dir_.y(), dir_.x()};
+    heading_ = std::atan2(dir_.y(), dir_.x());
+    need_ = std::max(mf.options().margin, mf.options().obstacle_margin) + mf.options().margin;
+    n_ = static_cast<int>(std::ceil(length_ / o.sweep_step));
+    step_ = length_ / n_;
+    width_ = std::abs(across_.x()) * (region.hi.x() - region.lo.x()) +
+             std::abs(across_.y()) * (region.hi.y() - region.lo.y());
+    groups_ = limbGroups(m_);
+    // Each limb's parent limb (the head's is the chest), or -1.
+    parent_.assign(groups_.size(), -1);
+    std::vector<int> top(groups_.size(), -1);
+    for (size_t l = 0; l < m_.links.size(); ++l)
+      for (size_t g = 0; g < groups_.size(); ++g)
+        if (top[g] < 0 && m_.links[l].idx_q == groups_[g].front()) top[g] = static_cast<int>(l);
+    for (size_t g = 0; g < groups_.size(); ++g)
+      if (top[g] >= 0 && m_.links[top[g]].parent >= 0)
+        parent_[g] = limbOf(m_, groups_, m_.links[top[g]].parent);
+  }
 
-std::vector<Passage> findPassages(Manifold& mf, const SamplingRegion& region,
-                                  const Eigen::VectorXd& start, const Eigen::VectorXd& goal,
-                                  const PassageOptions& o, std::mt19937_64& rng,
-                                  const Termination& stop) {
-  const model::RobotModel& m = mf.robot();
-  const Eigen::Vector2d a = start.head<2>(), b = goal.head<2>();
-  const double length = (b - a).norm();
-  std::vector<Passage> out;
-  if (length < 2 * o.sweep_step) return out;
-  const Eigen::Vector2d dir = (b - a) / length, across(-dir.y(), dir.x());
-  const double heading = std::atan2(dir.y(), dir.x());
-  const double need =
-      std::max(mf.options().margin, mf.options().obstacle_margin) + mf.options().margin;
-  const int n = static_cast<int>(std::ceil(length / o.sweep_step));
-  const double step = length / n;
+  bool tooShort() const { return n_ == 0; }
+
+  // Blocked stretches [from, to] of sweep points, each widened by the free point on either side:
+  // a posture sliding through it all passes the obstacle there (one that only clears the
+  // stretch's own points may, say, hold the head ahead of a bar), and the reference can be
+  // changed into it where it enters.
+  std::vector<std::pair<int, int>> blockedStretches(const Eigen::VectorXd& start) const {
+    std::vector<std::pair<int, int>> blocked;
+    for (int k = 1; k < n_; ++k) {
+      if (mf_.obstacleDistance(slid(start, k * step_, 0, heading_), need_) >= need_) continue;
+      if (!blocked.empty() && blocked.back().second == k - 1)
+        blocked.back().second = k;
+      else
+        blocked.emplace_back(k, k);
+    }
+    for (auto& [from, to] : blocked) {
+      from = std::max(0, from - 1);
+      to = std::min(n_, to + 1);
+    }
+    return blocked;
+  }
+
+  // A posture that slides through stretch [from, to], from up to o.draws draws; false if none.
+  bool passage(int from, int to, const Termination& stop, Passage& out) {
+    from_ = from;
+    to_ = to;
+    for (int d = 0; d < o_.draws && !stop(); ++d) {
+      // Half the offsets near the line, the first of them, half anywhere across the region (a
+      // bar from one wall): a passage as near the line as it can be, so legs are short.
+      const double lateral =
+          d % 2 == 0 ? o_.lateral_sigma * normal_(rng_) : 0.5 * width_ * (2 * u_(rng_) - 1);
+      const double yaw = heading_ + o_.yaw_sigma * normal_(rng_);
+      const Eigen::VectorXd base = slid(region_.reference, from * step_, lateral, yaw);
+      if (!endsIn(base, lateral, yaw)) continue;
+      Eigen::VectorXd q = base, projected;
+      std::vector<int> drawn(groups_.size(), 0);
+      if (!drawLimbs(lateral, yaw, q, projected, drawn)) continue;
+      pullLimbs(base, drawn, lateral, yaw, q, projected);
+      double pulled = lateral, turned = yaw;
+      pullBase(projected, pulled, turned);
+      seekRoom(projected, pulled, turned);
+      out = {slid(projected, from * step_, pulled, turned),
+             slid(projected, to * step_, pulled, turned)};
+      return true;
+    }
+    return false;
+  }
+
+ private:
   // q slid to distance s along the line, `lateral` across it, turned to `yaw`: a slide on the
   // floor keeps static stability, so no projection.
-  auto slid = [&](const Eigen::VectorXd& q, double s, double lateral, double yaw) {
-    const Eigen::Vector2d p = a + s * dir + lateral * across;
+  Eigen::VectorXd slid(const Eigen::VectorXd& q, double s, double lateral, double yaw) const {
+    const Eigen::Vector2d p = a_ + s * dir_ + lateral * across_;
     return model::withBasePose(q, p.x(), p.y(), yaw);
-  };
-  // Blocked stretches [from, to] of sweep points.
-  std::vector<std::pair<int, int>> blocked;
-  for (int k = 1; k < n; ++k) {
-    if (mf.obstacleDistance(slid(start, k * step, 0, heading), need) >= need) continue;
-    if (!blocked.empty() && blocked.back().second == k - 1)
-      blocked.back().second = k;
-    else
-      blocked.emplace_back(k, k);
   }
+
+  bool inRegion(const Eigen::VectorXd& q) const {
+    const double yaw = model::baseYaw(q);
+    return q[0] >= region_.lo.x() && q[1] >= region_.lo.y() && q[0] <= region_.hi.x() &&
+           q[1] <= region_.hi.y() && yaw >= region_.yaw_lo && yaw <= region_.yaw_hi;
+  }
+
+  // Posture q's slide through the stretch at (lateral, yaw) starts and ends in the region.
+  bool endsIn(const Eigen::VectorXd& q, double lateral, double yaw) const {
+    return inRegion(slid(q, from_ * step_, lateral, yaw)) &&
+           inRegion(slid(q, to_ * step_, lateral, yaw));
+  }
+
   // Valid with stage 1's room, or the pair that is not (none named: only a robot pair is).
-  auto check = [&](const Eigen::VectorXd& q, collision::Contact& near) {
-    if (!mf.valid(q)) {
-      const auto c = mf.contacts(q);
+  bool check(const Eigen::VectorXd& q, collision::Contact& near) const {
+    if (!mf_.valid(q)) {
+      const auto c = mf_.contacts(q);
       near = c.empty() ? collision::Contact{} : c.front();
       return false;
     }
-    near = mf.nearestObstacle(q, need);
-    if (near.distance < need) return false;
+    near = mf_.nearestObstacle(q, need_);
+    if (near.distance < need_) return false;
     near = {};
     std::string why;
-    return mf.roomy(q, why);
-  };
-  // Whether posture q slides through sweep points [from, to]; else `near` is where it first fails.
-  // Past the first point a rigid slide moves no link against another, so only the obstacles are
-  // measured there (the robot's own pairs and the whole-robot distance stay as at the first), and
-  // the contacts are looked up only where one is met.
-  auto slides = [&](const Eigen::VectorXd& q, int from, int to, double lateral, double yaw,
-                    collision::Contact& near) {
-    if (!check(slid(q, from * step, lateral, yaw), near)) return false;
-    for (int k = from + 1; k <= to; ++k) {
-      const Eigen::VectorXd p = slid(q, k * step, lateral, yaw);
-      near = mf.nearestObstacle(p, need);
-      if (near.distance >= need) continue;
-      if (!mf.valid(p)) {
-        const auto c = mf.contacts(p);
+    return mf_.roomy(q, why);
+  }
+
+  // Whether posture q slides through the stretch; else `near` is where it first fails. Past the
+  // first point a rigid slide moves no link against another, so only the obstacles are
+  // measured there (the robot's own pairs and the whole-robot distance stay as at the first),
+  // and the contacts are looked up only where one is met.
+  bool slides(const Eigen::VectorXd& q, double lateral, double yaw,
+              collision::Contact& near) const {
+    if (!check(slid(q, from_ * step_, lateral, yaw), near)) return false;
+    for (int k = from_ + 1; k <= to_; ++k) {
+      const Eigen::VectorXd p = slid(q, k * step_, lateral, yaw);
+      near = mf_.nearestObstacle(p, need_);
+      if (near.distance >= need_) continue;
+      if (!mf_.valid(p)) {
+        const auto c = mf_.contacts(p);
         near = c.empty() ? collision::Contact{} : c.front();
       }
       return false;
     }
     near = {};
     return true;
-  };
-  const std::vector<std::vector<int>> groups = limbGroups(m);
-  // Each limb's parent limb (the head's is the chest), or -1.
-  std::vector<int> parent(groups.size(), -1), top(groups.size(), -1);
-  for (size_t l = 0; l < m.links.size(); ++l)
-    for (size_t g = 0; g < groups.size(); ++g)
-      if (top[g] < 0 && m.links[l].idx_q == groups[g].front()) top[g] = static_cast<int>(l);
-  for (size_t g = 0; g < groups.size(); ++g)
-    if (top[g] >= 0 && m.links[top[g]].parent >= 0)
-      parent[g] = limbOf(m, groups, m.links[top[g]].parent);
-  std::uniform_real_distribution<double> u(0, 1);
-  std::normal_distribution<double> normal(0, 1);
-  // Half the draws over the joints' whole range, half around the reference (a limb drawn anywhere
-  // mostly meets itself or a wall).
-  auto redraw = [&](Eigen::VectorXd& q, const std::vector<int>& joints) {
-    const bool wide = u(rng) < 0.5;
+  }
+
+  // Half the draws over the joints' whole range, half around the reference (a limb drawn
+  // anywhere mostly meets itself or a wall).
+  void redraw(Eigen::VectorXd& q, const std::vector<int>& joints) {
+    const bool wide = u_(rng_) < 0.5;
     for (int i : joints) {
-      const double half = 0.5 * (m.upper[i] - m.lower[i]);
-      q[i] = wide ? m.lower[i] + 2 * half * u(rng)
-                  : std::clamp(region.reference[i] + region.joint_spread * half * (2 * u(rng) - 1),
-                               m.lower[i], m.upper[i]);
-    }
-  };
-  auto inRegion = [&](const Eigen::VectorXd& q) {
-    const double yaw = model::baseYaw(q);
-    return q[0] >= region.lo.x() && q[1] >= region.lo.y() && q[0] <= region.hi.x() &&
-           q[1] <= region.hi.y() && yaw >= region.yaw_lo && yaw <= region.yaw_hi;
-  };
-  const double width = std::abs(across.x()) * (region.hi.x() - region.lo.x()) +
-                       std::abs(across.y()) * (region.hi.y() - region.lo.y());
-  // Each stretch with the free sweep point on either side: a posture sliding through it all
-  // passes the obstacle there (one that only clears the stretch's own points may, say, hold the
-  // head ahead of a bar), and the reference can be changed into it where it enters.
-  for (auto [from, to] : blocked) {
-    from = std::max(0, from - 1);
-    to = std::min(n, to + 1);
-    // Posture q's slide at (lateral, yaw) starts and ends in the region.
-    auto endsIn = [&](const Eigen::VectorXd& q, double lateral, double yaw) {
-      return inRegion(slid(q, from * step, lateral, yaw)) &&
-             inRegion(slid(q, to * step, lateral, yaw));
-    };
-    for (int d = 0; d < o.draws && !stop(); ++d) {
-      // Half the offsets near the line, the first of them, half anywhere across the region (a
-      // bar from one wall): a passage as near the line as it can be, so legs are short.
-      const double lateral =
-          d % 2 == 0 ? o.lateral_sigma * normal(rng) : 0.5 * width * (2 * u(rng) - 1);
-      const double yaw = heading + o.yaw_sigma * normal(rng);
-      const Eigen::VectorXd base = slid(region.reference, from * step, lateral, yaw);
-      if (!endsIn(base, lateral, yaw)) continue;
-      // The reference posture, with only the limbs that come too close drawn again.
-      Eigen::VectorXd q = base, projected;
-      std::vector<int> drawn(groups.size(), 0);
-      bool found = false;
-      for (int r = 0; r <= o.limb_redraws && !found; ++r) {
-        projected = q;
-        collision::Contact near;
-        if (!mf.project(projected)) break;
-        if (slides(projected, from, to, lateral, yaw, near)) {
-          found = true;
-          break;
-        }
-        if (near.first.empty()) break;
-        const int g = limbOf(m, groups, m.linkIndex(near.first));
-        const int h = near.self ? limbOf(m, groups, m.linkIndex(near.second)) : -1;
-        if (g < 0 && h < 0) break;  // the base's place, not a limb, is wrong
-        int k = g >= 0 && (h < 0 || u(rng) < 0.5) ? g : h;
-        // A limb drawn twice in vain: its parent too (a head under a bar needs the chest bent).
-        if (drawn[k] >= 2 && parent[k] >= 0) {
-          redraw(q, groups[k]);
-          k = parent[k];
-        }
-        redraw(q, groups[k]);
-        ++drawn[k];
-      }
-      if (!found) continue;
-      // Each drawn limb back toward the reference as far as the slide still holds (bisection):
-      // the walk holds a natural posture, and the search joins it more easily.
-      for (size_t k = 0; k < groups.size(); ++k) {
-        if (!drawn[k]) continue;
-        const Eigen::VectorXd drawn_q = q;
-        double lo = 0, hi = 1;  // shares of the drawn offset: lo fails, hi slides through
-        for (int it = 0; it < o.pull_steps; ++it) {
-          const double t = 0.5 * (lo + hi);
-          Eigen::VectorXd trial = q;
-          for (int i : groups[k]) trial[i] = base[i] + t * (drawn_q[i] - base[i]);
-          collision::Contact near;
-          if (mf.project(trial) && slides(trial, from, to, lateral, yaw, near)) {
-            hi = t;
-            projected = std::move(trial);
-          } else {
-            lo = t;
-          }
-        }
-        for (int i : groups[k]) q[i] = base[i] + hi * (drawn_q[i] - base[i]);
-      }
-      // Then the base back toward the straight way, onto its line and then facing along it, as
-      // far as the slide still holds (all the way, or by bisection): a passage off the line (a
-      // bar across the way passes anywhere under it) lengthens the legs to and from it, and the
-      // walk steps sideways and turns for them.
-      double pulled = lateral, turned = yaw;
-      auto pull = [&](double& value, double toward, auto&& at) {
-        collision::Contact near;
-        auto holds = [&](double v) {  // in the region too, as the drawn pose was
-          const auto [l, y] = at(v);
-          return endsIn(projected, l, y) && slides(projected, from, to, l, y, near);
-        };
-        if (holds(toward)) {
-          value = toward;
-          return;
-        }
-        double fails = toward;
-        for (int it = 0; it < o.pull_steps; ++it) {
-          const double v = 0.5 * (fails + value);
-          (holds(v) ? value : fails) = v;
-        }
-      };
-      pull(pulled, 0.0, [&](double v) { return std::pair(v, turned); });
-      pull(turned, heading, [&](double v) { return std::pair(pulled, v); });
-      // Then the base across the way and its yaw, a rigid move on the floor, toward room for
-      // the walk's sway: the least distance with the robot also shifted `sway` to either side.
-      auto room = [&](double lat, double yw) {
-        double r = need + o.extra_room;
-        for (const double shift : {0.0, -o.sway, o.sway})
-          for (int k = from; k <= to && r > 0; ++k)
-            r = std::min(r, mf.obstacleDistance(slid(projected, k * step, lat + shift, yw), r));
-        return r;
-      };
-      const double want = need + o.extra_room;
-      double best_lateral = pulled, best_yaw = turned, best = room(pulled, turned);
-      for (int it = 0; it < o.room_steps && best < want; ++it) {
-        const double l = best_lateral + o.room_lateral_step * normal(rng);
-        const double y = best_yaw + o.room_yaw_step * normal(rng);
-        if (!endsIn(projected, l, y)) continue;
-        if (const double r = room(l, y); r > best) {
-          best = r;
-          best_lateral = l;
-          best_yaw = y;
-        }
-      }
-      out.push_back({slid(projected, from * step, best_lateral, best_yaw),
-                     slid(projected, to * step, best_lateral, best_yaw)});
-      break;
+      const double half = 0.5 * (m_.upper[i] - m_.lower[i]);
+      q[i] =
+          wide ? m_.lower[i] + 2 * half * u_(rng_)
+               : std::clamp(region_.reference[i] + region_.joint_spread * half * (2 * u_(rng_) - 1),
+                            m_.lower[i], m_.upper[i]);
     }
   }
+
+  // The reference posture, with only the limbs that come too close drawn again, until one
+  // (projected) slides through; `drawn` counts each limb's draws.
+  bool drawLimbs(double lateral, double yaw, Eigen::VectorXd& q, Eigen::VectorXd& projected,
+                 std::vector<int>& drawn) {
+    for (int r = 0; r <= o_.limb_redraws; ++r) {
+      projected = q;
+      collision::Contact near;
+      if (!mf_.project(projected)) return false;
+      if (slides(projected, lateral, yaw, near)) return true;
+      if (near.first.empty()) return false;
+      const int g = limbOf(m_, groups_, m_.linkIndex(near.first));
+      const int h = near.self ? limbOf(m_, groups_, m_.linkIndex(near.second)) : -1;
+      if (g < 0 && h < 0) return false;  // the base's place, not a limb, is wrong
+      int k = g >= 0 && (h < 0 || u_(rng_) < 0.5) ? g : h;
+      // A limb drawn twice in vain: its parent too (a head under a bar needs the chest bent).
+      if (drawn[k] >= 2 && parent_[k] >= 0) {
+        redraw(q, groups_[k]);
+        k = parent_[k];
+      }
+      redraw(q, groups_[k]);
+      ++drawn[k];
+    }
+    return false;
+  }
+
+  // Each drawn limb back toward the reference (base) as far as the slide still holds
+  // (bisection): the walk holds a natural posture, and the search joins it more easily.
+  void pullLimbs(const Eigen::VectorXd& base, const std::vector<int>& drawn, double lateral,
+                 double yaw, Eigen::VectorXd& q, Eigen::VectorXd& projected) const {
+    for (size_t k = 0; k < groups_.size(); ++k) {
+      if (!drawn[k]) continue;
+      const Eigen::VectorXd drawn_q = q;
+      double lo = 0, hi = 1;  // shares of the drawn offset: lo fails, hi slides through
+      for (int it = 0; it < o_.pull_steps; ++it) {
+        const double t = 0.5 * (lo + hi);
+        Eigen::VectorXd trial = q;
+        for (int i : groups_[k]) trial[i] = base[i] + t * (drawn_q[i] - base[i]);
+        collision::Contact near;
+        if (mf_.project(trial) && slides(trial, lateral, yaw, near)) {
+          hi = t;
+          projected = std::move(trial);
+        } else {
+          lo = t;
+        }
+      }
+      for (int i : groups_[k]) q[i] = base[i] + hi * (drawn_q[i] - base[i]);
+    }
+  }
+
+  // The base back toward the straight way, onto its line and then facing along it, as far as
+  // the slide still holds (all the way, or by bisection): a passage off the line (a bar across
+  // the way passes anywhere under it) lengthens the legs to and from it, and the walk steps
+  // sideways and turns for them.
+  void pullBase(const Eigen::VectorXd& q, double& lateral, double& yaw) const {
+    auto pull = [&](double& value, double toward, auto&& at) {
+      collision::Contact near;
+      auto holds = [&](double v) {  // in the region too, as the drawn pose was
+        const auto [l, y] = at(v);
+        return endsIn(q, l, y) && slides(q, l, y, near);
+      };
+      if (holds(toward)) {
+        value = toward;
+        return;
+      }
+      double fails = toward;
+      for (int it = 0; it < o_.pull_steps; ++it) {
+        const double v = 0.5 * (fails + value);
+        (holds(v) ? value : fails) = v;
+      }
+    };
+    pull(lateral, 0.0, [&](double v) { return std::pair(v, yaw); });
+    pull(yaw, heading_, [&](double v) { return std::pair(lateral, v); });
+  }
+
+  // Then the base across the way and its yaw, a rigid move on the floor, toward room for the
+  // walk's sway: the least distance with the robot also shifted `sway` to either side.
+  void seekRoom(const Eigen::VectorXd& q, double& lateral, double& yaw) {
+    const double want = need_ + o_.extra_room;
+    auto room = [&](double lat, double yw) {
+      double r = want;
+      for (const double shift : {0.0, -o_.sway, o_.sway})
+        for (int k = from_; k <= to_ && r > 0; ++k)
+          r = std::min(r, mf_.obstacleDistance(slid(q, k * step_, lat + shift, yw), r));
+      return r;
+    };
+    double best = room(lateral, yaw);
+    for (int it = 0; it < o_.room_steps && best < want; ++it) {
+      const double l = lateral + o_.room_lateral_step * normal_(rng_);
+      const double y = yaw + o_.room_yaw_step * normal_(rng_);
+      if (!endsIn(q, l, y)) continue;
+      if (const double r = room(l, y); r > best) {
+        best = r;
+        lateral = l;
+        yaw = y;
+      }
+    }
+  }
+
+  Manifold& mf_;
+  const model::RobotModel& m_;
+  const SamplingRegion& region_;
+  const PassageOptions& o_;
+  std::mt19937_64& rng_;
+  std::uniform_real_distribution<double> u_{0, 1};
+  std::normal_distribution<double> normal_{0, 1};
+  Eigen::Vector2d a_, dir_ = Eigen::Vector2d::Zero(), across_ = Eigen::Vector2d::Zero();
+  double length_ = 0, heading_ = 0, need_ = 0, step_ = 0, width_ = 0;
+  int n_ = 0;
+  int from_ = 0, to_ = 0;  // the stretch being passed
+  std::vector<std::vector<int>> groups_;
+  std::vector<int> parent_;
+};
+
+}  // namespace
+
+std::vector<Passage> findPassages(Manifold& mf, const SamplingRegion& region,
+                                  const Eigen::VectorXd& start, const Eigen::VectorXd& goal,
+                                  const PassageOptions& o, std::mt19937_64& rng,
+                                  const Termination& stop) {
+  std::vector<Passage> out;
+  Sweep sweep(mf, region, start, goal, o, rng);
+  if (sweep.tooShort()) return out;
+  for (const auto& [from, to] : sweep.blockedStretches(start))
+    if (Passage p; sweep.passage(from, to, stop, p)) out.push_back(std::move(p));
   return out;
 }
 
