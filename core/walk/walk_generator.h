@@ -18,8 +18,11 @@ struct AnimationOptions {
   StrideProfile strides;   ///< when not empty, the scale along the path (step_scale unused)
   double min_ratio = 0.1;  ///< shortest steps keep this share of the nominal time and height
   double min_double_ratio = 0.25;  ///< and double support at least this share of its own
-  double start_hold = 1.6;  ///< standing still first, as long as the preview window: less makes the
-                            ///< preview's anticipation jerk the CoM at t = 0 (cm of ZMP error)
+  /// Standing still first (s): the preview's gains on what lies farther ahead hold 0.8-1.7 % of
+  /// their sum (zc 0.65-1 m), so the CoM starts at rest. At 0.8-1 s (4-8 %) the multibody ZMP of
+  /// some walks left the polygon at t = 0.01 s by up to 4 cm; 1.6 s, the preview window, made
+  /// every walk 0.4 s longer and none sounder.
+  double start_hold = 1.2;
   double start_time = 0.4;  ///< first weight transfer of nominal steps (s)
   double end_time = 0.4;    ///< last weight transfer back to both feet (s)
   double settle = 1.6;      ///< standing still at the end, so the CoM comes to rest (s): the
