@@ -70,8 +70,8 @@ class Legs {
               long leg_budget, std::vector<Eigen::VectorXd>& out) {
     // A leg to a passage draws its bases near its two roots: a search over the whole region
     // wanders, and its path with it. Its upper bodies are drawn between the roots' postures: a
-    // leg from arms raised over the boxes to arms down past the chest bar rarely met such
-    // postures drawn around the start's (corridor seeds 1-48: a search rooted in passages
+    // leg from arms raised over boxes to arms down past a bar at chest height rarely met such
+    // postures drawn around the start's (48 seeds of such a room: a search rooted in passages
     // failed on 13, then on 7).
     if (leg_budget > 0) {
       const Eigen::Vector2d a = from.head<2>(), b = targets.front().head<2>();

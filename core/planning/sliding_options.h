@@ -22,8 +22,8 @@ struct SlidingOptions {
   ManifoldOptions manifold;  ///< margins are taken from the scene's planner parameters
   double range = 0.6;        ///< RRTConnect's longest extension (configuration distance)
   /// Random shortcuts tried on the solution: a count, not a time, so that a seed gives one path
-  /// on any machine. 60 left the corridor's legs between passages wandering: with 600, and
-  /// shortcut_room kept, its seeds 1-48 walk in 1781 s instead of 2029 s.
+  /// on any machine. 60 left the legs between passages wandering in a room of boxes and bars:
+  /// with 600, and shortcut_room kept, its seeds 1-48 walk in 1781 s instead of 2029 s.
   int shortcut_attempts = 600;
   int limb_shortcut_attempts = 60;  ///< then partial shortcuts of one limb at a time (a count)
   int base_shortcut_attempts = 60;  ///< then partial shortcuts of the base alone (a count)
