@@ -53,10 +53,6 @@ bool rectanglesApart(const Footprint& a, const Footprint& b, const Eigen::Vector
   return false;
 }
 
-}  // namespace
-
-namespace {
-
 // `next` in the stance sole's frame, a left foot mirrored onto the right: forward, across, yaw.
 Eigen::Vector3d relative(const Footprint& stance, const Footprint& next) {
   const double c = std::cos(stance.yaw), s = std::sin(stance.yaw);
@@ -187,8 +183,7 @@ Landing farthestAllowed(const model::RobotModel& m, const planning::SlidingPath&
   // on an obstacle, may land beyond).
   auto overshoots = [&](const Footprint& f) {
     if (over.empty()) return !lim.short_of(stance, f) || !stride(f);
-    return std::cos(stance.yaw) * (f.x - stance.x) + std::sin(stance.yaw) * (f.y - stance.y) >
-           lim.x_max;
+    return relative(stance, f).x() > lim.x_max;
   };
   bool crossed = false, good_crossed = false, pending = false, next_blocked = false;
   double good = from, next = to;
