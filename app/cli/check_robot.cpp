@@ -142,7 +142,8 @@ int run(const std::string& profile, bool json) {
                {"step_x", {g.step_x[0], g.step_x[1]}},
                {"step_y", {g.step_y[0], g.step_y[1]}},
                {"step_yaw", {g.step_yaw[0], g.step_yaw[1]}},
-               {"zmp_edge", g.zmp_edge}};
+               {"zmp_edge", g.zmp_edge},
+               {"duck", g.duck}};
   const model::StepOver so = model::measureStepOver(*robot);
   j["step_over"] = {{"lift", so.lift},           {"height", so.height},
                     {"clearance", so.clearance}, {"margin", so.margin},
@@ -210,7 +211,8 @@ int run(const std::string& profile, bool json) {
             << io::fmt(g.step_y[1]) << "] m, yaw [" << io::fmt(g.step_yaw[0]) << ", "
             << io::fmt(g.step_yaw[1]) << "] rad, height " << io::fmt(g.step_height) << " m, "
             << io::fmt(g.single_support) << " + " << io::fmt(g.double_support) << " s, ZMP "
-            << io::fmt(g.zmp_edge) << " m from the inner sole edge\n"
+            << io::fmt(g.zmp_edge) << " m from the inner sole edge, CoM down to " << io::fmt(g.duck)
+            << " m lower to duck\n"
             << "planner margins (scenes' planner: keys go over them): segments keep "
             << io::fmt(robot->margin * 1000) << " mm, stage 1 keeps "
             << io::fmt(robot->clearance * 1000) << " mm from the environment\n";

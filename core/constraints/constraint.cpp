@@ -1,5 +1,7 @@
 #include "core/constraints/constraint.h"
 
+#include <algorithm>
+
 #include "core/model/kinematics.h"
 #include "core/model/lie.h"
 
@@ -111,21 +113,30 @@ class ComOverMidpoint : public Constraint {
   int a_, b_;
 };
 
+// Within a band [lo, hi], the residual its distance from it: zero inside, where the
+// Jacobian is zero too (nothing to correct).
 class ComHeight : public Constraint {
  public:
-  explicit ComHeight(double h) : h_(h) {}
+  ComHeight(double lo, double hi) : lo_(lo), hi_(hi) {}
   int dim() const override { return 1; }
   std::string name() const override { return "CoM height"; }
   void compute(const model::RobotModel& m, const model::RobotData& d, const Eigen::VectorXd&,
                Eigen::Ref<Eigen::VectorXd> e, Eigen::Ref<Eigen::MatrixXd> J) const override {
-    e[0] = d.com.z() - h_;
+    const double z = d.com.z();
+    e[0] = z - std::clamp(z, lo_, hi_);
+    if (lo_ < hi_ && e[0] == 0) {
+      J.setZero();
+      return;
+    }
     Eigen::Matrix3Xd Jc;
     model::comJacobian(m, d, Jc);
     J = Jc.row(2);
   }
+  double lo() const { return lo_; }
+  double hi() const { return hi_; }
 
  private:
-  double h_;
+  double lo_, hi_;
 };
 
 class FramePosition : public Constraint {
@@ -226,7 +237,17 @@ ConstraintPtr comOverMidpoint(int a, int b) {
   return std::make_shared<ComOverMidpoint>(a, b);
 }
 ConstraintPtr comHeight(double h) {
-  return std::make_shared<ComHeight>(h);
+  return std::make_shared<ComHeight>(h, h);
+}
+ConstraintPtr comHeight(double lo, double hi) {
+  return std::make_shared<ComHeight>(lo, hi);
+}
+bool comHeightBand(const Constraint& c, double& lo, double& hi) {
+  const auto* h = dynamic_cast<const ComHeight*>(&c);
+  if (!h) return false;
+  lo = h->lo();
+  hi = h->hi();
+  return true;
 }
 ConstraintPtr framePosition(int f, const Eigen::Vector3d& t, const std::string& label) {
   return std::make_shared<FramePosition>(f, t, label);

@@ -32,6 +32,10 @@ ConstraintPtr relativePose(int frame_a, int frame_b, const Eigen::Isometry3d& re
 ConstraintPtr comOverMidpoint(int frame_a, int frame_b);
 /// CoM height.
 ConstraintPtr comHeight(double height);
+/// CoM height within [lo, hi] (a knee bend allowed, Gait::duck).
+ConstraintPtr comHeight(double lo, double hi);
+/// The band of a CoM-height constraint (lo == hi for a height); false for any other constraint.
+bool comHeightBand(const Constraint& c, double& lo, double& hi);
 /// Frame origin at a world point.
 ConstraintPtr framePosition(int frame, const Eigen::Vector3d& target, const std::string& label);
 /// Frame orientation equal to a world rotation (log of the rotation error).

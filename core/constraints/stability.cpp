@@ -5,7 +5,7 @@
 namespace glissade::constraints {
 
 std::vector<ConstraintPtr> staticStability(const model::RobotModel& m,
-                                           const Eigen::VectorXd& reference) {
+                                           const Eigen::VectorXd& reference, double duck) {
   model::RobotData d(m);
   model::forwardKinematics(m, d, reference);
   const Eigen::Vector3d com = model::centerOfMass(m, d);
@@ -14,7 +14,7 @@ std::vector<ConstraintPtr> staticStability(const model::RobotModel& m,
       soleOnFloor(left),
       relativePose(left, right, d.oMf[left].inverse() * d.oMf[right]),
       comOverMidpoint(left, right),
-      comHeight(com.z()),
+      comHeight(com.z() - duck, com.z()),
       frameVertical(0, "waist"),
   };
   if (!m.locked_joints.empty()) out.push_back(lockedJoints(m, m.locked_joints, reference));

@@ -36,6 +36,8 @@ Gait derivedGait(const RobotModel& m) {
   g.step_y = Eigen::Vector2d(-w - 0.085 * L, -w + 0.085 * L);
   g.step_yaw = Eigen::Vector2d(-M_PI / 4, 0.1);
   g.zmp_edge = m.feet[kLeft].sole_size.y() / 7;
+  // A person ducks under a low beam by about this (a knee bend that leaves the stride whole).
+  g.duck = 0.15 * L;
   return g;
 }
 
@@ -68,6 +70,7 @@ void readGait(const YamlReader& r, const YAML::Node& w, Gait& g) {
       "step_yaw", -M_PI, M_PI, [](const Eigen::Vector2d& v) { return v[0] <= 0 && v[1] >= 0; },
       "[min, max] turn of a step in radians, min <= 0 <= max, within [-pi, pi]", g.step_yaw);
   if (r.optional(w, "zmp_edge")) g.zmp_edge = r.number(w, "zmp_edge", 0, 0.5, "metres in [0, 0.5]");
+  if (r.optional(w, "duck")) g.duck = r.number(w, "duck", 0, 0.5, "metres in [0, 0.5]");
 }
 
 }  // namespace glissade::model

@@ -209,7 +209,7 @@ RobotModelPtr loadRobot(const std::string& profile_path) {
   if (auto w = r.optional(y, "walk")) {
     r.onlyKeys(w, "walk",
                {"single_support", "double_support", "step_height", "step_x", "step_y", "step_yaw",
-                "zmp_edge", "margin", "clearance"});
+                "zmp_edge", "duck", "margin", "clearance"});
     readGait(r, w, m->gait);
     if (r.optional(w, "margin")) {
       m->margin = r.number(w, "margin", 0, 0.1, "a clearance in metres in (0, 0.1]");

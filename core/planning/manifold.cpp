@@ -1,5 +1,6 @@
 #include "core/planning/manifold.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/io/format.h"
@@ -9,19 +10,70 @@
 
 namespace glissade::planning {
 
+namespace {
+
+// The levels' CoM band, [0, 0] if none: the first CoM-height constraint's.
+std::pair<double, double> comBand(const std::vector<constraints::Level>& levels) {
+  for (const auto& level : levels)
+    for (const auto& c : level.constraints)
+      if (double lo, hi; constraints::comHeightBand(*c, lo, hi)) return {lo, hi};
+  return {0, 0};
+}
+
+// The levels with their CoM band replaced by a height.
+std::vector<constraints::Level> heldAt(std::vector<constraints::Level> levels, double height) {
+  for (auto& level : levels)
+    for (auto& c : level.constraints)
+      if (double lo, hi; constraints::comHeightBand(*c, lo, hi) && lo < hi)
+        c = constraints::comHeight(height);
+  return levels;
+}
+
+}  // namespace
+
 Manifold::Manifold(const collision::CollisionModel& cm, std::vector<constraints::Level> levels,
                    ManifoldOptions options)
     : cm_(cm),
       options_(options),
-      projector_(cm.robotPtr(), std::move(levels), {options.tolerance}),
+      levels_(std::move(levels)),
+      low_(comBand(levels_).first),
+      high_(comBand(levels_).second),
+      pinned_(high_),
+      projector_(cm.robotPtr(), heldAt(levels_, high_), {options.tolerance}),
       rdata_(cm.robot()),
-      cdata_(cm) {}
+      cdata_(cm) {
+  if (low_ < high_)
+    banded_ = std::make_unique<constraints::Projector>(
+        cm.robotPtr(), levels_, constraints::ProjectorOptions{options.tolerance});
+}
+
+void Manifold::pinAt(double height) {
+  // A configuration projected at the top reads back within the tolerance of it: the top.
+  height = height > high_ - 1e-4 ? high_ : std::max(height, low_);
+  if (height == pinned_) return;
+  projector_.setLevels(heldAt(levels_, height));
+  pinned_ = height;
+}
 
 bool Manifold::project(Eigen::VectorXd& q) {
+  return project(q, high_);
+}
+
+bool Manifold::project(Eigen::VectorXd& q, double height) {
+  pinAt(height);
   ++stats_.projections;
   const bool ok = projector_.project(q).success;
   if (!ok) ++stats_.projection_failures;
   return ok;
+}
+
+double Manifold::comHeight(const Eigen::VectorXd& q) {
+  model::forwardKinematics(robot(), rdata_, q);
+  return model::centerOfMass(robot(), rdata_).z();
+}
+
+double Manifold::residual(const Eigen::VectorXd& q, std::string* worst) {
+  return (banded_ ? *banded_ : projector_).residual(q, worst);
 }
 
 bool Manifold::valid(const Eigen::VectorXd& q) {
@@ -124,6 +176,12 @@ bool Manifold::walk(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double m
   double d = model::distance(m, a, b);
   // The projection must make progress: a bounded number of steps per unit of distance.
   const int max_steps = static_cast<int>(4 * d / h) + 4;
+  // The CoM's height carried from a's to b's (only where the band lets it differ from the top).
+  double height = high_, height_b = high_;
+  if (banded_) {
+    height = comHeight(a);
+    height_b = comHeight(b);
+  }
   for (int i = 0; i < max_steps; ++i) {
     if (d <= h) {
       if (length + d > max_length) return false;
@@ -132,7 +190,8 @@ bool Manifold::walk(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double m
     }
     if (length + h > max_length) return false;
     Eigen::VectorXd x = model::interpolate(m, chain.back(), b, h / d);
-    if (!project(x)) return false;
+    height += h / d * (height_b - height);
+    if (!project(x, height)) return false;
     const double moved = model::distance(m, chain.back(), x);
     const double dn = model::distance(m, x, b);
     if (moved > options_.jump * h || dn >= d - 0.1 * h) return false;  // jump or no progress

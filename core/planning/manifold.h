@@ -1,6 +1,7 @@
 #pragma once
 #include <Eigen/Core>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "core/collision/collision_data.h"
@@ -34,6 +35,9 @@ struct ManifoldStats {
 
 /// The statically stable, collision-free configuration space of stage 1, for one thread: the
 /// projector onto the constraints, local paths on the manifold and their certification.
+/// Where the levels let the CoM sink within a band (staticStability's duck), the manifold holds
+/// it at a chosen height: the band's top unless asked otherwise, so samples stand up, and
+/// local paths carry it from one end's height to the other's.
 class Manifold {
  public:
   Manifold(const collision::CollisionModel& cm, std::vector<constraints::Level> levels,
@@ -42,11 +46,24 @@ class Manifold {
   const model::RobotModel& robot() const { return cm_.robot(); }
   const collision::CollisionModel& collisionModel() const { return cm_; }
   const ManifoldOptions& options() const { return options_; }
-  constraints::Projector& projector() { return projector_; }
+  /// The projector, the CoM held at the top of its band.
+  constraints::Projector& projector() {
+    pinAt(high_);
+    return projector_;
+  }
   ManifoldStats& stats() { return stats_; }
 
-  /// Projects q in place; true on success.
+  /// Projects q in place, the CoM at the top of its band; true on success.
   bool project(Eigen::VectorXd& q);
+  /// Projects q in place with its CoM at `height`, clamped into the band.
+  bool project(Eigen::VectorXd& q, double height);
+  /// The CoM's band [low, high]: low == high where the CoM stays at its height.
+  double comLow() const { return low_; }
+  double comHigh() const { return high_; }
+  /// CoM height at q.
+  double comHeight(const Eigen::VectorXd& q);
+  /// Max |e| of the constraints at q, the CoM anywhere in its band, and the worst's name.
+  double residual(const Eigen::VectorXd& q, std::string* worst = nullptr);
   /// Joint limits, the upper body's load within load_limit, and no collision (exact FCL test).
   bool valid(const Eigen::VectorXd& q);
   /// The upper-body joint whose static load is over load_limit at q, with its torque and limit
@@ -82,9 +99,14 @@ class Manifold {
  private:
   bool loadWithin();  ///< at rdata_'s configuration (after forwardKinematics)
 
+  void pinAt(double height);  ///< the projector's CoM held at height
+
   const collision::CollisionModel& cm_;
   ManifoldOptions options_;
-  constraints::Projector projector_;
+  std::vector<constraints::Level> levels_;  ///< as given: the CoM within its band
+  double low_ = 0, high_ = 0, pinned_ = 0;
+  constraints::Projector projector_;                ///< the CoM held at pinned_
+  std::unique_ptr<constraints::Projector> banded_;  ///< levels_ as given, for residuals
   model::RobotData rdata_;
   collision::CollisionData cdata_;
   ManifoldStats stats_;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/model/configuration.h"
+#include "core/model/kinematics.h"
 #include "core/planning/shortcut.h"
 
 namespace glissade::planning {
@@ -37,6 +38,7 @@ class Sweep {
     width_ = std::abs(across_.x()) * (region.hi.x() - region.lo.x()) +
              std::abs(across_.y()) * (region.hi.y() - region.lo.y());
     groups_ = limbGroups(m_);
+    reach_ = reach(start);
     // Each limb's parent limb (the head's is the chest), or -1.
     parent_.assign(groups_.size(), -1);
     std::vector<int> top(groups_.size(), -1);
@@ -84,13 +86,16 @@ class Sweep {
       if (!endsIn(base, lateral, yaw)) continue;
       Eigen::VectorXd q = base, projected;
       std::vector<int> drawn(groups_.size(), 0);
+      crouch_ = 0;
       if (!drawLimbs(lateral, yaw, q, projected, drawn)) continue;
       pullLimbs(base, drawn, lateral, yaw, q, projected);
+      pullCrouch(lateral, yaw, q, projected);
       double pulled = lateral, turned = yaw;
       pullBase(projected, pulled, turned);
       seekRoom(projected, pulled, turned);
-      out = {slid(projected, from * step_, pulled, turned),
-             slid(projected, to * step_, pulled, turned)};
+      const auto [lo, hi] = span(projected);
+      out = {slid(projected, lo * step_, pulled, turned),
+             slid(projected, hi * step_, pulled, turned)};
       return true;
     }
     return false;
@@ -104,6 +109,28 @@ class Sweep {
     return model::withBasePose(q, p.x(), p.y(), yaw);
   }
 
+  // How far the links' origins reach ahead of the base and behind it, along its heading.
+  std::pair<double, double> reach(const Eigen::VectorXd& q) const {
+    model::forwardKinematics(m_, fk_, q);
+    double ahead = 0, behind = 0;
+    for (size_t l = 0; l < m_.links.size(); ++l) {
+      const double x = (fk_.oMl[0].inverse() * fk_.oMl[l].translation()).x();
+      ahead = std::max(ahead, x);
+      behind = std::max(behind, -x);
+    }
+    return {ahead, behind};
+  }
+
+  // The sweep points posture q slides through: the stretch widened by how much farther than the
+  // start's posture it reaches ahead and behind. A chest bent under a bar holds the head far
+  // ahead of the feet: it must come from behind the bar, not start with the head past it.
+  std::pair<int, int> span(const Eigen::VectorXd& q) const {
+    const auto [ahead, behind] = reach(q);
+    const int before = static_cast<int>(std::ceil(std::max(0.0, ahead - reach_.first) / step_));
+    const int after = static_cast<int>(std::ceil(std::max(0.0, behind - reach_.second) / step_));
+    return {std::max(0, from_ - before), std::min(n_, to_ + after)};
+  }
+
   bool inRegion(const Eigen::VectorXd& q) const {
     const double yaw = model::baseYaw(q);
     return q[0] >= region_.lo.x() && q[1] >= region_.lo.y() && q[0] <= region_.hi.x() &&
@@ -112,8 +139,9 @@ class Sweep {
 
   // Posture q's slide through the stretch at (lateral, yaw) starts and ends in the region.
   bool endsIn(const Eigen::VectorXd& q, double lateral, double yaw) const {
-    return inRegion(slid(q, from_ * step_, lateral, yaw)) &&
-           inRegion(slid(q, to_ * step_, lateral, yaw));
+    const auto [lo, hi] = span(q);
+    return inRegion(slid(q, lo * step_, lateral, yaw)) &&
+           inRegion(slid(q, hi * step_, lateral, yaw));
   }
 
   // Valid with stage 1's room, or the pair that is not (none named: only a robot pair is).
@@ -136,8 +164,9 @@ class Sweep {
   // and the contacts are looked up only where one is met.
   bool slides(const Eigen::VectorXd& q, double lateral, double yaw,
               collision::Contact& near) const {
-    if (!check(slid(q, from_ * step_, lateral, yaw), near)) return false;
-    for (int k = from_ + 1; k <= to_; ++k) {
+    const auto [lo, hi] = span(q);
+    if (!check(slid(q, lo * step_, lateral, yaw), near)) return false;
+    for (int k = lo + 1; k <= hi; ++k) {
       const Eigen::VectorXd p = slid(q, k * step_, lateral, yaw);
       near = mf_.nearestObstacle(p, need_);
       if (near.distance >= need_) continue;
@@ -164,25 +193,33 @@ class Sweep {
     }
   }
 
+  // The posture projected with the CoM crouch_ below the top of its band.
+  bool project(Eigen::VectorXd& q) const { return mf_.project(q, mf_.comHigh() - crouch_); }
+
   // The reference posture, with only the limbs that come too close drawn again, until one
-  // (projected) slides through; `drawn` counts each limb's draws.
+  // (projected) slides through; `drawn` counts each limb's draws. A chest drawn twice in vain
+  // is drawn with a knee bend too, as deep as the CoM's band allows: a person ducks under a
+  // beam with both.
   bool drawLimbs(double lateral, double yaw, Eigen::VectorXd& q, Eigen::VectorXd& projected,
                  std::vector<int>& drawn) {
     for (int r = 0; r <= o_.limb_redraws; ++r) {
       projected = q;
       collision::Contact near;
-      if (!mf_.project(projected)) return false;
+      if (!project(projected)) return false;
       if (slides(projected, lateral, yaw, near)) return true;
       if (near.first.empty()) return false;
       const int g = limbOf(m_, groups_, m_.linkIndex(near.first));
       const int h = near.self ? limbOf(m_, groups_, m_.linkIndex(near.second)) : -1;
       if (g < 0 && h < 0) return false;  // the base's place, not a limb, is wrong
       int k = g >= 0 && (h < 0 || u_(rng_) < 0.5) ? g : h;
-      // A limb drawn twice in vain: its parent too (a head under a bar needs the chest bent).
+      // A limb drawn twice in vain: its parent too (a head under a bar needs the chest bent),
+      // and past the chest, the knees.
       if (drawn[k] >= 2 && parent_[k] >= 0) {
         redraw(q, groups_[k]);
         k = parent_[k];
       }
+      if (drawn[k] >= 2 && parent_[k] < 0 && mf_.comLow() < mf_.comHigh())
+        crouch_ = (mf_.comHigh() - mf_.comLow()) * u_(rng_);
       redraw(q, groups_[k]);
       ++drawn[k];
     }
@@ -202,7 +239,7 @@ class Sweep {
         Eigen::VectorXd trial = q;
         for (int i : groups_[k]) trial[i] = base[i] + t * (drawn_q[i] - base[i]);
         collision::Contact near;
-        if (mf_.project(trial) && slides(trial, lateral, yaw, near)) {
+        if (project(trial) && slides(trial, lateral, yaw, near)) {
           hi = t;
           projected = std::move(trial);
         } else {
@@ -211,6 +248,31 @@ class Sweep {
       }
       for (int i : groups_[k]) q[i] = base[i] + hi * (drawn_q[i] - base[i]);
     }
+  }
+
+  // Then the knees straightened as far as the slide still holds (all the way, or by
+  // bisection): the walk ducks no deeper than it must.
+  void pullCrouch(double lateral, double yaw, const Eigen::VectorXd& q,
+                  Eigen::VectorXd& projected) {
+    const double drawn = crouch_;
+    if (drawn <= 0) return;
+    auto holds = [&](double share) {
+      Eigen::VectorXd trial = q;
+      collision::Contact near;
+      crouch_ = share * drawn;
+      if (project(trial) && slides(trial, lateral, yaw, near)) {
+        projected = std::move(trial);
+        return true;
+      }
+      return false;
+    };
+    double lo = 0, hi = 1;  // shares of the drawn crouch: lo fails, hi slides through
+    if (holds(0)) return;
+    for (int it = 0; it < o_.pull_steps; ++it) {
+      const double t = 0.5 * (lo + hi);
+      (holds(t) ? hi : lo) = t;
+    }
+    crouch_ = hi * drawn;
   }
 
   // The base back toward the straight way, onto its line and then facing along it, as far as
@@ -242,10 +304,12 @@ class Sweep {
   // walk's sway: the least distance with the robot also shifted `sway` to either side.
   void seekRoom(const Eigen::VectorXd& q, double& lateral, double& yaw) {
     const double want = need_ + o_.extra_room;
+    const std::pair<int, int> stretch = span(q);
+    const int lo = stretch.first, hi = stretch.second;
     auto room = [&](double lat, double yw) {
       double r = want;
       for (const double shift : {0.0, -o_.sway, o_.sway})
-        for (int k = from_; k <= to_ && r > 0; ++k)
+        for (int k = lo; k <= hi && r > 0; ++k)
           r = std::min(r, mf_.obstacleDistance(slid(q, k * step_, lat + shift, yw), r));
       return r;
     };
@@ -273,8 +337,11 @@ class Sweep {
   double length_ = 0, heading_ = 0, need_ = 0, step_ = 0, width_ = 0;
   int n_ = 0;
   int from_ = 0, to_ = 0;  // the stretch being passed
+  double crouch_ = 0;      // m the drawn posture's CoM is below the top of its band
   std::vector<std::vector<int>> groups_;
   std::vector<int> parent_;
+  std::pair<double, double> reach_;  // the start posture's, ahead and behind
+  mutable model::RobotData fk_{m_};
 };
 
 }  // namespace

@@ -66,7 +66,8 @@ PathCheck checkSlidingPath(const scene::Scene& sc, const collision::CollisionMod
                 "path does not end at the goal: " + goal_what + " off by " + fmtd(ge));
 
   constraints::Projector stability(
-      cm.robotPtr(), {{constraints::staticStability(m, path.configurations.front()), true}});
+      cm.robotPtr(),
+      {{constraints::staticStability(m, path.configurations.front(), sc.walk.duck), true}});
   collision::CollisionData cd(cm);
   res.min_clearance = std::numeric_limits<double>::infinity();
   std::vector<collision::Contact> contacts;

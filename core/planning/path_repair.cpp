@@ -63,7 +63,7 @@ SlidingResult repairSliding(const scene::Scene& sc, const collision::CollisionMo
   const model::RobotModel& m = cm.robot();
   const std::vector<Eigen::VectorXd>& p = before.configurations;
   const int n = static_cast<int>(p.size());
-  Manifold mf(cm, {{constraints::staticStability(m, sc.start_configuration), true}},
+  Manifold mf(cm, {{constraints::staticStability(m, sc.start_configuration, sc.walk.duck), true}},
               slidingManifold(sc, m, options));
   SlidingResult res;
   if (n == 0) {

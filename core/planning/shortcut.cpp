@@ -32,7 +32,7 @@ class Floors {
     return floor_[k];
   }
   // Puts the inside of `moved` (path[i] .. path[i + moved.size() - 1]) in its place when each
-  // moved configuration passes ok(q, floor) and the stretch is certified. `order` holds (move,
+  // moved configuration passes ok(q, floor, k) and the stretch is certified. `order` holds (move,
   // k): the farthest moved are checked first, and fail first, so most failed tries stop after a
   // query or two.
   template <class Ok>
@@ -40,7 +40,7 @@ class Floors {
                  std::vector<std::pair<double, int>>& order, Ok ok) {
     std::sort(order.rbegin(), order.rend());
     for (const auto& [moved_by, k] : order)
-      if (!ok(moved[k - i], at(k))) return false;
+      if (!ok(moved[k - i], at(k), k)) return false;
     if (!mf_.certify(moved)) return false;
     std::copy(moved.begin() + 1, moved.end() - 1, path_.begin() + i + 1);
     std::fill(floor_.begin() + i + 1, floor_.begin() + i + moved.size() - 1, -1.0);
@@ -118,7 +118,7 @@ int straightenBase(Manifold& mf, std::vector<Eigen::VectorXd>& path, int attempt
     }
     // Shifted, no joint moves and no link moves against another: of validity only the obstacles
     // can change, and the floor is above valid()'s margin (path[k] is valid).
-    taken += floors.replaceIf(moved, i, order, [&](const Eigen::VectorXd& q, double floor) {
+    taken += floors.replaceIf(moved, i, order, [&](const Eigen::VectorXd& q, double floor, int) {
       return mf.obstacleDistance(q, floor) >= floor;
     });
   }
@@ -188,8 +188,11 @@ int straightenLimbs(Manifold& mf, std::vector<Eigen::VectorXd>& path, int attemp
       order.emplace_back((v - parts[k - i]).norm(), k);
       moved[k - i](g) = v;
     }
-    taken += floors.replaceIf(moved, i, order, [&](Eigen::VectorXd& q, double floor) {
-      return mf.project(q) && mf.valid(q) && mf.obstacleDistance(q, floor) >= floor;
+    // Projected at the CoM height it had: a knee bend under a bar stays where it was.
+    const bool ducks = mf.comLow() < mf.comHigh();
+    taken += floors.replaceIf(moved, i, order, [&](Eigen::VectorXd& q, double floor, int k) {
+      const double height = ducks ? mf.comHeight(path[k]) : mf.comHigh();
+      return mf.project(q, height) && mf.valid(q) && mf.obstacleDistance(q, floor) >= floor;
     });
   }
   return taken;

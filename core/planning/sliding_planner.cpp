@@ -67,7 +67,7 @@ bool checkStart(Manifold& mf, Eigen::VectorXd& q, double& moved, std::string& wh
     return false;
   }
   std::string worst;
-  const double r = mf.projector().residual(q, &worst);
+  const double r = mf.residual(q, &worst);
   moved = 0;
   if (r > mf.options().tolerance) {
     Eigen::VectorXd p = q;
@@ -163,7 +163,7 @@ Status planConstrained(Manifold& mf, const SamplingRegion& region, const scene::
 void measurePath(Manifold& mf, SlidingResult& res) {
   res.min_clearance.distance = std::numeric_limits<double>::infinity();
   for (const auto& q : res.path.configurations) {
-    res.path.residuals.push_back(mf.projector().residual(q));
+    res.path.residuals.push_back(mf.residual(q));
     res.max_residual = std::max(res.max_residual, res.path.residuals.back());
     const auto c = mf.clearance(q);
     if (c.distance < res.min_clearance.distance) res.min_clearance = c;
@@ -217,7 +217,9 @@ SlidingResult planSliding(const scene::Scene& sc, const collision::CollisionMode
     p->samples = 0;
     p->stage = 1;
   }
-  Manifold mf(cm, {{constraints::staticStability(m, res.start), true}},
+  // OMPL's constrained spaces take equations of a fixed rank: their CoM stays at its height.
+  const double duck = options.search == Search::kGlissade ? sc.walk.duck : 0;
+  Manifold mf(cm, {{constraints::staticStability(m, res.start, duck), true}},
               slidingManifold(sc, m, options));
   auto finish = [&](Status s, std::string message) {
     res.status = s;

@@ -39,7 +39,7 @@ bool squareOne(Manifold& mf, std::vector<Eigen::VectorXd>& path, const model::Po
   auto at = [&](const Eigen::VectorXd& q, double s, double o) {
     const Eigen::Vector2d p = c + o * t + s * side * reach * n;
     Eigen::VectorXd out = model::withBasePose(q, p.x(), p.y(), yaw);
-    return mf.project(out) ? out : Eigen::VectorXd();
+    return mf.project(out, mf.comHeight(q)) ? out : Eigen::VectorXd();
   };
   // Where along the obstacle: the roomiest of the path's own offsets (where it crossed, and
   // between its ends) and a few around them, measured in the middle of the crossing swayed by

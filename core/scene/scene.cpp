@@ -342,7 +342,7 @@ Scene loadScene(const std::string& path) {
   if (auto w = r.optional(y, "walk")) {
     r.onlyKeys(w, "walk",
                {"single_support", "double_support", "step_height", "step_x", "step_y", "step_yaw",
-                "zmp_edge", "dt", "preview"});
+                "zmp_edge", "duck", "dt", "preview"});
     const std::string seconds = "a positive number of seconds, at most 10";
     WalkParameters& wp = s.walk;
     model::readGait(r, w, wp);

@@ -159,7 +159,8 @@ std::string sceneYaml(const Scene& s, const std::string& target) {
     << ", step_x: " << list({w.step_x[0], w.step_x[1]})
     << ", step_y: " << list({w.step_y[0], w.step_y[1]})
     << ", step_yaw: " << list({w.step_yaw[0], w.step_yaw[1]}) << ", zmp_edge: " << num(w.zmp_edge)
-    << ", dt: " << num(w.dt) << ", preview: " << num(w.preview) << " }\n";
+    << ", duck: " << num(w.duck) << ", dt: " << num(w.dt) << ", preview: " << num(w.preview)
+    << " }\n";
   return y.str();
 }
 

@@ -83,7 +83,8 @@ WalkCheck checkWalk(const scene::Scene& sc, const collision::CollisionModel& cm,
   std::vector<collision::Contact> contacts;
   const bool stepping = std::any_of(cm.obstacles().begin(), cm.obstacles().end(),
                                     [](const collision::Obstacle& ob) { return ob.steppable; });
-  const double sink = stepping ? sc.step_over.drop : 0;
+  // The CoM sinks by the legs' drop stepping over, and by the gait's duck under what is low.
+  const double sink = (stepping ? sc.step_over.drop : 0) + sc.walk.duck;
   const std::array<std::vector<bool>, 2> legs = {model::lowerLeg(m, model::kLeft),
                                                  model::lowerLeg(m, model::kRight)};
   std::array<Eigen::Isometry3d, 2> anchor;  // each supporting sole where its support began
@@ -105,7 +106,8 @@ WalkCheck checkWalk(const scene::Scene& sc, const collision::CollisionModel& cm,
     res.max_com_height = std::max(res.max_com_height, std::abs(com_z - com_z0));
     if (com_z - com_z0 > o.com_height || com_z0 - com_z > o.com_height + sink)
       return fail(k, "CoM height " + fmtd(com_z) + " m, started at " + fmtd(com_z0) +
-                         (stepping ? " (it may sink " + fmtd(sink) + " m stepping over)" : ""));
+                         " (it may sink " + fmtd(sink) + " m" +
+                         (stepping ? ", stepping over and ducking)" : " ducking)"));
     const double waist = tilt(rd.oMl[0]);
     res.max_waist = std::max(res.max_waist, waist);
     if (waist > o.waist) return fail(k, "waist tilted " + fmtd(waist) + " rad from vertical");

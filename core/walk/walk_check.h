@@ -39,9 +39,9 @@ struct WalkCheck {
 
 /// Re-checks a walk from its configurations, times and support labels alone: it starts at the
 /// scene's start and ends at its goal; dense collision checks (FCL) between samples, joint
-/// limits; supporting soles flat on the floor and not slipping; CoM height constant (or sunk
-/// by the legs' drop at most, where there is something to step over, and the lower legs
-/// step_over_clearance off it); waist
+/// limits; supporting soles flat on the floor and not slipping; CoM height at most the start's
+/// and sunk no deeper than the gait's duck (and the legs' drop, where there is something to step
+/// over, the lower legs step_over_clearance off it); waist
 /// vertical; the multibody ZMP inside the support polygon of the supporting soles (their poses
 /// by forward kinematics); joint torques within the effort limits when the profile publishes them.
 WalkCheck checkWalk(const scene::Scene& scene, const collision::CollisionModel& cm,

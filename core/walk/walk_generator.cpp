@@ -7,6 +7,7 @@
 #include "core/io/format.h"
 #include "core/model/configuration.h"
 #include "core/model/kinematics.h"
+#include "core/walk/com_heights.h"
 #include "core/walk/joint_torques.h"
 #include "core/walk/multibody_zmp.h"
 #include "core/walk/swing_foot.h"
@@ -248,30 +249,6 @@ std::vector<size_t> sampleTimeline(const std::vector<Phase>& phases, std::array<
   return phase_of;
 }
 
-// The CoM height at each sample: z0, sunk by the legs' drop over the steps across obstacles
-// (bent knees reach farther), down over the `ramp` before and up over the one after. Crossings
-// whose ramps would meet sink as one, so the height stays smooth (C2) between them.
-std::vector<double> comHeights(const WalkTrajectory& traj, double z0, double drop, double ramp) {
-  std::vector<std::pair<double, double>> sunk;  // [from, to] at the full drop
-  for (const Step& st : traj.steps) {
-    if (st.rise <= 0) continue;
-    if (!sunk.empty() && st.t_lift - sunk.back().second < 2 * ramp)
-      sunk.back().second = st.t_land;
-    else
-      sunk.emplace_back(st.t_lift, st.t_land);
-  }
-  std::vector<double> z(traj.samples.size(), z0);
-  for (const auto& [from, to] : sunk)
-    for (size_t k = 0; k < z.size(); ++k) {
-      const double t = traj.samples[k].t;
-      const double share = t < from ? minimumJerk(1 - (from - t) / ramp)
-                           : t > to ? minimumJerk(1 - (t - to) / ramp)
-                                    : 1.0;
-      z[k] = std::min(z[k], z0 - drop * share);
-    }
-  return z;
-}
-
 // The paper's IK stack at one sample: (1) feet (and locked joints), (2) CoM x-y, (3) CoM height,
 // (4) waist vertical and facing the path's yaw (its corners rounded), all required and met by
 // the legs and the base alone: 18 equations in 18 unknowns, so the legs have no freedom left and
@@ -479,7 +456,8 @@ PieceResult animatePiece(const model::RobotModelPtr& mp, const planning::Sliding
   const AxisTrajectory cy = previewTrack(gains, zy, com0.y());
   const WholeBody wb(mp, o);
   const std::vector<double> com_z =
-      comHeights(traj, com0.z(), o.step_overs.legs.drop, o.crossing_transfer * wp.double_support);
+      comHeights(m, path, traj, com0.z(), o.step_overs.legs.drop,
+                 o.crossing_transfer * wp.double_support, o.duck_window);
   if (!wb.solve(path, phases, phase_of, cx, cy, com_z, q_start, monitor, res)) return res;
   // As HRP-2's pattern generators do (Kajita et al. 2003, a second preview stage): where the
   // multibody ZMP strays toward the polygon's edge (the legs' and the upper body's own

@@ -23,11 +23,11 @@ struct AnimationOptions {
   /// some walks left the polygon at t = 0.01 s by up to 4 cm; 1.6 s, the preview window, made
   /// every walk 0.4 s longer and none sounder.
   double start_hold = 1.2;
-  double start_time = 0.4;  ///< first weight transfer of nominal steps (s)
-  double end_time = 0.4;    ///< last weight transfer back to both feet (s)
-  double settle = 1.6;      ///< standing still at the end, so the CoM comes to rest (s): the
-                            ///< CoM settles with the cart-table time constant (0.29 s), and the
-                            ///< next piece starts at rest
+  double start_time = 0.4;   ///< first weight transfer of nominal steps (s)
+  double end_time = 0.4;     ///< last weight transfer back to both feet (s)
+  double settle = 1.6;       ///< standing still at the end, so the CoM comes to rest (s): the
+                             ///< CoM settles with the cart-table time constant (0.29 s), and the
+                             ///< next piece starts at rest
   int rock_half_cycles = 3;  ///< short steps start (end) rocking on both feet this many times with
                              ///< growing (falling) amplitude: the section-IV transient, so the
                              ///< first weight shift does not swing the CoM out
@@ -38,6 +38,9 @@ struct AnimationOptions {
   double posture_acceleration = 8.0;  ///< and its peak acceleration (rad/s^2)
   double posture_gain = 0.2;      ///< share of the posture error the upper body closes per sample
   double waist_smoothing = 0.05;  ///< the waist's yaw rounds the path's corners over +-this (s)
+  /// Where the sliding path ducks, the CoM's height follows it smoothed over +-this (s): about
+  /// two steps to sink 10 cm, its vertical acceleration a few % of g.
+  double duck_window = 0.3;
   double ik_tolerance = 1e-7;
   /// A piece whose multibody ZMP comes closer than this to the support polygon's edge (m) is
   /// generated again from a preview pass that corrects the ZMP error; 0 or less: no correction

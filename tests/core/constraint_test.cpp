@@ -90,5 +90,31 @@ TEST(Constraints, HalfSittingSatisfiesTheStabilityResiduals) {
   EXPECT_NEAR(e[0], 0.01, 1e-9);
 }
 
+// A CoM band: no residual and nothing to correct inside it; outside, the distance to its nearer
+// edge, with the CoM height's Jacobian (against finite differences); {lo, hi} reads back.
+TEST(Constraints, AComHeightBandHoldsAnyHeightWithinIt) {
+  const auto m = model::loadRobot(test::robotProfile());
+  model::RobotData d(*m);
+  model::forwardKinematics(*m, d, m->half_sitting);
+  const double z = model::centerOfMass(*m, d).z();
+  Eigen::VectorXd e;
+  Eigen::MatrixXd J;
+  evaluate(*m, *comHeight(z - 0.1, z + 0.01), m->half_sitting, e, J);
+  EXPECT_EQ(e[0], 0);
+  EXPECT_EQ(J.cwiseAbs().maxCoeff(), 0);
+  const ConstraintPtr above = comHeight(z - 0.1, z - 0.05), below = comHeight(z + 0.02, z + 0.1);
+  evaluate(*m, *above, m->half_sitting, e, J);
+  EXPECT_NEAR(e[0], 0.05, 1e-12);
+  expectJacobianMatches(*m, *above, m->half_sitting);
+  evaluate(*m, *below, m->half_sitting, e, J);
+  EXPECT_NEAR(e[0], -0.02, 1e-12);
+  expectJacobianMatches(*m, *below, m->half_sitting);
+  double lo = 0, hi = 0;
+  ASSERT_TRUE(comHeightBand(*above, lo, hi));
+  EXPECT_EQ(lo, z - 0.1);
+  EXPECT_EQ(hi, z - 0.05);
+  EXPECT_FALSE(comHeightBand(*comXY({0, 0}), lo, hi));
+}
+
 }  // namespace
 }  // namespace glissade::constraints

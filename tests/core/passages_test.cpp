@@ -17,7 +17,7 @@ constexpr double kRoom = 0.04;
 
 // hrp2c from x = 0 to x = 2 facing +x, stage 1 keeping kRoom; `environment` lists obstacles.
 struct Way {
-  explicit Way(const std::string& name, const std::string& environment = "") {
+  explicit Way(const std::string& name, const std::string& environment = "", double duck = 0) {
     const std::string dir = test::tempDir(name);
     scene = scene::loadScene(test::writeFile(
         dir + "/way.yaml", "robot: " + test::robotProfile() +
@@ -32,7 +32,7 @@ struct Way {
     mf = std::make_unique<Manifold>(
         *cm,
         std::vector<constraints::Level>{
-            {constraints::staticStability(*scene.robot, scene.start_configuration), true}},
+            {constraints::staticStability(*scene.robot, scene.start_configuration, duck), true}},
         mo);
     region.lo = {-0.5, -0.75};
     region.hi = {2.5, 0.75};
@@ -113,6 +113,33 @@ TEST(FindPassages, DucksUnderABarNearTheStraightLine) {
     ASSERT_EQ(found.size(), 1u) << seed;
     EXPECT_LT(std::abs(found[0].entrance[1]), 3 * PassageOptions{}.lateral_sigma) << seed;
     EXPECT_GT(found[0].entrance[chest], w.scene.start_configuration[chest] + 0.05) << seed;
+  }
+}
+
+// A bar 21 cm below the head: the chest alone cannot duck that far, bent knees and chest
+// together can (a CoM band of 0.1 m). The passage's CoM is below the start's, within the band,
+// and its posture slides along the whole way, from behind the bar to past it: a chest bent
+// under a bar holds the head far ahead, and a passage that began with the head past the bar
+// could not be entered. Seeds 1-3.
+TEST(FindPassages, DucksWithBentKneesUnderABarTooLowForTheChest) {
+  const std::string bar =
+      "environment:\n  - {name: bar, box: [0.06, 1.6, 0.06], pose: {xyz: [1.0, 0, 1.31]}}\n";
+  Way chest("passages_low_bar", bar), knees("passages_low_bar_knees", bar, 0.1);
+  const double top = knees.mf->comHeight(knees.scene.start_configuration);
+  for (unsigned seed = 1; seed <= 3; ++seed) {
+    EXPECT_TRUE(chest.find(seed).empty()) << seed;
+    const std::vector<Passage> found = knees.find(seed);
+    ASSERT_EQ(found.size(), 1u) << seed;
+    const Passage& p = found.front();
+    const double h = knees.mf->comHeight(p.entrance);
+    EXPECT_LT(h, top - 0.02) << seed;
+    EXPECT_GE(h, top - 0.1 - 1e-6) << seed;
+    EXPECT_LE(knees.mf->residual(p.entrance), 1e-6) << seed;
+    std::vector<Eigen::VectorXd> slide;
+    for (int k = 0; k <= 200; ++k)
+      slide.push_back(
+          model::withBasePose(p.entrance, k / 100.0, p.entrance[1], model::baseYaw(p.entrance)));
+    EXPECT_GT(test::obstacleClearance(*knees.cm, slide), 0) << seed;
   }
 }
 

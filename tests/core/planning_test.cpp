@@ -56,7 +56,9 @@ TEST(SlidingPlanner, ChairsPathIsStableCollisionFreeAndReachesTheGoal) {
   ASSERT_EQ(r.status, Status::kSolved) << r.message;
   EXPECT_LE(r.max_residual, 1e-6);
   EXPECT_GT(r.min_clearance.distance, 0);
-  EXPECT_GT(r.stats.start_tree + r.stats.goal_tree, 1);
+  // The chairs block the straight way: the path has waypoints between its ends (a passage's, a
+  // search's).
+  EXPECT_GT(r.stats.waypoints, 2);
   const PathCheck c = checkSlidingPath(p.scene, *p.cm, r.path);
   EXPECT_TRUE(c.ok) << c.violation;
   const auto& end = r.path.configurations.back();
@@ -65,6 +67,39 @@ TEST(SlidingPlanner, ChairsPathIsStableCollisionFreeAndReachesTheGoal) {
   // Consecutive configurations are close: no jumps between projections.
   for (size_t i = 1; i < r.path.size(); ++i)
     EXPECT_LE(r.path.s[i] - r.path.s[i - 1], 2 * ManifoldOptions{}.step + 1e-9);
+}
+
+// With a CoM band (the gait's duck), the manifold projects at the band's top unless asked,
+// at a height asked for within it (clamped into it), every projection within the band's
+// residual; a local path carries the height from one end's to the other's, evenly.
+TEST(Manifold, HoldsTheCoMWhereAskedWithinItsBand) {
+  Problem p("chairs");
+  const model::RobotModel& m = *p.scene.robot;
+  const Eigen::VectorXd& start = p.scene.start_configuration;
+  Manifold mf(*p.cm, {{constraints::staticStability(m, start, 0.1), true}});
+  const double top = mf.comHeight(start);
+  EXPECT_NEAR(mf.comHigh() - mf.comLow(), 0.1, 1e-12);
+  Eigen::VectorXd up = model::withBasePose(start, 0.2, 0, 0), low = up, under = up;
+  ASSERT_TRUE(mf.project(up));
+  EXPECT_NEAR(mf.comHeight(up), top, 1e-6);
+  ASSERT_TRUE(mf.project(low, top - 0.08));
+  EXPECT_NEAR(mf.comHeight(low), top - 0.08, 1e-6);
+  EXPECT_LT(low[2], up[2] - 0.06);  // the base sank with it: knees bent, feet on the floor
+  ASSERT_TRUE(mf.project(under, top - 0.5));
+  EXPECT_NEAR(mf.comHeight(under), top - 0.1, 1e-6);
+  for (const auto& q : {up, low, under}) EXPECT_LE(mf.residual(q), 1e-6);
+  EXPECT_GT(mf.projector().residual(low), 0.07);  // the projector holds the top
+  std::vector<Eigen::VectorXd> chain;
+  const Eigen::VectorXd far = model::withBasePose(up, 0.8, 0, 0);
+  ASSERT_TRUE(mf.walk(low, far, INFINITY, chain));
+  ASSERT_GE(chain.size(), 5u);
+  double last = mf.comHeight(chain.front());
+  for (size_t k = 1; k < chain.size(); ++k) {
+    const double h = mf.comHeight(chain[k]);
+    EXPECT_GE(h, last - 1e-9) << k;  // rising all the way
+    last = h;
+  }
+  EXPECT_NEAR(mf.comHeight(chain[chain.size() / 2]), top - 0.04, 0.02);
 }
 
 // The sampler reaches postures far from the reference: a chest pitched beyond what drawing

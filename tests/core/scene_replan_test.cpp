@@ -68,7 +68,8 @@ TEST(SceneReplan, MapsAStrideProfileOntoARepairedPath) {
 // After an edit the walk before is walked again on the repaired path with its strides:
 // certified, it is the walk, at a fraction of a cold stage 2's work.
 TEST(SceneReplan, ASmallEditIsWalkedWithTheStridesOfTheWalkBefore) {
-  scene::Scene s = scene::loadScene(test::sourcePath("scenes/cluttered.yaml"));  // seed 1
+  scene::Scene s = scene::loadScene(test::sourcePath("scenes/cluttered.yaml"));
+  s.planner.seed = 4;             // a walk Algorithm 1 cuts once
   s.planner.max_samples = 50000;  // by work, not the clock
   const ScenePlan before = plan(s);
   ASSERT_TRUE(before.ok(true));

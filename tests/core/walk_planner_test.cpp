@@ -54,6 +54,39 @@ TEST(WalkPlanner, CutPiecesJoinIntoOneWalkWithoutStopsAndLongerStrides) {
   EXPECT_EQ(w.cuts, u.cuts);
 }
 
+// A bar across the way 21 cm below the head, lower than the chest alone ducks: stage 1 bends
+// the knees under it and stage 2 walks that, the CoM following the path's height smoothly
+// (its vertical acceleration a small share of g) and back up past the bar. The walk is sound.
+TEST(ScenePlanner, WalksUnderALowBarWithBentKnees) {
+  const std::string dir = test::tempDir("low_bar");
+  scene::Scene sc = scene::loadScene(
+      test::writeFile(dir + "/bar.yaml",
+                      "robot: " + test::robotProfile() +
+                          "\nstart: {base: [0, 0, 0]}\ngoal: {base: [2.5, 0, 0]}\n"
+                          "planner: {seed: 1, max_samples: 50000, bounds: [-0.5, -0.75, 3, 0.75]}\n"
+                          "environment:\n  - {name: bar, box: [0.06, 1.6, 0.06], "
+                          "pose: {xyz: [1.2, 0, 1.31]}}\n"));
+  const collision::CollisionModel cm(sc.robot, sc.obstacles);
+  const ScenePlan p = planScene(sc, cm, true, planning::Termination(INFINITY), {});
+  ASSERT_TRUE(p.ok(true)) << (p.walk ? p.walk->message : p.sliding.message);
+  const WalkTrajectory& w = p.walk->trajectory;
+  const WalkCheck c = checkWalk(sc, cm, w);
+  EXPECT_TRUE(c.ok) << c.violation;
+  const double z0 = w.samples.front().com.z();
+  double lowest = z0, under = INFINITY, jerkless = 0;
+  for (size_t k = 1; k + 1 < w.samples.size(); ++k) {
+    const double z = w.samples[k].com.z();
+    lowest = std::min(lowest, z);
+    if (std::abs(w.samples[k].q[0] - 1.2) < 0.05) under = std::min(under, z0 - z);
+    const double a = (w.samples[k + 1].com.z() - 2 * z + w.samples[k - 1].com.z()) / (w.dt * w.dt);
+    jerkless = std::max(jerkless, std::abs(a));
+  }
+  EXPECT_GT(under, 0.02);
+  EXPECT_GE(lowest, z0 - sc.walk.duck - 1e-6);
+  EXPECT_LT(jerkless, 0.02 * 9.81);
+  EXPECT_NEAR(w.samples.back().com.z(), z0, 1e-4);
+}
+
 // A user's own building: 122 links, doors opened through joints: (a double door's second
 // leaf following the first by <mimic>), the walk from one room through two doors to another.
 TEST(WalkPlanner, WalksThroughAGeneratedBuildingOfOverAHundredLinks) {
@@ -73,9 +106,9 @@ TEST(WalkPlanner, WalksThroughAGeneratedBuildingOfOverAHundredLinks) {
 }
 
 // The cluttered corridor, seed 11, planned with no clearance: the sliding path hugs an edge and
-// the walk's sway meets it even at the shortest strides. Stage 1 is planned again keeping 5 mm, and that walk
-// is sound. (Another seed may be needed here if the planner's draws change.) The path is left
-// hugging the edge here; raiseClearance moves it off, and then the first walk is sound.
+// the walk's sway meets it even at the shortest strides. Stage 1 is planned again keeping 5 mm, and
+// that walk is sound. (Another seed may be needed here if the planner's draws change.) The path is
+// left hugging the edge here; raiseClearance moves it off, and then the first walk is sound.
 TEST(ScenePlanner, PlansStageOneAgainWithMoreRoomWhenTheWalkCollides) {
   scene::Scene sc = scene::loadScene(test::sourcePath("scenes/cluttered.yaml"));
   sc.planner.seed = 11;
