@@ -66,12 +66,8 @@ struct Trials {
   std::vector<bool> solved;
 };
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+// 0 for none (a table cell, not NaN).
+double median(const std::vector<double>& v) { return v.empty() ? 0 : percentile(v, 50); }
 
 struct Stats {
   double mean = 0, median = 0, min = 0, max = 0;

@@ -250,6 +250,151 @@ Crossing crossOver(const model::RobotModel& m, const planning::SlidingPath& path
   return best;
 }
 
+model::Side other(model::Side side) {
+  return side == model::kLeft ? model::kRight : model::kLeft;
+}
+
+// Section V's alternating steps along [s_begin, s_end], one at a time: each foot to the farthest
+// parameter within the limits from the other, then shortened where the other foot would be
+// cornered, a step over what is to be stepped over where a foot meets it.
+class Stepper {
+ public:
+  enum Outcome { kStepped, kDone, kStuck };
+
+  Stepper(const model::RobotModel& m, const planning::SlidingPath& path, double s_begin,
+          double s_end, const FootstepLimits& nominal, const StrideProfile& profile,
+          const StepOvers& over)
+      : m_(m),
+        path_(path),
+        s_begin_(s_begin),
+        s_end_(s_end),
+        nominal_(nominal),
+        profile_(profile),
+        over_(over),
+        min_progress_(1e-6 * std::max(1.0, s_end - s_begin)),
+        feet_(footprintsAt(m, path, s_begin)) {}
+
+  // The foot that can go farther moves first.
+  model::Side firstToMove() const {
+    const FootstepLimits lim = limitsAt(s_begin_);
+    const double right = farthest(lim, model::kRight, s_begin_, s_end_).s;
+    const double left = farthest(lim, model::kLeft, s_begin_, s_end_).s;
+    return right >= left ? model::kRight : model::kLeft;
+  }
+
+  // One step of `moving` (then the other foot's turn); kStuck with `why` said where a crossing
+  // fails, or when neither foot can advance.
+  Outcome step(model::Side& moving, std::string* why) {
+    const model::Side stance = other(moving);
+    // The stride where the moving foot stands; it stops where shorter strides begin.
+    const FootstepLimits lim = limitsAt(feet_[moving].s);
+    const Landing land = farthest(lim, moving, feet_[moving].s, dropAfter(feet_[moving].s));
+    if (meetsObstacle(land, moving)) return cross(lim, moving, why);
+    const double s = alongsideIfCornered(lim, moving, keptUp(moving, land.s));
+    // A step in place is allowed once; two in a row means neither foot can advance (reaching
+    // the end, however little, is progress).
+    stalled_ = s - feet_[moving].s < min_progress_ && s < s_end_ ? stalled_ + 1 : 0;
+    if (stalled_ >= 2) return kStuck;
+    put(moving, s);
+    if (done()) return kDone;
+    moving = stance;
+    return kStepped;
+  }
+
+  std::vector<Footprint> footprints() && { return std::move(out_); }
+
+ private:
+  FootstepLimits limitsAt(double s) const { return scaledLimits(nominal_, profile_.at(s)); }
+  double dropAfter(double s) const { return std::min(s_end_, profile_.nextDrop(s)); }
+  Landing farthest(const FootstepLimits& lim, model::Side side, double from, double to) const {
+    return farthestAllowed(m_, path_, lim, feet_[other(side)], side, from, to, over_);
+  }
+  bool done() const { return feet_[0].s >= s_end_ && feet_[1].s >= s_end_; }
+  void put(model::Side side, double s) {
+    feet_[side] = footprintsAt(m_, path_, s)[side];
+    out_.push_back(feet_[side]);
+  }
+
+  // Stopped short of an obstacle to step over, at its edge or behind it with the other foot
+  // already past; or a step that reaches past one (it crosses as short as it can, coming
+  // alongside the other foot).
+  bool meetsObstacle(const Landing& land, model::Side moving) const {
+    const Footprint there = footprintsAt(m_, path_, land.s)[moving];
+    const Footprint& here = feet_[moving];
+    return land.crossed ||
+           (land.blocked && (std::hypot(there.x - here.x, there.y - here.y) < kAtEdge ||
+                             feet_[other(moving)].s > land.obstacle));
+  }
+
+  Outcome cross(const FootstepLimits& lim, model::Side& moving, std::string* why) {
+    const Crossing c = crossOver(m_, path_, lim, feet_, moving, s_end_, over_);
+    if (c.side < 0) {
+      if (why) *why = crossingFailure(feet_[moving].s, c.failure, over_);
+      return kStuck;
+    }
+    const model::Side side = static_cast<model::Side>(c.side);
+    put(side, c.s);
+    stalled_ = 0;
+    if (done()) return kDone;
+    moving = other(side);
+    return kStepped;
+  }
+
+  // Greedy steps can corner the other foot where the path turns, which then shuffles on a few
+  // millimetres a step. The landing s shortened until the other foot can then come at least
+  // alongside it; where even a step in place leaves it no such step, until it can advance at
+  // all. (The other foot steps with the stride where it stands.)
+  double keptUp(model::Side moving, double s) const {
+    const model::Side stance = other(moving);
+    const Footprint& waiting = feet_[stance];
+    const FootstepLimits lim = limitsAt(waiting.s);
+    const double to = dropAfter(waiting.s);
+    // The other foot's reach once this one lands at `at`; unbounded when either foot is done.
+    auto reach = [&](double at) {
+      if (at >= s_end_ || waiting.s >= s_end_) return std::numeric_limits<double>::infinity();
+      const Footprint f = footprintsAt(m_, path_, at)[moving];
+      return farthestAllowed(m_, path_, lim, f, stance, waiting.s, to, over_).s;
+    };
+    auto advances = [&](double, double r) { return r > waiting.s + min_progress_; };
+    auto keepsUp = [&](double at, double r) {
+      return advances(at, r) && r >= std::min(at, to) - min_progress_;
+    };
+    auto shortenUntil = [&](auto&& ok) {  // the farthest landing in [here, s] that is ok
+      double lo = feet_[moving].s, hi = s;
+      for (int k = 0; k < 12; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        (ok(mid, reach(mid)) ? lo : hi) = mid;
+      }
+      return lo;
+    };
+    if (const double r = reach(s); !keepsUp(s, r)) {
+      if (keepsUp(feet_[moving].s, reach(feet_[moving].s))) return shortenUntil(keepsUp);
+      if (!advances(s, r)) return shortenUntil(advances);
+    }
+    return s;
+  }
+
+  // Cornered behind the other foot (the path turns under greedy steps): come alongside it, to
+  // the path's own stance there, as a piece's start does, and walk on from both feet.
+  double alongsideIfCornered(const FootstepLimits& lim, model::Side moving, double s) const {
+    const Footprint& ahead = feet_[other(moving)];
+    if (s - feet_[moving].s >= min_progress_ || feet_[moving].s >= ahead.s) return s;
+    const Footprint alongside = footprintsAt(m_, path_, ahead.s)[moving];
+    return lim.allows(ahead, alongside) && over_.blocking(alongside, lim.sole) < 0 ? ahead.s : s;
+  }
+
+  const model::RobotModel& m_;
+  const planning::SlidingPath& path_;
+  double s_begin_, s_end_;
+  const FootstepLimits& nominal_;
+  const StrideProfile& profile_;
+  const StepOvers& over_;
+  double min_progress_;
+  std::array<Footprint, 2> feet_;
+  std::vector<Footprint> out_;
+  int stalled_ = 0;
+};
+
 }  // namespace
 
 std::vector<Footprint> placeFootsteps(const model::RobotModel& m, const planning::SlidingPath& path,
@@ -257,92 +402,20 @@ std::vector<Footprint> placeFootsteps(const model::RobotModel& m, const planning
                                       const StrideProfile& profile, const StepOvers* over_or_null,
                                       std::string* why) {
   static const StepOvers kNothing;
-  const StepOvers& over = over_or_null ? *over_or_null : kNothing;
+  if (s_end <= s_begin) return {};
   nominal.sole = m.feet[model::kLeft].sole_size;
-  FootstepLimits lim = scaledLimits(nominal, profile.at(s_begin));
-  std::array<Footprint, 2> feet = footprintsAt(m, path, s_begin);
-  std::vector<Footprint> out;
-  if (s_end <= s_begin) return out;
-  // The foot that can go farther moves first.
-  const double reach_r =
-      farthestAllowed(m, path, lim, feet[model::kLeft], model::kRight, s_begin, s_end, over).s;
-  const double reach_l =
-      farthestAllowed(m, path, lim, feet[model::kRight], model::kLeft, s_begin, s_end, over).s;
-  model::Side moving = reach_r >= reach_l ? model::kRight : model::kLeft;
-  const double min_progress = 1e-6 * std::max(1.0, s_end - s_begin);
-  int stalled = 0;
+  Stepper stepper(m, path, s_begin, s_end, nominal, profile,
+                  over_or_null ? *over_or_null : kNothing);
+  model::Side moving = stepper.firstToMove();
   for (int guard = 0; guard < 10000; ++guard) {
-    const model::Side stance = moving == model::kLeft ? model::kRight : model::kLeft;
-    // The stride where the moving foot stands; it stops where shorter strides begin.
-    lim = scaledLimits(nominal, profile.at(feet[moving].s));
-    const double to = std::min(s_end, profile.nextDrop(feet[moving].s));
-    const Landing land =
-        farthestAllowed(m, path, lim, feet[stance], moving, feet[moving].s, to, over);
-    double s = land.s;
-    // Greedy steps can corner the other foot where the path turns, which then shuffles on a
-    // few millimetres a step. Shorten this one until the other foot can then come at least
-    // alongside it; where even a step in place leaves it no such step, until it can advance
-    // at all. (The other foot steps with the stride where it stands.)
-    const FootstepLimits other = scaledLimits(nominal, profile.at(feet[stance].s));
-    const double other_to = std::min(s_end, profile.nextDrop(feet[stance].s));
-    // The other foot's reach once this one lands at `at`; unbounded when either foot is done.
-    auto reach = [&](double at) {
-      if (at >= s_end || feet[stance].s >= s_end) return std::numeric_limits<double>::infinity();
-      const Footprint f = footprintsAt(m, path, at)[moving];
-      return farthestAllowed(m, path, other, f, stance, feet[stance].s, other_to, over).s;
-    };
-    auto advances = [&](double, double r) { return r > feet[stance].s + min_progress; };
-    auto keepsUp = [&](double at, double r) {
-      return advances(at, r) && r >= std::min(at, other_to) - min_progress;
-    };
-    auto shortenUntil = [&](auto&& ok) {  // the farthest landing in [here, s] that is ok
-      double lo = feet[moving].s, hi = s;
-      for (int k = 0; k < 12; ++k) {
-        const double mid = 0.5 * (lo + hi);
-        (ok(mid, reach(mid)) ? lo : hi) = mid;
-      }
-      s = lo;
-    };
-    // Stopped short of an obstacle to step over: step over it.
-    const Footprint there = footprintsAt(m, path, s)[moving];
-    // (At its edge, or behind it with the other foot already past; a step that reaches past one
-    // crosses it as short as it can, coming alongside the other foot.)
-    if (land.crossed || (land.blocked && (std::hypot(there.x - feet[moving].x,
-                                                     there.y - feet[moving].y) < kAtEdge ||
-                                          feet[stance].s > land.obstacle))) {
-      const Crossing c = crossOver(m, path, lim, feet, moving, s_end, over);
-      if (c.side < 0) {
-        if (why) *why = crossingFailure(feet[moving].s, c.failure, over);
+    switch (stepper.step(moving, why)) {
+      case Stepper::kDone:
+        return std::move(stepper).footprints();
+      case Stepper::kStuck:
         return {};
-      }
-      feet[c.side] = footprintsAt(m, path, c.s)[c.side];
-      out.push_back(feet[c.side]);
-      stalled = 0;
-      if (feet[0].s >= s_end && feet[1].s >= s_end) return out;
-      moving = c.side == model::kLeft ? model::kRight : model::kLeft;
-      continue;
+      case Stepper::kStepped:
+        break;
     }
-    if (const double r = reach(s); !keepsUp(s, r)) {
-      if (keepsUp(feet[moving].s, reach(feet[moving].s)))
-        shortenUntil(keepsUp);
-      else if (!advances(s, r))
-        shortenUntil(advances);
-    }
-    // Cornered behind the other foot (the path turns under greedy steps): come alongside it, to
-    // the path's own stance there, as a piece's start does, and walk on from both feet.
-    if (s - feet[moving].s < min_progress && feet[moving].s < feet[stance].s) {
-      const Footprint alongside = footprintsAt(m, path, feet[stance].s)[moving];
-      if (lim.allows(feet[stance], alongside) && over.blocking(alongside, lim.sole) < 0)
-        s = feet[stance].s;
-    }
-    // A step in place is allowed once; two in a row means neither foot can advance (reaching
-    // the end, however little, is progress).
-    stalled = s - feet[moving].s < min_progress && s < s_end ? stalled + 1 : 0;
-    if (stalled >= 2) return {};
-    feet[moving] = footprintsAt(m, path, s)[moving];
-    out.push_back(feet[moving]);
-    if (feet[moving].s >= s_end && feet[stance].s >= s_end) return out;
-    moving = stance;
   }
   return {};
 }
