@@ -8,7 +8,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 trials=${1:-20}
 cli=build/app/cli/glissade-cli
-scenes=(chairs cluttered apartment lounge kestrel_chairs kestrel_apartment osprey_chairs osprey_apartment)
+scenes=(chairs cluttered apartment lounge kestrel_chairs kestrel_cluttered kestrel_apartment osprey_chairs
+  osprey_cluttered osprey_apartment)
 out=$(mktemp -d)
 start=$SECONDS
 for s in "${scenes[@]}"; do
@@ -59,9 +60,8 @@ for s in ("chairs", "cluttered", "apartment"):
         j["edit_walk_seconds_median"], j["edit_walk_seconds_p95"], j["repaired"], j["edits"],
         j["kept"], j["warm"], j["failed"], j["unsound"]))
 print("\nScenes: `scenes/*.yaml`. `kestrel_*` and `osprey_*` are the same rooms with the other")
-print("robots; Osprey's collision meshes are dense and non-convex (see robots.md). The corridor")
-print("(`cluttered`) is left out for Kestrel and Osprey: their heads, 1.65 m up, do not pass under")
-print("its head bar (1.49 m) with the CoM at its half-sitting height; without the bar they plan.")
+print("robots; Osprey's collision meshes are dense and non-convex (see robots.md). Their heads,")
+print("1.65 m up, pass under the corridor's head bar (1.49 m) with the knees bent (the gait's duck).")
 PY
 mv docs/benchmarks.md.tmp docs/benchmarks.md
 rm -rf "$out"

@@ -37,9 +37,9 @@ std::vector<double> pathHeights(const model::RobotModel& m, const planning::Slid
   return z;
 }
 
-// Each value the least over +-r samples (erosion), then the mean over +-r, twice: below the
-// input everywhere (each mean is over values eroded over the window that holds the sample), and
-// C1 (the mean of a mean is a quadratic spline's kernel).
+// Each value the least over +-2r samples (erosion), then the mean over +-r twice (a triangle
+// kernel over +-2r): nowhere above the input, since each mean takes only values eroded over a
+// window that holds the sample, and smooth (the input's corners rounded over 4r).
 std::vector<double> smoothedBelow(const std::vector<double>& v, int r) {
   const int n = static_cast<int>(v.size());
   auto clip = [&](int i) { return std::clamp(i, 0, n - 1); };
