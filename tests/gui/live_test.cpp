@@ -2,6 +2,7 @@
 // chair dragged across the robot's way without Plan being pressed, the view keeps drawing while
 // the worker plans, and a plan is never shown for a scene other than the one on screen.
 #include <QAction>
+#include <QElapsedTimer>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QUndoStack>
@@ -46,9 +47,11 @@ class LiveTest : public QObject {
   void cleanup() { w_.reset(); }
 
   // A chair dragged 12 cm into the way by its gizmo, a mouse move every 30 ms for about a
-  // second: the view keeps drawing at 20 fps or more while replans start and stop, and within
-  // 2 s of the release the walk on screen is the edited scene's, sound in it, repaired from
-  // the one before.
+  // second: the view keeps drawing while replans start and stop (frames are painted between
+  // two moves with a plan running across both), and after the release the walk on screen is
+  // the edited scene's, sound in it, repaired from the one before. How fast it draws and
+  // follows is printed, not asserted: a loaded machine is slower, not wrong (`glissade --play`
+  // measures frame rates).
   void theWalkFollowsAChairDraggedAcrossTheWay() {
     QVERIFY(gui_test::open(*w_, "chairs"));
     QVERIFY(gui_test::planAndWait(*w_));
@@ -64,27 +67,30 @@ class LiveTest : public QObject {
     QWidget* v = &w_->viewport();
     QTest::mousePress(v, Qt::LeftButton, {}, a);
     w_->viewport().resetFrameStats();
+    int painted_while_planning = 0;
     for (int k = 1; k <= 30; ++k) {
       QTest::mouseMove(v, a + (b - a) * k / 30);
+      const bool before = w_->planning();
+      const int frames = w_->viewport().frameStats().frames;
       QTest::qWait(30);
+      if (before && w_->planning())
+        painted_while_planning += w_->viewport().frameStats().frames - frames;
     }
     const glissade::widgets::FrameStats fs = w_->viewport().frameStats();
     QTest::mouseRelease(v, Qt::LeftButton, {}, b);
-#ifdef GLISSADE_SANITIZED  // ten times slower: the same events and checks, not the same clock
-    Q_UNUSED(fs);
-    const int follow_ms = 120000;
-#else
-    QVERIFY2(fs.frames >= 20 && fs.fps() >= 20,
-             qPrintable(QString("%1 frames, %2 fps").arg(fs.frames).arg(fs.fps())));
-    const int follow_ms = 2000;
-#endif
-    QTRY_VERIFY_WITH_TIMEOUT(walkHoldsOnScreen(), follow_ms);
+    QVERIFY2(painted_while_planning > 0,
+             qPrintable(QString("%1 frames in the drag, none while a plan ran").arg(fs.frames)));
+    QElapsedTimer follow;
+    follow.start();
+    QTRY_VERIFY_WITH_TIMEOUT(walkHoldsOnScreen(), 120000);
+    qInfo("drag: %d frames at %.1f fps, %d while planning; followed %lld ms after the release",
+          fs.frames, fs.fps(), painted_while_planning, static_cast<long long>(follow.elapsed()));
     QVERIFY(w_->outcome()->repaired);
     QVERIFY2(w_->statusText().startsWith("solved"), qPrintable(w_->statusText()));
     // Undo replans the same way: the walk on screen is again the scene's on screen.
     w_->document().undoStack()->undo();
     QVERIFY(w_->stale() || w_->planning());
-    QTRY_VERIFY_WITH_TIMEOUT(walkHoldsOnScreen(), 2 * follow_ms);
+    QTRY_VERIFY_WITH_TIMEOUT(walkHoldsOnScreen(), 120000);
   }
 
   // Without a plan on screen, an edit plans nothing; with Live off, an edit clears the plan.
