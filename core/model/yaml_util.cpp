@@ -2,12 +2,37 @@
 
 #include <cmath>
 #include <filesystem>
+#include <map>
 
 #include "core/io/format.h"
 
 namespace glissade::model {
 
 using io::fmt;
+
+namespace {
+
+// yaml-cpp keeps the first of two equal keys in a map and drops the second without a word: a
+// scene with two `walk:` maps would silently lose one.
+void rejectDuplicateKeys(const std::string& path, const YAML::Node& node) {
+  if (node.IsSequence())
+    for (const YAML::Node& child : node) rejectDuplicateKeys(path, child);
+  if (!node.IsMap()) return;
+  std::map<std::string, int> first_line;
+  for (const auto& kv : node) {
+    if (kv.first.IsScalar()) {
+      const int line = kv.first.Mark().line + 1;
+      const auto [it, fresh] = first_line.emplace(kv.first.Scalar(), line);
+      if (!fresh)
+        throw LoadError(path + ":" + std::to_string(line) + ": '" + kv.first.Scalar() +
+                        "': expected each key once in a map (it is also at line " +
+                        std::to_string(it->second) + ")");
+    }
+    rejectDuplicateKeys(path, kv.second);
+  }
+}
+
+}  // namespace
 
 YamlReader::YamlReader(std::string path) : path_(std::move(path)) {
   if (std::error_code ec; !std::filesystem::is_regular_file(path_, ec))
@@ -19,6 +44,7 @@ YamlReader::YamlReader(std::string path) : path_(std::move(path)) {
                     std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg);
   }
   if (!root_.IsMap()) throw LoadError(path_ + ": expected a YAML map at the top level");
+  rejectDuplicateKeys(path_, root_);
 }
 
 void YamlReader::fail(const YAML::Node& node, const std::string& key,

@@ -33,11 +33,15 @@ std::vector<constraints::Level> heldAt(std::vector<constraints::Level> levels, d
 
 Manifold::Manifold(const collision::CollisionModel& cm, std::vector<constraints::Level> levels,
                    ManifoldOptions options)
+    : Manifold(cm, std::move(levels), options, comBand(levels)) {}
+
+Manifold::Manifold(const collision::CollisionModel& cm, std::vector<constraints::Level>&& levels,
+                   ManifoldOptions options, std::pair<double, double> band)
     : cm_(cm),
       options_(options),
       levels_(std::move(levels)),
-      low_(comBand(levels_).first),
-      high_(comBand(levels_).second),
+      low_(band.first),
+      high_(band.second),
       pinned_(high_),
       projector_(cm.robotPtr(), heldAt(levels_, high_), {options.tolerance}),
       rdata_(cm.robot()),

@@ -2,6 +2,7 @@
 #include <Eigen/Core>
 #include <limits>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "core/collision/collision_data.h"
@@ -97,6 +98,8 @@ class Manifold {
   collision::SegmentCheckResult checkSegment(const Eigen::VectorXd& a, const Eigen::VectorXd& b);
 
  private:
+  Manifold(const collision::CollisionModel& cm, std::vector<constraints::Level>&& levels,
+           ManifoldOptions options, std::pair<double, double> band);
   bool loadWithin();  ///< at rdata_'s configuration (after forwardKinematics)
 
   void pinAt(double height);  ///< the projector's CoM held at height

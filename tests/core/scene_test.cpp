@@ -90,6 +90,11 @@ TEST_F(BadScene, ErrorsNameTheKeyAndWhatWasExpected) {
                     test::sourcePath("scenes/chairs/chairs.urdf") + ", joints: {door: 1}}\n"),
               HasSubstr("door"));
   EXPECT_THAT(error("goal: {base: [1, 0, 0]}\n"), HasSubstr("'start'"));
+  // yaml-cpp alone would keep the first `walk:` and drop the second.
+  EXPECT_THAT(
+      error(ok_ + "walk: {duck: 0}\nwalk: {duck: 0.05}\n"),
+      HasSubstr("s.yaml:5: 'walk': expected each key once in a map (it is also at line 4)"));
+  EXPECT_THAT(error(ok_ + "walk: {duck: 0, duck: 0.05}\n"), HasSubstr(":4: 'duck'"));
 }
 
 // Impossible numbers are refused at load, naming the key and what was expected.
