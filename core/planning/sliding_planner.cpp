@@ -176,8 +176,10 @@ ManifoldOptions slidingManifold(const scene::Scene& sc, const model::RobotModel&
   mo.margin = sc.planner.margin;
   mo.obstacle_margin = sc.planner.clearance;
   // With published efforts, every configuration must be one the upper body's motors can hold
-  // still; the walk's accelerations on top are stage 2's to keep within them (slower steps).
-  if (m.effort_limits_published) mo.load_limit = std::min(mo.load_limit, 1.0);
+  // still with a share to spare: the walk's accelerations add 20-30 % to the static load of a
+  // chest bent under a bar, and a servo at its limit sags in simulation (the base drifts and
+  // the walk touches what it passes).
+  if (m.effort_limits_published) mo.load_limit = std::min(mo.load_limit, kStaticLoadShare);
   return mo;
 }
 

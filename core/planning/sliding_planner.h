@@ -18,6 +18,9 @@ const char* statusName(Status s);
 /// A start off the stability manifold is projected when that moves no point of the robot more
 /// than this (m): rounding in a hand-typed or published posture, not a different stance.
 constexpr double kStartMove = 0.05;
+/// Share of its published effort an upper-body joint may spend holding a configuration of the
+/// sliding path still: the rest is for the walk's accelerations and the servos' corrections.
+constexpr double kStaticLoadShare = 0.8;
 
 struct SlidingResult {
   Status status = Status::kFailed;

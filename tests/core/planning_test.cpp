@@ -281,8 +281,8 @@ TEST(SlidingPlanner, GoalInCollisionNamesThePair) {
 }
 
 // With published effort limits, stage 1 keeps to configurations the upper body's motors hold
-// still: a goal bent forward further than the chest's motor carries is refused, naming the
-// joint, its torque and its limit.
+// still with a share to spare: a goal bent forward further than the chest's motor carries is
+// refused, naming the joint, its torque and its limit.
 TEST(SlidingPlanner, KeepsTheUpperBodysStaticLoadWithinPublishedEfforts) {
   Problem p("kestrel_chairs");
   const model::RobotModel& m = *p.scene.robot;
@@ -297,7 +297,9 @@ TEST(SlidingPlanner, KeepsTheUpperBodysStaticLoadWithinPublishedEfforts) {
   const SlidingResult refused = p.plan();
   EXPECT_EQ(refused.status, Status::kInvalidGoal);
   EXPECT_NE(refused.message.find("torso_pitch needs"), std::string::npos) << refused.message;
-  EXPECT_NE(refused.message.find("58.7 N m effort limit"), std::string::npos) << refused.message;
+  // Holding still may take 80 % of the effort: the rest is the walk's.
+  EXPECT_NE(refused.message.find("over 80 % of its 58.7 N m effort limit"), std::string::npos)
+      << refused.message;
   // Without published limits the same goal is taken.
   Problem free("kestrel_chairs");
   auto robot = std::make_shared<model::RobotModel>(m);
