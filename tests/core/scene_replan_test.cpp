@@ -11,6 +11,10 @@ namespace glissade::walk {
 namespace {
 
 const planning::Termination stop(std::numeric_limits<double>::infinity());
+// The repair gets a share of the scene's timeout, by the clock: on a loaded or sanitized machine
+// the scene's 30 s left it too little, and the edit was planned whole. Tests check what the
+// replan does, not how fast.
+constexpr double kNoClock = 3600;
 
 ScenePlan plan(const scene::Scene& s) {
   return planScene(s, collision::CollisionModel(s.robot, s.obstacles), true, stop);
@@ -21,6 +25,7 @@ ScenePlan plan(const scene::Scene& s) {
 TEST(SceneReplan, AChairMovedIsFollowedByARepairedWalkThatVerifies) {
   scene::Scene s = scene::loadScene(test::sourcePath("scenes/chairs.yaml"));
   s.planner.seed = 2;
+  s.planner.timeout = kNoClock;
   const ScenePlan before = plan(s);
   ASSERT_TRUE(before.ok(true));
   for (auto& o : s.obstacles)
@@ -71,6 +76,7 @@ TEST(SceneReplan, ASmallEditIsWalkedWithTheStridesOfTheWalkBefore) {
   scene::Scene s = scene::loadScene(test::sourcePath("scenes/cluttered.yaml"));
   s.planner.seed = 4;             // a walk Algorithm 1 cuts once
   s.planner.max_samples = 50000;  // by work, not the clock
+  s.planner.timeout = kNoClock;
   const ScenePlan before = plan(s);
   ASSERT_TRUE(before.ok(true));
   ASSERT_GT(before.walk->cuts, 0);  // cold, the walk was cut to find its strides
@@ -97,6 +103,7 @@ TEST(SceneReplan, ASmallEditIsWalkedWithTheStridesOfTheWalkBefore) {
 TEST(SceneReplan, AWalkStillCertifiedAfterTheEditIsKept) {
   scene::Scene s = scene::loadScene(test::sourcePath("scenes/chairs.yaml"));
   s.planner.seed = 2;
+  s.planner.timeout = kNoClock;
   const ScenePlan before = plan(s);
   ASSERT_TRUE(before.ok(true));
   for (auto& o : s.obstacles) o.pose.pretranslate(Eigen::Vector3d(0.01, 0, 0));
