@@ -54,6 +54,11 @@ class LiveTest : public QObject {
   // measures frame rates).
   void theWalkFollowsAChairDraggedAcrossTheWay() {
     QVERIFY(gui_test::open(*w_, "chairs"));
+    // The repair gets a share of the scene's timeout by the clock: loaded or sanitized, 30 s
+    // left it too little, and the edit was planned whole.
+    glissade::gui::SceneState st = w_->document().state();
+    st.planner.timeout = 3600;
+    w_->document().edit(st, "timeout");
     QVERIFY(gui_test::planAndWait(*w_));
     const int chairs = objectIndex("chairs");
     QVERIFY(chairs >= 0);
