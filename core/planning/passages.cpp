@@ -92,11 +92,14 @@ class Sweep {
       pullCrouch(lateral, yaw, q, projected);
       double pulled = lateral, turned = yaw;
       pullBase(projected, pulled, turned);
+      const double pulled_only = pulled, turned_only = turned;
       seekRoom(projected, pulled, turned);
-      const auto [lo, hi] = span(projected);
-      out = {slid(projected, lo * step_, pulled, turned),
-             slid(projected, hi * step_, pulled, turned)};
-      return true;
+      // The base as moved for room, else as pulled, else as drawn: the first whose slide is
+      // certified whole, as the search will take it.
+      if (certified(projected, pulled, turned, out) ||
+          certified(projected, pulled_only, turned_only, out) ||
+          certified(projected, lateral, yaw, out))
+        return true;
     }
     return false;
   }
@@ -177,6 +180,18 @@ class Sweep {
       return false;
     }
     near = {};
+    return true;
+  }
+
+  // Posture q's slide through the stretch at (lateral, yaw), if it is certified collision-free
+  // with stage 1's room all along. The sweep measures it every sweep_step only; in between, a
+  // head passing under a bar's edge came within 8 mm of it where both points kept 4 cm.
+  bool certified(const Eigen::VectorXd& q, double lateral, double yaw, Passage& out) const {
+    const auto [lo, hi] = span(q);
+    Passage p{slid(q, lo * step_, lateral, yaw), slid(q, hi * step_, lateral, yaw)};
+    std::vector<Eigen::VectorXd> chain;
+    if (!mf_.join(p.entrance, p.exit, chain)) return false;
+    out = std::move(p);
     return true;
   }
 
@@ -301,16 +316,20 @@ class Sweep {
   }
 
   // Then the base across the way and its yaw, a rigid move on the floor, toward room for the
-  // walk's sway: the least distance with the robot also shifted `sway` to either side.
+  // walk's sway: the least distance with the robot also shifted `sway` to either side. A move
+  // whose own slide comes within stage 1's room is not taken, however much the shifted ones
+  // gain: the passage would not slide through.
   void seekRoom(const Eigen::VectorXd& q, double& lateral, double& yaw) {
     const double want = need_ + o_.extra_room;
     const std::pair<int, int> stretch = span(q);
     const int lo = stretch.first, hi = stretch.second;
     auto room = [&](double lat, double yw) {
       double r = want;
-      for (const double shift : {0.0, -o_.sway, o_.sway})
+      for (const double shift : {0.0, -o_.sway, o_.sway}) {
         for (int k = lo; k <= hi && r > 0; ++k)
           r = std::min(r, mf_.obstacleDistance(slid(q, k * step_, lat + shift, yw), r));
+        if (shift == 0 && r < need_) return -1.0;
+      }
       return r;
     };
     double best = room(lateral, yaw);

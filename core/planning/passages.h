@@ -31,7 +31,8 @@ struct Passage {
 /// yaw are drawn and the limbs that come too close anywhere along the stretch are drawn again
 /// until one posture slides through it all with stage 1's room; each drawn limb is then drawn
 /// back toward the reference as far as that still holds, the base back onto the line and facing
-/// along it likewise, and then moved toward room for the walk's sway. Roots for the search (a
+/// along it likewise, and then moved toward room for the walk's sway; its slide is certified
+/// whole, as the search takes it (else the base as pulled, or as drawn). Roots for the search (a
 /// posture that passes the corridor's boxes has both arms raised, which uniform draws rarely
 /// give, and a tree rooted inside a passage leaves it far more easily than one outside finds
 /// it). In the order of the way; a stretch no posture passes (a wall) gets none. The draws,

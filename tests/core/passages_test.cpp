@@ -17,6 +17,7 @@ constexpr double kRoom = 0.04;
 
 // hrp2c from x = 0 to x = 2 facing +x, stage 1 keeping kRoom; `environment` lists obstacles.
 struct Way {
+  Way() = default;
   explicit Way(const std::string& name, const std::string& environment = "", double duck = 0) {
     const std::string dir = test::tempDir(name);
     scene = scene::loadScene(test::writeFile(
@@ -57,6 +58,20 @@ struct Way {
   SamplingRegion region;
   Eigen::VectorXd goal;
 };
+
+// The passage's slide as the search takes it, certified whole with the room, and measured every
+// 5 mm as well: the sweep checks it only every 5 cm.
+void expectSlidesThrough(Way& w, const Passage& p, double room, unsigned seed) {
+  std::vector<Eigen::VectorXd> chain;
+  EXPECT_TRUE(w.mf->join(p.entrance, p.exit, chain)) << seed;
+  const int n = static_cast<int>(std::ceil((p.exit - p.entrance).head<2>().norm() / 0.005));
+  std::vector<Eigen::VectorXd> slide;
+  for (int k = 0; k <= n; ++k) {
+    const Eigen::Vector2d b = p.entrance.head<2>() + k * (p.exit - p.entrance).head<2>() / n;
+    slide.push_back(model::withBasePose(p.entrance, b.x(), b.y(), model::baseYaw(p.entrance)));
+  }
+  EXPECT_GT(test::obstacleClearance(*w.cm, slide), room) << seed;
+}
 
 // The corridor's boxes: 0.5 m apart at arm height (0.725-0.975 m), the shoulders 0.59 m wide.
 const char* kBoxes =
@@ -113,6 +128,7 @@ TEST(FindPassages, DucksUnderABarNearTheStraightLine) {
     ASSERT_EQ(found.size(), 1u) << seed;
     EXPECT_LT(std::abs(found[0].entrance[1]), 3 * PassageOptions{}.lateral_sigma) << seed;
     EXPECT_GT(found[0].entrance[chest], w.scene.start_configuration[chest] + 0.05) << seed;
+    expectSlidesThrough(w, found[0], kRoom, seed);
   }
 }
 
@@ -140,6 +156,39 @@ TEST(FindPassages, DucksWithBentKneesUnderABarTooLowForTheChest) {
       slide.push_back(
           model::withBasePose(p.entrance, k / 100.0, p.entrance[1], model::baseYaw(p.entrance)));
     EXPECT_GT(test::obstacleClearance(*knees.cm, slide), 0) << seed;
+    expectSlidesThrough(knees, p, kRoom, seed);
+  }
+}
+
+// A robot of published proportions in a corridor of boxes at its chest and a bar at its head,
+// the passages drawn for the straight way with the walk's room: each slides through as the
+// search takes it. Between two of the sweep's points, 5 cm apart and both 4 cm clear, a turned
+// head passing under the bar's edge came within 8 mm of it, and the search then spent its
+// budget on a passage it could not slide through.
+TEST(FindPassages, EachSlidesThroughWholeAsTheSearchTakesIt) {
+  Way w;
+  w.scene = scene::loadScene(test::sourcePath("scenes/kestrel_cluttered.yaml"));
+  const scene::Scene& sc = w.scene;
+  w.cm = std::make_unique<collision::CollisionModel>(sc.robot, sc.obstacles);
+  const SlidingOptions so;
+  scene::Scene roomy = sc;
+  roomy.planner.clearance = so.room;
+  w.mf = std::make_unique<Manifold>(
+      *w.cm,
+      std::vector<constraints::Level>{
+          {constraints::staticStability(*sc.robot, sc.start_configuration, sc.walk.duck), true}},
+      slidingManifold(roomy, *sc.robot, so));
+  w.region.lo = sc.planner.bounds_lo;
+  w.region.hi = sc.planner.bounds_hi;
+  w.region.reference = sc.start_configuration;
+  w.region.joint_spread = so.joint_spread;
+  const Eigen::VectorXd goal =
+      sc.robot->halfSittingAt(sc.goal.base.x, sc.goal.base.y, sc.goal.base.yaw);
+  for (unsigned seed = 1; seed <= 12; ++seed) {
+    std::mt19937_64 rng(seed);
+    for (const Passage& p : findPassages(*w.mf, w.region, sc.start_configuration, goal, so.passage,
+                                         rng, Termination(INFINITY)))
+      expectSlidesThrough(w, p, so.room, seed);
   }
 }
 
