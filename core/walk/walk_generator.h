@@ -17,7 +17,10 @@ struct AnimationOptions {
                            ///< where a walk collides, for shorter, faster, lower steps
   StrideProfile strides;   ///< when not empty, the scale along the path (step_scale unused)
   double min_ratio = 0.1;  ///< shortest steps keep this share of the nominal time and height
-  double min_double_ratio = 0.25;  ///< and double support at least this share of its own
+  /// and double support at least this share of its own: a short step's weight moves from one
+  /// sole to the other no faster than a nominal step's (at 0.25 the simulated CoP lagged the
+  /// ZMP by 4-19 cm rms through runs of short steps, and the base drifted 3-7 cm)
+  double min_double_ratio = 1.0;
   /// Standing still first (s): the preview's gains on what lies farther ahead hold 0.8-1.7 % of
   /// their sum (zc 0.65-1 m), so the CoM starts at rest. At 0.8-1 s (4-8 %) the multibody ZMP of
   /// some walks left the polygon at t = 0.01 s by up to 4 cm; 1.6 s, the preview window, made

@@ -252,7 +252,8 @@ TEST(WalkGenerator, ShorterStridesSwayLess) {
       EXPECT_LE(std::hypot(st.to.x - st.from.x, st.to.y - st.from.y), 0.2 * scale + 1e-6);
     previous = sway;
   }
-  EXPECT_LT(previous, 0.004);  // a few millimetres with 12.5 mm strides
+  // A few millimetres with 12.5 mm strides, the weight moved at the nominal double support's pace.
+  EXPECT_LT(previous, 0.006);
 }
 
 // The path raises the right arm 1.2 rad while it walks 0.8 m. The posture moves during the swings
