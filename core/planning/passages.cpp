@@ -185,7 +185,8 @@ class Sweep {
 
   // Posture q's slide through the stretch at (lateral, yaw), if it is certified collision-free
   // with stage 1's room all along. The sweep measures it every sweep_step only; in between, a
-  // head passing under a bar's edge came within 8 mm of it where both points kept 4 cm.
+  // turned head passing under a bar's edge came to 3.94 cm of it, inside a 4 cm room, where
+  // both points kept 4.1 cm.
   bool certified(const Eigen::VectorXd& q, double lateral, double yaw, Passage& out) const {
     const auto [lo, hi] = span(q);
     Passage p{slid(q, lo * step_, lateral, yaw), slid(q, hi * step_, lateral, yaw)};

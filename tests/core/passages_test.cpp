@@ -160,11 +160,11 @@ TEST(FindPassages, DucksWithBentKneesUnderABarTooLowForTheChest) {
   }
 }
 
-// A robot of published proportions in a corridor of boxes at its chest and a bar at its head,
-// the passages drawn for the straight way with the walk's room: each slides through as the
-// search takes it. Between two of the sweep's points, 5 cm apart and both 4 cm clear, a turned
-// head passing under the bar's edge came within 8 mm of it, and the search then spent its
-// budget on a passage it could not slide through.
+// Kestrel in the corridor (boxes at its chest, a bar at its head), the passages drawn for the
+// straight way with the walk's 4 cm of room: each slides through as the search takes it.
+// Between two of the sweep's points, 5 cm apart and both 4.1 cm clear, a turned head passing
+// under the bar's edge came to 3.94 cm, and the search then spent its budget on a passage it
+// could not slide through.
 TEST(FindPassages, EachSlidesThroughWholeAsTheSearchTakesIt) {
   Way w;
   w.scene = scene::loadScene(test::sourcePath("scenes/kestrel_cluttered.yaml"));
