@@ -1,6 +1,7 @@
 #include "core/planning/passages.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "core/model/configuration.h"
@@ -92,14 +93,17 @@ class Sweep {
       pullCrouch(lateral, yaw, q, projected);
       double pulled = lateral, turned = yaw;
       pullBase(projected, pulled, turned);
-      const double pulled_only = pulled, turned_only = turned;
+      const std::pair<double, double> as_pulled(pulled, turned);
       seekRoom(projected, pulled, turned);
       // The base as moved for room, else as pulled, else as drawn: the first whose slide is
-      // certified whole, as the search will take it.
-      if (certified(projected, pulled, turned, out) ||
-          certified(projected, pulled_only, turned_only, out) ||
-          certified(projected, lateral, yaw, out))
-        return true;
+      // certified whole, as the search will take it (a step that moved nothing is not
+      // certified again).
+      const std::array<std::pair<double, double>, 3> bases{
+          {{pulled, turned}, as_pulled, {lateral, yaw}}};
+      for (size_t i = 0; i < bases.size(); ++i)
+        if ((i == 0 || bases[i] != bases[i - 1]) &&
+            certified(projected, bases[i].first, bases[i].second, out))
+          return true;
     }
     return false;
   }
