@@ -103,6 +103,10 @@ struct Hand {
 };
 
 enum Side { kLeft = 0, kRight = 1 };
+/// The other foot's side.
+inline Side otherSide(Side side) {
+  return side == kLeft ? kRight : kLeft;
+}
 
 /// Everything constant about a robot: built by the loaders, never changed afterwards.
 /// Links come in topological order (a parent before its children).
@@ -114,10 +118,10 @@ struct RobotModel {
   int nq = 0;
   int nv = 0;
   bool free_flyer = false;
-  Eigen::VectorXd lower;             ///< position limits (nq); free-flyer position -inf..inf
-  Eigen::VectorXd upper;             ///< (nq)
-  Eigen::VectorXd velocity_limit;    ///< (nv)
-  Eigen::VectorXd effort_limit;      ///< (nv) URDF <limit effort>, inf where absent or 0
+  Eigen::VectorXd lower;           ///< position limits (nq); free-flyer position -inf..inf
+  Eigen::VectorXd upper;           ///< (nq)
+  Eigen::VectorXd velocity_limit;  ///< (nv)
+  Eigen::VectorXd effort_limit;    ///< (nv) URDF <limit effort>, inf where absent or 0
   /// Profile key effort_limits: published (the motors' real limits: a walk that needs more
   /// fails verify, simulate clamps at them) or placeholder (the default: reported, not held).
   bool effort_limits_published = false;

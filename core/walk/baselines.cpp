@@ -218,7 +218,7 @@ ScenePlan planFootsteps(const scene::Scene& s, const collision::CollisionModel& 
     }
     // The next foot is the other side, placed from the one just placed (limits given for a
     // right foot from a left one; mirrored otherwise).
-    const model::Side next_side = cur.placed.side == model::kLeft ? model::kRight : model::kLeft;
+    const model::Side next_side = model::otherSide(cur.placed.side);
     const double mirror = next_side == model::kRight ? 1.0 : -1.0;
     for (double dx : forward)
       for (double dy : sideways)

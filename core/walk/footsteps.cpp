@@ -230,7 +230,7 @@ Crossing crossOver(const model::RobotModel& m, const planning::SlidingPath& path
                    model::Side moving, double s_end, const StepOvers& over) {
   Crossing best;
   double shortest = std::numeric_limits<double>::infinity();
-  for (const model::Side side : {moving, moving == model::kLeft ? model::kRight : model::kLeft}) {
+  for (const model::Side side : {moving, model::otherSide(moving)}) {
     const Footprint& stance = feet[1 - side];
     if (side != moving) {  // the other foot crosses only from its own obstacle's edge
       const Landing l = farthestAllowed(m, path, lim, stance, side, feet[side].s, s_end, over);
@@ -248,10 +248,6 @@ Crossing crossOver(const model::RobotModel& m, const planning::SlidingPath& path
     if (ahead < shortest) shortest = ahead, best.side = side, best.s = c;
   }
   return best;
-}
-
-model::Side other(model::Side side) {
-  return side == model::kLeft ? model::kRight : model::kLeft;
 }
 
 // Section V's alternating steps along [s_begin, s_end], one at a time: each foot to the farthest
@@ -285,7 +281,7 @@ class Stepper {
   // One step of `moving` (then the other foot's turn); kStuck with `why` said where a crossing
   // fails, or when neither foot can advance.
   Outcome step(model::Side& moving, std::string* why) {
-    const model::Side stance = other(moving);
+    const model::Side stance = model::otherSide(moving);
     // The stride where the moving foot stands; it stops where shorter strides begin.
     const FootstepLimits lim = limitsAt(feet_[moving].s);
     const Landing land = farthest(lim, moving, feet_[moving].s, dropAfter(feet_[moving].s));
@@ -307,7 +303,7 @@ class Stepper {
   FootstepLimits limitsAt(double s) const { return scaledLimits(nominal_, profile_.at(s)); }
   double dropAfter(double s) const { return std::min(s_end_, profile_.nextDrop(s)); }
   Landing farthest(const FootstepLimits& lim, model::Side side, double from, double to) const {
-    return farthestAllowed(m_, path_, lim, feet_[other(side)], side, from, to, over_);
+    return farthestAllowed(m_, path_, lim, feet_[model::otherSide(side)], side, from, to, over_);
   }
   bool done() const { return feet_[0].s >= s_end_ && feet_[1].s >= s_end_; }
   void put(model::Side side, double s) {
@@ -323,7 +319,7 @@ class Stepper {
     const Footprint& here = feet_[moving];
     return land.crossed ||
            (land.blocked && (std::hypot(there.x - here.x, there.y - here.y) < kAtEdge ||
-                             feet_[other(moving)].s > land.obstacle));
+                             feet_[model::otherSide(moving)].s > land.obstacle));
   }
 
   Outcome cross(const FootstepLimits& lim, model::Side& moving, std::string* why) {
@@ -336,7 +332,7 @@ class Stepper {
     put(side, c.s);
     stalled_ = 0;
     if (done()) return kDone;
-    moving = other(side);
+    moving = model::otherSide(side);
     return kStepped;
   }
 
@@ -345,7 +341,7 @@ class Stepper {
   // alongside it; where even a step in place leaves it no such step, until it can advance at
   // all. (The other foot steps with the stride where it stands.)
   double keptUp(model::Side moving, double s) const {
-    const model::Side stance = other(moving);
+    const model::Side stance = model::otherSide(moving);
     const Footprint& waiting = feet_[stance];
     const FootstepLimits lim = limitsAt(waiting.s);
     const double to = dropAfter(waiting.s);
@@ -377,7 +373,7 @@ class Stepper {
   // Cornered behind the other foot (the path turns under greedy steps): come alongside it, to
   // the path's own stance there, as a piece's start does, and walk on from both feet.
   double alongsideIfCornered(const FootstepLimits& lim, model::Side moving, double s) const {
-    const Footprint& ahead = feet_[other(moving)];
+    const Footprint& ahead = feet_[model::otherSide(moving)];
     if (s - feet_[moving].s >= min_progress_ || feet_[moving].s >= ahead.s) return s;
     const Footprint alongside = footprintsAt(m_, path_, ahead.s)[moving];
     return lim.allows(ahead, alongside) && over_.blocking(alongside, lim.sole) < 0 ? ahead.s : s;

@@ -126,14 +126,13 @@ std::vector<Phase> buildTimeline(const model::RobotModel& m, std::array<Footprin
     add(Support::kDouble, o.start_hold, zmp, zmp, -1);
     // The rocking ends on the side of the first moving foot, then swings onto the stance.
     const model::Side mover = prints[0].side;
-    if (short_steps)
-      rock(zmp, o.rock_half_cycles % 2 == 1 ? mover : static_cast<model::Side>(1 - mover), true);
+    if (short_steps) rock(zmp, o.rock_half_cycles % 2 == 1 ? mover : model::otherSide(mover), true);
   }
   const std::vector<double> over_top = crossedTops(m, feet, prints, o.step_overs);
   auto crossing = [&](size_t i) { return i < prints.size() && std::isfinite(over_top[i]); };
   for (size_t i = 0; i < prints.size(); ++i) {
     const model::Side side = prints[i].side;
-    const model::Side stance = side == model::kLeft ? model::kRight : model::kLeft;
+    const model::Side stance = model::otherSide(side);
     const double r = ratio[i];
     const Eigen::Vector2d c = zmpOn(stance, r);
     const Eigen::Vector2d c_lean =
