@@ -11,8 +11,10 @@
 #include <stdexcept>
 
 #include "app/cli/cli_util.h"
+#include "core/planning/walk_time.h"
 #include "core/walk/scene_planner.h"
 #include "core/walk/walk_check.h"
+#include "core/walk/walk_generator.h"
 
 namespace glissade::cli {
 
@@ -61,6 +63,18 @@ double gaitSpeed(const scene::WalkParameters& w) {
   return w.step_x[1] / (w.single_support + w.double_support);
 }
 
+// The pace of the same ends in an empty room, by stage 1's cost model: turn to face the end,
+// walk, turn to its yaw (or the quicker straight slide), with the walk's standing start and stop.
+// What the problem itself leaves of the pace, before any obstacle: a start that faces away from
+// its goal must turn. A reference, not a bound: a walk that turns as it goes can beat it.
+double openPace(const scene::Scene& s, const Eigen::VectorXd& end, double straight) {
+  const walk::AnimationOptions o;
+  const double still = o.start_hold + o.start_time + o.end_time + o.settle;
+  const double t =
+      still + planning::directWalkTime(planning::walkRates(s.walk), s.start_configuration, end);
+  return straight / t / gaitSpeed(s.walk);
+}
+
 // One trial's line; none when an interrupt stopped it.
 std::optional<nlohmann::json> trial(const nlohmann::json& entry, const CorpusArgs& a,
                                     unsigned seed) {
@@ -98,6 +112,7 @@ std::optional<nlohmann::json> trial(const nlohmann::json& entry, const CorpusArg
   j["straight_distance"] = q.straight_distance;
   j["base_path_length"] = q.base_path_length;
   j["pace"] = q.walk_speed / gaitSpeed(s.walk);
+  j["open_pace"] = openPace(s, w.trajectory.samples.back().q, q.straight_distance);
   // Along the base's own way: what a corridor that turns or a U-turn leaves of the pace.
   j["path_pace"] = q.base_path_length / w.trajectory.duration() / gaitSpeed(s.walk);
   j["sideways_share"] = q.base_path_length > 0 ? q.sideways_distance / q.base_path_length : 0;
@@ -113,8 +128,8 @@ nlohmann::json group(const std::vector<const nlohmann::json*>& trials) {
     if (!t->value("solved", false)) continue;
     ++solved;
     verified += t->value("verified", false);
-    for (const char* k : {"pace", "path_pace", "sideways_share", "stops", "stage1_seconds",
-                          "stage2_seconds", "total_seconds"})
+    for (const char* k : {"pace", "path_pace", "open_pace", "sideways_share", "stops",
+                          "stage1_seconds", "stage2_seconds", "total_seconds"})
       if (const auto it = t->find(k); it != t->end() && it->is_number())
         v[k].push_back(it->get<double>());  // lines of older runs may lack a key
   }
@@ -125,6 +140,7 @@ nlohmann::json group(const std::vector<const nlohmann::json*>& trials) {
     for (int p : {10, 50, 90})
       g[std::string(k) + "_p" + std::to_string(p)] = num(percentile(v[k], p));
   g["path_pace_p50"] = num(percentile(v["path_pace"], 50));
+  g["open_pace_p50"] = num(percentile(v["open_pace"], 50));
   g["sideways_share_p50"] = num(percentile(v["sideways_share"], 50));
   g["stops_p50"] = num(percentile(v["stops"], 50));
   return g;
@@ -153,9 +169,9 @@ nlohmann::json corpusSummary(const std::vector<nlohmann::json>& trials) {
 }
 
 void printCorpusTable(const nlohmann::json& summary) {
-  std::printf("%-20s %7s %7s %6s %6s %6s %6s %6s %6s %6s %7s %7s %7s %7s %7s %7s\n", "group",
-              "solved", "of", "pace10", "pace50", "pace90", "way50", "side50", "stops", "sound",
-              "s1 50", "s1 90", "s2 50", "s2 90", "all 50", "all 90");
+  std::printf("%-20s %7s %7s %6s %6s %6s %6s %6s %6s %6s %6s %7s %7s %7s %7s %7s %7s\n", "group",
+              "solved", "of", "pace10", "pace50", "pace90", "way50", "open50", "side50", "stops",
+              "sound", "s1 50", "s1 90", "s2 50", "s2 90", "all 50", "all 90");
   auto f = [&](const nlohmann::json& g, const char* k) {
     return g[k].is_null() ? NAN : g[k].get<double>();
   };
@@ -166,13 +182,14 @@ void printCorpusTable(const nlohmann::json& summary) {
     if (!summary.contains(name)) continue;
     const nlohmann::json& g = summary[name];
     std::printf(
-        "%-20s %7d %7d %6.2f %6.2f %6.2f %6.2f %5.0f%% %6.0f %6d %7.2f %7.2f %7.2f %7.2f %7.2f "
+        "%-20s %7d %7d %6.2f %6.2f %6.2f %6.2f %6.2f %5.0f%% %6.0f %6d %7.2f %7.2f %7.2f %7.2f "
+        "%7.2f "
         "%7.2f\n",
         name.c_str(), g["solved"].get<int>(), g["trials"].get<int>(), f(g, "pace_p10"),
-        f(g, "pace_p50"), f(g, "pace_p90"), f(g, "path_pace_p50"), 100 * f(g, "sideways_share_p50"),
-        f(g, "stops_p50"), g["verified"].get<int>(), f(g, "stage1_seconds_p50"),
-        f(g, "stage1_seconds_p90"), f(g, "stage2_seconds_p50"), f(g, "stage2_seconds_p90"),
-        f(g, "total_seconds_p50"), f(g, "total_seconds_p90"));
+        f(g, "pace_p50"), f(g, "pace_p90"), f(g, "path_pace_p50"), f(g, "open_pace_p50"),
+        100 * f(g, "sideways_share_p50"), f(g, "stops_p50"), g["verified"].get<int>(),
+        f(g, "stage1_seconds_p50"), f(g, "stage1_seconds_p90"), f(g, "stage2_seconds_p50"),
+        f(g, "stage2_seconds_p90"), f(g, "total_seconds_p50"), f(g, "total_seconds_p90"));
   }
 }
 

@@ -32,8 +32,9 @@ int runCorpus(const CorpusArgs& a);
 int runMerge(const CorpusArgs& a);
 
 /// The table of a set of trial lines, as JSON: per group (feasible, infeasible, each kind and
-/// robot among the feasible) the trials, successes, pace, sideways share, stops and planning
-/// time percentiles. Printed by printCorpusTable.
+/// robot among the feasible) the trials, successes, pace (also along the base path, and of the
+/// same ends in an empty room), sideways share, stops and planning time percentiles. Printed by
+/// printCorpusTable.
 nlohmann::json corpusSummary(const std::vector<nlohmann::json>& trials);
 void printCorpusTable(const nlohmann::json& summary);
 

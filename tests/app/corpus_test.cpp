@@ -108,8 +108,16 @@ TEST(Corpus, ShardsMergedGiveTheUnshardedTable) {
   const nlohmann::json w = nlohmann::json::parse(whole.out), s = nlohmann::json::parse(merged.out);
   ASSERT_EQ(w.size(), s.size());
   for (const auto& [group, g] : w.items())
-    for (const char* key : {"trials", "solved", "verified", "pace_p50", "sideways_share_p50"})
+    for (const char* key :
+         {"trials", "solved", "verified", "pace_p50", "open_pace_p50", "sideways_share_p50"})
       EXPECT_EQ(g[key], s[group][key]) << group << " " << key;
+  // An empty room's pace (the gait's own standing start and stop) lies below the gait's.
+  std::ifstream lines(all);
+  for (std::string line; std::getline(lines, line);)
+    if (const auto t = nlohmann::json::parse(line); t["solved"].get<bool>()) {
+      EXPECT_GT(t["open_pace"].get<double>(), 0.05) << line;
+      EXPECT_LT(t["open_pace"].get<double>(), 1.0) << line;
+    }
   int trials = 0;
   for (const char* group : {"feasible", "infeasible"})
     if (w.contains(group)) trials += w[group]["trials"].get<int>();
