@@ -7,6 +7,7 @@
 #include "core/collision/segment_check.h"
 #include "core/io/format.h"
 #include "core/model/kinematics.h"
+#include "core/walk/walk_end.h"
 
 namespace glissade::walk {
 
@@ -271,6 +272,7 @@ WalkResult animateSlidingPath(const collision::CollisionModel& cm,
       out = std::move(pieces);
     }
   }
+  if (out.ok) trimStandingEnd(m, out.trajectory, o.end_still);
   if (out.ok)
     out.message = "walk of " + fmt(out.trajectory.duration()) + " s, " +
                   std::to_string(out.trajectory.steps.size()) + " steps, " +

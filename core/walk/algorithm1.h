@@ -26,6 +26,9 @@ struct Algorithm1Options {
   /// A stride profile to walk first, as one piece (a replan's, mapped onto this path): where it
   /// is certified it is the walk, with no cut or relax to find; otherwise Algorithm 1 runs.
   std::vector<StrideSpan> warm;
+  /// The walk ends once no point of the robot has farther than this left to move (m,
+  /// trimStandingEnd); 0: the generator's whole settling time.
+  double end_still = 2e-4;
 };
 
 struct WalkResult {

@@ -229,7 +229,12 @@ TEST(WalkPlanner, ReportsProgressAndTheSmallestZmpMargin) {
       planWalk(cm, sp.path, sp.path.configurations.front(), scene::walkParameters(*sp.m), {}, stop);
   ASSERT_TRUE(w.ok) << w.message;
   EXPECT_EQ(progress.stage, 2);
-  EXPECT_EQ(progress.samples, static_cast<long>(w.trajectory.samples.size()));
+  // Progress counts the samples made: one piece's, of which the walk ends before the last of
+  // its settling time (trimStandingEnd).
+  const long made = static_cast<long>(w.trajectory.samples.size());
+  EXPECT_GE(progress.samples, made);
+  EXPECT_LE(progress.samples,
+            made + static_cast<long>(AnimationOptions().settle / w.trajectory.dt));
   EXPECT_EQ(progress.cuts, w.cuts);
   EXPECT_NEAR(w.trajectory.samples.back().q[0], 0.8, 1e-3);
   double smallest = INFINITY;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/model/kinematics.h"
 #include "core/walk/walk_planner.h"
 #include "walk_fixtures.h"
 
@@ -60,6 +61,28 @@ TEST_F(StraightWalk, AHoldMidWalkIsOneStop) {
   s.insert(s.begin(), hold, s.front());
   for (size_t k = 1; k < s.size(); ++k) s[k].t = s[0].t + w.dt * static_cast<double>(k);
   EXPECT_EQ(measureQuality(*sp.m, sp.path, w, wp).stops, 1);
+}
+
+// The walk ends where nothing has more than end_still left to move: the generator's whole
+// settling time is the same walk, longer, and moves no point farther than that after the end.
+TEST_F(StraightWalk, EndsOnceNoPointHasFartherToMoveThanItsTolerance) {
+  const collision::CollisionModel cm(sp.m, {});
+  WalkPlanOptions whole;
+  whole.algorithm.end_still = 0;
+  const WalkPlan full = planWalk(cm, sp.path, sp.path.configurations.front(), wp, whole,
+                                 planning::Termination(INFINITY));
+  ASSERT_TRUE(full.ok) << full.message;
+  const auto& cut = plan.trajectory.samples;
+  const auto& all = full.trajectory.samples;
+  ASSERT_LT(cut.size(), all.size());
+  EXPECT_GT(full.trajectory.duration() - plan.trajectory.duration(), 0.3);
+  for (size_t k = 0; k < cut.size(); k += 50) EXPECT_EQ(cut[k].q, all[k].q) << k;
+  const double tolerance = WalkPlanOptions().algorithm.end_still;
+  for (size_t k = cut.size() - 1; k < all.size(); k += 20)
+    EXPECT_LE(model::largestPointMove(*sp.m, all[k].q, all.back().q), tolerance) << all[k].t;
+  // One sample earlier, something still had farther to go.
+  EXPECT_GT(model::largestPointMove(*sp.m, all[cut.size() - 2].q, all.back().q), tolerance);
+  EXPECT_EQ(plan.quality.stops, 0);
 }
 
 // A leg joint's motion is the gait's; an arm's, the chest's or the head's is upper-body motion.
