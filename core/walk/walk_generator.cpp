@@ -479,7 +479,10 @@ PieceResult animatePiece(const model::RobotModelPtr& mp, const planning::Sliding
       traj.samples.resize(worst.second + 1);
       return res;
     }
-    for (size_t k = 0; k < n; ++k) {
+    // Not while standing still at the end: there the multibody ZMP is the CoM, as the cart's
+    // is, and what is left of the reference is the CoM still settling; shifted by that, the
+    // CoM came to rest up to 0.8 mm off the feet's centre, and the walk as far off its goal.
+    for (size_t k = 0; k < n && phase_of[k] + 1 < phases.size(); ++k) {
       zx[k] -= mb[k].x() - traj.samples[k].zmp_ref.x();
       zy[k] -= mb[k].y() - traj.samples[k].zmp_ref.y();
     }

@@ -85,6 +85,23 @@ TEST_F(StraightWalk, EndsOnceNoPointHasFartherToMoveThanItsTolerance) {
   EXPECT_EQ(plan.quality.stops, 0);
 }
 
+// The walk comes to rest where the sliding path ends, the preview passes on the multibody
+// ZMP's error run or not (here both always run): the CoM over the feet's centre, every point of
+// the robot within a fraction of verify's 1 mm of the path's last configuration.
+TEST_F(StraightWalk, ComesToRestWhereThePathEnds) {
+  const collision::CollisionModel cm(sp.m, {});
+  WalkPlanOptions corrected;
+  corrected.algorithm.animation.zmp_correction_below = 1;
+  const WalkPlan w = planWalk(cm, sp.path, sp.path.configurations.front(), wp, corrected,
+                              planning::Termination(INFINITY));
+  ASSERT_TRUE(w.ok) << w.message;
+  for (const WalkPlan* p : {static_cast<const WalkPlan*>(&plan), &w}) {
+    const WalkSample& end = p->trajectory.samples.back();
+    EXPECT_LT((end.com.head<2>() - end.zmp_ref).norm(), 3e-4);
+    EXPECT_LT(model::largestPointMove(*sp.m, end.q, sp.path.configurations.back()), 4e-4);
+  }
+}
+
 // A leg joint's motion is the gait's; an arm's, the chest's or the head's is upper-body motion.
 TEST_F(StraightWalk, UpperBodyMotionCountsJointsOffTheLegs) {
   const model::RobotModel& m = *sp.m;
