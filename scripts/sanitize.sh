@@ -2,8 +2,8 @@
 # Sanitized builds and test runs (CMake presets asan and tsan, build-asan/ and build-tsan/).
 #
 #   scripts/sanitize.sh asan   AddressSanitizer + UndefinedBehaviorSanitizer, a unity build
-#                              (CMake's batches of 8 sources), the test suite but ten long
-#                              runs, the fuzz regression inputs among it (.ci/run runs this)
+#                              (CMake's batches of 8 sources), the test suite but fifteen
+#                              long runs, the fuzz regression inputs among it (.ci/run runs this)
 #   scripts/sanitize.sh tsan   ThreadSanitizer, the tests that run planning on one thread and
 #                              cancel it from another (Termination, Progress), stage 1's two
 #                              searches side by side (planScene) to the end, then the app's
@@ -26,10 +26,13 @@ case "$kind" in
   # (three minutes of the sanitized suite), and two whole Kestrel walks planned to compare their
   # lengths (115 s; every Kestrel plan of the suite runs the same torque check), the drag of
   # the chairs replanned twice and a cold stage 2 on the cluttered room to compare with a warm
-  # one; and the corpus's generator and bench runs (Python writing scenes, then the same plans
-  # three times over: five minutes of the sanitized suite). The same planners and replans run
-  # in the other tests.
-  asan) tests=(-E "WalksThroughAGeneratedBuildingOfOverAHundredLinks|PlansStageOneAgainWithMoreRoom|KeepsRoomForTheWalk|Cli.Bench|StageTwoSlowsTheWalk|Cli.DragReplans|WalkedWithTheStridesOfTheWalkBefore|Corpus.ShardsMerged|Corpus.Generator|Corpus.FloorScenes") ;;
+  # one; the corpus's generator and bench runs (Python writing scenes, then the same plans
+  # three times over: five minutes of the sanitized suite); and five more that repeat what
+  # others run under it (290 s of it): twelve passage draws where two other tests draw theirs,
+  # a replan that keeps the walk, stage 1 with the scene's clearance (ThreadSanitizer runs it),
+  # the CLI's plan then verify of a walk, and the window's layout at several sizes. The same
+  # planners, replans and widgets run in the other tests.
+  asan) tests=(-E "WalksThroughAGeneratedBuildingOfOverAHundredLinks|PlansStageOneAgainWithMoreRoom|KeepsRoomForTheWalk|Cli.Bench|StageTwoSlowsTheWalk|Cli.DragReplans|WalkedWithTheStridesOfTheWalkBefore|Corpus.ShardsMerged|Corpus.Generator|Corpus.FloorScenes|EachSlidesThroughWholeAsTheSearchTakesIt|AWalkStillCertifiedAfterTheEditIsKept|PlansWithTheScenesClearanceWhereNoRoomyPathIsFound|Cli.PlanThenVerifyAWalk|gui_layout_tests") ;;
   tsan) tests=(-R "CancelFromAnotherThread|TimeoutAndCancel|NoRoomyPathIsFound") ;;
   *)
     echo "usage: scripts/sanitize.sh asan|tsan" >&2
