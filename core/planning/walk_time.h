@@ -14,7 +14,9 @@ struct WalkRates {
 
 /// From the gait's step bounds over one step's time: forward and backward its longest steps;
 /// sideways half the span of its lateral bounds, as the other foot follows; turning a quarter of
-/// its yaw span, as the soles meet in a turn on the spot (hrp2c: 0.46 rad a step pair, measured).
+/// its yaw span. On the spot a step pair now turns the whole span (placeFootsteps sets the
+/// turning foot out), but walking sideways the lateral bounds hold the turn near a quarter, and
+/// hand goals ordered by half the span walked slower on the corpus (5 of its problems, 2 faster).
 WalkRates walkRates(const model::Gait& g);
 
 /// Time the gait needs to move the base from q0 to q1: the slowest of the displacement along and

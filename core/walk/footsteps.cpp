@@ -77,6 +77,22 @@ bool FootstepLimits::short_of(const Footprint& stance, const Footprint& next) co
   return r.x() <= x_max && r.y() >= y_min && r.z() >= yaw_min && r.z() <= yaw_max;
 }
 
+bool FootstepLimits::swingClears(const Footprint& stance, const Footprint& from,
+                                 const Footprint& to) const {
+  const Eigen::Vector2d h = 0.5 * sole;
+  if (!rectanglesApart(stance, from, h, clearance)) return true;
+  const double turn = std::remainder(to.yaw - from.yaw, 2 * M_PI);
+  for (int k = 1; k < 8; ++k) {
+    const double a = k / 8.0;
+    Footprint g = from;
+    g.x += a * (to.x - from.x);
+    g.y += a * (to.y - from.y);
+    g.yaw += a * turn;
+    if (!rectanglesApart(stance, g, h, clearance)) return false;
+  }
+  return true;
+}
+
 namespace {
 // A foot that stops this close short of where strides change (bisection stops short of a limit
 // that falls exactly there) is past it, so it does not stall there.
@@ -143,18 +159,67 @@ struct Landing {
 // A foot stopped by an obstacle that cannot come this much nearer (m) is at its edge.
 constexpr double kAtEdge = 0.01;
 
+// A turn about the base's centre swings the turning sole's heel into the stance sole at about
+// half the yaw limit (HRP-2's soles, 0.19 m apart, touch at 0.35 of its 0.785 rad): the foot is
+// set out to turn farther. Where only its turn brings the soles within their clearance, the
+// landing, on its own side, moves straight out from the stance foot until they clear, on the
+// landing, along its swing from `from` and along the stance foot's swing to its place on the
+// path alongside (`on_path`: both feet there), within the limits' width. Not at the path's end,
+// where the feet stand as the path does.
+Footprint steppedOut(const FootstepLimits& lim, const Footprint& stance, const Footprint& from,
+                     const std::array<Footprint, 2>& on_path, double s_end) {
+  Footprint f = on_path[from.side];
+  const Footprint& alongside = on_path[stance.side];
+  auto clear = [&](const Footprint& g) {
+    return rectanglesApart(stance, g, 0.5 * lim.sole, lim.clearance);
+  };
+  Footprint unturned = f;
+  unturned.yaw = stance.yaw;
+  const double across = relative(stance, f).y();  // mirrored: outward is -y
+  if (f.s >= s_end || across > lim.y_max || clear(f) || !clear(unturned)) return f;
+  const double room = across - lim.y_min;
+  const double sign = f.side == model::kLeft ? 1 : -1;
+  const Eigen::Vector2d out(-sign * std::sin(stance.yaw), sign * std::cos(stance.yaw));
+  auto moved = [&](double d) {
+    Footprint g = f;
+    g.x += d * out.x();
+    g.y += d * out.y();
+    return g;
+  };
+  auto clearAt = [&](double d) {
+    const Footprint g = moved(d);
+    return clear(g) && lim.swingClears(stance, from, g) && lim.swingClears(g, stance, alongside);
+  };
+  if (room <= 0 || !clearAt(room)) return f;
+  double lo = 0, hi = room;
+  for (int k = 0; k < 30; ++k) (clearAt(0.5 * (lo + hi)) ? hi : lo) = 0.5 * (lo + hi);
+  return moved(hi);
+}
+
 Landing farthestAllowed(const model::RobotModel& m, const planning::SlidingPath& path,
-                        const FootstepLimits& lim, const Footprint& stance, model::Side side,
-                        double from, double to, const StepOvers& over) {
-  const Footprint start = footprintsAt(m, path, from)[side];
+                        const FootstepLimits& lim, const Footprint& stance, const Footprint& start,
+                        double to, double s_end, const StepOvers& over) {
+  const model::Side side = start.side;
+  const double from = start.s;
+  // The moving foot's landing at s, and the stance foot's place on the path there: a landing
+  // leaves the stance foot a swing clear of it to come alongside (a foot turned far ahead
+  // otherwise corners the other behind its heel).
+  struct Candidate {
+    Footprint f, alongside;
+  };
+  auto landing = [&](double s) {
+    const std::array<Footprint, 2> on_path = footprintsAt(m, path, s);
+    return Candidate{steppedOut(lim, stance, start, on_path, s_end), on_path[stance.side]};
+  };
   const Eigen::Vector2d sole = lim.sole;
   auto stride = [&](const Footprint& f) {
     constexpr double kRound = 1e-9;  // a stride exactly as long as the limit is allowed
     return std::hypot(f.x - start.x, f.y - start.y) <= lim.max_stride + kRound &&
            std::abs(std::remainder(f.yaw - start.yaw, 2 * M_PI)) <= lim.max_turn + kRound;
   };
-  auto within = [&](const Footprint& f, bool crossing) {
-    return lim.allows(stance, f) && (crossing || stride(f));
+  auto within = [&](const Candidate& c, bool crossing) {
+    const bool follows = stance.s >= s_end || lim.swingClears(c.f, stance, c.alongside);
+    return lim.allows(stance, c.f) && (crossing || (stride(c.f) && follows));
   };
   // Samples: the path's own configurations, every 1 cm of parameter where obstacles are to be
   // stepped over (a long straight segment may cross one), and `to`.
@@ -188,10 +253,11 @@ Landing farthestAllowed(const model::RobotModel& m, const planning::SlidingPath&
   bool crossed = false, good_crossed = false, pending = false, next_blocked = false;
   double good = from, next = to;
   for (double s : ss) {
-    const Footprint f = footprintsAt(m, path, s)[side];
+    const Candidate c = landing(s);
+    const Footprint& f = c.f;
     const bool blocked = over.blocking(f, sole) >= 0;
     crossed = crossed || blocked;
-    const bool allowed = within(f, crossed);
+    const bool allowed = within(c, crossed);
     if (!blocked && allowed) {
       good = s;
       good_crossed = crossed;
@@ -210,8 +276,8 @@ Landing farthestAllowed(const model::RobotModel& m, const planning::SlidingPath&
   // bisection does not step back over an obstacle.
   for (int k = 0; k < 40; ++k) {  // to 1e-12 of a segment: strides add up exactly
     const double mid = 0.5 * (good + next);
-    const Footprint f = footprintsAt(m, path, mid)[side];
-    (over.blocking(f, sole) < 0 && within(f, good_crossed) ? good : next) = mid;
+    const Candidate c = landing(mid);
+    (over.blocking(c.f, sole) < 0 && within(c, good_crossed) ? good : next) = mid;
   }
   return {good, next_blocked, next, good_crossed};
 }
@@ -233,7 +299,7 @@ Crossing crossOver(const model::RobotModel& m, const planning::SlidingPath& path
   for (const model::Side side : {moving, model::otherSide(moving)}) {
     const Footprint& stance = feet[1 - side];
     if (side != moving) {  // the other foot crosses only from its own obstacle's edge
-      const Landing l = farthestAllowed(m, path, lim, stance, side, feet[side].s, s_end, over);
+      const Landing l = farthestAllowed(m, path, lim, stance, feet[side], s_end, s_end, over);
       const Footprint f = footprintsAt(m, path, l.s)[side];
       if (!l.blocked || std::hypot(f.x - feet[side].x, f.y - feet[side].y) >= kAtEdge) continue;
     }
@@ -273,8 +339,8 @@ class Stepper {
   // The foot that can go farther moves first.
   model::Side firstToMove() const {
     const FootstepLimits lim = limitsAt(s_begin_);
-    const double right = farthest(lim, model::kRight, s_begin_, s_end_).s;
-    const double left = farthest(lim, model::kLeft, s_begin_, s_end_).s;
+    const double right = farthest(lim, model::kRight, s_end_).s;
+    const double left = farthest(lim, model::kLeft, s_end_).s;
     return right >= left ? model::kRight : model::kLeft;
   }
 
@@ -284,7 +350,7 @@ class Stepper {
     const model::Side stance = model::otherSide(moving);
     // The stride where the moving foot stands; it stops where shorter strides begin.
     const FootstepLimits lim = limitsAt(feet_[moving].s);
-    const Landing land = farthest(lim, moving, feet_[moving].s, dropAfter(feet_[moving].s));
+    const Landing land = farthest(lim, moving, dropAfter(feet_[moving].s));
     if (meetsObstacle(land, moving)) return cross(lim, moving, why);
     const double s = alongsideIfCornered(lim, moving, keptUp(moving, land.s));
     // A step in place is allowed once; two in a row means neither foot can advance (reaching
@@ -302,12 +368,18 @@ class Stepper {
  private:
   FootstepLimits limitsAt(double s) const { return scaledLimits(nominal_, profile_.at(s)); }
   double dropAfter(double s) const { return std::min(s_end_, profile_.nextDrop(s)); }
-  Landing farthest(const FootstepLimits& lim, model::Side side, double from, double to) const {
-    return farthestAllowed(m_, path_, lim, feet_[model::otherSide(side)], side, from, to, over_);
+  Landing farthest(const FootstepLimits& lim, model::Side side, double to) const {
+    return farthestAllowed(m_, path_, lim, feet_[model::otherSide(side)], feet_[side], to, s_end_,
+                           over_);
+  }
+  // The moving foot's footprint at s, set out where it turns (steppedOut).
+  Footprint landingAt(model::Side side, double s) const {
+    return steppedOut(nominal_, feet_[model::otherSide(side)], feet_[side],
+                      footprintsAt(m_, path_, s), s_end_);
   }
   bool done() const { return feet_[0].s >= s_end_ && feet_[1].s >= s_end_; }
   void put(model::Side side, double s) {
-    feet_[side] = footprintsAt(m_, path_, s)[side];
+    feet_[side] = landingAt(side, s);
     out_.push_back(feet_[side]);
   }
 
@@ -315,7 +387,7 @@ class Stepper {
   // already past; or a step that reaches past one (it crosses as short as it can, coming
   // alongside the other foot).
   bool meetsObstacle(const Landing& land, model::Side moving) const {
-    const Footprint there = footprintsAt(m_, path_, land.s)[moving];
+    const Footprint there = landingAt(moving, land.s);
     const Footprint& here = feet_[moving];
     return land.crossed ||
            (land.blocked && (std::hypot(there.x - here.x, there.y - here.y) < kAtEdge ||
@@ -348,8 +420,8 @@ class Stepper {
     // The other foot's reach once this one lands at `at`; unbounded when either foot is done.
     auto reach = [&](double at) {
       if (at >= s_end_ || waiting.s >= s_end_) return std::numeric_limits<double>::infinity();
-      const Footprint f = footprintsAt(m_, path_, at)[moving];
-      return farthestAllowed(m_, path_, lim, f, stance, waiting.s, to, over_).s;
+      const Footprint f = landingAt(moving, at);
+      return farthestAllowed(m_, path_, lim, f, waiting, to, s_end_, over_).s;
     };
     auto advances = [&](double, double r) { return r > waiting.s + min_progress_; };
     auto keepsUp = [&](double at, double r) {

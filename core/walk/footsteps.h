@@ -47,6 +47,10 @@ struct FootstepLimits {
   /// too far behind it: a landing farther along the way may come within the limits, as when the
   /// way turns or goes sideways toward the stance foot's side.
   bool short_of(const Footprint& stance, const Footprint& next) const;
+  /// True when the swing from `from` to `to` keeps the soles the clearance apart at the poses
+  /// swingPose interpolates: a swing foot passes the stance foot low, and feet stand as tall as
+  /// swings rise. Not judged where the foot starts within the clearance already.
+  bool swingClears(const Footprint& stance, const Footprint& from, const Footprint& to) const;
 };
 
 /// Stride scales along the sliding path: scale[i] from s[i] (ascending, s[0] = 0) to the next.
@@ -70,8 +74,11 @@ std::array<Footprint, 2> footprintsAt(const model::RobotModel& m, const planning
 /// the moving foot's pose on the sliding path at the farthest parameter that stays within the
 /// limits from the stance foot; the last two bring the feet side by side at s_end. Footprints
 /// lie on the path, so they are collision-free where the path is, and keep the soles apart (the
-/// limits' sole size is taken from the model). The first to move is the foot that goes
-/// farther. Empty when no step makes progress.
+/// limits' sole size is taken from the model), except where a foot turns so far from the other
+/// that their soles would meet: it is then set out sideways, off the path, and Algorithm 1's
+/// certification covers it. Each landing leaves the other foot a swing clear of it to come
+/// alongside. The first to move is the foot that goes farther. Empty when no step makes
+/// progress.
 /// With a stride profile, each step takes the scale where its moving foot stands, and lands
 /// no farther than where a shorter scale begins.
 /// Footprints keep off what the feet step over (`over`, when given): a foot stops short of such an

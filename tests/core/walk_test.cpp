@@ -235,6 +235,80 @@ PieceResult animateStraight(const StraightPath& sp, double length, const Animati
 
 }  // namespace
 
+// A swing foot passes the stance foot low: from beside and behind it, the swing clears; from
+// behind it, across to its side, the sole sweeps through the stance sole.
+TEST(Footsteps, ASwingClearsTheStanceSoleOnlyWhenItPassesBesideIt) {
+  StraightPath sp(0);
+  const FootstepLimits lim = footstepLimits(*sp.m, sp.m->gait);
+  const Footprint stance{model::kRight, 0, -0.095, 0, 0};
+  const Footprint beside{model::kLeft, -0.2, 0.095, 0, 0}, ahead{model::kLeft, 0.2, 0.095, 0, 1};
+  const Footprint behind{model::kLeft, -0.28, -0.075, 0, 0};
+  EXPECT_TRUE(lim.swingClears(stance, beside, ahead));
+  EXPECT_FALSE(lim.swingClears(stance, behind, {model::kLeft, 0, 0.095, 0, 1}));
+  EXPECT_TRUE(lim.allows(stance, ahead));
+}
+
+// The base goes straight on while it turns from 0.8 rad to its left to 2 rad to its right, 0.12
+// rad each 5 cm: a foot turned far ahead of the other could leave it behind its heel, to swing
+// through its sole. Each landing leaves the other foot a clear swing to come alongside it.
+TEST(Footsteps, ALandingLeavesTheOtherFootAClearSwingAlongside) {
+  StraightPath sp(24, -0.12, 0, 0.8);
+  ASSERT_TRUE(sp.ok);
+  const FootstepLimits lim = footstepLimits(*sp.m, sp.m->gait);
+  const auto steps = placeFootsteps(*sp.m, sp.path, 0, sp.path.length(), lim);
+  ASSERT_FALSE(steps.empty());
+  auto feet = footprintsAt(*sp.m, sp.path, 0);
+  for (const Footprint& p : steps) {
+    const model::Side other = model::otherSide(p.side);
+    EXPECT_TRUE(lim.allows(feet[other], p)) << p.s;
+    EXPECT_TRUE(lim.swingClears(p, feet[other], footprintsAt(*sp.m, sp.path, p.s)[other])) << p.s;
+    feet[p.side] = p;
+  }
+  EXPECT_DOUBLE_EQ(feet[0].s, sp.path.length());
+  EXPECT_DOUBLE_EQ(feet[1].s, sp.path.length());
+}
+
+// A turn of 1.6 rad on the spot. Turned about the base's centre, the turning sole's heel meets
+// the other sole at about 0.35 rad, half the gait's outward limit: the foot steps out to turn
+// to its limit, the walk takes fewer steps, and its feet reach what they are set to.
+TEST(Footsteps, TurningOnTheSpotStepsOutToTheYawLimit) {
+  StraightPath sp(0);
+  ASSERT_TRUE(sp.ok);
+  constraints::Projector proj(sp.m,
+                              {{constraints::staticStability(*sp.m, sp.path.at(*sp.m, 0)), true}});
+  sp.path.configurations.clear();
+  for (int i = 0; i <= 16; ++i) {
+    Eigen::VectorXd q = sp.m->halfSittingAt(0, 0, 0.1 * i);
+    ASSERT_TRUE(proj.project(q).success);
+    sp.path.configurations.push_back(q);
+  }
+  planning::computeParameter(*sp.m, sp.path);
+  const FootstepLimits lim = footstepLimits(*sp.m, sp.m->gait);
+  const double end = sp.path.length();
+  const auto steps = placeFootsteps(*sp.m, sp.path, 0, end, lim);
+  ASSERT_FALSE(steps.empty());
+  auto feet = footprintsAt(*sp.m, sp.path, 0);
+  double outward = 0;  // the largest turn out from the stance foot
+  for (const Footprint& p : steps) {
+    const Footprint& stance = feet[1 - p.side];
+    EXPECT_TRUE(lim.allows(stance, p)) << p.s;
+    EXPECT_TRUE(lim.swingClears(stance, feet[p.side], p)) << p.s;
+    const double turn = std::remainder(p.yaw - stance.yaw, 2 * M_PI);
+    outward = std::max(outward, p.side == model::kLeft ? turn : -turn);
+    feet[p.side] = p;
+  }
+  EXPECT_GT(outward, 0.9 * -lim.yaw_min);
+  EXPECT_LE(steps.size(), 6u);  // 1.6 rad at 0.885 rad a step pair, and a last one alongside
+  const auto last = footprintsAt(*sp.m, sp.path, end);
+  for (int side : {0, 1}) {
+    EXPECT_NEAR(feet[side].x, last[side].x, 1e-9);
+    EXPECT_NEAR(feet[side].y, last[side].y, 1e-9);
+  }
+  const PieceResult r = animateStraight(sp, end, {});
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_LE(r.trajectory.residuals.feet, 1e-5);
+}
+
 // The paper's small-space argument, as Algorithm 1 uses it: shorter strides are faster and
 // sway the CoM less about the sliding path (y = 0 here).
 TEST(WalkGenerator, ShorterStridesSwayLess) {
