@@ -137,6 +137,10 @@ double largestPointMove(const RobotModel& model, const Eigen::VectorXd& q0,
   RobotData d0(model), d1(model);
   forwardKinematics(model, d0, q0);
   forwardKinematics(model, d1, q1);
+  return largestPointMove(model, d0, d1);
+}
+
+double largestPointMove(const RobotModel& model, const RobotData& d0, const RobotData& d1) {
   double most = 0;
   for (size_t l = 0; l < model.links.size(); ++l) {
     const Eigen::Isometry3d delta = d1.oMl[l] * d0.oMl[l].inverse();  // world motion of link l

@@ -34,5 +34,7 @@ void comJacobian(const RobotModel& model, const RobotData& data, Eigen::Matrix3X
 /// configuration-space distance adds metres and radians).
 double largestPointMove(const RobotModel& model, const Eigen::VectorXd& q0,
                         const Eigen::VectorXd& q1);
+/// The same between two configurations' forward kinematics (data.oMl filled).
+double largestPointMove(const RobotModel& model, const RobotData& d0, const RobotData& d1);
 
 }  // namespace glissade::model
