@@ -30,9 +30,11 @@ case "$kind" in
   # three times over: five minutes of the sanitized suite); and five more that repeat what
   # others run under it (290 s of it): twelve passage draws where two other tests draw theirs,
   # a replan that keeps the walk, stage 1 with the scene's clearance (ThreadSanitizer runs it),
-  # the CLI's plan then verify of a walk, and the window's layout at several sizes. The same
-  # planners, replans and widgets run in the other tests.
-  asan) tests=(-E "WalksThroughAGeneratedBuildingOfOverAHundredLinks|PlansStageOneAgainWithMoreRoom|KeepsRoomForTheWalk|Cli.Bench|StageTwoSlowsTheWalk|Cli.DragReplans|WalkedWithTheStridesOfTheWalkBefore|Corpus.ShardsMerged|Corpus.Generator|Corpus.FloorScenes|EachSlidesThroughWholeAsTheSearchTakesIt|AWalkStillCertifiedAfterTheEditIsKept|PlansWithTheScenesClearanceWhereNoRoomyPathIsFound|Cli.PlanThenVerifyAWalk|gui_layout_tests") ;;
+  # the CLI's plan then verify of a walk, and the window's layout at several sizes; and the
+  # scene planner's search rooted in passages (the SearchRooted tests run it) and the CLI's
+  # verify against published efforts (the simulation tests run the torques): 91 s more of it.
+  # The same planners, replans and widgets run in the other tests.
+  asan) tests=(-E "WalksThroughAGeneratedBuildingOfOverAHundredLinks|PlansStageOneAgainWithMoreRoom|KeepsRoomForTheWalk|Cli.Bench|StageTwoSlowsTheWalk|Cli.DragReplans|WalkedWithTheStridesOfTheWalkBefore|Corpus.ShardsMerged|Corpus.Generator|Corpus.FloorScenes|EachSlidesThroughWholeAsTheSearchTakesIt|AWalkStillCertifiedAfterTheEditIsKept|PlansWithTheScenesClearanceWhereNoRoomyPathIsFound|Cli.PlanThenVerifyAWalk|gui_layout_tests|TakesTheSearchRootedInPassages|CliTorques.VerifyHoldsAWalkToPublishedEffortLimits") ;;
   tsan) tests=(-R "CancelFromAnotherThread|TimeoutAndCancel|NoRoomyPathIsFound") ;;
   *)
     echo "usage: scripts/sanitize.sh asan|tsan" >&2
