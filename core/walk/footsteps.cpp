@@ -199,7 +199,6 @@ Footprint steppedOut(const FootstepLimits& lim, const Footprint& stance, const F
 Landing farthestAllowed(const model::RobotModel& m, const planning::SlidingPath& path,
                         const FootstepLimits& lim, const Footprint& stance, const Footprint& start,
                         double to, double s_end, const StepOvers& over) {
-  const model::Side side = start.side;
   const double from = start.s;
   // The moving foot's landing at s, and the stance foot's place on the path there: a landing
   // leaves the stance foot a swing clear of it to come alongside (a foot turned far ahead
