@@ -4,6 +4,7 @@
 
 #include "core/planning/shortcut.h"
 #include "core/planning/square_crossings.h"
+#include "core/planning/yaw_profile.h"
 
 namespace glissade::planning {
 
@@ -21,7 +22,8 @@ int timed(double& seconds, Pass&& pass) {
 }  // namespace
 
 void shapePath(Manifold& mf, std::vector<Eigen::VectorXd>& path, const SlidingOptions& o,
-               std::mt19937_64& rng, const Termination& stop, SlidingStats& stats) {
+               const WalkRates& rates, std::mt19937_64& rng, const Termination& stop,
+               SlidingStats& stats) {
   const double room = o.shortcut_room;
   stats.shortcuts = timed(stats.shortcut_seconds, [&] {
     return shortcutPath(mf, path, o.shortcut_attempts, room, rng, stop);
@@ -35,6 +37,8 @@ void shapePath(Manifold& mf, std::vector<Eigen::VectorXd>& path, const SlidingOp
     return straightenBase(mf, path, o.base_shortcut_attempts, room, rng, stop);
   });
   stats.turned = timed(stats.turn_seconds, [&] { return faceTravel(mf, path, o.face, stop); });
+  stats.turned +=
+      timed(stats.turn_seconds, [&] { return profileYaws(mf, path, rates, o.yaw_profile, stop); });
   stats.squared = timed(stats.turn_seconds,
                         [&] { return squareCrossings(mf, path, o.crossing_approach, stop); });
   stats.cleared =

@@ -5,6 +5,7 @@
 #include "core/planning/manifold.h"
 #include "core/planning/passages.h"
 #include "core/planning/raise_clearance.h"
+#include "core/planning/yaw_profile.h"
 
 namespace glissade::planning {
 
@@ -30,6 +31,7 @@ struct SlidingOptions {
   /// A shortcut, a moved base or limb keeps min(this, its clearance before) from the obstacles.
   double shortcut_room = 0.08;
   FaceTravelOptions face;           ///< after the shortcuts: the base turned toward its way
+  YawProfileOptions yaw_profile;    ///< then the yaws chosen for the least walk time
   RaiseClearanceOptions clearance;  ///< last: the base shifted away from obstacles it passes near
   /// Between those: crossings of what the feet step over made square, the base straight from
   /// this far before the obstacle to as far past it (m): both soles, a length each, clear of it.
@@ -66,7 +68,7 @@ struct SlidingStats {
   int shortcuts = 0;                  ///< shortcuts accepted
   int limb_shortcuts = 0;             ///< partial shortcuts of one limb accepted (straightenLimbs)
   int base_shortcuts = 0;             ///< partial shortcuts of the base accepted
-  int turned = 0;                     ///< configurations turned toward the way (faceTravel)
+  int turned = 0;                     ///< configurations turned (faceTravel, then profileYaws)
   int squared = 0;          ///< crossings of what the feet step over made square (squareCrossings)
   int passages_found = 0;   ///< passages of the straight way given a posture (findPassages)
   int passages_joined = 0;  ///< of them, those the path goes through

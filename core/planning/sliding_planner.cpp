@@ -16,6 +16,7 @@
 #include "core/planning/path_shaping.h"
 #include "core/planning/reach.h"
 #include "core/planning/rooted_search.h"
+#include "core/planning/walk_time.h"
 
 namespace glissade::planning {
 
@@ -270,7 +271,7 @@ SlidingResult planSliding(const scene::Scene& sc, const collision::CollisionMode
   }
   if (found.path.empty())
     return finish(Status::kFailed, "internal: a solution edge could not be re-certified");
-  shapePath(mf, found.path, options, rng, stop, res.stats);
+  shapePath(mf, found.path, options, walkRates(sc.walk), rng, stop, res.stats);
   // Cancel pressed while the path was shaped: a partly shaped path is not what was asked for (a
   // timeout keeps it: it is valid, and the run is out of time).
   if (stop.cancelled()) return finish(Status::kCancelled, "cancelled while shaping the path");

@@ -15,10 +15,12 @@ WalkRates walkRates(const model::Gait& g) {
 }
 
 double walkTime(const WalkRates& r, const Eigen::VectorXd& q0, const Eigen::VectorXd& q1) {
-  const double y0 = model::baseYaw(q0);
-  const double turn = std::remainder(model::baseYaw(q1) - y0, 2 * M_PI);
+  return walkTime(r, q1.head<2>() - q0.head<2>(), model::baseYaw(q0), model::baseYaw(q1));
+}
+
+double walkTime(const WalkRates& r, const Eigen::Vector2d& d, double y0, double y1) {
+  const double turn = std::remainder(y1 - y0, 2 * M_PI);
   const double heading = y0 + 0.5 * turn;
-  const Eigen::Vector2d d = q1.head<2>() - q0.head<2>();
   const double along = std::cos(heading) * d.x() + std::sin(heading) * d.y();
   const double across = -std::sin(heading) * d.x() + std::cos(heading) * d.y();
   auto over = [](double x, double rate) {

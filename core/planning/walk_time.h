@@ -22,6 +22,8 @@ WalkRates walkRates(const model::Gait& g);
 /// Time the gait needs to move the base from q0 to q1: the slowest of the displacement along and
 /// across their mean heading and of the turn, each at its own rate.
 double walkTime(const WalkRates& r, const Eigen::VectorXd& q0, const Eigen::VectorXd& q1);
+/// The same for a base displaced by d while its yaw turns from y0 to y1.
+double walkTime(const WalkRates& r, const Eigen::Vector2d& d, double y0, double y1);
 /// Summed over a path's segments.
 double walkTime(const WalkRates& r, const std::vector<Eigen::VectorXd>& path);
 /// The least time to walk from q0 to q1 as the crow flies: turn to face q1, walk, turn to its yaw

@@ -13,6 +13,8 @@
 #include "core/planning/path_shaping.h"
 #include "core/planning/raise_clearance.h"
 #include "core/planning/shortcut.h"
+#include "core/planning/walk_time.h"
+#include "core/planning/yaw_profile.h"
 #include "test_util.h"
 
 namespace glissade::planning {
@@ -143,6 +145,76 @@ TEST(FaceTravel, LeavesThePathAloneWhenDisabled) {
   EXPECT_EQ(p.path.configurations, before);
   std::vector<Eigen::VectorXd> two(before.begin(), before.begin() + 2);
   EXPECT_EQ(faceTravel(*p.mf, two, {}, Termination(INFINITY)), 0);
+}
+
+// The walk time of the path by the gait's rates.
+double walkSeconds(const Strip& p) {
+  return walkTime(walkRates(p.scene.walk), p.path.configurations);
+}
+
+// On an open floor the middle of a sideways path turns to face +x, for a walk several times
+// quicker by the gait's rates; the ends, positions and joints stay; the path stays sound; the same
+// path comes out again.
+TEST(YawProfile, TurnsASidewaysPathToFaceItsWay) {
+  std::vector<Eigen::VectorXd> first;
+  for (int run = 0; run < 2; ++run) {
+    Sideways p("yaw_open", 3.2);
+    const auto before = p.path.configurations;
+    const double seconds = walkSeconds(p);
+    const int turned = profileYaws(*p.mf, p.path.configurations, walkRates(p.scene.walk), {},
+                                   Termination(INFINITY));
+    EXPECT_GT(turned, 50);
+    EXPECT_LT(walkSeconds(p), 0.5 * seconds);
+    EXPECT_EQ(p.path.configurations.front(), before.front());
+    EXPECT_EQ(p.path.configurations.back(), before.back());
+    // Within a candidate's 0.2 rad: a step askew within the gait's bounds advances as far, and
+    // the turn at each end, at the yaw rate, is the walk's slowest part.
+    for (double x : {1.2, 1.6, 2.0}) EXPECT_NEAR(p.yawAt(x), 0.0, 0.2) << "x " << x;
+    for (size_t k = 1; k < p.path.size(); ++k) {
+      EXPECT_EQ(p.path.configurations[k].head<3>(), before[k].head<3>());
+      EXPECT_EQ(p.path.configurations[k].tail(p.scene.robot->nq - 7),
+                before[k].tail(p.scene.robot->nq - 7));
+    }
+    p.expectSound();
+    if (run == 0)
+      first = p.path.configurations;
+    else
+      EXPECT_EQ(p.path.configurations, first);
+  }
+}
+
+// Walls 0.56 m apart over 0.8 m of a 4.8 m sideways way: the robot's shoulders (0.59 m) do not
+// fit between them facing +x, so it sidesteps between them and turns to face its way on the
+// open floor either side, where that is quicker; it keeps min(room, its clearance) from the walls.
+TEST(YawProfile, SidestepsOnlyWhereTheWayIsTooNarrowToTurn) {
+  const std::string walls =
+      "environment:\n"
+      "  - {name: left, box: [0.8, 0.1, 1.8], pose: {xyz: [2.4, 0.33, 0.9]}}\n"
+      "  - {name: right, box: [0.8, 0.1, 1.8], pose: {xyz: [2.4, -0.33, 0.9]}}\n";
+  Sideways p("yaw_walls", 4.8, walls);
+  const double clearance = test::obstacleClearance(*p.cm, p.path.configurations);
+  ASSERT_GT(clearance, 0.05);
+  const double seconds = walkSeconds(p);
+  profileYaws(*p.mf, p.path.configurations, walkRates(p.scene.walk), {}, Termination(INFINITY));
+  EXPECT_LT(walkSeconds(p), seconds);
+  for (double x : {2.2, 2.4, 2.6}) EXPECT_NEAR(p.yawAt(x), M_PI / 2, 0.25) << "x " << x;
+  for (double x : {0.9, 3.9}) EXPECT_NEAR(p.yawAt(x), 0.0, 0.25) << "x " << x;
+  EXPECT_GE(test::obstacleClearance(*p.cm, p.path.configurations),
+            std::min(YawProfileOptions{}.room, clearance) - 1e-9);
+  p.expectSound();
+}
+
+// Disabled, or a path too short to have a middle: unchanged.
+TEST(YawProfile, LeavesThePathAloneWhenDisabled) {
+  Sideways p("yaw_off", 1.0);
+  const auto before = p.path.configurations;
+  YawProfileOptions o;
+  o.enabled = false;
+  const WalkRates r = walkRates(p.scene.walk);
+  EXPECT_EQ(profileYaws(*p.mf, p.path.configurations, r, o, Termination(INFINITY)), 0);
+  EXPECT_EQ(p.path.configurations, before);
+  std::vector<Eigen::VectorXd> two(before.begin(), before.begin() + 2);
+  EXPECT_EQ(profileYaws(*p.mf, two, r, {}, Termination(INFINITY)), 0);
 }
 
 // A base weaving +-0.3 m across an open floor, facing +x: the first try joins the ends, so every
@@ -321,7 +393,8 @@ TEST(ShapePath, ShortensTurnsAndKeepsThePathSound) {
     const double room = std::min(0.08, test::obstacleClearance(*p.cm, before));
     std::mt19937_64 rng(1);
     SlidingStats stats;
-    shapePath(*p.mf, p.path.configurations, {}, rng, Termination(INFINITY), stats);
+    shapePath(*p.mf, p.path.configurations, {}, walkRates(p.scene.walk), rng, Termination(INFINITY),
+              stats);
     EXPECT_EQ(p.path.configurations.front(), before.front());
     EXPECT_EQ(p.path.configurations.back(), before.back());
     EXPECT_LT(p.baseLength(), length - 0.05);
