@@ -7,11 +7,37 @@
 
 namespace glissade::planning {
 
+namespace {
+
+double over(double x, double rate) {
+  return x == 0 ? 0.0 : rate > 0 ? std::abs(x) / rate : INFINITY;
+}
+
+// Time to advance `along` while the base turns `turn` (>= 0), a step pair advancing what its
+// inward and its outward step each allow (walk_time.h).
+double alongTime(const WalkRates& r, double along, double turn) {
+  if (turn == 0) return over(along, along >= 0 ? r.forward : r.backward);
+  if (along == 0) return over(turn, r.turn);
+  const double a = std::abs(along), stride = (along > 0 ? r.forward : r.backward) * r.step;
+  const double pair =
+      std::min(stride, r.inward * a / turn) + std::min(stride, r.outward * a / turn);
+  return pair > 0 ? 2 * r.step * a / pair : INFINITY;
+}
+
+}  // namespace
+
 WalkRates walkRates(const model::Gait& g) {
   const double t = g.single_support + g.double_support;
   if (t <= 0) return {};
-  return {std::max(g.step_x[1], 0.0) / t, std::max(-g.step_x[0], 0.0) / t,
-          0.5 * (g.step_y[1] - g.step_y[0]) / t, 0.25 * (g.step_yaw[1] - g.step_yaw[0]) / t};
+  WalkRates r;
+  r.forward = std::max(g.step_x[1], 0.0) / t;
+  r.backward = std::max(-g.step_x[0], 0.0) / t;
+  r.sideways = 0.5 * (g.step_y[1] - g.step_y[0]) / t;
+  r.step = t;
+  r.inward = std::max(g.step_yaw[1], 0.0);
+  r.outward = std::max(-g.step_yaw[0], 0.0);
+  r.turn = (r.inward + r.outward) / (2 * t);
+  return r;
 }
 
 double walkTime(const WalkRates& r, const Eigen::VectorXd& q0, const Eigen::VectorXd& q1) {
@@ -23,11 +49,7 @@ double walkTime(const WalkRates& r, const Eigen::Vector2d& d, double y0, double 
   const double heading = y0 + 0.5 * turn;
   const double along = std::cos(heading) * d.x() + std::sin(heading) * d.y();
   const double across = -std::sin(heading) * d.x() + std::cos(heading) * d.y();
-  auto over = [](double x, double rate) {
-    return x == 0 ? 0.0 : rate > 0 ? std::abs(x) / rate : INFINITY;
-  };
-  return std::max({over(along, along >= 0 ? r.forward : r.backward), over(across, r.sideways),
-                   over(turn, r.turn)});
+  return std::max(alongTime(r, along, std::abs(turn)), over(across, r.sideways));
 }
 
 double walkTime(const WalkRates& r, const std::vector<Eigen::VectorXd>& path) {

@@ -161,6 +161,7 @@ TEST(ScenePlanner, KeepsRoomForTheWalkWhereThePassagesAllowIt) {
   tight.room = 0;
   tight.heading_share = 0;
   tight.face.enabled = false;
+  tight.yaw_profile.enabled = false;
   const ScenePlan t = planScene(sc, cm, true, stop, tight);
   ASSERT_TRUE(t.ok(true)) << t.walk->message;
   EXPECT_LT(p.walk->trajectory.duration(), t.walk->trajectory.duration());

@@ -45,6 +45,20 @@ TEST(WalkTime, ForwardIsCheapestSidewaysAndBackwardDearerTurnsAtTheYawRate) {
   EXPECT_NEAR(walkTime(r, {pose(0, 0, 0), pose(0.5, 0, 0), pose(1, 0, 0)}), ahead, 1e-9);
 }
 
+// The feet land on the path: a step turning its foot toward the other turns it at most 0.1 rad,
+// so full strides (0.2 m) turn up to 0.5 rad a metre; past that the inward steps shorten, and on
+// the spot a step pair turns the whole 0.885 rad span.
+TEST(WalkTime, TurningWalksShortenTheInwardStepsPastTheirBound) {
+  const WalkRates r = walkRates(gait());
+  const double ahead = walkTime(r, pose(0, 0, 0), pose(1, 0, 0));
+  EXPECT_NEAR(walkTime(r, pose(0, 0, -0.25), pose(1, 0, 0.25)), ahead, 1e-9);
+  // 1 rad over 1 m: inward steps of 0.1 m, outward ones of 0.2 m.
+  EXPECT_NEAR(walkTime(r, pose(0, 0, -0.5), pose(1, 0, 0.5)), 2 * 0.85 / 0.3, 1e-9);
+  EXPECT_NEAR(r.turn, 0.885 / (2 * 0.85), 1e-12);
+  // Continuous as the way shrinks to a turn on the spot.
+  EXPECT_NEAR(walkTime(r, pose(0, 0, -0.5), pose(1e-6, 0, 0.5)), 1 / r.turn, 1e-6);
+}
+
 // As the crow flies: turn, walk, turn, unless a sidestep is quicker.
 TEST(WalkTime, DirectWalkTurnsToFaceAFarGoalAndSidestepsANearOne) {
   const WalkRates r = walkRates(gait());
