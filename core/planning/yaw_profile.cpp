@@ -131,8 +131,9 @@ int profileYaws(Manifold& mf, std::vector<Eigen::VectorXd>& path, const WalkRate
     found = lattice.check(pick);
   }
   if (!found) pick = lattice.quickest(false);  // the path itself at worst
-  // A turned stretch that saves the walk less than least_saving is left as it was: the model's
-  // rates are the gait's bounds, not its footsteps, and a small wobble of the yaw costs those.
+  // A turned stretch that saves the walk less than least_saving is left as it was: the model
+  // takes the gait's bounds, not the footsteps placed within them, and those walk a small
+  // wobble of the yaw slower than it says.
   std::vector<int> same(n, 0);
   for (int a = 1; a + 1 < n; ++a) {
     if (pick[a] == 0) continue;

@@ -21,16 +21,17 @@ struct YawProfileOptions {
 };
 
 /// Chooses the base yaws of a dense sliding path, positions and joints kept, for the least walk
-/// time (walkTime: along, across and turn at the gait's rates) by dynamic programming over each
+/// time (walkTime, from the gait's step bounds) by dynamic programming over each
 /// configuration's own yaw and `yaws` yaws round the circle: a walk faces its way where the room
 /// allows, and sidesteps or turns where that is quicker. A turn about the vertical keeps static
 /// stability, so only collisions bound it: a candidate keeps min(room, the configuration's
 /// clearance), a pair of neighbours their certified segment. Both are checked lazily, only on
 /// the profile the program picks, which is picked again without what failed (after `rounds`,
 /// the quickest over what was found free); the path's own yaws are free, so it walks no slower
-/// than before. A turned stretch that saves less than least_saving is put back: the rates are
-/// the gait's bounds, not its footsteps, and a small wobble of the yaw costs footsteps more than
-/// it saves. The ends stay. Deterministic. Returns the number of configurations turned.
+/// than before. A turned stretch that saves less than least_saving is put back: the model takes
+/// the gait's bounds, not the footsteps placed within them, and a small wobble of the yaw costs
+/// those more than it saves. The ends stay. Deterministic. Returns the number of configurations
+/// turned.
 int profileYaws(Manifold& manifold, std::vector<Eigen::VectorXd>& path, const WalkRates& rates,
                 const YawProfileOptions& options, const Termination& stop);
 
