@@ -67,11 +67,23 @@ double gaitSpeed(const scene::WalkParameters& w) {
 // walk, turn to its yaw (or the quicker straight slide), with the walk's standing start and stop.
 // What the problem itself leaves of the pace, before any obstacle: a start that faces away from
 // its goal must turn. A reference, not a bound: a walk that turns as it goes can beat it.
-double openPace(const scene::Scene& s, const Eigen::VectorXd& end, double straight) {
+// Standing at the start and the end of a walk (s).
+double stillTime() {
   const walk::AnimationOptions o;
-  const double still = o.start_hold + o.start_time + o.end_time + o.settle;
+  return o.start_hold + o.start_time + o.end_time + o.settle;
+}
+
+double openPace(const scene::Scene& s, const Eigen::VectorXd& end, double straight) {
+  const double t = stillTime() + planning::directWalkTime(planning::walkRates(s.walk),
+                                                          s.start_configuration, end);
+  return straight / t / gaitSpeed(s.walk);
+}
+
+// The pace the walk-time model gives the sliding path stage 1 returned: what stage 2 would
+// make of it walking at the model's rates.
+double modelPace(const scene::Scene& s, const planning::SlidingPath& path, double straight) {
   const double t =
-      still + planning::directWalkTime(planning::walkRates(s.walk), s.start_configuration, end);
+      stillTime() + planning::walkTime(planning::walkRates(s.walk), path.configurations);
   return straight / t / gaitSpeed(s.walk);
 }
 
@@ -113,6 +125,7 @@ std::optional<nlohmann::json> trial(const nlohmann::json& entry, const CorpusArg
   j["base_path_length"] = q.base_path_length;
   j["pace"] = q.walk_speed / gaitSpeed(s.walk);
   j["open_pace"] = openPace(s, w.trajectory.samples.back().q, q.straight_distance);
+  j["model_pace"] = modelPace(s, plan.sliding.path, q.straight_distance);
   // Along the base's own way: what a corridor that turns or a U-turn leaves of the pace.
   j["path_pace"] = q.base_path_length / w.trajectory.duration() / gaitSpeed(s.walk);
   j["sideways_share"] = q.base_path_length > 0 ? q.sideways_distance / q.base_path_length : 0;

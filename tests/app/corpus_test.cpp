@@ -111,13 +111,15 @@ TEST(Corpus, ShardsMergedGiveTheUnshardedTable) {
     for (const char* key :
          {"trials", "solved", "verified", "pace_p50", "open_pace_p50", "sideways_share_p50"})
       EXPECT_EQ(g[key], s[group][key]) << group << " " << key;
-  // An empty room's pace (the gait's own standing start and stop) lies below the gait's.
+  // An empty room's pace and the model's along the path found (the gait's own standing start
+  // and stop in both) lie below the gait's.
   std::ifstream lines(all);
   for (std::string line; std::getline(lines, line);)
-    if (const auto t = nlohmann::json::parse(line); t["solved"].get<bool>()) {
-      EXPECT_GT(t["open_pace"].get<double>(), 0.05) << line;
-      EXPECT_LT(t["open_pace"].get<double>(), 1.0) << line;
-    }
+    if (const auto t = nlohmann::json::parse(line); t["solved"].get<bool>())
+      for (const char* key : {"open_pace", "model_pace"}) {
+        EXPECT_GT(t[key].get<double>(), 0.05) << key << " " << line;
+        EXPECT_LT(t[key].get<double>(), 1.0) << key << " " << line;
+      }
   int trials = 0;
   for (const char* group : {"feasible", "infeasible"})
     if (w.contains(group)) trials += w[group]["trials"].get<int>();
