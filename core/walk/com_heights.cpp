@@ -60,16 +60,34 @@ std::vector<double> smoothedBelow(const std::vector<double>& v, int r) {
   return out;
 }
 
+// The smoothing reaches 4r samples into the steps from each end, farther than the standing start
+// and stop last, so there it would move the CoM of a robot standing still: over them the height
+// blends from the start's (to the path's end) by a minimum-jerk share, C2 with the smoothed
+// height at the first lift-off (the last landing) and at rest at the ends.
+void pinEnds(std::vector<double>& z, const WalkTrajectory& traj, double first, double last) {
+  if (traj.steps.empty() || z.empty()) return;
+  const double t0 = traj.steps.front().t_lift, t1 = traj.steps.back().t_land;
+  const double end = traj.samples.back().t;
+  for (size_t k = 0; k < z.size(); ++k) {
+    const double t = traj.samples[k].t;
+    if (t < t0 && t0 > 0) z[k] = first + (z[k] - first) * minimumJerk(t / t0);
+    if (t > t1 && end > t1) z[k] = last + (z[k] - last) * minimumJerk((end - t) / (end - t1));
+  }
+}
+
 }  // namespace
 
 std::vector<double> comHeights(const model::RobotModel& m, const planning::SlidingPath& path,
                                const WalkTrajectory& traj, double z0, double drop, double ramp,
                                double window) {
   std::vector<double> z = pathHeights(m, path, traj, z0);
-  if (z.empty())
+  if (z.empty()) {
     z.assign(traj.samples.size(), z0);
-  else
+  } else {
+    const double last = z.back();
     z = smoothedBelow(z, std::max(1, static_cast<int>(std::lround(window / traj.dt))));
+    pinEnds(z, traj, z0, last);
+  }
   std::vector<std::pair<double, double>> sunk;  // [from, to] at the full drop
   for (const Step& st : traj.steps) {
     if (st.rise <= 0) continue;

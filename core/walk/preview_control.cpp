@@ -109,4 +109,50 @@ AxisTrajectory previewTrack(const PreviewGains& g, const std::vector<double>& re
   return out;
 }
 
+namespace {
+
+// Samples [k0, k1] of t on the quintic from t's state at k0 to (c1, 0, 0) at k1 when `to_rest`,
+// else from (c1, 0, 0) at k0 to t's state at k1; the cart's ZMP with them.
+void blend(AxisTrajectory& t, size_t k0, size_t k1, double c1, bool to_rest, double dt,
+           double zc_g) {
+  if (k1 <= k0) return;
+  const double T = static_cast<double>(k1 - k0) * dt;
+  const size_t from = to_rest ? k0 : k1;
+  const Eigen::Vector3d a =
+      to_rest ? Eigen::Vector3d(t.c[from], t.dc[from], t.ddc[from]) : Eigen::Vector3d(c1, 0, 0);
+  const Eigen::Vector3d b =
+      to_rest ? Eigen::Vector3d(c1, 0, 0) : Eigen::Vector3d(t.c[from], t.dc[from], t.ddc[from]);
+  const double h = b[0] - a[0];
+  const double c3 =
+      (20 * h - (8 * b[1] + 12 * a[1]) * T - (3 * a[2] - b[2]) * T * T) / (2 * std::pow(T, 3));
+  const double c4 = (-30 * h + (14 * b[1] + 16 * a[1]) * T + (3 * a[2] - 2 * b[2]) * T * T) /
+                    (2 * std::pow(T, 4));
+  const double c5 = (12 * h - 6 * (b[1] + a[1]) * T + (b[2] - a[2]) * T * T) / (2 * std::pow(T, 5));
+  for (size_t k = k0; k <= k1; ++k) {
+    const double s = static_cast<double>(k - k0) * dt;
+    t.c[k] = a[0] + s * (a[1] + s * (a[2] / 2 + s * (c3 + s * (c4 + s * c5))));
+    t.dc[k] = a[1] + s * (a[2] + s * (3 * c3 + s * (4 * c4 + s * 5 * c5)));
+    t.ddc[k] = a[2] + s * (6 * c3 + s * (12 * c4 + s * 20 * c5));
+    t.zmp[k] = t.c[k] - zc_g * t.ddc[k];
+  }
+}
+
+}  // namespace
+
+AxisTrajectory previewTrackAtRest(const PreviewGains& g, const std::vector<double>& ref, double c0,
+                                  const RestingEnds& e) {
+  if (ref.empty()) return {};
+  std::vector<double> led(e.lead, ref.front());
+  led.insert(led.end(), ref.begin(), ref.end());
+  AxisTrajectory t = previewTrack(g, led, c0);
+  for (std::vector<double>* v : {&t.c, &t.dc, &t.ddc, &t.zmp})
+    v->erase(v->begin(), v->begin() + static_cast<long>(e.lead));
+  const size_t n = ref.size();
+  const double dt = g.params.dt, zc_g = g.params.zc / g.params.g;
+  const size_t head = std::min(e.head, n - 1), tail = std::min(e.tail, n - 1 - head);
+  blend(t, 0, head, c0, false, dt, zc_g);
+  blend(t, n - 1 - tail, n - 1, ref.back(), true, dt, zc_g);
+  return t;
+}
+
 }  // namespace glissade::walk

@@ -46,4 +46,20 @@ struct AxisTrajectory {
 AxisTrajectory previewTrack(const PreviewGains& gains, const std::vector<double>& zmp_ref,
                             double c0);
 
+/// Where a walk starts and stops standing (samples).
+struct RestingEnds {
+  size_t lead = 0;  ///< the preview runs this long on the first reference before the walk
+  size_t head = 0;  ///< the CoM blends from rest at c0 into the preview's over the first samples
+  size_t tail = 0;  ///< and from the preview's to rest on the last reference over the last ones
+};
+
+/// previewTrack with both ends at rest. The preview's CoM moves as soon as the reference ahead
+/// does, within its window, and after the reference stops it settles only with the closed
+/// loop's time constant (0.29 s at zc 0.8 m): standing that long at each end is most of the
+/// time a short walk takes. Here the preview starts `lead` samples before the walk and the
+/// ends are quintics, continuous in position, velocity and acceleration (hence the cart's
+/// ZMP), from rest at c0 and to rest on the last reference.
+AxisTrajectory previewTrackAtRest(const PreviewGains& gains, const std::vector<double>& zmp_ref,
+                                  double c0, const RestingEnds& ends);
+
 }  // namespace glissade::walk

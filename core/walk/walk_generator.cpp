@@ -451,8 +451,14 @@ PieceResult animatePiece(const model::RobotModelPtr& mp, const planning::Sliding
     zx[k] = traj.samples[k].zmp_ref.x();
     zy[k] = traj.samples[k].zmp_ref.y();
   }
-  const AxisTrajectory cx = previewTrack(gains, zx, com0.x());
-  const AxisTrajectory cy = previewTrack(gains, zy, com0.y());
+  RestingEnds ends;
+  ends.lead = prints.empty() ? 0 : static_cast<size_t>(std::lround(o.preview_lead / traj.dt));
+  ends.head = prints.empty() ? 0 : static_cast<size_t>(std::lround(o.start_hold / traj.dt));
+  ends.tail = static_cast<size_t>(std::lround(o.settle / traj.dt));
+  auto track = [&](const std::vector<double>& ref, double c0) {
+    return previewTrackAtRest(gains, ref, c0, ends);
+  };
+  const AxisTrajectory cx = track(zx, com0.x()), cy = track(zy, com0.y());
   const WholeBody wb(mp, o);
   const std::vector<double> com_z =
       comHeights(m, path, traj, com0.z(), o.step_overs.legs.drop,
@@ -486,8 +492,8 @@ PieceResult animatePiece(const model::RobotModelPtr& mp, const planning::Sliding
       zx[k] -= mb[k].x() - traj.samples[k].zmp_ref.x();
       zy[k] -= mb[k].y() - traj.samples[k].zmp_ref.y();
     }
-    if (!wb.solve(path, phases, phase_of, previewTrack(gains, zx, com0.x()),
-                  previewTrack(gains, zy, com0.y()), com_z, q_start, monitor, res))
+    if (!wb.solve(path, phases, phase_of, track(zx, com0.x()), track(zy, com0.y()), com_z, q_start,
+                  monitor, res))
       return res;
   }
   if (m.effort_limits_published && !withinEfforts(m, res)) return res;

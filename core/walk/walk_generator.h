@@ -21,16 +21,19 @@ struct AnimationOptions {
   /// sole to the other no faster than a nominal step's (at 0.25 the simulated CoP lagged the
   /// ZMP by 4-19 cm rms through runs of short steps, and the base drifted 3-7 cm)
   double min_double_ratio = 1.0;
-  /// Standing still first (s): the preview's gains on what lies farther ahead hold 0.8-1.7 % of
-  /// their sum (zc 0.65-1 m), so the CoM starts at rest. At 0.8-1 s (4-8 %) the multibody ZMP of
-  /// some walks left the polygon at t = 0.01 s by up to 4 cm; 1.6 s, the preview window, made
-  /// every walk 0.4 s longer and none sounder.
-  double start_hold = 1.2;
-  double start_time = 0.4;   ///< first weight transfer of nominal steps (s)
-  double end_time = 0.4;     ///< last weight transfer back to both feet (s)
-  double settle = 1.6;       ///< standing still at the end, so the CoM comes to rest (s): the
-                             ///< CoM settles with the cart-table time constant (0.29 s), and the
-                             ///< next piece starts at rest
+  /// Standing still first (s), while the CoM leaves rest for the preview's trajectory
+  /// (previewTrackAtRest). That trajectory starts preview_lead earlier, on a reference held
+  /// still: the preview's gains on what lies farther ahead hold 0.8-1.7 % of their sum (zc
+  /// 0.65-1 m), so by then the CoM barely moves. At 0.8-1 s of lead and hold together (4-8 %)
+  /// the multibody ZMP of some walks left the polygon at t = 0.01 s by up to 4 cm.
+  double start_hold = 0.6;
+  double preview_lead = 0.6;
+  double start_time = 0.4;  ///< first weight transfer of nominal steps (s)
+  double end_time = 0.4;    ///< last weight transfer back to both feet (s)
+  /// Standing still at the end (s), while the CoM comes to rest on the feet's centre. The
+  /// preview's CoM alone settles with the closed loop's time constant (0.29 s): it took 1.6 s to
+  /// come within the 1 mm the goal allows.
+  double settle = 0.5;
   int rock_half_cycles = 3;  ///< short steps start (end) rocking on both feet this many times with
                              ///< growing (falling) amplitude: the section-IV transient, so the
                              ///< first weight shift does not swing the CoM out

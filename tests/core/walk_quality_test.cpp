@@ -75,7 +75,7 @@ TEST_F(StraightWalk, EndsOnceNoPointHasFartherToMoveThanItsTolerance) {
   const auto& cut = plan.trajectory.samples;
   const auto& all = full.trajectory.samples;
   ASSERT_LT(cut.size(), all.size());
-  EXPECT_GT(full.trajectory.duration() - plan.trajectory.duration(), 0.3);
+  EXPECT_GT(full.trajectory.duration() - plan.trajectory.duration(), 0.05);
   for (size_t k = 0; k < cut.size(); k += 50) EXPECT_EQ(cut[k].q, all[k].q) << k;
   const double tolerance = WalkPlanOptions().algorithm.end_still;
   for (size_t k = cut.size() - 1; k < all.size(); k += 20)

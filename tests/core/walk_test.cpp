@@ -50,6 +50,45 @@ TEST(PreviewControl, TracksAZmpStepAndComesToRest) {
     EXPECT_NEAR(t.zmp[k], t.c[k] - g.params.zc / g.params.g * t.ddc[k], 1e-12);
 }
 
+// A weight shift after 0.6 s standing, then 0.9 s to stop: the plain preview is still settling
+// at the end; with resting ends the CoM leaves rest at c0 and comes to rest on the last
+// reference, smoothly, and in between is the preview begun 0.6 s earlier.
+TEST(PreviewControl, StartsAndStopsAtRestWithinTheWalksOwnTimes) {
+  const PreviewGains g = computePreviewGains({0.814});
+  std::vector<double> ref(300, 0.1);
+  for (size_t k = 0; k < 200; ++k) ref[k] = k < 120 ? 0 : 0.1 * (k - 120) / 80.0;
+  const RestingEnds ends{120, 120, 100};
+  const AxisTrajectory plain = previewTrack(g, ref, 0);
+  EXPECT_GT(std::abs(plain.c.back() - 0.1), 1e-3);  // 0.5 s after the reference stops
+  const AxisTrajectory t = previewTrackAtRest(g, ref, 0, ends);
+  ASSERT_EQ(t.c.size(), ref.size());
+  EXPECT_EQ(t.c[0], 0);
+  EXPECT_EQ(t.dc[0], 0);
+  EXPECT_EQ(t.ddc[0], 0);
+  EXPECT_NEAR(t.c.back(), 0.1, 1e-12);
+  EXPECT_NEAR(t.dc.back(), 0, 1e-12);
+  EXPECT_NEAR(t.ddc.back(), 0, 1e-12);
+  std::vector<double> led(ends.lead, 0.0);
+  led.insert(led.end(), ref.begin(), ref.end());
+  const AxisTrajectory early = previewTrack(g, led, 0);
+  for (size_t k = ends.head; k + 1 + ends.tail < ref.size(); ++k)
+    EXPECT_NEAR(t.c[k], early.c[k + ends.lead], 1e-12) << k;
+  const double dt = g.params.dt;
+  double jump = 0, off = 0;
+  for (size_t k = 0; k + 1 < ref.size(); ++k) {
+    // Continuous acceleration: consecutive samples differ by a bounded jerk.
+    jump = std::max(jump, std::abs(t.ddc[k + 1] - t.ddc[k]) / dt);
+    EXPECT_NEAR(t.c[k + 1] - t.c[k], 0.5 * (t.dc[k] + t.dc[k + 1]) * dt, 1e-6) << k;
+    off = std::max(off, std::abs(t.zmp[k] - ref[k]));
+    EXPECT_NEAR(t.zmp[k], t.c[k] - g.params.zc / g.params.g * t.ddc[k], 1e-12);
+  }
+  EXPECT_LT(jump, 20.0);  // m/s^3
+  // The cart's ZMP leaves the reference to start and stop sooner: by 1.5 cm at the start, and
+  // at the end by 2.7 cm, where this quick shift leaves the CoM 2.7 cm behind (a walk's last
+  // transfer, from a sway of a few centimetres, leaves it less). Both feet are down.
+  EXPECT_LT(off, 0.03);
+}
+
 TEST(SwingFoot, LiftsToItsHeightAndLandsFlatAtRest) {
   Footprint a{model::kRight, 0, -0.1, 0, 0}, b{model::kRight, 0.2, -0.12, 0.3, 1};
   const double h = 0.05, e = 1e-4;
