@@ -28,8 +28,13 @@ struct AnimationOptions {
   /// the multibody ZMP of some walks left the polygon at t = 0.01 s by up to 4 cm.
   double start_hold = 0.6;
   double preview_lead = 0.6;
-  double start_time = 0.4;  ///< first weight transfer of nominal steps (s)
-  double end_time = 0.4;    ///< last weight transfer back to both feet (s)
+  /// First weight transfer of nominal steps (s), and the last, back onto both feet: twice the
+  /// gait's double support. The CoM is under way by then (preview_lead). At 0.4 s each the
+  /// development half walked 48 s longer over its 113 walks; at 0.1 s, 23 s shorter with the
+  /// same median pace, the cart's ZMP farther off its reference at the end (3.1 cm against
+  /// 2.7 cm in the cluttered room, seed 1).
+  double start_time = 0.2;
+  double end_time = 0.2;
   /// Standing still at the end (s), while the CoM comes to rest on the feet's centre. The
   /// preview's CoM alone settles with the closed loop's time constant (0.29 s): it took 1.6 s to
   /// come within the 1 mm the goal allows.

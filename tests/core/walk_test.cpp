@@ -224,14 +224,25 @@ TEST(WalkGenerator, StraightWalkMeetsItsTasksAndTracksTheZmp) {
   EXPECT_LE(t.residuals.com_xy, 1e-5);
   EXPECT_LE(t.residuals.com_z, 1e-5);
   EXPECT_LE(t.residuals.waist, 1e-5);
-  double zmp_max = 0, zmp_rms = 0;
+  // From the first lift-off to the last landing; standing at each end, the CoM leaves rest and
+  // comes to it sooner than the preview alone would, the ZMP off the reference meanwhile.
+  ASSERT_FALSE(t.steps.empty());
+  double zmp_max = 0, zmp_rms = 0, ends_max = 0;
+  int walking = 0;
   for (const auto& w : t.samples) {
-    zmp_max = std::max(zmp_max, (w.zmp_cart - w.zmp_ref).norm());
-    zmp_rms += (w.zmp_cart - w.zmp_ref).squaredNorm();
+    const double e = (w.zmp_cart - w.zmp_ref).norm();
+    if (w.t < t.steps.front().t_lift || w.t > t.steps.back().t_land) {
+      ends_max = std::max(ends_max, e);
+      continue;
+    }
+    zmp_max = std::max(zmp_max, e);
+    zmp_rms += e * e;
+    ++walking;
   }
-  zmp_rms = std::sqrt(zmp_rms / t.samples.size());
+  zmp_rms = std::sqrt(zmp_rms / walking);
   EXPECT_LT(zmp_rms, 0.003);  // a few millimetres,
   EXPECT_LT(zmp_max, 0.02);   // more where the short last step's 25 ms double support jumps
+  EXPECT_LT(ends_max, 0.04);
   // The correction pass brings the multibody ZMP nearer the reference.
   AnimationOptions corrected;
   corrected.zmp_correction_below = 1;  // always
