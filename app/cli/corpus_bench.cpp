@@ -63,16 +63,16 @@ double gaitSpeed(const scene::WalkParameters& w) {
   return w.step_x[1] / (w.single_support + w.double_support);
 }
 
-// The pace of the same ends in an empty room, by stage 1's cost model: turn to face the end,
-// walk, turn to its yaw (or the quicker straight slide), with the walk's standing start and stop.
-// What the problem itself leaves of the pace, before any obstacle: a start that faces away from
-// its goal must turn. A reference, not a bound: a walk that turns as it goes can beat it.
 // Standing at the start and the end of a walk (s).
 double stillTime() {
   const walk::AnimationOptions o;
   return o.start_hold + o.start_time + o.end_time + o.settle;
 }
 
+// The pace of the same ends in an empty room, by stage 1's cost model: turn to face the end,
+// walk, turn to its yaw (or the quicker straight slide), with the walk's standing start and stop.
+// What the problem itself leaves of the pace, before any obstacle: a start that faces away from
+// its goal must turn. A reference, not a bound: a walk that turns as it goes can beat it.
 double openPace(const scene::Scene& s, const Eigen::VectorXd& end, double straight) {
   const double t = stillTime() + planning::directWalkTime(planning::walkRates(s.walk),
                                                           s.start_configuration, end);

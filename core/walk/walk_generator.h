@@ -22,10 +22,11 @@ struct AnimationOptions {
   /// ZMP by 4-19 cm rms through runs of short steps, and the base drifted 3-7 cm)
   double min_double_ratio = 1.0;
   /// Standing still first (s), while the CoM leaves rest for the preview's trajectory
-  /// (previewTrackAtRest). That trajectory starts preview_lead earlier, on a reference held
-  /// still: the preview's gains on what lies farther ahead hold 0.8-1.7 % of their sum (zc
-  /// 0.65-1 m), so by then the CoM barely moves. At 0.8-1 s of lead and hold together (4-8 %)
-  /// the multibody ZMP of some walks left the polygon at t = 0.01 s by up to 4 cm.
+  /// (previewTrackAtRest). The preview starts preview_lead earlier, 1.2 s before the first
+  /// transfer with the stand, on a reference held still: its gains that far ahead hold
+  /// 0.8-1.7 % of their sum (zc 0.65-1 m), so it starts nearly at rest. Begun from rest 0.8-1 s
+  /// before (4-8 %), it took the multibody ZMP of some walks out of the polygon at t = 0.01 s,
+  /// by up to 4 cm.
   double start_hold = 0.6;
   double preview_lead = 0.6;
   /// First weight transfer of nominal steps (s), and the last, back onto both feet: twice the
