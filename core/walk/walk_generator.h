@@ -32,8 +32,7 @@ struct AnimationOptions {
   /// First weight transfer of nominal steps (s), and the last, back onto both feet: twice the
   /// gait's double support. The CoM is under way by then (preview_lead). At 0.4 s each the
   /// development half walked 48 s longer over its 113 walks; at 0.1 s, 23 s shorter with the
-  /// same median pace, the cart's ZMP farther off its reference at the end (3.1 cm against
-  /// 2.7 cm in the cluttered room, seed 1).
+  /// same median pace, and the cart's ZMP farther off its reference at the end.
   double start_time = 0.2;
   double end_time = 0.2;
   /// Standing still at the end (s), while the CoM comes to rest on the feet's centre. The
