@@ -117,11 +117,10 @@ void blend(AxisTrajectory& t, size_t k0, size_t k1, double c1, bool to_rest, dou
            double zc_g) {
   if (k1 <= k0) return;
   const double T = static_cast<double>(k1 - k0) * dt;
-  const size_t from = to_rest ? k0 : k1;
-  const Eigen::Vector3d a =
-      to_rest ? Eigen::Vector3d(t.c[from], t.dc[from], t.ddc[from]) : Eigen::Vector3d(c1, 0, 0);
-  const Eigen::Vector3d b =
-      to_rest ? Eigen::Vector3d(c1, 0, 0) : Eigen::Vector3d(t.c[from], t.dc[from], t.ddc[from]);
+  const size_t at = to_rest ? k0 : k1;
+  const Eigen::Vector3d on(t.c[at], t.dc[at], t.ddc[at]), rest(c1, 0, 0);
+  const Eigen::Vector3d& a = to_rest ? on : rest;
+  const Eigen::Vector3d& b = to_rest ? rest : on;
   const double h = b[0] - a[0];
   const double c3 =
       (20 * h - (8 * b[1] + 12 * a[1]) * T - (3 * a[2] - b[2]) * T * T) / (2 * std::pow(T, 3));

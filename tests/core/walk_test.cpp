@@ -83,7 +83,7 @@ TEST(PreviewControl, StartsAndStopsAtRestWithinTheWalksOwnTimes) {
     EXPECT_NEAR(t.zmp[k], t.c[k] - g.params.zc / g.params.g * t.ddc[k], 1e-12);
   }
   EXPECT_LT(jump, 20.0);  // m/s^3
-  // The cart's ZMP leaves the reference to start and stop sooner: by 1.5 cm at the start, and
+  // The cart's ZMP leaves the reference to start and stop sooner: by 1.6 cm at the start, and
   // at the end by 2.7 cm, where this quick shift leaves the CoM 2.7 cm behind (a walk's last
   // transfer, from a sway of a few centimetres, leaves it less). Both feet are down.
   EXPECT_LT(off, 0.03);
