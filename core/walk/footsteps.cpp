@@ -351,6 +351,9 @@ class Stepper {
     const FootstepLimits lim = limitsAt(feet_[moving].s);
     const Landing land = farthest(lim, moving, dropAfter(feet_[moving].s));
     if (meetsObstacle(land, moving)) return cross(lim, moving, why);
+    if (land.blocked)
+      if (const double c = crossingFromHere(lim, moving); c >= 0)
+        return crossed({moving, c, {}}, moving);
     const double s = alongsideIfCornered(lim, moving, keptUp(moving, land.s));
     // A step in place is allowed once; two in a row means neither foot can advance (reaching
     // the end, however little, is progress).
@@ -393,12 +396,25 @@ class Stepper {
                              feet_[model::otherSide(moving)].s > land.obstacle));
   }
 
+  // Short of an obstacle, the moving foot crosses it from where it stands when the legs reach
+  // its landing from the other foot's place (-1: they do not): that saves the steps up to its
+  // edge and alongside.
+  double crossingFromHere(const FootstepLimits& lim, model::Side moving) const {
+    return crossingLanding(m_, path_, lim, feet_[model::otherSide(moving)], moving, feet_[moving].s,
+                           s_end_, over_)
+        .s;
+  }
+
   Outcome cross(const FootstepLimits& lim, model::Side& moving, std::string* why) {
     const Crossing c = crossOver(m_, path_, lim, feet_, moving, s_end_, over_);
     if (c.side < 0) {
       if (why) *why = crossingFailure(feet_[moving].s, c.failure, over_);
       return kStuck;
     }
+    return crossed(c, moving);
+  }
+
+  Outcome crossed(const Crossing& c, model::Side& moving) {
     const model::Side side = static_cast<model::Side>(c.side);
     put(side, c.s);
     stalled_ = 0;

@@ -201,6 +201,21 @@ TEST_F(Doorstep, FootprintsKeepOffTheSillAndEachFootSwingsOverItOnce) {
   EXPECT_EQ(crossings[1], 1);
 }
 
+// The first foot crosses from where its last step put it, the other foot's at the sill's edge
+// within its reach: no shuffle of a few centimetres to come alongside first.
+TEST_F(Doorstep, TheFirstCrossingFollowsAFullStepNotAShuffle) {
+  ASSERT_TRUE(plan_->ok(true));
+  const auto& steps = plan_->walk->trajectory.steps;
+  size_t first = 0;
+  while (first < steps.size() && steps[first].rise <= 0) ++first;
+  ASSERT_GT(first, 0u);
+  ASSERT_LT(first + 1, steps.size());
+  EXPECT_GT(steps[first + 1].rise, 0);  // the other foot crosses next
+  const Step& before = steps[first - 1];
+  EXPECT_GT(std::hypot(before.to.x - before.from.x, before.to.y - before.from.y), 0.1);
+  EXPECT_NE(before.to.side, steps[first].to.side);
+}
+
 TEST(FloorWay, NamesWhatTheFeetCannotPassBeforeAnySearch) {
   const std::string dir = test::tempDir("floor_way");
   auto corridor = [&](const std::string& name, const std::string& across) {
