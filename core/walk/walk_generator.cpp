@@ -57,6 +57,16 @@ std::vector<double> crossedTops(const model::RobotModel& m, std::array<Footprint
   return out;
 }
 
+// A crossing swing's length in the legs' crossing reach over that top, at least 1: a swing from
+// behind the other foot takes longer, at about the speed of one from alongside it (the swinging
+// ankle otherwise meets its torque limit in simulation).
+double crossingLength(const Footprint& from, const Footprint& to, double top,
+                      const StepOvers& over) {
+  const double reach = over.legs.reach(top + over.legs.clearance);
+  const double length = std::hypot(to.x - from.x, to.y - from.y);
+  return reach > 0 ? std::max(1.0, length / reach) : 1.0;
+}
+
 // The ZMP over a crossing swing: at the stance's inner edge (`inner`: a long step's longer
 // support sways the CoM out less) and toward the landing, the stance's toe when the swing foot
 // lands ahead of it, its heel when it comes from far behind to land alongside (that leg,
@@ -147,7 +157,8 @@ std::vector<Phase> buildTimeline(const model::RobotModel& m, std::array<Footprin
     double swing = std::max(r * wp.single_support, min_swing[i]);
     Step step{feet[side], prints[i], t, t + swing, r * wp.step_height};
     if (crossing(i)) {
-      swing = std::max(swing, o.crossing_time * wp.single_support);
+      swing = std::max(swing, o.crossing_time * wp.single_support *
+                                  crossingLength(feet[side], prints[i], over_top[i], o.step_overs));
       step.t_land = t + swing;
       step.height = std::max(step.height, over_top[i] + o.step_overs.legs.clearance);
       step.rise = o.crossing_rise;

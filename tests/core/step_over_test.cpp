@@ -202,10 +202,20 @@ TEST_F(Doorstep, FootprintsKeepOffTheSillAndEachFootSwingsOverItOnce) {
 }
 
 // The first foot crosses from where its last step put it, the other foot's at the sill's edge
-// within its reach: no shuffle of a few centimetres to come alongside first.
+// within its reach: no shuffle of a few centimetres to come alongside first. A crossing swing
+// longer than the legs' reach takes longer, no faster than one of the reach (a fast one, from
+// behind the other foot, overloads the swinging ankle in simulation).
 TEST_F(Doorstep, TheFirstCrossingFollowsAFullStepNotAShuffle) {
   ASSERT_TRUE(plan_->ok(true));
   const auto& steps = plan_->walk->trajectory.steps;
+  const StepOvers over = stepOvers(*cm_, &sc_->step_over);
+  const double reach = over.legs.reach(over.tops[0] + over.legs.clearance);
+  const double nominal = AnimationOptions{}.crossing_time * sc_->walk.single_support;
+  for (const Step& st : steps) {
+    if (st.rise <= 0) continue;
+    const double length = std::hypot(st.to.x - st.from.x, st.to.y - st.from.y);
+    EXPECT_LE(length / (st.t_land - st.t_lift), reach / nominal + 1e-9);
+  }
   size_t first = 0;
   while (first < steps.size() && steps[first].rise <= 0) ++first;
   ASSERT_GT(first, 0u);
