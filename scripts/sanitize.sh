@@ -32,9 +32,10 @@ case "$kind" in
   # a replan that keeps the walk, stage 1 with the scene's clearance (ThreadSanitizer runs it),
   # the CLI's plan then verify of a walk, and the window's layout at several sizes; and the
   # scene planner's search rooted in passages (the SearchRooted tests run it) and the CLI's
-  # verify against published efforts (the simulation tests run the torques): 91 s more of it.
+  # verify against published efforts (the simulation tests run the torques): 91 s more of it;
+  # and the relax's window against halves alone (the cut chairs walk relaxes under it).
   # The same planners, replans and widgets run in the other tests.
-  asan) tests=(-E "WalksThroughAGeneratedBuildingOfOverAHundredLinks|PlansStageOneAgainWithMoreRoom|KeepsRoomForTheWalk|Cli.Bench|StageTwoSlowsTheWalk|Cli.DragReplans|WalkedWithTheStridesOfTheWalkBefore|Corpus.ShardsMerged|Corpus.Generator|Corpus.FloorScenes|EachSlidesThroughWholeAsTheSearchTakesIt|AWalkStillCertifiedAfterTheEditIsKept|PlansWithTheScenesClearanceWhereNoRoomyPathIsFound|Cli.PlanThenVerifyAWalk|gui_layout_tests|TakesTheSearchRootedInPassages|CliTorques.VerifyHoldsAWalkToPublishedEffortLimits") ;;
+  asan) tests=(-E "WalksThroughAGeneratedBuildingOfOverAHundredLinks|PlansStageOneAgainWithMoreRoom|KeepsRoomForTheWalk|Cli.Bench|StageTwoSlowsTheWalk|Cli.DragReplans|WalkedWithTheStridesOfTheWalkBefore|Corpus.ShardsMerged|Corpus.Generator|Corpus.FloorScenes|EachSlidesThroughWholeAsTheSearchTakesIt|AWalkStillCertifiedAfterTheEditIsKept|PlansWithTheScenesClearanceWhereNoRoomyPathIsFound|Cli.PlanThenVerifyAWalk|gui_layout_tests|TakesTheSearchRootedInPassages|CliTorques.VerifyHoldsAWalkToPublishedEffortLimits|ShortenedStridesComeBackOutsideAWindow") ;;
   tsan) tests=(-R "CancelFromAnotherThread|TimeoutAndCancel|NoRoomyPathIsFound") ;;
   *)
     echo "usage: scripts/sanitize.sh asan|tsan" >&2

@@ -32,6 +32,7 @@ struct Recursion {
   struct Span {
     double a, b, scale, hit;
     bool tried = false;
+    bool windowed = false;  ///< its strides were given back outside a window about `hit`
   };
   std::vector<Span> spans;  // the pieces animated, in order, with their stride scales
   long samples_before = 0;  // made by an earlier pass (progress counts work, so it only grows)
@@ -124,13 +125,26 @@ struct Recursion {
       if (k < 0) return;
       const Span p = profile[k];
       const double mid = 0.5 * (p.a + p.b), up = std::min(1.0, 2 * p.scale);
+      // First the strides back outside a window about the failure, in one walk, where that
+      // gives back more than a half would; then by halves.
+      double lo = std::max(p.a, p.hit - o.relax_window), hi = std::min(p.b, p.hit + o.relax_window);
+      if (lo - p.a < o.min_piece) lo = p.a;
+      if (p.b - hi < o.min_piece) hi = p.b;
+      const bool window =
+          o.relax_window > 0 && !std::isnan(p.hit) && !p.windowed && hi - lo < 0.5 * (p.b - p.a);
       std::vector<Span> next(profile.begin(), profile.begin() + k);
-      if (std::isnan(p.hit)) {
+      if (window) {
+        if (lo > p.a) next.push_back({p.a, lo, up, kNone});
+        next.push_back({lo, hi, p.scale, p.hit, false, true});
+        if (hi < p.b) next.push_back({hi, p.b, up, kNone});
+      } else if (std::isnan(p.hit)) {
         next.push_back({p.a, p.b, up, kNone});
       } else {
         const bool low = p.hit < mid;  // the failure's half keeps the strides and the failure
-        next.push_back({p.a, mid, low ? p.scale : up, low ? p.hit : kNone});
-        next.push_back({mid, p.b, low ? up : p.scale, low ? kNone : p.hit});
+        next.push_back(
+            {p.a, mid, low ? p.scale : up, low ? p.hit : kNone, false, low && p.windowed});
+        next.push_back(
+            {mid, p.b, low ? up : p.scale, low ? kNone : p.hit, false, !low && p.windowed});
       }
       next.insert(next.end(), profile.begin() + k + 1, profile.end());
       WalkResult kept = std::move(out);
@@ -146,7 +160,7 @@ struct Recursion {
         profile = std::move(next);
       } else {
         out = std::move(kept);
-        profile[k].tried = true;
+        (window ? profile[k].windowed : profile[k].tried) = true;
       }
     }
   }

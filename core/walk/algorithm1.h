@@ -23,6 +23,9 @@ struct Algorithm1Options {
   double min_step_scale = 1.0 / 32;  ///< shortest stride allowed, as a share of the nominal
   /// Walks tried that give half of a shortened piece its strides back (a count, not a time).
   int relax_attempts = 4;
+  /// A shortened piece first gets its strides back outside this far (configuration distance)
+  /// on either side of the failure that shortened it, then by halves (0: by halves only).
+  double relax_window = 0.3;
   /// A stride profile to walk first, as one piece (a replan's, mapped onto this path): where it
   /// is certified it is the walk, with no cut or relax to find; otherwise Algorithm 1 runs.
   std::vector<StrideSpan> warm;
@@ -51,8 +54,9 @@ struct WalkResult {
 /// step_scale; a piece too short to cut only halves its strides). Short steps are faster and
 /// lower by the step rule, so the CoM sways less about the path. Pieces start and end at rest on
 /// both feet on the path, so they join continuously. Then the pieces are walked again as one,
-/// and the halves of a piece whose strides were shortened get them back where the walk stays
-/// certified: the collision that shortened them lies in one half.
+/// and a piece whose strides were shortened gets them back where the walk stays certified,
+/// outside a window about the collision that shortened them, then by halves: that collision
+/// lies at one point.
 WalkResult animateSlidingPath(const collision::CollisionModel& cm,
                               const planning::SlidingPath& path, const Eigen::VectorXd& start,
                               const scene::WalkParameters& wp, const Algorithm1Options& options,

@@ -23,7 +23,8 @@ namespace {
 // Between the chairs Algorithm 1 cuts the path (seed 2: seven times), and each piece would
 // start and end standing; walked again as one with each piece's strides, the robot keeps
 // walking, and the walk is as sound as the pieces were. Strides shortened over a whole piece
-// then get back where the collision was not: a shorter walk, still sound.
+// then get back where the collision was not (first outside a window about it, then by halves):
+// a shorter walk, still sound.
 TEST(WalkPlanner, CutPiecesJoinIntoOneWalkWithoutStopsAndLongerStrides) {
   scene::Scene sc = scene::loadScene(test::sourcePath("scenes/chairs.yaml"));
   sc.planner.seed = 4;  // a path with cuts (most seeds' walks have none since whole-range draws)
@@ -52,6 +53,49 @@ TEST(WalkPlanner, CutPiecesJoinIntoOneWalkWithoutStopsAndLongerStrides) {
   EXPECT_GT(w.relaxed, 0);
   EXPECT_LT(w.trajectory.duration(), u.trajectory.duration() - 1.0);
   EXPECT_EQ(w.cuts, u.cuts);
+}
+
+// Kestrel under a beam at its right shoulder, a corpus problem: the walk is cut once, and the
+// half with the collision walks quarter strides. Given back first outside a window about the
+// collision, in one walk, rather than by halves only, the strides stay short over less of the
+// path, and the walk is shorter; both are sound.
+TEST(WalkPlanner, ShortenedStridesComeBackOutsideAWindowAboutTheCollision) {
+  const std::string dir = test::tempDir("window_relax");
+  const scene::Scene sc = scene::loadScene(
+      test::writeFile(dir + "/beam.yaml",
+                      "robot: " + test::sourcePath("resources/robots/kestrel/kestrel.yaml") + R"(
+environment:
+  - { name: wall_1, box: [4.9437, 0.1, 2.2], pose: { xyz: [0.0, -0.7402, 1.1] } }
+  - { name: wall_2, box: [4.9437, 0.1, 2.2], pose: { xyz: [0.0, 0.7402, 1.1] } }
+  - { name: wall_3, box: [0.1, 1.3804, 2.2], pose: { xyz: [-2.4219, 0.0, 1.1] } }
+  - { name: wall_4, box: [0.1, 1.3804, 2.2], pose: { xyz: [2.4219, 0.0, 1.1] } }
+  - { name: box_1, box: [0.3, 0.2862, 0.3], pose: { xyz: [-0.5713, -0.5471, 0.9794] } }
+  - { name: box_2, box: [0.3, 0.4483, 0.3], pose: { xyz: [-0.5713, 0.466, 0.9794] } }
+  - { name: beam_1, box: [0.08, 0.3295, 0.08], pose: { xyz: [0.7091, -0.5254, 1.1234] } }
+start: { base: [-1.7719, 0.0308, -0.006] }
+goal: { base: [1.7719, -0.0297, 0.1873] }
+planner: { seed: 1, clearance: 0.003, timeout: 20, bounds: [-2.3719, -0.6902, 2.3719, 0.6902] }
+)"));
+  const collision::CollisionModel cm(sc.robot, sc.obstacles);
+  const planning::Termination stop(INFINITY);
+  const ScenePlan p = planScene(sc, cm, false, stop);
+  ASSERT_TRUE(p.ok(false)) << p.sliding.message;
+  const WalkPlan w = planWalk(cm, p.sliding.path, p.sliding.start, sc.walk, {}, stop);
+  WalkPlanOptions halves;
+  halves.algorithm.relax_window = 0;
+  const WalkPlan h = planWalk(cm, p.sliding.path, p.sliding.start, sc.walk, halves, stop);
+  ASSERT_TRUE(w.ok) << w.message;
+  ASSERT_TRUE(h.ok) << h.message;
+  EXPECT_GT(h.cuts, 0);
+  auto shortened = [](const WalkPlan& plan) {
+    double s = 0;
+    for (const StrideSpan& span : plan.profile) s += span.scale < 1 ? span.b - span.a : 0;
+    return s;
+  };
+  EXPECT_LT(shortened(w), shortened(h));
+  EXPECT_LT(w.trajectory.duration(), h.trajectory.duration() - 1.0);
+  EXPECT_TRUE(checkWalk(sc, cm, w.trajectory).ok);
+  EXPECT_TRUE(checkWalk(sc, cm, h.trajectory).ok);
 }
 
 // A bar across the way 21 cm below the head, lower than the chest alone ducks: stage 1 bends
