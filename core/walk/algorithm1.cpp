@@ -109,9 +109,9 @@ struct Recursion {
 
   // The walk (in out) of `profile` as one, with shortened strides given back where the
   // failure that shortened them is not: the shortest-strided piece (the longest of those) gets
-  // doubled strides over its half away from its failure, or whole when the failure was in
-  // another piece. A walk that stays certified replaces out; a failed one costs only up to
-  // where it fails.
+  // doubled strides outside a window about its failure, else over its half away from it, or
+  // whole when the failure was in another piece. A walk that stays certified replaces out when
+  // it is shorter; a failed one costs only up to where it fails.
   void relax(std::vector<Span> profile, const Eigen::VectorXd& start) {
     for (int attempts = 0; attempts < o.relax_attempts && !stop(); ++attempts) {
       int k = -1;
