@@ -113,7 +113,8 @@ struct Recursion {
   // whole when the failure was in another piece. A walk that stays certified replaces out when
   // it is shorter; a failed one costs only up to where it fails.
   void relax(std::vector<Span> profile, const Eigen::VectorXd& start) {
-    for (int attempts = 0; attempts < o.relax_attempts && !stop(); ++attempts) {
+    // A window that fails is not counted: the halves keep their tries.
+    for (int attempts = 0; attempts < o.relax_attempts && !stop();) {
       int k = -1;
       for (size_t i = 0; i < profile.size(); ++i) {
         const Span& p = profile[i];
@@ -158,9 +159,11 @@ struct Recursion {
         out.relaxed = kept.relaxed + 1;
         out.profile = strides(next);
         profile = std::move(next);
+        ++attempts;
       } else {
         out = std::move(kept);
         (window ? profile[k].windowed : profile[k].tried) = true;
+        attempts += window ? 0 : 1;
       }
     }
   }
