@@ -21,7 +21,8 @@ struct Algorithm1Options {
   double min_piece = 0.05;  ///< give up on pieces shorter than this (configuration distance)
   double margin = 1e-3;     ///< clearance certified along the walk (m)
   double min_step_scale = 1.0 / 32;  ///< shortest stride allowed, as a share of the nominal
-  /// Walks tried that give half of a shortened piece its strides back (a count, not a time).
+  /// Walks tried that give a shortened piece strides back (a count, not a time; a window that
+  /// fails is not counted).
   int relax_attempts = 4;
   /// A shortened piece first gets its strides back outside this far (configuration distance)
   /// on either side of the failure that shortened it, then by halves (0: by halves only).
