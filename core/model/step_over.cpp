@@ -55,7 +55,7 @@ double StepOver::reach(double h) const {
 }
 
 double StepOver::depth(double top) const {
-  return std::max(0.0, reach(top + clearance) - sole_length - 2 * margin);
+  return std::max(0.0, reachOver(top) - sole_length - 2 * margin);
 }
 
 namespace {

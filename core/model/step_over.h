@@ -26,8 +26,10 @@ struct StepOver {
   std::vector<double> lifts, reaches;
   /// The crossing step the legs reach with the swing sole lifted to `lift` (0 past the table).
   double reach(double lift) const;
-  /// The deepest obstacle of this top the feet cross: reach(top + clearance) less a sole's
-  /// length and two margins.
+  /// The crossing step over an obstacle of this top: reach(top + clearance).
+  double reachOver(double top) const { return reach(top + clearance); }
+  /// The deepest obstacle of this top the feet cross: reachOver(top) less a sole's length and
+  /// two margins.
   double depth(double top) const;
   double sole_length = 0;
 };

@@ -79,7 +79,7 @@ CrossingLanding crossingLanding(const model::RobotModel& m, const planning::Slid
     if (const int b = blocking(s); b >= 0) {
       if (out.obstacle < 0 || over.tops[b] > over.tops[out.obstacle]) out.obstacle = b;
     } else if (out.obstacle >= 0) {
-      out.reach = over.legs.reach(over.tops[out.obstacle] + over.legs.clearance);
+      out.reach = over.legs.reachOver(over.tops[out.obstacle]);
       lim.x_max = std::max(lim.x_max, out.reach);
       // The first free parameter past it, to the bisection's precision, then on along the path
       // to the first landing the legs allow.

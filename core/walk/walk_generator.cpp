@@ -62,7 +62,7 @@ std::vector<double> crossedTops(const model::RobotModel& m, std::array<Footprint
 // ankle otherwise meets its torque limit in simulation).
 double crossingLength(const Footprint& from, const Footprint& to, double top,
                       const StepOvers& over) {
-  const double reach = over.legs.reach(top + over.legs.clearance);
+  const double reach = over.legs.reachOver(top);
   const double length = std::hypot(to.x - from.x, to.y - from.y);
   return reach > 0 ? std::max(1.0, length / reach) : 1.0;
 }

@@ -209,7 +209,7 @@ TEST_F(Doorstep, TheFirstCrossingFollowsAFullStepNotAShuffle) {
   ASSERT_TRUE(plan_->ok(true));
   const auto& steps = plan_->walk->trajectory.steps;
   const StepOvers over = stepOvers(*cm_, &sc_->step_over);
-  const double reach = over.legs.reach(over.tops[0] + over.legs.clearance);
+  const double reach = over.legs.reachOver(over.tops[0]);
   const double nominal = AnimationOptions{}.crossing_time * sc_->walk.single_support;
   for (const Step& st : steps) {
     if (st.rise <= 0) continue;
